@@ -1,0 +1,25 @@
+# DodgeDrone's evaluation vehicle (the challenge's ROS simulation, "kingfisher"): mass 0.75 kg,
+# each rotor capped at 8.5 N, body rates up to (10, 10, 4) rad/s. The rest of the model (inertia,
+# arm geometry, motor lag, thrust map) is the same as `dodgedrone`. The 8.5 N cap is applied as a
+# thrust limit (a motor speed of about 2332 rad/s); the speed range stays [150, 2800] rad/s.
+# Units: SI (kg, m, s, rad, N).
+format: dodgebench-vehicle/1
+name: kingfisher
+description: DodgeDrone evaluation quadrotor (agile_flight ROS simulation, 8.5 N per rotor)
+mass: 0.75                         # kg
+inertia: [0.0025, 0.0021, 0.0043]  # kg m^2, diagonal Jxx, Jyy, Jzz
+rotors:                            # position (x, y) in the body frame, m
+  - {name: front_right, position: [0.075, -0.10], yaw_torque_sign: -1}
+  - {name: back_left, position: [-0.075, 0.10], yaw_torque_sign: -1}
+  - {name: back_right, position: [-0.075, -0.10], yaw_torque_sign: 1}
+  - {name: front_left, position: [0.075, 0.10], yaw_torque_sign: 1}
+yaw_torque_coefficient: 0.022      # m: rotor yaw torque = coefficient * rotor thrust
+thrust_map: [1.562522e-6, 0, 0]    # N: thrust = c0 w^2 + c1 w + c2, w in rad/s
+motor_speed_range: [150, 2800]     # rad/s
+motor_time_constant: 0.033         # s, first-order motor lag
+rotor_thrust_max: 8.5              # N per rotor
+body_rate_limit: [10, 10, 4]       # rad/s, body-rate command clamp
+rate_controller_gain: [20, 20, 40] # 1/s, body-rate P gain
+drag_linear: [0, 0, 0]             # N/(m/s), body frame
+drag_cubic: [0, 0, 0]              # N/(m/s)^3, body frame
+gravity: 9.8066                    # m/s^2

@@ -1,0 +1,22 @@
+# The `dodgebench` command-line tool and the performance benchmarks.
+add_custom_target(dodge_git_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/WriteGitCommit.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
+  COMMENT "Recording the git commit")
+
+add_executable(dodgebench
+  src/main.cc
+  src/cmd_simulate.cc
+  src/cmd_version.cc)
+dodge_target_defaults(dodgebench)
+target_link_libraries(dodgebench PRIVATE dodge::physics dodge::evaluation dodge::policies
+                                         CLI11::CLI11)
+add_dependencies(dodgebench dodge_git_commit)
+target_include_directories(dodgebench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(dodgebench PRIVATE DODGE_VERSION="${PROJECT_VERSION}")
+
+if(DODGE_BUILD_PERF)
+  add_subdirectory(perf)
+endif()

@@ -1,0 +1,12 @@
+// The subcommands of the `dodgebench` tool. Each Add* registers its options on the CLI11 app
+// and a callback that does the work; errors reach main() as exceptions.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace dodge::cli {
+
+void AddSimulate(CLI::App* app);
+void AddVersion(CLI::App* app);
+
+}  // namespace dodge::cli

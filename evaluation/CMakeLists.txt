@@ -1,0 +1,9 @@
+# dodge::evaluation: file formats, (later) scenarios, the policy contract, observations, the
+# episode loop, metrics and results.
+add_library(dodge_evaluation
+  src/csv.cc
+  src/trajectory_files.cc)
+add_library(dodge::evaluation ALIAS dodge_evaluation)
+dodge_target_defaults(dodge_evaluation)
+target_include_directories(dodge_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dodge_evaluation PUBLIC dodge::physics)

@@ -1,0 +1,221 @@
+// The reference quadrotor model (DodgeDrone's Flightmare environment, see
+// docs/quadrotor-model.md): command clamps, body-rate controller, allocation, first-order motor
+// lag and RK4 rigid-body integration in sub-steps. Written once, templated on the scalar type,
+// so the simulator (double) and the system-identification fit (ceres::Jet) run the same code.
+// Only comparisons, + - * /, sqrt and exp are applied to T.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "dodge/physics/dynamics_params.h"
+
+namespace dodge {
+
+template <typename T>
+struct QuadState {
+  Vector3<T> p_WB = Vector3<T>::Zero();        // m
+  Eigen::Quaternion<T> q_WB = Eigen::Quaternion<T>::Identity();
+  Vector3<T> v_WB = Vector3<T>::Zero();        // m/s, world frame
+  Vector3<T> w_WB_B = Vector3<T>::Zero();      // rad/s, body frame
+  Vector4<T> motor_speeds = Vector4<T>::Zero();  // rad/s
+};
+
+// Either collective thrust + body rates ("CTBR", what the policies emit) or one thrust per rotor.
+template <typename T>
+struct Command {
+  enum class Kind { kCollectiveThrustBodyRates, kRotorThrusts };
+  Kind kind = Kind::kCollectiveThrustBodyRates;
+  T collective_thrust{};                       // m/s^2, mass-normalised
+  Vector3<T> w_cmd_B = Vector3<T>::Zero();     // rad/s
+  Vector4<T> rotor_thrusts = Vector4<T>::Zero();  // N
+
+  static Command Ctbr(T thrust, const Vector3<T>& w_cmd) {
+    Command c;
+    c.collective_thrust = thrust;
+    c.w_cmd_B = w_cmd;
+    return c;
+  }
+  static Command RotorThrusts(const Vector4<T>& thrusts) {
+    Command c;
+    c.kind = Kind::kRotorThrusts;
+    c.rotor_thrusts = thrusts;
+    return c;
+  }
+};
+
+struct DynamicsOptions {
+  // Longest integration sub-step; a control step dt is split into sub-steps
+  // h = min(remaining, max_substep). Part of the model: 2.5 ms is what DodgeDrone ran.
+  double max_substep = 0.0025;  // s
+};
+
+namespace model {
+
+template <typename T>
+T Clamp(const T& x, const T& lo, const T& hi) {
+  if (x < lo) return lo;
+  if (hi < x) return hi;
+  return x;
+}
+
+// Rotor thrust (N) produced at motor speed w (rad/s): the thrust map, clamped to [0, T_max].
+template <typename T>
+T RotorThrust(const DynamicsParams<T>& p, const T& w) {
+  const T thrust = p.thrust_map(0) * w * w + p.thrust_map(1) * w + p.thrust_map(2);
+  return Clamp(thrust, T(0), p.rotor_thrust_max);
+}
+
+// Motor speed (rad/s) at which the thrust map gives `thrust`: the positive root of
+// c0 w^2 + c1 w + c2 = thrust (or the linear solution when c0 = 0).
+template <typename T>
+T MotorSpeedForThrust(const DynamicsParams<T>& p, const T& thrust) {
+  using std::sqrt;
+  const T& c0 = p.thrust_map(0);
+  const T& c1 = p.thrust_map(1);
+  const T& c2 = p.thrust_map(2);
+  if (!(T(0) < c0)) return (thrust - c2) / c1;
+  const T discriminant = c1 * c1 - T(4) * c0 * (c2 - thrust);
+  const T scale = T(1) / (T(2) * c0);
+  // sqrt(0) has an infinite derivative: at (or below) the vertex return the vertex itself.
+  if (!(T(0) < discriminant)) return -c1 * scale;
+  return -c1 * scale + scale * sqrt(discriminant);
+}
+
+// Body-rate P controller with gyroscopic feed-forward: tau = J K (w_cmd - w) + w x (J w).
+template <typename T>
+Vector3<T> RateControllerTorque(const DynamicsParams<T>& p, const Vector3<T>& w_cmd_B,
+                                const Vector3<T>& w_B) {
+  const Vector3<T> rate_error = p.rate_gain.cwiseProduct(w_cmd_B - w_B);
+  return p.inertia * rate_error + w_B.cross(p.inertia * w_B);
+}
+
+// Steps 1-3 of a sub-step: clamp the command, run the controller and allocate; each rotor
+// thrust is then clamped to [0, T_max] on its own (no priority logic, as in DodgeDrone).
+template <typename T>
+Vector4<T> DesiredRotorThrusts(const DynamicsParams<T>& p, const Command<T>& cmd,
+                               const Vector3<T>& w_B) {
+  Vector4<T> thrusts;
+  if (cmd.kind == Command<T>::Kind::kRotorThrusts) {
+    thrusts = cmd.rotor_thrusts;
+  } else {
+    const T collective = Clamp(cmd.collective_thrust, T(0), p.collective_thrust_max);
+    Vector3<T> w_cmd;
+    for (int i = 0; i < 3; ++i) {
+      w_cmd(i) = Clamp(cmd.w_cmd_B(i), T(-p.body_rate_limit(i)), p.body_rate_limit(i));
+    }
+    Vector4<T> wrench;
+    wrench(0) = p.mass * collective;
+    wrench.template tail<3>() = RateControllerTorque(p, w_cmd, w_B);
+    thrusts = p.allocation_inv * wrench;
+  }
+  for (int i = 0; i < kNumRotors; ++i) thrusts(i) = Clamp(thrusts(i), T(0), p.rotor_thrust_max);
+  return thrusts;
+}
+
+// Rigid-body state as one vector for RK4: p (0..2), q as w, x, y, z (3..6), v (7..9), w (10..12).
+template <typename T>
+using RigidVector = Eigen::Matrix<T, 13, 1>;
+
+template <typename T>
+RigidVector<T> RigidDerivative(const DynamicsParams<T>& p, const RigidVector<T>& x,
+                               const Vector3<T>& a_W, const Vector3<T>& tau_B) {
+  const T qw = x(3), qx = x(4), qy = x(5), qz = x(6);
+  const Vector3<T> w = x.template segment<3>(10);
+  RigidVector<T> dx;
+  dx.template segment<3>(0) = x.template segment<3>(7);
+  // q' = 1/2 q (x) (0, w)
+  dx(3) = T(0.5) * (-qx * w(0) - qy * w(1) - qz * w(2));
+  dx(4) = T(0.5) * (qw * w(0) + qy * w(2) - qz * w(1));
+  dx(5) = T(0.5) * (qw * w(1) + qz * w(0) - qx * w(2));
+  dx(6) = T(0.5) * (qw * w(2) + qx * w(1) - qy * w(0));
+  dx.template segment<3>(7) = a_W;
+  dx.template segment<3>(10) = p.inertia_inv * (tau_B - w.cross(p.inertia * w));
+  return dx;
+}
+
+// One sub-step of length h; motor_alpha = exp(-h / tau) (passed in so a step computes it once).
+template <typename T>
+void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& h, const T& motor_alpha,
+             QuadState<T>* s) {
+  const Vector4<T> thrust_des = DesiredRotorThrusts(p, cmd, s->w_WB_B);
+  Vector4<T> thrust;
+  for (int i = 0; i < kNumRotors; ++i) {
+    const T w_des =
+        Clamp(MotorSpeedForThrust(p, thrust_des(i)), p.motor_speed_min, p.motor_speed_max);
+    s->motor_speeds(i) = motor_alpha * s->motor_speeds(i) + (T(1) - motor_alpha) * w_des;
+    thrust(i) = RotorThrust(p, s->motor_speeds(i));
+  }
+  const Vector4<T> wrench = p.allocation * thrust;
+  const Matrix3<T> R_WB = s->q_WB.toRotationMatrix();
+  const Vector3<T> v_B = R_WB.transpose() * s->v_WB;
+  const Vector3<T> drag_B =
+      p.drag_linear.cwiseProduct(v_B) + p.drag_cubic.cwiseProduct(v_B.cwiseProduct(v_B.cwiseProduct(v_B)));
+  Vector3<T> force_B = -drag_B;
+  force_B(2) += wrench(0);
+  Vector3<T> a_W = R_WB * force_B / p.mass;
+  a_W(2) -= p.gravity;
+  const Vector3<T> tau_B = wrench.template tail<3>();
+
+  RigidVector<T> x;
+  x.template segment<3>(0) = s->p_WB;
+  x(3) = s->q_WB.w();
+  x(4) = s->q_WB.x();
+  x(5) = s->q_WB.y();
+  x(6) = s->q_WB.z();
+  x.template segment<3>(7) = s->v_WB;
+  x.template segment<3>(10) = s->w_WB_B;
+  const T half = T(0.5) * h;
+  const RigidVector<T> k1 = RigidDerivative(p, x, a_W, tau_B);
+  const RigidVector<T> k2 = RigidDerivative<T>(p, x + half * k1, a_W, tau_B);
+  const RigidVector<T> k3 = RigidDerivative<T>(p, x + half * k2, a_W, tau_B);
+  const RigidVector<T> k4 = RigidDerivative<T>(p, x + h * k3, a_W, tau_B);
+  x += (h / T(6)) * (k1 + T(2) * k2 + T(2) * k3 + k4);
+  s->p_WB = x.template segment<3>(0);
+  s->q_WB = Eigen::Quaternion<T>(x(3), x(4), x(5), x(6));
+  s->v_WB = x.template segment<3>(7);
+  s->w_WB_B = x.template segment<3>(10);
+}
+
+}  // namespace model
+
+// Number of sub-steps a control step of dt splits into, and the length of the last one
+// (h = min(remaining, max_substep), with a remainder below 1e-9 max_substep treated as zero
+// so that 0.02 s is exactly 8 sub-steps of 2.5 ms despite rounding).
+struct SubStepPlan {
+  int full_substeps = 0;
+  double remainder = 0.0;
+};
+SubStepPlan PlanSubSteps(double dt, const DynamicsOptions& options);
+
+// One control step: hold `cmd` for dt, integrate in sub-steps, then normalise the quaternion.
+template <typename T>
+void Step(const DynamicsParams<T>& p, const Command<T>& cmd, double dt,
+          const DynamicsOptions& options, QuadState<T>* s) {
+  using std::exp;
+  const SubStepPlan plan = PlanSubSteps(dt, options);
+  if (plan.full_substeps > 0) {
+    const T h = T(options.max_substep);
+    const T alpha = exp(-h / p.motor_time_constant);
+    for (int i = 0; i < plan.full_substeps; ++i) model::SubStep(p, cmd, h, alpha, s);
+  }
+  if (plan.remainder > 0.0) {
+    const T h = T(plan.remainder);
+    model::SubStep(p, cmd, h, T(exp(-h / p.motor_time_constant)), s);
+  }
+  s->q_WB.normalize();
+}
+
+// Rotor thrusts (N) that the state's motor speeds produce.
+template <typename T>
+Vector4<T> MotorThrusts(const DynamicsParams<T>& p, const QuadState<T>& s) {
+  Vector4<T> out;
+  for (int i = 0; i < kNumRotors; ++i) out(i) = model::RotorThrust(p, s.motor_speeds(i));
+  return out;
+}
+
+extern template void Step<double>(const DynamicsParams<double>&, const Command<double>&, double,
+                                  const DynamicsOptions&, QuadState<double>*);
+
+}  // namespace dodge

@@ -1,0 +1,38 @@
+#include "dodge/physics/simulation.h"
+
+#include "dodge/physics/check.h"
+
+namespace dodge {
+
+CommandDelay::CommandDelay(int steps, const Command<double>& fill) {
+  DODGE_CHECK(steps >= 0, "delay must be non-negative");
+  buffer_.assign(static_cast<size_t>(steps), fill);
+}
+
+Command<double> CommandDelay::Push(const Command<double>& next) {
+  if (buffer_.empty()) return next;
+  Command<double> out = buffer_[head_];
+  buffer_[head_] = next;
+  head_ = (head_ + 1) % buffer_.size();
+  return out;
+}
+
+std::vector<QuadState<double>> SimulateOpenLoop(const VehicleParams& vehicle,
+                                                const QuadState<double>& initial,
+                                                const std::vector<Command<double>>& commands,
+                                                const SimulationOptions& options) {
+  std::vector<QuadState<double>> states;
+  states.reserve(commands.size() + 1);
+  states.push_back(initial);
+  Command<double> zero;  // all fields zero
+  if (!commands.empty()) zero.kind = commands.front().kind;
+  CommandDelay delay(options.delay_steps, zero);
+  QuadState<double> state = initial;
+  for (const Command<double>& command : commands) {
+    Step(vehicle.dynamics(), delay.Push(command), options.dt, options.dynamics, &state);
+    states.push_back(state);
+  }
+  return states;
+}
+
+}  // namespace dodge

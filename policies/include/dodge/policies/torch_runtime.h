@@ -1,0 +1,18 @@
+// The LibTorch runtime the policies layer is built against: version and thread settings, for
+// `dodgebench version` and results headers. (The TorchScript policy loader, the plugin loader
+// and training come in later issues; see README "Not done yet".)
+#pragma once
+
+#include <string>
+
+namespace dodge {
+
+struct TorchRuntime {
+  std::string version;   // e.g. "1.13.0"
+  int intra_op_threads;  // at::get_num_threads()
+  bool cuda_available;
+};
+
+TorchRuntime GetTorchRuntime();
+
+}  // namespace dodge

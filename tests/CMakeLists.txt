@@ -1,0 +1,29 @@
+# One GoogleTest executable per area, mirroring the source folders.
+include(GoogleTest)
+
+function(dodge_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  dodge_target_defaults(${name})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    DODGE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+dodge_test(test_physics
+  SOURCES physics/quadrotor_test.cc physics/vehicle_test.cc physics/autodiff_test.cc
+          physics/libraries_test.cc
+  LIBS dodge::physics Ceres::ceres)
+dodge_test(test_evaluation
+  SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc
+  LIBS dodge::evaluation)
+dodge_test(test_policies
+  SOURCES policies/torch_runtime_test.cc
+  LIBS dodge::policies)
+dodge_test(test_cli
+  SOURCES benchmark/cli_test.cc
+  LIBS dodge::evaluation)
+add_dependencies(test_cli dodgebench)
+target_compile_definitions(test_cli PRIVATE DODGEBENCH_BIN="$<TARGET_FILE:dodgebench>")

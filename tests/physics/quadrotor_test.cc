@@ -1,0 +1,283 @@
+// The quadrotor model against independent oracles: closed-form solutions (motor lag, free fall,
+// constant acceleration, constant-rate rotation), conservation laws of the torque-free rigid
+// body, and the sign conventions of the rate controller and allocation.
+#include "dodge/physics/quadrotor.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dodge/physics/simulation.h"
+#include "test_vehicles.h"
+
+namespace dodge {
+namespace {
+
+constexpr double kDt = 0.02;
+
+QuadState<double> HoverState(const VehicleParams& v) {
+  QuadState<double> s;
+  s.p_WB = Eigen::Vector3d(0, 0, 1);
+  s.motor_speeds = v.HoverMotorSpeeds();
+  return s;
+}
+
+void Fly(const VehicleParams& v, const Command<double>& cmd, int steps, QuadState<double>* s) {
+  const DynamicsOptions options;
+  for (int k = 0; k < steps; ++k) Step(v.dynamics(), cmd, kDt, options, s);
+}
+
+Command<double> EqualRotorThrusts(double thrust) {
+  return Command<double>::RotorThrusts(Eigen::Vector4d::Constant(thrust));
+}
+
+TEST(SubStepPlan, SplitsControlStepIntoModelSubSteps) {
+  const DynamicsOptions options;  // 2.5 ms
+  EXPECT_EQ(PlanSubSteps(0.02, options).full_substeps, 8);
+  EXPECT_EQ(PlanSubSteps(0.02, options).remainder, 0.0);
+  EXPECT_EQ(PlanSubSteps(0.03, options).full_substeps, 12);
+  EXPECT_EQ(PlanSubSteps(0.03, options).remainder, 0.0);
+  EXPECT_EQ(PlanSubSteps(0.021, options).full_substeps, 8);
+  EXPECT_NEAR(PlanSubSteps(0.021, options).remainder, 0.001, 1e-15);
+  EXPECT_EQ(PlanSubSteps(0.001, options).full_substeps, 0);
+  EXPECT_NEAR(PlanSubSteps(0.001, options).remainder, 0.001, 1e-15);
+}
+
+TEST(Quadrotor, HoverIsAnEquilibrium) {
+  for (const char* preset : {"dodgedrone", "kingfisher"}) {
+    const VehicleParams v = VehicleParams::Preset(preset);
+    QuadState<double> s = HoverState(v);
+    const Eigen::Vector4d hover_speeds = s.motor_speeds;
+    Fly(v, Command<double>::Ctbr(v.dynamics().gravity, Eigen::Vector3d::Zero()), 500, &s);  // 10 s
+    EXPECT_LT((s.p_WB - Eigen::Vector3d(0, 0, 1)).norm(), 1e-9) << preset;
+    EXPECT_LT(s.v_WB.norm(), 1e-10) << preset;
+    EXPECT_LT(s.w_WB_B.norm(), 1e-12) << preset;
+    EXPECT_LT(s.q_WB.angularDistance(Eigen::Quaterniond::Identity()), 1e-12) << preset;
+    EXPECT_LT((s.motor_speeds - hover_speeds).norm(), 1e-9) << preset;
+  }
+}
+
+TEST(Quadrotor, HoverSpeedMatchesTheTable) {
+  // quadrotor-model table: hover rotor speed 1086.24 rad/s (1.8436 N per rotor).
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const double expected_thrust = 0.752 * 9.8066 / 4.0;
+  const double expected_speed = std::sqrt(expected_thrust / 1.562522e-6);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(v.HoverRotorThrusts()(i), expected_thrust, 1e-14);
+    EXPECT_NEAR(v.HoverMotorSpeeds()(i), expected_speed, 1e-9);
+  }
+  EXPECT_NEAR(expected_speed, 1086.24, 0.005);
+}
+
+TEST(Quadrotor, MotorStepResponseIsTheExactFirstOrderLag) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const double tau = v.dynamics().motor_time_constant;
+  for (const double thrust : {0.5, 3.0, 9.0}) {
+    const double w_des = std::sqrt(thrust / v.dynamics().thrust_map(0));
+    QuadState<double> s;  // motors at 0 rad/s, as DodgeDrone started
+    for (int k = 1; k <= 50; ++k) {
+      Fly(v, EqualRotorThrusts(thrust), 1, &s);
+      const double expected = w_des * (1.0 - std::exp(-k * kDt / tau));
+      for (int i = 0; i < 4; ++i) {
+        ASSERT_NEAR(s.motor_speeds(i), expected, 1e-12 * w_des) << "thrust " << thrust << " step " << k;
+      }
+    }
+  }
+}
+
+TEST(Quadrotor, MotorTargetIsClampedToTheSpeedRange) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const double tau = v.dynamics().motor_time_constant;
+  QuadState<double> s;
+  s.motor_speeds = Eigen::Vector4d::Constant(1000.0);
+  Fly(v, EqualRotorThrusts(0.0), 5, &s);  // asks for 0 N -> target is the 150 rad/s minimum
+  const double expected_low = 150.0 + (1000.0 - 150.0) * std::exp(-5 * kDt / tau);
+  EXPECT_NEAR(s.motor_speeds(0), expected_low, 1e-9);
+  s.motor_speeds = Eigen::Vector4d::Constant(1000.0);
+  Fly(v, EqualRotorThrusts(1e6), 5, &s);  // far above T_max -> target is 2800 rad/s
+  const double expected_high = 2800.0 + (1000.0 - 2800.0) * std::exp(-5 * kDt / tau);
+  EXPECT_NEAR(s.motor_speeds(0), expected_high, 1e-9);
+}
+
+TEST(Quadrotor, FreeFallFollowsTheParabola) {
+  // Motors that can stop (minimum speed 0) and a zero-thrust command: only gravity acts.
+  const VehicleParams v = testing::PresetWith("dodgedrone", "motor_speed_range", "[0, 2800]");
+  QuadState<double> s;
+  s.p_WB = Eigen::Vector3d(1, 2, 30);
+  s.v_WB = Eigen::Vector3d(3, -1, 4);
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
+  Fly(v, EqualRotorThrusts(0.0), 100, &s);  // 2 s
+  const double t = 100 * kDt;
+  const Eigen::Vector3d expected =
+      Eigen::Vector3d(1, 2, 30) + Eigen::Vector3d(3, -1, 4) * t -
+      0.5 * 9.8066 * t * t * Eigen::Vector3d::UnitZ();
+  EXPECT_LT((s.p_WB - expected).norm(), 1e-11);
+  EXPECT_LT((s.v_WB - (Eigen::Vector3d(3, -1, 4) - 9.8066 * t * Eigen::Vector3d::UnitZ())).norm(),
+            1e-12);
+}
+
+TEST(Quadrotor, ConstantTiltedThrustGivesConstantAcceleration) {
+  // Equal rotor thrusts give zero torque: the attitude stays, a = R (0, 0, 4T) / m + g.
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const double thrust = 2.5;
+  QuadState<double> s;
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()) *
+                              Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()));
+  s.v_WB = Eigen::Vector3d(5, 0, 1);
+  s.motor_speeds = Eigen::Vector4d::Constant(std::sqrt(thrust / v.dynamics().thrust_map(0)));
+  const Eigen::Vector3d a = s.q_WB * Eigen::Vector3d(0, 0, 4 * thrust / 0.752) -
+                            Eigen::Vector3d(0, 0, 9.8066);
+  const Eigen::Quaterniond q0 = s.q_WB;
+  Fly(v, EqualRotorThrusts(thrust), 50, &s);
+  const double t = 50 * kDt;
+  EXPECT_LT((s.p_WB - (Eigen::Vector3d(5, 0, 1) * t + 0.5 * a * t * t)).norm(), 1e-11);
+  EXPECT_LT((s.v_WB - (Eigen::Vector3d(5, 0, 1) + a * t)).norm(), 1e-11);
+  EXPECT_LT(s.q_WB.angularDistance(q0), 1e-13);
+}
+
+TEST(Quadrotor, ConstantBodyRateRotatesByTheQuaternionExponential) {
+  // A spherical inertia has no gyroscopic torque about any axis, so w stays constant and
+  // q(t) = q0 (x) exp(w t / 2) exactly; RK4's error over 2.5 ms sub-steps is ~1e-13.
+  const VehicleParams v = testing::PresetWith("dodgedrone", "inertia", "[0.003, 0.003, 0.003]");
+  const Eigen::Vector3d w(1.2, -0.7, 2.5);
+  QuadState<double> s;
+  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()));
+  s.w_WB_B = w;
+  s.motor_speeds = Eigen::Vector4d::Constant(1000.0);
+  const Eigen::Quaterniond q0 = s.q_WB;
+  const double thrust = v.dynamics().thrust_map(0) * 1000.0 * 1000.0;
+  for (int k = 1; k <= 100; ++k) {
+    Fly(v, EqualRotorThrusts(thrust), 1, &s);
+    const double t = k * kDt;
+    const Eigen::Quaterniond expected = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * t, w.normalized()));
+    ASSERT_LT(s.q_WB.angularDistance(expected), 1e-10) << "step " << k;
+    ASSERT_LT((s.w_WB_B - w).norm(), 1e-13);
+  }
+}
+
+TEST(Quadrotor, TorqueFreeTumbleConservesMomentumAndEnergy) {
+  // Euler's equations with zero torque: world-frame angular momentum R J w and kinetic energy
+  // w.J w / 2 are invariants (an oracle independent of the integrator).
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const Eigen::Matrix3d J = v.dynamics().inertia;
+  QuadState<double> s;
+  s.w_WB_B = Eigen::Vector3d(3.0, -4.0, 1.5);
+  s.motor_speeds = Eigen::Vector4d::Constant(1200.0);
+  const double thrust = v.dynamics().thrust_map(0) * 1200.0 * 1200.0;
+  const Eigen::Vector3d L0 = s.q_WB * (J * s.w_WB_B);
+  const double E0 = 0.5 * s.w_WB_B.dot(J * s.w_WB_B);
+  Fly(v, EqualRotorThrusts(thrust), 150, &s);  // 3 s of tumbling
+  const Eigen::Vector3d L = s.q_WB * (J * s.w_WB_B);
+  const double E = 0.5 * s.w_WB_B.dot(J * s.w_WB_B);
+  EXPECT_LT((L - L0).norm() / L0.norm(), 1e-9);
+  EXPECT_LT(std::abs(E - E0) / E0, 1e-9);
+  EXPECT_GT((s.w_WB_B - Eigen::Vector3d(3.0, -4.0, 1.5)).norm(), 0.1);  // it did tumble
+}
+
+TEST(Quadrotor, QuaternionStaysUnitLength) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  QuadState<double> s = HoverState(v);
+  Fly(v, Command<double>::Ctbr(20.0, Eigen::Vector3d(5, -5, 2)), 100, &s);
+  EXPECT_NEAR(s.q_WB.norm(), 1.0, 1e-15);
+}
+
+TEST(RateController, PositiveYawCommandSpeedsUpThePositiveYawSignRotors) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  QuadState<double> s = HoverState(v);
+  Fly(v, Command<double>::Ctbr(v.dynamics().gravity, Eigen::Vector3d(0, 0, 1.0)), 1, &s);
+  // Rotors 2 (back-right) and 3 (front-left) have yaw_torque_sign +1.
+  EXPECT_GT(s.motor_speeds(2), s.motor_speeds(0));
+  EXPECT_GT(s.motor_speeds(3), s.motor_speeds(1));
+  EXPECT_GT(s.w_WB_B.z(), 0.0);
+  Fly(v, Command<double>::Ctbr(v.dynamics().gravity, Eigen::Vector3d(0, 0, 1.0)), 49, &s);
+  EXPECT_NEAR(s.w_WB_B.z(), 1.0, 1e-3);  // the rate loop settles on the command within 1 s
+  const double yaw = std::atan2(2 * (s.q_WB.w() * s.q_WB.z() + s.q_WB.x() * s.q_WB.y()),
+                                1 - 2 * (s.q_WB.y() * s.q_WB.y() + s.q_WB.z() * s.q_WB.z()));
+  EXPECT_GT(yaw, 0.5);
+}
+
+TEST(RateController, RollAndPitchStepsTiltTheThrustTheRightWay) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const double g = v.dynamics().gravity;
+  {  // positive roll rate: left rotors (y > 0: 1, 3) push harder, the drone drifts to -y
+    QuadState<double> s = HoverState(v);
+    Fly(v, Command<double>::Ctbr(g, Eigen::Vector3d(2, 0, 0)), 1, &s);
+    EXPECT_GT(s.motor_speeds(1), s.motor_speeds(0));
+    EXPECT_GT(s.motor_speeds(3), s.motor_speeds(2));
+    Fly(v, Command<double>::Ctbr(g, Eigen::Vector3d(2, 0, 0)), 9, &s);
+    Fly(v, Command<double>::Ctbr(g, Eigen::Vector3d::Zero()), 15, &s);
+    EXPECT_GT((s.q_WB * Eigen::Vector3d::UnitY()).z(), 0.0);  // rolled: y_B points up
+    EXPECT_LT(s.v_WB.y(), -0.1);
+  }
+  {  // positive pitch rate: back rotors (x < 0: 1, 2) push harder, the drone drifts to +x
+    QuadState<double> s = HoverState(v);
+    Fly(v, Command<double>::Ctbr(g, Eigen::Vector3d(0, 2, 0)), 1, &s);
+    EXPECT_GT(s.motor_speeds(1), s.motor_speeds(3));
+    EXPECT_GT(s.motor_speeds(2), s.motor_speeds(0));
+    Fly(v, Command<double>::Ctbr(g, Eigen::Vector3d(0, 2, 0)), 9, &s);
+    Fly(v, Command<double>::Ctbr(g, Eigen::Vector3d::Zero()), 15, &s);
+    EXPECT_GT(s.v_WB.x(), 0.1);
+  }
+}
+
+// Runs `steps` steps from hover and returns the final state.
+QuadState<double> FromHover(const VehicleParams& v, const Command<double>& cmd, int steps) {
+  QuadState<double> s = HoverState(v);
+  s.w_WB_B = Eigen::Vector3d(0.3, -0.2, 0.1);
+  Fly(v, cmd, steps, &s);
+  return s;
+}
+
+void ExpectSameState(const QuadState<double>& a, const QuadState<double>& b) {
+  EXPECT_EQ(a.p_WB, b.p_WB);
+  EXPECT_EQ(a.q_WB.coeffs(), b.q_WB.coeffs());
+  EXPECT_EQ(a.v_WB, b.v_WB);
+  EXPECT_EQ(a.w_WB_B, b.w_WB_B);
+  EXPECT_EQ(a.motor_speeds, b.motor_speeds);
+}
+
+TEST(Quadrotor, CommandsAreClampedToTheVehicleLimits) {
+  for (const char* preset : {"dodgedrone", "kingfisher"}) {
+    SCOPED_TRACE(preset);
+    const VehicleParams v = VehicleParams::Preset(preset);
+    const DynamicsParams<double>& p = v.dynamics();
+    const Eigen::Vector3d lim = p.body_rate_limit;
+    using C = Command<double>;
+    ExpectSameState(FromHover(v, C::Ctbr(1e4, Eigen::Vector3d::Zero()), 10),
+                    FromHover(v, C::Ctbr(p.collective_thrust_max, Eigen::Vector3d::Zero()), 10));
+    ExpectSameState(FromHover(v, C::Ctbr(-3.0, Eigen::Vector3d::Zero()), 10),
+                    FromHover(v, C::Ctbr(0.0, Eigen::Vector3d::Zero()), 10));
+    ExpectSameState(FromHover(v, C::Ctbr(10.0, Eigen::Vector3d(100, -100, 100)), 10),
+                    FromHover(v, C::Ctbr(10.0, Eigen::Vector3d(lim(0), -lim(1), lim(2))), 10));
+    ExpectSameState(FromHover(v, C::RotorThrusts(Eigen::Vector4d(100, -1, 100, -1)), 10),
+                    FromHover(v, C::RotorThrusts(Eigen::Vector4d(p.rotor_thrust_max, 0,
+                                                                 p.rotor_thrust_max, 0)), 10));
+    // Rotor thrusts approach the cap from below and never exceed it.
+    const QuadState<double> s = FromHover(v, C::RotorThrusts(Eigen::Vector4d::Constant(1e3)), 50);
+    EXPECT_LE(MotorThrusts(p, s).maxCoeff(), p.rotor_thrust_max);
+    EXPECT_NEAR(MotorThrusts(p, s).minCoeff(), p.rotor_thrust_max, 1e-9);
+  }
+}
+
+TEST(Simulation, ActionDelayShiftsTheCommandsAndStartsWithZeros) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  std::vector<Command<double>> commands;
+  for (int k = 0; k < 20; ++k) {
+    commands.push_back(Command<double>::Ctbr(9.0 + 0.5 * k, Eigen::Vector3d(0.1 * k, -0.2, 0.3)));
+  }
+  QuadState<double> initial;
+  initial.p_WB = Eigen::Vector3d(0, 0, 1);
+  SimulationOptions delayed;
+  delayed.delay_steps = 1;
+  const auto with_delay = SimulateOpenLoop(v, initial, commands, delayed);
+
+  std::vector<Command<double>> shifted = {Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero())};
+  shifted.insert(shifted.end(), commands.begin(), commands.end() - 1);
+  const auto reference = SimulateOpenLoop(v, initial, shifted, SimulationOptions{});
+  ASSERT_EQ(with_delay.size(), 21u);
+  ASSERT_EQ(reference.size(), 21u);
+  for (size_t k = 0; k < with_delay.size(); ++k) ExpectSameState(with_delay[k], reference[k]);
+}
+
+}  // namespace
+}  // namespace dodge
