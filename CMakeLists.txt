@@ -8,10 +8,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
-# -O2 without -DNDEBUG: our DODGE_CHECK is always on anyway, and plain assert() in third-party
-# headers stays cheap. Never -ffast-math (breaks NaN checks) or -march=native (changes FCL's and
-# Eigen's object layout against the Debian libraries).
-set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+# -O3 -DNDEBUG (our DODGE_CHECK stays on regardless; Eigen's per-coefficient asserts go;
+# -O3 makes the model step ~20 % faster than -O2, see README "Performance").
+# Never -ffast-math (breaks NaN checks) or -march=native (changes FCL's and Eigen's object
+# layout against the Debian libraries).
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(DODGE_BUILD_TESTS "Build the GoogleTest suites" ON)

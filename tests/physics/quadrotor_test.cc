@@ -174,6 +174,29 @@ TEST(Quadrotor, TorqueFreeTumbleConservesMomentumAndEnergy) {
   EXPECT_GT((s.w_WB_B - Eigen::Vector3d(3.0, -4.0, 1.5)).norm(), 0.1);  // it did tumble
 }
 
+TEST(Quadrotor, LinearDragIsHeldOverEachSubStep) {
+  // Level flight with equal rotor thrusts that cancel gravity: only body-x drag acts, computed
+  // from the velocity at the start of each 2.5 ms sub-step and held, so
+  // v_x after n sub-steps = v0 (1 - h d / m)^n exactly, and p_x is the matching sum.
+  const double d = 0.3;
+  const VehicleParams v = testing::PresetWith("dodgedrone", "drag_linear", "[0.3, 0, 0]");
+  const double thrust = 0.752 * 9.8066 / 4.0;
+  QuadState<double> s;
+  s.v_WB = Eigen::Vector3d(8.0, 0, 0);
+  s.motor_speeds = Eigen::Vector4d::Constant(std::sqrt(thrust / v.dynamics().thrust_map(0)));
+  Fly(v, EqualRotorThrusts(thrust), 50, &s);
+  const double h = 0.0025, factor = 1.0 - h * d / 0.752;
+  double vx = 8.0, px = 0.0;
+  for (int n = 0; n < 400; ++n) {
+    px += h * vx - 0.5 * h * h * vx * d / 0.752;
+    vx *= factor;
+  }
+  EXPECT_NEAR(s.v_WB.x(), vx, 1e-12);
+  EXPECT_NEAR(s.p_WB.x(), px, 1e-11);
+  EXPECT_LT(std::abs(s.v_WB.z()) + std::abs(s.p_WB.z()), 1e-11);
+  EXPECT_LT(s.v_WB.x(), 8.0 * 0.75);  // drag did act (e^-0.4 = 0.67)
+}
+
 TEST(Quadrotor, QuaternionStaysUnitLength) {
   const VehicleParams v = VehicleParams::Preset("dodgedrone");
   QuadState<double> s = HoverState(v);

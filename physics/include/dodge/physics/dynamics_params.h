@@ -45,11 +45,21 @@ struct DynamicsParams {
   Matrix3<T> inertia_inv = Matrix3<T>::Zero();
   Matrix4<T> allocation = Matrix4<T>::Zero();      // [F; tau_B] = allocation * rotor thrusts
   Matrix4<T> allocation_inv = Matrix4<T>::Zero();
+  bool inertia_diagonal = false;  // lets the hot loop skip the off-diagonal products
+  bool has_drag = false;
+  T half_inverse_c0{};  // 1 / (2 c0) for the inverse thrust map (0 when c0 = 0)
   T rotor_thrust_max{};       // N: the cap, or the thrust map at motor_speed_max
   T collective_thrust_max{};  // 4 * rotor_thrust_max / mass, m/s^2
 
   void UpdateDerived() {
     inertia_inv = inertia.inverse();
+    inertia_diagonal = inertia(0, 1) == T(0) && inertia(0, 2) == T(0) && inertia(1, 0) == T(0) &&
+                       inertia(1, 2) == T(0) && inertia(2, 0) == T(0) && inertia(2, 1) == T(0);
+    half_inverse_c0 = T(0) < thrust_map(0) ? T(1) / (T(2) * thrust_map(0)) : T(0);
+    has_drag = false;
+    for (int i = 0; i < 3; ++i) {
+      has_drag = has_drag || !(drag_linear(i) == T(0)) || !(drag_cubic(i) == T(0));
+    }
     for (int i = 0; i < kNumRotors; ++i) {
       allocation(0, i) = T(1);
       allocation(1, i) = rotor_xy_B(1, i);

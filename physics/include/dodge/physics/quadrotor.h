@@ -62,7 +62,7 @@ T Clamp(const T& x, const T& lo, const T& hi) {
 
 // Rotor thrust (N) produced at motor speed w (rad/s): the thrust map, clamped to [0, T_max].
 template <typename T>
-T RotorThrust(const DynamicsParams<T>& p, const T& w) {
+inline T RotorThrust(const DynamicsParams<T>& p, const T& w) {
   const T thrust = p.thrust_map(0) * w * w + p.thrust_map(1) * w + p.thrust_map(2);
   return Clamp(thrust, T(0), p.rotor_thrust_max);
 }
@@ -70,31 +70,49 @@ T RotorThrust(const DynamicsParams<T>& p, const T& w) {
 // Motor speed (rad/s) at which the thrust map gives `thrust`: the positive root of
 // c0 w^2 + c1 w + c2 = thrust (or the linear solution when c0 = 0).
 template <typename T>
-T MotorSpeedForThrust(const DynamicsParams<T>& p, const T& thrust) {
+inline T MotorSpeedForThrust(const DynamicsParams<T>& p, const T& thrust) {
   using std::sqrt;
   const T& c0 = p.thrust_map(0);
   const T& c1 = p.thrust_map(1);
   const T& c2 = p.thrust_map(2);
   if (!(T(0) < c0)) return (thrust - c2) / c1;
   const T discriminant = c1 * c1 - T(4) * c0 * (c2 - thrust);
-  const T scale = T(1) / (T(2) * c0);
+  const T& scale = p.half_inverse_c0;  // 1 / (2 c0)
   // sqrt(0) has an infinite derivative: at (or below) the vertex return the vertex itself.
   if (!(T(0) < discriminant)) return -c1 * scale;
   return -c1 * scale + scale * sqrt(discriminant);
 }
 
 // Body-rate P controller with gyroscopic feed-forward: tau = J K (w_cmd - w) + w x (J w).
+// J v, with the diagonal case spelled out (the presets' inertia is diagonal).
 template <typename T>
-Vector3<T> RateControllerTorque(const DynamicsParams<T>& p, const Vector3<T>& w_cmd_B,
+inline Vector3<T> InertiaTimes(const DynamicsParams<T>& p, const Vector3<T>& v) {
+  if (p.inertia_diagonal) {
+    return Vector3<T>(p.inertia(0, 0) * v(0), p.inertia(1, 1) * v(1), p.inertia(2, 2) * v(2));
+  }
+  return p.inertia * v;
+}
+
+template <typename T>
+inline Vector3<T> InverseInertiaTimes(const DynamicsParams<T>& p, const Vector3<T>& v) {
+  if (p.inertia_diagonal) {
+    return Vector3<T>(p.inertia_inv(0, 0) * v(0), p.inertia_inv(1, 1) * v(1),
+                      p.inertia_inv(2, 2) * v(2));
+  }
+  return p.inertia_inv * v;
+}
+
+template <typename T>
+inline Vector3<T> RateControllerTorque(const DynamicsParams<T>& p, const Vector3<T>& w_cmd_B,
                                 const Vector3<T>& w_B) {
   const Vector3<T> rate_error = p.rate_gain.cwiseProduct(w_cmd_B - w_B);
-  return p.inertia * rate_error + w_B.cross(p.inertia * w_B);
+  return InertiaTimes(p, rate_error) + w_B.cross(InertiaTimes(p, w_B));
 }
 
 // Steps 1-3 of a sub-step: clamp the command, run the controller and allocate; each rotor
 // thrust is then clamped to [0, T_max] on its own (no priority logic, as in DodgeDrone).
 template <typename T>
-Vector4<T> DesiredRotorThrusts(const DynamicsParams<T>& p, const Command<T>& cmd,
+inline Vector4<T> DesiredRotorThrusts(const DynamicsParams<T>& p, const Command<T>& cmd,
                                const Vector3<T>& w_B) {
   Vector4<T> thrusts;
   if (cmd.kind == Command<T>::Kind::kRotorThrusts) {
@@ -114,30 +132,29 @@ Vector4<T> DesiredRotorThrusts(const DynamicsParams<T>& p, const Command<T>& cmd
   return thrusts;
 }
 
-// Rigid-body state as one vector for RK4: p (0..2), q as w, x, y, z (3..6), v (7..9), w (10..12).
+// Attitude and body rates as one vector for RK4: q as w, x, y, z (0..3), then w_B (4..6).
 template <typename T>
-using RigidVector = Eigen::Matrix<T, 13, 1>;
+using AttitudeVector = Eigen::Matrix<T, 7, 1>;
 
 template <typename T>
-RigidVector<T> RigidDerivative(const DynamicsParams<T>& p, const RigidVector<T>& x,
-                               const Vector3<T>& a_W, const Vector3<T>& tau_B) {
-  const T qw = x(3), qx = x(4), qy = x(5), qz = x(6);
-  const Vector3<T> w = x.template segment<3>(10);
-  RigidVector<T> dx;
-  dx.template segment<3>(0) = x.template segment<3>(7);
+inline AttitudeVector<T> AttitudeDerivative(const DynamicsParams<T>& p, const AttitudeVector<T>& x,
+                                            const Vector3<T>& tau_B) {
+  const T qw = x(0), qx = x(1), qy = x(2), qz = x(3);
+  const Vector3<T> w = x.template tail<3>();
+  AttitudeVector<T> dx;
   // q' = 1/2 q (x) (0, w)
-  dx(3) = T(0.5) * (-qx * w(0) - qy * w(1) - qz * w(2));
-  dx(4) = T(0.5) * (qw * w(0) + qy * w(2) - qz * w(1));
-  dx(5) = T(0.5) * (qw * w(1) + qz * w(0) - qx * w(2));
-  dx(6) = T(0.5) * (qw * w(2) + qx * w(1) - qy * w(0));
-  dx.template segment<3>(7) = a_W;
-  dx.template segment<3>(10) = p.inertia_inv * (tau_B - w.cross(p.inertia * w));
+  dx(0) = T(0.5) * (-qx * w(0) - qy * w(1) - qz * w(2));
+  dx(1) = T(0.5) * (qw * w(0) + qy * w(2) - qz * w(1));
+  dx(2) = T(0.5) * (qw * w(1) + qz * w(0) - qx * w(2));
+  dx(3) = T(0.5) * (qw * w(2) + qx * w(1) - qy * w(0));
+  // w' = J^-1 (tau - w x J w)
+  dx.template tail<3>() = InverseInertiaTimes(p, Vector3<T>(tau_B - w.cross(InertiaTimes(p, w))));
   return dx;
 }
 
 // One sub-step of length h; motor_alpha = exp(-h / tau) (passed in so a step computes it once).
 template <typename T>
-void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& h, const T& motor_alpha,
+inline void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& h, const T& motor_alpha,
              QuadState<T>* s) {
   const Vector4<T> thrust_des = DesiredRotorThrusts(p, cmd, s->w_WB_B);
   Vector4<T> thrust;
@@ -148,34 +165,40 @@ void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& h, cons
     thrust(i) = RotorThrust(p, s->motor_speeds(i));
   }
   const Vector4<T> wrench = p.allocation * thrust;
-  const Matrix3<T> R_WB = s->q_WB.toRotationMatrix();
-  const Vector3<T> v_B = R_WB.transpose() * s->v_WB;
-  const Vector3<T> drag_B =
-      p.drag_linear.cwiseProduct(v_B) + p.drag_cubic.cwiseProduct(v_B.cwiseProduct(v_B.cwiseProduct(v_B)));
-  Vector3<T> force_B = -drag_B;
-  force_B(2) += wrench(0);
-  Vector3<T> a_W = R_WB * force_B / p.mass;
+  Vector3<T> a_W;
+  if (p.has_drag) {
+    const Matrix3<T> R_WB = s->q_WB.toRotationMatrix();
+    const Vector3<T> v_B = R_WB.transpose() * s->v_WB;
+    const Vector3<T> drag_B = p.drag_linear.cwiseProduct(v_B) +
+                              p.drag_cubic.cwiseProduct(v_B.cwiseProduct(v_B.cwiseProduct(v_B)));
+    Vector3<T> force_B = -drag_B;
+    force_B(2) += wrench(0);
+    a_W = R_WB * force_B / p.mass;
+  } else {
+    // Without drag only z_B, the third column of R(q), is needed.
+    const T qw = s->q_WB.w(), qx = s->q_WB.x(), qy = s->q_WB.y(), qz = s->q_WB.z();
+    const Vector3<T> z_B(T(2) * (qx * qz + qw * qy), T(2) * (qy * qz - qw * qx),
+                         T(1) - T(2) * (qx * qx + qy * qy));
+    a_W = z_B * (wrench(0) / p.mass);
+  }
   a_W(2) -= p.gravity;
   const Vector3<T> tau_B = wrench.template tail<3>();
 
-  RigidVector<T> x;
-  x.template segment<3>(0) = s->p_WB;
-  x(3) = s->q_WB.w();
-  x(4) = s->q_WB.x();
-  x(5) = s->q_WB.y();
-  x(6) = s->q_WB.z();
-  x.template segment<3>(7) = s->v_WB;
-  x.template segment<3>(10) = s->w_WB_B;
+  // Classical RK4 on (p, q, v, w) with a and tau held. Because a is constant over the
+  // sub-step, RK4's stages for p and v collapse exactly to p + h v + h^2/2 a and v + h a
+  // (RK4 is exact for quadratics), so only the attitude and rates need the four stages.
+  s->p_WB += h * s->v_WB + (T(0.5) * h * h) * a_W;
+  s->v_WB += h * a_W;
+  AttitudeVector<T> x;
+  x << s->q_WB.w(), s->q_WB.x(), s->q_WB.y(), s->q_WB.z(), s->w_WB_B;
   const T half = T(0.5) * h;
-  const RigidVector<T> k1 = RigidDerivative(p, x, a_W, tau_B);
-  const RigidVector<T> k2 = RigidDerivative<T>(p, x + half * k1, a_W, tau_B);
-  const RigidVector<T> k3 = RigidDerivative<T>(p, x + half * k2, a_W, tau_B);
-  const RigidVector<T> k4 = RigidDerivative<T>(p, x + h * k3, a_W, tau_B);
+  const AttitudeVector<T> k1 = AttitudeDerivative(p, x, tau_B);
+  const AttitudeVector<T> k2 = AttitudeDerivative<T>(p, x + half * k1, tau_B);
+  const AttitudeVector<T> k3 = AttitudeDerivative<T>(p, x + half * k2, tau_B);
+  const AttitudeVector<T> k4 = AttitudeDerivative<T>(p, x + h * k3, tau_B);
   x += (h / T(6)) * (k1 + T(2) * k2 + T(2) * k3 + k4);
-  s->p_WB = x.template segment<3>(0);
-  s->q_WB = Eigen::Quaternion<T>(x(3), x(4), x(5), x(6));
-  s->v_WB = x.template segment<3>(7);
-  s->w_WB_B = x.template segment<3>(10);
+  s->q_WB = Eigen::Quaternion<T>(x(0), x(1), x(2), x(3));
+  s->w_WB_B = x.template tail<3>();
 }
 
 }  // namespace model
