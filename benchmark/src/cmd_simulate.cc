@@ -32,7 +32,8 @@ void RunSimulate(const SimulateArgs& args) {
                      std::to_string(args.max_substep));
   }
   if (args.delay_steps < 0) {
-    throw InputError("--delay-steps: expected 0 or more, found " + std::to_string(args.delay_steps));
+    throw InputError("--delay-steps: expected 0 or more, found " +
+                     std::to_string(args.delay_steps));
   }
   // Read and check every input before anything is written.
   const VehicleParams vehicle = VehicleParams::Load(args.vehicle);
@@ -74,9 +75,11 @@ void RunSimulate(const SimulateArgs& args) {
   std::printf("end       position (%.3f, %.3f, %.3f) m, velocity (%.3f, %.3f, %.3f) m/s\n",
               last.p_WB.x(), last.p_WB.y(), last.p_WB.z(), last.v_WB.x(), last.v_WB.y(),
               last.v_WB.z());
-  std::printf("          yaw %.1f deg, pitch %.1f deg, roll %.1f deg; body rates (%.3f, %.3f, %.3f) rad/s\n",
-              euler(0) * 180.0 / M_PI, euler(1) * 180.0 / M_PI, euler(2) * 180.0 / M_PI,
-              last.w_WB_B.x(), last.w_WB_B.y(), last.w_WB_B.z());
+  std::printf(
+      "          yaw %.1f deg, pitch %.1f deg, roll %.1f deg; body rates (%.3f, %.3f, %.3f) "
+      "rad/s\n",
+      euler(0) * 180.0 / M_PI, euler(1) * 180.0 / M_PI, euler(2) * 180.0 / M_PI, last.w_WB_B.x(),
+      last.w_WB_B.y(), last.w_WB_B.z());
   std::printf("extremes  max speed %.3f m/s, height %.3f .. %.3f m\n", max_speed, min_z, max_z);
   std::printf("wrote     %s (%zu rows)\n", args.out.c_str(), states.size());
 }
@@ -87,7 +90,8 @@ void AddSimulate(CLI::App* app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* sub = app->add_subcommand(
       "simulate", "Fly the quadrotor model open loop through a command file; write the trajectory");
-  sub->add_option("--vehicle", args->vehicle, "Vehicle preset (dodgedrone, kingfisher) or YAML file")
+  sub->add_option("--vehicle", args->vehicle,
+                  "Vehicle preset (dodgedrone, kingfisher) or YAML file")
       ->capture_default_str();
   sub->add_option("--initial", args->initial,
                   "Initial-state YAML (position, orientation_wxyz, velocity, body_rates, "

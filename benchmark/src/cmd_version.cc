@@ -4,11 +4,11 @@
 #include <memory>
 
 #include "commands.h"
-#include "git_commit.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/libraries.h"
 #include "dodge/physics/vehicle.h"
 #include "dodge/policies/torch_runtime.h"
+#include "git_commit.h"
 
 namespace dodge::cli {
 

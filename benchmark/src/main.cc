@@ -3,8 +3,8 @@
 #include <exception>
 
 #include "commands.h"
-#include "git_commit.h"
 #include "dodge/physics/errors.h"
+#include "git_commit.h"
 
 int main(int argc, char** argv) {
   CLI::App app{

@@ -24,8 +24,8 @@ std::vector<std::string> SplitCells(const std::string& line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    cells.push_back(Trim(line.substr(start, comma == std::string::npos ? std::string::npos
-                                                                        : comma - start)));
+    cells.push_back(
+        Trim(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start)));
     if (comma == std::string::npos) break;
     start = comma + 1;
   }
@@ -101,8 +101,8 @@ NumericTable ReadNumericCsv(const std::string& file,
 
 std::string FormatDouble(double x) {
   char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), x,
-                                       std::chars_format::general, 17);
+  const auto [end, ec] =
+      std::to_chars(buffer, buffer + sizeof(buffer), x, std::chars_format::general, 17);
   if (ec != std::errc()) return "nan";
   return std::string(buffer, end);
 }

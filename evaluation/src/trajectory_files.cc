@@ -13,8 +13,8 @@ namespace dodge {
 namespace {
 
 const std::vector<std::string> kCtbrHeader = {"thrust", "wx", "wy", "wz"};
-const std::vector<std::string> kRotorHeader = {"rotor_thrust_0", "rotor_thrust_1",
-                                               "rotor_thrust_2", "rotor_thrust_3"};
+const std::vector<std::string> kRotorHeader = {"rotor_thrust_0", "rotor_thrust_1", "rotor_thrust_2",
+                                               "rotor_thrust_3"};
 
 template <int N>
 Eigen::Matrix<double, N, 1> VecOr(YamlFields* f, const std::string& key,
@@ -47,7 +47,8 @@ QuadState<double> ParseInitialState(const std::string& yaml, const std::string& 
   s.w_WB_B = VecOr<3>(&f, "body_rates", Eigen::Vector3d::Zero());
   if (f.Has("motor_speeds") && f.Raw("motor_speeds").IsScalar()) {
     const std::string word = f.String("motor_speeds");
-    if (word != "hover") f.Fail("motor_speeds", "4 speeds in rad/s or the word 'hover'", "'" + word + "'");
+    if (word != "hover")
+      f.Fail("motor_speeds", "4 speeds in rad/s or the word 'hover'", "'" + word + "'");
     s.motor_speeds = vehicle.HoverMotorSpeeds();
   } else {
     s.motor_speeds = VecOr<4>(&f, "motor_speeds", Eigen::Vector4d::Zero());
@@ -75,24 +76,44 @@ std::vector<Command<double>> ReadCommands(const std::string& file) {
   if (!ctbr && table.header != kRotorHeader) {
     std::string found;
     for (const auto& h : table.header) found += (found.empty() ? "" : ",") + h;
-    throw InputError(file + ": expected header 'thrust,wx,wy,wz' or "
+    throw InputError(file +
+                     ": expected header 'thrust,wx,wy,wz' or "
                      "'rotor_thrust_0,rotor_thrust_1,rotor_thrust_2,rotor_thrust_3', found '" +
                      found + "'");
   }
   std::vector<Command<double>> commands;
   commands.reserve(table.rows.size());
   for (const auto& r : table.rows) {
-    commands.push_back(ctbr ? Command<double>::Ctbr(r[0], Vector3<double>(r[1], r[2], r[3]))
-                            : Command<double>::RotorThrusts(Vector4<double>(r[0], r[1], r[2], r[3])));
+    commands.push_back(
+        ctbr ? Command<double>::Ctbr(r[0], Vector3<double>(r[1], r[2], r[3]))
+             : Command<double>::RotorThrusts(Vector4<double>(r[0], r[1], r[2], r[3])));
   }
   return commands;
 }
 
 const std::vector<std::string>& TrajectoryHeader() {
-  static const std::vector<std::string> header = {
-      "t",  "px", "py", "pz", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz",
-      "motor_speed_0", "motor_speed_1", "motor_speed_2", "motor_speed_3",
-      "motor_thrust_0", "motor_thrust_1", "motor_thrust_2", "motor_thrust_3"};
+  static const std::vector<std::string> header = {"t",
+                                                  "px",
+                                                  "py",
+                                                  "pz",
+                                                  "qw",
+                                                  "qx",
+                                                  "qy",
+                                                  "qz",
+                                                  "vx",
+                                                  "vy",
+                                                  "vz",
+                                                  "wx",
+                                                  "wy",
+                                                  "wz",
+                                                  "motor_speed_0",
+                                                  "motor_speed_1",
+                                                  "motor_speed_2",
+                                                  "motor_speed_3",
+                                                  "motor_thrust_0",
+                                                  "motor_thrust_1",
+                                                  "motor_thrust_2",
+                                                  "motor_thrust_3"};
   return header;
 }
 
@@ -108,12 +129,27 @@ void WriteTrajectory(const std::string& file, const std::vector<QuadState<double
     const QuadState<double>& s = states[k];
     const Vector4<double> thrust = MotorThrusts(vehicle.dynamics(), s);
     const double values[] = {static_cast<double>(k) * dt,
-                             s.p_WB.x(), s.p_WB.y(), s.p_WB.z(),
-                             s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z(),
-                             s.v_WB.x(), s.v_WB.y(), s.v_WB.z(),
-                             s.w_WB_B.x(), s.w_WB_B.y(), s.w_WB_B.z(),
-                             s.motor_speeds(0), s.motor_speeds(1), s.motor_speeds(2),
-                             s.motor_speeds(3), thrust(0), thrust(1), thrust(2), thrust(3)};
+                             s.p_WB.x(),
+                             s.p_WB.y(),
+                             s.p_WB.z(),
+                             s.q_WB.w(),
+                             s.q_WB.x(),
+                             s.q_WB.y(),
+                             s.q_WB.z(),
+                             s.v_WB.x(),
+                             s.v_WB.y(),
+                             s.v_WB.z(),
+                             s.w_WB_B.x(),
+                             s.w_WB_B.y(),
+                             s.w_WB_B.z(),
+                             s.motor_speeds(0),
+                             s.motor_speeds(1),
+                             s.motor_speeds(2),
+                             s.motor_speeds(3),
+                             thrust(0),
+                             thrust(1),
+                             thrust(2),
+                             thrust(3)};
     line.clear();
     for (size_t i = 0; i < std::size(values); ++i) {
       if (i) line += ',';

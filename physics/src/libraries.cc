@@ -7,13 +7,13 @@
 #include <assimp/version.h>
 #include <ceres/ceres.h>
 #include <ceres/version.h>
+#include <fcl/config.h>
+#include <fcl/narrowphase/distance.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <assimp/Importer.hpp>
 #include <cmath>
-#include <fcl/config.h>
-#include <fcl/narrowphase/distance.h>
 #include <sstream>
 
 static_assert(sizeof(btScalar) == 8, "dodgebench needs Bullet's double-precision build");
@@ -87,16 +87,15 @@ std::vector<LibraryCheck> CheckPhysicsLibraries() {
         importer.ReadFileFromMemory(obj, sizeof(obj) - 1, aiProcess_Triangulate, "obj");
     const unsigned vertices =
         (scene != nullptr && scene->mNumMeshes == 1) ? scene->mMeshes[0]->mNumVertices : 0u;
-    checks.push_back({"assimp", vertices == 3,
-                      "in-memory OBJ triangle: " + std::to_string(vertices) +
-                          " vertices, expected 3"});
+    checks.push_back(
+        {"assimp", vertices == 3,
+         "in-memory OBJ triangle: " + std::to_string(vertices) + " vertices, expected 3"});
   }
   {  // Ceres: minimise (x - 3)^2 with automatic differentiation.
     double x = 0.0;
     ceres::Problem problem;
     problem.AddResidualBlock(
-        new ceres::AutoDiffCostFunction<ParabolaResidual, 1, 1>(new ParabolaResidual), nullptr,
-        &x);
+        new ceres::AutoDiffCostFunction<ParabolaResidual, 1, 1>(new ParabolaResidual), nullptr, &x);
     ceres::Solver::Options options;
     options.logging_type = ceres::SILENT;
     options.function_tolerance = 1e-15;
@@ -104,8 +103,8 @@ std::vector<LibraryCheck> CheckPhysicsLibraries() {
     options.parameter_tolerance = 1e-15;
     ceres::Solver::Summary summary;
     ceres::Solve(options, &problem, &summary);
-    checks.push_back({"ceres", std::abs(x - 3.0) < 1e-9,
-                      "argmin (x - 3)^2 = " + Format(x) + ", expected 3"});
+    checks.push_back(
+        {"ceres", std::abs(x - 3.0) < 1e-9, "argmin (x - 3)^2 = " + Format(x) + ", expected 3"});
   }
   {  // yaml-cpp: parse a number.
     const double v = YAML::Load("{a: 0.125}")["a"].as<double>();

@@ -143,14 +143,16 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
   for (int i = 0; i < 3; ++i) {
     positive("body_rate_limit", d.body_rate_limit(i), "rad/s, each axis");
     positive("rate_controller_gain", d.rate_gain(i), "1/s, each axis");
-    if (d.drag_linear(i) < 0.0) f.Fail("drag_linear", "non-negative numbers", Num(d.drag_linear(i)));
+    if (d.drag_linear(i) < 0.0)
+      f.Fail("drag_linear", "non-negative numbers", Num(d.drag_linear(i)));
     if (d.drag_cubic(i) < 0.0) f.Fail("drag_cubic", "non-negative numbers", Num(d.drag_cubic(i)));
   }
   if (!d.inertia.isApprox(d.inertia.transpose(), 1e-12) ||
       d.inertia.llt().info() != Eigen::Success) {
     f.Fail("inertia", "a symmetric positive-definite inertia (kg m^2)",
            "diagonal (" + Num(d.inertia(0, 0)) + ", " + Num(d.inertia(1, 1)) + ", " +
-               Num(d.inertia(2, 2)) + ")" + (d.inertia.isDiagonal() ? "" : " with off-diagonal terms"));
+               Num(d.inertia(2, 2)) + ")" +
+               (d.inertia.isDiagonal() ? "" : " with off-diagonal terms"));
   }
   if (!(d.motor_speed_min >= 0.0 && d.motor_speed_max > d.motor_speed_min)) {
     f.Fail("motor_speed_range", "[min, max] rad/s with 0 <= min < max",
@@ -162,15 +164,16 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
     f.Fail("thrust_map", "c0 >= 0 and thrust increasing with speed over motor_speed_range",
            "[" + Num(c(0)) + ", " + Num(c(1)) + ", " + Num(c(2)) + "]");
   }
-  const double map_max = c(0) * d.motor_speed_max * d.motor_speed_max +
-                         c(1) * d.motor_speed_max + c(2);
+  const double map_max =
+      c(0) * d.motor_speed_max * d.motor_speed_max + c(1) * d.motor_speed_max + c(2);
   if (!(map_max > 0.0)) {
     f.Fail("thrust_map", "a positive thrust at the maximum motor speed", Num(map_max) + " N");
   }
   if (v.rotor_thrust_capped_ && !(d.rotor_thrust_cap > 0.0 && d.rotor_thrust_cap <= map_max)) {
     f.Fail("rotor_thrust_max",
            "a positive thrust (N) no larger than the thrust map gives at the maximum motor "
-           "speed (" + Num(map_max) + " N)",
+           "speed (" +
+               Num(map_max) + " N)",
            Num(d.rotor_thrust_cap));
   }
 
@@ -191,15 +194,15 @@ void VehicleParams::Validate() {
     throw InputError(source_ +
                      ": fields 'rotors' and 'yaw_torque_coefficient': the allocation matrix "
                      "(thrust and torques from the four rotor thrusts) is singular (condition "
-                     "number " + Num(condition) +
+                     "number " +
+                     Num(condition) +
                      "): check rotor positions and yaw_torque_sign (a quadrotor needs two "
                      "rotors of each sign, on opposite corners)");
   }
   d.UpdateDerived();
 
   const Vector4<double> hover = HoverRotorThrusts();
-  const double thrust_at_min =
-      model::RotorThrust(d, d.motor_speed_min);
+  const double thrust_at_min = model::RotorThrust(d, d.motor_speed_min);
   for (int i = 0; i < kNumRotors; ++i) {
     if (!(hover(i) >= thrust_at_min && hover(i) < d.rotor_thrust_max)) {
       throw InputError(source_ + ": the vehicle cannot hover: rotor " + std::to_string(i) +
@@ -238,9 +241,9 @@ std::string VehicleParams::ToYaml() const {
   if (d.inertia.isDiagonal()) {
     out << "inertia: " << list(d.inertia.diagonal()) << "\n";
   } else {
-    out << "inertia: " << list(Eigen::Matrix<double, 9, 1>(
-                               Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
-                                   Eigen::Matrix3d(d.inertia.transpose()).data())))
+    out << "inertia: "
+        << list(Eigen::Matrix<double, 9, 1>(Eigen::Map<const Eigen::Matrix<double, 9, 1>>(
+               Eigen::Matrix3d(d.inertia.transpose()).data())))
         << "\n";
   }
   out << "rotors:\n";

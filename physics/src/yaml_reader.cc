@@ -39,8 +39,7 @@ YAML::Node YamlFields::ParseDocument(const std::string& text, const std::string&
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
-                     e.msg);
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
 }
 
@@ -144,8 +143,8 @@ void YamlFields::Finish() const {
     if (read_.count(key) == 0) {
       std::string known;
       for (const auto& k : read_) known += (known.empty() ? "" : ", ") + k;
-      throw InputError(source_ + ":" + LineOf(entry.first) + ": unknown field '" +
-                       FieldPath(key) + "' (known fields here: " + known + ")");
+      throw InputError(source_ + ":" + LineOf(entry.first) + ": unknown field '" + FieldPath(key) +
+                       "' (known fields here: " + known + ")");
     }
   }
 }

@@ -1,13 +1,13 @@
 // Smoke tests of the `dodgebench` executable as a user runs it: exit codes, messages, files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/csv.h"
@@ -40,9 +40,9 @@ const std::string kExamples = std::string(DODGE_SOURCE_DIR) + "/assets/examples"
 TEST(Cli, SimulateExampleWritesTheTrajectoryAndASummary) {
   testing::TempDir dir;
   const std::string out = dir.File("traj.csv");
-  const Result r = Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples +
-                              "/hover_start.yaml --commands " + kExamples +
-                              "/pitch_forward.csv --out " + out);
+  const Result r =
+      Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples +
+                 "/hover_start.yaml --commands " + kExamples + "/pitch_forward.csv --out " + out);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("simulated 150 steps"));
   EXPECT_THAT(r.output, HasSubstr("wrote     " + out + " (151 rows)"));

@@ -26,7 +26,8 @@ std::string ErrorOf(const std::string& file, const std::vector<std::string>& hea
 
 TEST(Csv, ReadsCommentsHeaderAndRows) {
   testing::TempDir dir;
-  const std::string f = dir.Write("a.csv", "# made by hand\n#\na, b ,c\n1,2.5,-3e-2\n +4 , 5,6\n\n");
+  const std::string f =
+      dir.Write("a.csv", "# made by hand\n#\na, b ,c\n1,2.5,-3e-2\n +4 , 5,6\n\n");
   const NumericTable t = ReadNumericCsv(f, {"a", "b", "c"});
   ASSERT_EQ(t.rows.size(), 2u);
   EXPECT_EQ(t.rows[0], (std::vector<double>{1, 2.5, -3e-2}));

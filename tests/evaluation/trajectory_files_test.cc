@@ -52,10 +52,12 @@ TEST(InitialState, ErrorsNameTheField) {
   };
   EXPECT_THAT(parse("position: [1, 2]"),
               HasSubstr("init.yaml:1: field 'position': expected a list of 3 numbers"));
-  EXPECT_THAT(parse("velocity: [1, .nan, 2]"), HasSubstr("field 'velocity[1]': expected a finite number"));
+  EXPECT_THAT(parse("velocity: [1, .nan, 2]"),
+              HasSubstr("field 'velocity[1]': expected a finite number"));
   EXPECT_THAT(parse("orientation_wxyz: [1, 1, 0, 0]"),
               HasSubstr("field 'orientation_wxyz': expected a unit quaternion"));
-  EXPECT_THAT(parse("motor_speeds: fast"), HasSubstr("expected 4 speeds in rad/s or the word 'hover'"));
+  EXPECT_THAT(parse("motor_speeds: fast"),
+              HasSubstr("expected 4 speeds in rad/s or the word 'hover'"));
   EXPECT_THAT(parse("motor_speeds: [1, 2, -3, 4]"), HasSubstr("expected non-negative speeds"));
   EXPECT_THAT(parse("\nposition: [0, 0, 1]\nspeed: 3"),
               HasSubstr("init.yaml:3: unknown field 'speed'"));
@@ -68,8 +70,8 @@ TEST(Commands, ReadsBothForms) {
   EXPECT_EQ(ctbr[1].kind, Command<double>::Kind::kCollectiveThrustBodyRates);
   EXPECT_EQ(ctbr[1].collective_thrust, 10.0);
   EXPECT_EQ(ctbr[1].w_cmd_B, Eigen::Vector3d(1, 2, 3));
-  const auto rotor = ReadCommands(dir.Write(
-      "r.csv", "rotor_thrust_0,rotor_thrust_1,rotor_thrust_2,rotor_thrust_3\n1,2,3,4\n"));
+  const auto rotor = ReadCommands(
+      dir.Write("r.csv", "rotor_thrust_0,rotor_thrust_1,rotor_thrust_2,rotor_thrust_3\n1,2,3,4\n"));
   ASSERT_EQ(rotor.size(), 1u);
   EXPECT_EQ(rotor[0].kind, Command<double>::Kind::kRotorThrusts);
   EXPECT_EQ(rotor[0].rotor_thrusts, Eigen::Vector4d(1, 2, 3, 4));

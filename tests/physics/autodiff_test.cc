@@ -20,9 +20,9 @@ Eigen::Matrix<T, 13, 1> Fly(const DynamicsParams<T>& p) {
   const DynamicsOptions options;
   for (int k = 0; k < 50; ++k) {
     const double phase = 0.1 * k;
-    const Command<T> cmd = Command<T>::Ctbr(
-        T(11.0 + 4.0 * std::sin(phase)),
-        Vector3<T>(T(2.0 * std::sin(phase)), T(-1.5 * std::cos(phase)), T(0.8)));
+    const Command<T> cmd =
+        Command<T>::Ctbr(T(11.0 + 4.0 * std::sin(phase)),
+                         Vector3<T>(T(2.0 * std::sin(phase)), T(-1.5 * std::cos(phase)), T(0.8)));
     Step(p, cmd, 0.02, options, &s);
   }
   Eigen::Matrix<T, 13, 1> out;
@@ -33,18 +33,30 @@ Eigen::Matrix<T, 13, 1> Fly(const DynamicsParams<T>& p) {
 // The four parameters a fit would estimate: c0, tau, kappa, Jxx.
 void Set(DynamicsParams<double>* p, int i, double value) {
   switch (i) {
-    case 0: p->thrust_map(0) = value; break;
-    case 1: p->motor_time_constant = value; break;
-    case 2: p->yaw_torque_coefficient = value; break;
-    default: p->inertia(0, 0) = value; break;
+    case 0:
+      p->thrust_map(0) = value;
+      break;
+    case 1:
+      p->motor_time_constant = value;
+      break;
+    case 2:
+      p->yaw_torque_coefficient = value;
+      break;
+    default:
+      p->inertia(0, 0) = value;
+      break;
   }
 }
 double Get(const DynamicsParams<double>& p, int i) {
   switch (i) {
-    case 0: return p.thrust_map(0);
-    case 1: return p.motor_time_constant;
-    case 2: return p.yaw_torque_coefficient;
-    default: return p.inertia(0, 0);
+    case 0:
+      return p.thrust_map(0);
+    case 1:
+      return p.motor_time_constant;
+    case 2:
+      return p.yaw_torque_coefficient;
+    default:
+      return p.inertia(0, 0);
   }
 }
 
@@ -60,7 +72,8 @@ TEST(Autodiff, JetDerivativesMatchFiniteDifferences) {
 
   const Eigen::Matrix<double, 13, 1> nominal = Fly(base);
   // Same values as the double instantiation (Eigen orders some double sums differently).
-  for (int r = 0; r < 13; ++r) EXPECT_NEAR(out(r).a, nominal(r), 1e-12 * std::max(1.0, std::abs(nominal(r))));
+  for (int r = 0; r < 13; ++r)
+    EXPECT_NEAR(out(r).a, nominal(r), 1e-12 * std::max(1.0, std::abs(nominal(r))));
 
   for (int i = 0; i < 4; ++i) {
     const double x = Get(base, i);

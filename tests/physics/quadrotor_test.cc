@@ -79,7 +79,8 @@ TEST(Quadrotor, MotorStepResponseIsTheExactFirstOrderLag) {
       Fly(v, EqualRotorThrusts(thrust), 1, &s);
       const double expected = w_des * (1.0 - std::exp(-k * kDt / tau));
       for (int i = 0; i < 4; ++i) {
-        ASSERT_NEAR(s.motor_speeds(i), expected, 1e-12 * w_des) << "thrust " << thrust << " step " << k;
+        ASSERT_NEAR(s.motor_speeds(i), expected, 1e-12 * w_des)
+            << "thrust " << thrust << " step " << k;
       }
     }
   }
@@ -108,9 +109,8 @@ TEST(Quadrotor, FreeFallFollowsTheParabola) {
   s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 3).normalized()));
   Fly(v, EqualRotorThrusts(0.0), 100, &s);  // 2 s
   const double t = 100 * kDt;
-  const Eigen::Vector3d expected =
-      Eigen::Vector3d(1, 2, 30) + Eigen::Vector3d(3, -1, 4) * t -
-      0.5 * 9.8066 * t * t * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d expected = Eigen::Vector3d(1, 2, 30) + Eigen::Vector3d(3, -1, 4) * t -
+                                   0.5 * 9.8066 * t * t * Eigen::Vector3d::UnitZ();
   EXPECT_LT((s.p_WB - expected).norm(), 1e-11);
   EXPECT_LT((s.v_WB - (Eigen::Vector3d(3, -1, 4) - 9.8066 * t * Eigen::Vector3d::UnitZ())).norm(),
             1e-12);
@@ -125,8 +125,8 @@ TEST(Quadrotor, ConstantTiltedThrustGivesConstantAcceleration) {
                               Eigen::AngleAxisd(-0.2, Eigen::Vector3d::UnitY()));
   s.v_WB = Eigen::Vector3d(5, 0, 1);
   s.motor_speeds = Eigen::Vector4d::Constant(std::sqrt(thrust / v.dynamics().thrust_map(0)));
-  const Eigen::Vector3d a = s.q_WB * Eigen::Vector3d(0, 0, 4 * thrust / 0.752) -
-                            Eigen::Vector3d(0, 0, 9.8066);
+  const Eigen::Vector3d a =
+      s.q_WB * Eigen::Vector3d(0, 0, 4 * thrust / 0.752) - Eigen::Vector3d(0, 0, 9.8066);
   const Eigen::Quaterniond q0 = s.q_WB;
   Fly(v, EqualRotorThrusts(thrust), 50, &s);
   const double t = 50 * kDt;
@@ -149,7 +149,8 @@ TEST(Quadrotor, ConstantBodyRateRotatesByTheQuaternionExponential) {
   for (int k = 1; k <= 100; ++k) {
     Fly(v, EqualRotorThrusts(thrust), 1, &s);
     const double t = k * kDt;
-    const Eigen::Quaterniond expected = q0 * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * t, w.normalized()));
+    const Eigen::Quaterniond expected =
+        q0 * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm() * t, w.normalized()));
     ASSERT_LT(s.q_WB.angularDistance(expected), 1e-10) << "step " << k;
     ASSERT_LT((s.w_WB_B - w).norm(), 1e-13);
   }
@@ -272,9 +273,10 @@ TEST(Quadrotor, CommandsAreClampedToTheVehicleLimits) {
                     FromHover(v, C::Ctbr(0.0, Eigen::Vector3d::Zero()), 10));
     ExpectSameState(FromHover(v, C::Ctbr(10.0, Eigen::Vector3d(100, -100, 100)), 10),
                     FromHover(v, C::Ctbr(10.0, Eigen::Vector3d(lim(0), -lim(1), lim(2))), 10));
-    ExpectSameState(FromHover(v, C::RotorThrusts(Eigen::Vector4d(100, -1, 100, -1)), 10),
-                    FromHover(v, C::RotorThrusts(Eigen::Vector4d(p.rotor_thrust_max, 0,
-                                                                 p.rotor_thrust_max, 0)), 10));
+    ExpectSameState(
+        FromHover(v, C::RotorThrusts(Eigen::Vector4d(100, -1, 100, -1)), 10),
+        FromHover(v, C::RotorThrusts(Eigen::Vector4d(p.rotor_thrust_max, 0, p.rotor_thrust_max, 0)),
+                  10));
     // Rotor thrusts approach the cap from below and never exceed it.
     const QuadState<double> s = FromHover(v, C::RotorThrusts(Eigen::Vector4d::Constant(1e3)), 50);
     EXPECT_LE(MotorThrusts(p, s).maxCoeff(), p.rotor_thrust_max);

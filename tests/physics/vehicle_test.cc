@@ -61,7 +61,8 @@ TEST(VehiclePresets, ListsPresetsAndRejectsUnknownNames) {
     VehicleParams::Load("crazyflie");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("neither a preset (dodgedrone, kingfisher) nor an existing file"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("neither a preset (dodgedrone, kingfisher) nor an existing file"));
   }
 }
 
@@ -119,7 +120,8 @@ TEST(VehicleFile, ErrorsCarryTheLineNumber) {
   const size_t at = yaml.find("mass: ");
   std::string bad = yaml;
   bad.replace(at, yaml.find('\n', at) - at, "mass: 0");
-  const int line = 1 + static_cast<int>(std::count(yaml.begin(), yaml.begin() + static_cast<long>(at), '\n'));
+  const int line =
+      1 + static_cast<int>(std::count(yaml.begin(), yaml.begin() + static_cast<long>(at), '\n'));
   EXPECT_THAT(ErrorOf(bad), HasSubstr("bad.yaml:" + std::to_string(line) + ": field 'mass'"));
 }
 
@@ -130,9 +132,9 @@ TEST(VehicleFile, RotorErrorsNameTheRotor) {
       "-1}, {position: [-0.075, -0.1], yaw_torque_sign: 2}, {position: [0.075, 0.1], "
       "yaw_torque_sign: 1}]");
   EXPECT_THAT(ErrorOf(bad_sign), HasSubstr("field 'rotors[2].yaw_torque_sign': expected +1 or -1"));
-  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "rotors",
-                                     "[{position: [1, 1], yaw_torque_sign: 1}]")),
-              HasSubstr("field 'rotors': expected a list of 4 rotors, found a list of 1"));
+  EXPECT_THAT(
+      ErrorOf(PresetYamlWith("dodgedrone", "rotors", "[{position: [1, 1], yaw_torque_sign: 1}]")),
+      HasSubstr("field 'rotors': expected a list of 4 rotors, found a list of 1"));
 }
 
 TEST(VehicleFile, SingularAllocationIsRejected) {

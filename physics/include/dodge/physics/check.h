@@ -6,11 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 
-#define DODGE_CHECK(condition, message)                                                 \
-  do {                                                                                  \
-    if (!(condition)) [[unlikely]] {                                                    \
+#define DODGE_CHECK(condition, message)                                                   \
+  do {                                                                                    \
+    if (!(condition)) [[unlikely]] {                                                      \
       std::fprintf(stderr, "%s:%d: internal check failed: %s (%s)\n", __FILE__, __LINE__, \
-                   #condition, message);                                                \
-      std::abort();                                                                     \
-    }                                                                                   \
+                   #condition, message);                                                  \
+      std::abort();                                                                       \
+    }                                                                                     \
   } while (false)

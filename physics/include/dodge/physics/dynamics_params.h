@@ -25,7 +25,7 @@ template <typename T>
 struct DynamicsParams {
   // Primary parameters (SI units; rotor order 0..3 = front-right, back-left, back-right,
   // front-left for the presets, but nothing below assumes that order).
-  T mass{};                                // kg
+  T mass{};                                 // kg
   Matrix3<T> inertia = Matrix3<T>::Zero();  // J, kg m^2, body frame
   Eigen::Matrix<T, 2, kNumRotors> rotor_xy_B = Eigen::Matrix<T, 2, kNumRotors>::Zero();  // m
   Vector4<T> yaw_torque_sign = Vector4<T>::Zero();  // +1 or -1 per rotor
@@ -43,11 +43,11 @@ struct DynamicsParams {
 
   // Derived by UpdateDerived(); never set by hand.
   Matrix3<T> inertia_inv = Matrix3<T>::Zero();
-  Matrix4<T> allocation = Matrix4<T>::Zero();      // [F; tau_B] = allocation * rotor thrusts
+  Matrix4<T> allocation = Matrix4<T>::Zero();  // [F; tau_B] = allocation * rotor thrusts
   Matrix4<T> allocation_inv = Matrix4<T>::Zero();
   bool inertia_diagonal = false;  // lets the hot loop skip the off-diagonal products
   bool has_drag = false;
-  T half_inverse_c0{};  // 1 / (2 c0) for the inverse thrust map (0 when c0 = 0)
+  T half_inverse_c0{};        // 1 / (2 c0) for the inverse thrust map (0 when c0 = 0)
   T rotor_thrust_max{};       // N: the cap, or the thrust map at motor_speed_max
   T collective_thrust_max{};  // 4 * rotor_thrust_max / mass, m/s^2
 

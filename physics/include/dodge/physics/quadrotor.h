@@ -15,10 +15,10 @@ namespace dodge {
 
 template <typename T>
 struct QuadState {
-  Vector3<T> p_WB = Vector3<T>::Zero();        // m
+  Vector3<T> p_WB = Vector3<T>::Zero();  // m
   Eigen::Quaternion<T> q_WB = Eigen::Quaternion<T>::Identity();
-  Vector3<T> v_WB = Vector3<T>::Zero();        // m/s, world frame
-  Vector3<T> w_WB_B = Vector3<T>::Zero();      // rad/s, body frame
+  Vector3<T> v_WB = Vector3<T>::Zero();          // m/s, world frame
+  Vector3<T> w_WB_B = Vector3<T>::Zero();        // rad/s, body frame
   Vector4<T> motor_speeds = Vector4<T>::Zero();  // rad/s
 };
 
@@ -27,8 +27,8 @@ template <typename T>
 struct Command {
   enum class Kind { kCollectiveThrustBodyRates, kRotorThrusts };
   Kind kind = Kind::kCollectiveThrustBodyRates;
-  T collective_thrust{};                       // m/s^2, mass-normalised
-  Vector3<T> w_cmd_B = Vector3<T>::Zero();     // rad/s
+  T collective_thrust{};                          // m/s^2, mass-normalised
+  Vector3<T> w_cmd_B = Vector3<T>::Zero();        // rad/s
   Vector4<T> rotor_thrusts = Vector4<T>::Zero();  // N
 
   static Command Ctbr(T thrust, const Vector3<T>& w_cmd) {
@@ -104,7 +104,7 @@ inline Vector3<T> InverseInertiaTimes(const DynamicsParams<T>& p, const Vector3<
 
 template <typename T>
 inline Vector3<T> RateControllerTorque(const DynamicsParams<T>& p, const Vector3<T>& w_cmd_B,
-                                const Vector3<T>& w_B) {
+                                       const Vector3<T>& w_B) {
   const Vector3<T> rate_error = p.rate_gain.cwiseProduct(w_cmd_B - w_B);
   return InertiaTimes(p, rate_error) + w_B.cross(InertiaTimes(p, w_B));
 }
@@ -113,7 +113,7 @@ inline Vector3<T> RateControllerTorque(const DynamicsParams<T>& p, const Vector3
 // thrust is then clamped to [0, T_max] on its own (no priority logic, as in DodgeDrone).
 template <typename T>
 inline Vector4<T> DesiredRotorThrusts(const DynamicsParams<T>& p, const Command<T>& cmd,
-                               const Vector3<T>& w_B) {
+                                      const Vector3<T>& w_B) {
   Vector4<T> thrusts;
   if (cmd.kind == Command<T>::Kind::kRotorThrusts) {
     thrusts = cmd.rotor_thrusts;
@@ -154,8 +154,8 @@ inline AttitudeVector<T> AttitudeDerivative(const DynamicsParams<T>& p, const At
 
 // One sub-step of length h; motor_alpha = exp(-h / tau) (passed in so a step computes it once).
 template <typename T>
-inline void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& h, const T& motor_alpha,
-             QuadState<T>* s) {
+inline void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& h,
+                    const T& motor_alpha, QuadState<T>* s) {
   const Vector4<T> thrust_des = DesiredRotorThrusts(p, cmd, s->w_WB_B);
   Vector4<T> thrust;
   for (int i = 0; i < kNumRotors; ++i) {
