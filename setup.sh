@@ -1,30 +1,39 @@
 #!/usr/bin/env bash
-# dodgebench setup: installs every system dependency from Debian 12 packages, then configures and
-# builds the project. Idempotent: when everything is installed and built it only runs an
-# incremental build (a few seconds).
+# dodgebench setup: installs every system dependency from Debian 12 packages, configures and
+# builds the project, then optionally runs something. Idempotent: when everything is installed
+# and built it only checks the packages and runs an incremental build (seconds).
 #
-#   ./setup.sh              install dependencies (if missing), configure and build (Release)
-#   ./setup.sh --deps-only  only install dependencies
-#   ./setup.sh --preset debug   build another CMake preset (see CMakePresets.json)
+#   ./setup.sh               install missing dependencies, configure, build (Release, ./build)
+#   ./setup.sh demo          ... then run the main job (the `dodgebench simulate` demo)
+#   ./setup.sh test          ... then run the whole test suite (ctest)
+#   ./setup.sh --deps-only   only install dependencies
+#   ./setup.sh --preset debug [test]   the ASan/UBSan build in ./build-debug instead
 #
-# Works as root or through sudo. Never touches anything outside apt and ./build*.
+# Works as root or through sudo; touches nothing outside apt and the build folders.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 
 preset=release
+action=build
 deps_only=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --deps-only) deps_only=1 ;;
-    --preset) preset="${2:?--preset needs a name}"; shift ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
-    *) echo "setup.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
+    --preset) preset="${2:?--preset needs a name (release or debug)}"; shift ;;
+    demo|test) action="$1" ;;
+    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown argument '$1' (try --help)" >&2; exit 2 ;;
   esac
   shift
 done
+case "$preset" in
+  release) build_dir=build ;;
+  debug) build_dir=build-debug ;;
+  *) echo "setup.sh: unknown preset '$preset' (release or debug)" >&2; exit 2 ;;
+esac
 
-# Build tools and the seven libraries (Bullet, FCL, Eigen, LibTorch, assimp, Ceres, GoogleTest),
-# plus yaml-cpp and Google Benchmark. Keep this list the single source of truth.
+# Build tools and the libraries: Bullet, FCL, Eigen, LibTorch, assimp, Ceres, GoogleTest, plus
+# yaml-cpp, CLI11 and Google Benchmark. This list is the single source of truth.
 packages=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libbullet-dev libfcl-dev libassimp-dev libceres-dev
@@ -47,11 +56,22 @@ if [ ${#missing[@]} -gt 0 ]; then
 else
   echo "setup.sh: all ${#packages[@]} Debian packages present"
 fi
-
 [ "$deps_only" -eq 1 ] && exit 0
 
-jobs=$(nproc)
-if [ ! -f "build/$preset/CMakeCache.txt" ] && [ ! -f "build/CMakeCache.txt" -o "$preset" != release ]; then
-  cmake --preset "$preset"
-fi
-cmake --build --preset "$preset" -j "$jobs"
+[ -f "$build_dir/CMakeCache.txt" ] || cmake --preset "$preset"
+cmake --build --preset "$preset" -j "$(nproc)"
+
+case "$action" in
+  demo)
+    mkdir -p "$build_dir/demo"
+    echo
+    echo "\$ dodgebench simulate --vehicle dodgedrone --initial assets/examples/hover_start.yaml \\"
+    echo "    --commands assets/examples/pitch_forward.csv --out $build_dir/demo/pitch_forward.csv"
+    "$build_dir/bin/dodgebench" simulate --vehicle dodgedrone \
+      --initial assets/examples/hover_start.yaml --commands assets/examples/pitch_forward.csv \
+      --out "$build_dir/demo/pitch_forward.csv"
+    ;;
+  test)
+    ctest --preset "$preset"
+    ;;
+esac

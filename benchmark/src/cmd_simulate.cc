@@ -1,4 +1,5 @@
 // `dodgebench simulate`: runs the quadrotor model open loop on a command file.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -65,7 +66,14 @@ void RunSimulate(const SimulateArgs& args) {
     max_z = std::max(max_z, s.p_WB.z());
   }
   const QuadState<double>& last = states.back();
-  const Eigen::Vector3d euler = last.q_WB.toRotationMatrix().eulerAngles(2, 1, 0);
+  // Z-Y-X (yaw, pitch, roll) angles of the final attitude, for reading only.
+  const Eigen::Quaterniond& q = last.q_WB;
+  const double roll =
+      std::atan2(2 * (q.w() * q.x() + q.y() * q.z()), 1 - 2 * (q.x() * q.x() + q.y() * q.y()));
+  const double pitch = std::asin(std::clamp(2 * (q.w() * q.y() - q.z() * q.x()), -1.0, 1.0));
+  const double yaw =
+      std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
+  const double deg = 180.0 / M_PI;
   std::printf("vehicle   %s (%s)\n", vehicle.name().c_str(), vehicle.source().c_str());
   std::printf("simulated %zu steps of %.4g s = %.4g s (action delay %d steps, sub-step %.4g s)\n",
               commands.size(), args.dt, static_cast<double>(commands.size()) * args.dt,
@@ -78,8 +86,7 @@ void RunSimulate(const SimulateArgs& args) {
   std::printf(
       "          yaw %.1f deg, pitch %.1f deg, roll %.1f deg; body rates (%.3f, %.3f, %.3f) "
       "rad/s\n",
-      euler(0) * 180.0 / M_PI, euler(1) * 180.0 / M_PI, euler(2) * 180.0 / M_PI, last.w_WB_B.x(),
-      last.w_WB_B.y(), last.w_WB_B.z());
+      yaw * deg, pitch * deg, roll * deg, last.w_WB_B.x(), last.w_WB_B.y(), last.w_WB_B.z());
   std::printf("extremes  max speed %.3f m/s, height %.3f .. %.3f m\n", max_speed, min_z, max_z);
   std::printf("wrote     %s (%zu rows)\n", args.out.c_str(), states.size());
 }
