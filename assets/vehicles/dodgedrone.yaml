@@ -1,5 +1,5 @@
 # The quadrotor of DodgeDrone's reinforcement-learning environment (Flightmare, the model in
-# docs/quadrotor-model.md) and of the thesis' dynamics table. This is the model the thesis'
+# physics/MODEL.md) and of the thesis' dynamics table. This is the model the thesis'
 # policies were trained in. Units: SI (kg, m, s, rad, N).
 #
 # The table (and Flightmare's config comment) says "max thrust = 8.50 N", but the simulator ran

@@ -1,5 +1,5 @@
 // The reference quadrotor model (DodgeDrone's Flightmare environment, see
-// docs/quadrotor-model.md): command clamps, body-rate controller, allocation, first-order motor
+// physics/MODEL.md): command clamps, body-rate controller, allocation, first-order motor
 // lag and RK4 rigid-body integration in sub-steps. Written once, templated on the scalar type,
 // so the simulator (double) and the system-identification fit (ceres::Jet) run the same code.
 // Only comparisons, + - * /, sqrt and exp are applied to T.
