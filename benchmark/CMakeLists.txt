@@ -2,7 +2,7 @@
 add_custom_target(dodge_git_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
-          -P ${PROJECT_SOURCE_DIR}/cmake/WriteGitCommit.cmake
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/WriteGitCommit.cmake
   BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_commit.h
   COMMENT "Recording the git commit")
 

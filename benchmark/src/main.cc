@@ -1,4 +1,6 @@
 // dodgebench: the command-line tool. See README.md for every subcommand.
+#include <malloc.h>
+
 #include <cstdio>
 #include <exception>
 
@@ -6,7 +8,21 @@
 #include "dodge/physics/errors.h"
 #include "git_commit.h"
 
+namespace {
+
+// First touch of a 4 KiB page costs ~10 us on the machines we run on; keep freed memory in the
+// heap (no mmap for buffers under 64 MiB, no trimming) so long runs reuse pages instead of
+// faulting in new ones.
+void KeepFreedMemory() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  KeepFreedMemory();
   CLI::App app{
       "dodgebench: a collision-accurate benchmark for agile quadrotor flight among obstacles"};
   app.require_subcommand(1);
