@@ -16,17 +16,6 @@ const std::vector<std::string> kCtbrHeader = {"thrust", "wx", "wy", "wz"};
 const std::vector<std::string> kRotorHeader = {"rotor_thrust_0", "rotor_thrust_1", "rotor_thrust_2",
                                                "rotor_thrust_3"};
 
-template <int N>
-Eigen::Matrix<double, N, 1> VecOr(YamlFields* f, const std::string& key,
-                                  const Eigen::Matrix<double, N, 1>& default_value) {
-  if (!f->Has(key)) {
-    f->Number(key, 0.0);  // marks the key as known for Finish()'s message
-    return default_value;
-  }
-  const std::vector<double> v = f->Numbers(key, N);
-  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
-}
-
 }  // namespace
 
 QuadState<double> ParseInitialState(const std::string& yaml, const std::string& source,
@@ -35,23 +24,23 @@ QuadState<double> ParseInitialState(const std::string& yaml, const std::string& 
   QuadState<double> s;
   if (!doc.IsDefined() || doc.IsNull()) return s;  // an empty file means all defaults
   YamlFields f(doc, source);
-  s.p_WB = VecOr<3>(&f, "position", Eigen::Vector3d::Zero());
-  const Eigen::Vector4d q = VecOr<4>(&f, "orientation_wxyz", Eigen::Vector4d(1, 0, 0, 0));
+  s.p_WB = f.Vector<3>("position", Eigen::Vector3d::Zero());
+  const Eigen::Vector4d q = f.Vector<4>("orientation_wxyz", Eigen::Vector4d(1, 0, 0, 0));
   if (std::abs(q.norm() - 1.0) > 1e-3) {
     std::ostringstream found;
     found << "length " << q.norm();
     f.Fail("orientation_wxyz", "a unit quaternion [w, x, y, z]", found.str());
   }
   s.q_WB = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized();
-  s.v_WB = VecOr<3>(&f, "velocity", Eigen::Vector3d::Zero());
-  s.w_WB_B = VecOr<3>(&f, "body_rates", Eigen::Vector3d::Zero());
+  s.v_WB = f.Vector<3>("velocity", Eigen::Vector3d::Zero());
+  s.w_WB_B = f.Vector<3>("body_rates", Eigen::Vector3d::Zero());
   if (f.Has("motor_speeds") && f.Raw("motor_speeds").IsScalar()) {
     const std::string word = f.String("motor_speeds");
     if (word != "hover")
       f.Fail("motor_speeds", "4 speeds in rad/s or the word 'hover'", "'" + word + "'");
     s.motor_speeds = vehicle.HoverMotorSpeeds();
   } else {
-    s.motor_speeds = VecOr<4>(&f, "motor_speeds", Eigen::Vector4d::Zero());
+    s.motor_speeds = f.Vector<4>("motor_speeds", Eigen::Vector4d::Zero());
     for (int i = 0; i < 4; ++i) {
       if (s.motor_speeds(i) < 0.0) {
         f.Fail("motor_speeds", "non-negative speeds in rad/s", FormatDouble(s.motor_speeds(i)));

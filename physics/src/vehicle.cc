@@ -25,18 +25,6 @@ std::string Num(double x) {
   return out.str();
 }
 
-template <int N>
-Eigen::Matrix<double, N, 1> Vec(YamlFields* f, const std::string& key) {
-  const std::vector<double> v = f->Numbers(key, N);
-  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
-}
-
-template <int N>
-Eigen::Matrix<double, N, 1> Vec(YamlFields* f, const std::string& key,
-                                const Eigen::Matrix<double, N, 1>& default_value) {
-  return f->Has(key) ? Vec<N>(f, key) : (f->Numbers(key, N), default_value);
-}
-
 }  // namespace
 
 VehicleParams VehicleParams::Load(const std::string& name_or_file) {
@@ -108,7 +96,7 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
   for (int i = 0; i < kNumRotors; ++i) {
     YamlFields& r = rotors[static_cast<size_t>(i)];
     v.rotor_names_[static_cast<size_t>(i)] = r.String("name", "");
-    d.rotor_xy_B.col(i) = Vec<2>(&r, "position");
+    d.rotor_xy_B.col(i) = r.Vector<2>("position");
     const double sign = r.Number("yaw_torque_sign");
     if (sign != 1.0 && sign != -1.0) {
       r.Fail("yaw_torque_sign", "+1 or -1 (sense of the rotor's drag torque about z_B)", Num(sign));
@@ -118,17 +106,17 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
   }
 
   d.yaw_torque_coefficient = f.Number("yaw_torque_coefficient");
-  d.thrust_map = Vec<3>(&f, "thrust_map");
-  const Eigen::Vector2d speed_range = Vec<2>(&f, "motor_speed_range");
+  d.thrust_map = f.Vector<3>("thrust_map");
+  const Eigen::Vector2d speed_range = f.Vector<2>("motor_speed_range");
   d.motor_speed_min = speed_range(0);
   d.motor_speed_max = speed_range(1);
   d.motor_time_constant = f.Number("motor_time_constant");
   v.rotor_thrust_capped_ = f.Has("rotor_thrust_max");
   d.rotor_thrust_cap = f.Number("rotor_thrust_max", 0.0);
-  d.body_rate_limit = Vec<3>(&f, "body_rate_limit");
-  d.rate_gain = Vec<3>(&f, "rate_controller_gain");
-  d.drag_linear = Vec<3>(&f, "drag_linear", Eigen::Vector3d::Zero());
-  d.drag_cubic = Vec<3>(&f, "drag_cubic", Eigen::Vector3d::Zero());
+  d.body_rate_limit = f.Vector<3>("body_rate_limit");
+  d.rate_gain = f.Vector<3>("rate_controller_gain");
+  d.drag_linear = f.Vector<3>("drag_linear", Eigen::Vector3d::Zero());
+  d.drag_cubic = f.Vector<3>("drag_cubic", Eigen::Vector3d::Zero());
   d.gravity = f.Number("gravity");
   f.Finish();
 
@@ -183,12 +171,8 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
 
 void VehicleParams::Validate() {
   DynamicsParams<double>& d = dynamics_;
-  Matrix4<double> allocation;
-  for (int i = 0; i < kNumRotors; ++i) {
-    allocation.col(i) << 1.0, d.rotor_xy_B(1, i), -d.rotor_xy_B(0, i),
-        d.yaw_torque_coefficient * d.yaw_torque_sign(i);
-  }
-  const Eigen::JacobiSVD<Matrix4<double>> svd(allocation);
+  d.UpdateDerived();  // a singular allocation gives a meaningless inverse, rejected just below
+  const Eigen::JacobiSVD<Matrix4<double>> svd(d.allocation);
   const double condition = svd.singularValues()(0) / svd.singularValues()(3);
   if (!(condition < 1e8)) {
     throw InputError(source_ +
@@ -199,7 +183,6 @@ void VehicleParams::Validate() {
                      "): check rotor positions and yaw_torque_sign (a quadrotor needs two "
                      "rotors of each sign, on opposite corners)");
   }
-  d.UpdateDerived();
 
   const Vector4<double> hover = HoverRotorThrusts();
   const double thrust_at_min = model::RotorThrust(d, d.motor_speed_min);

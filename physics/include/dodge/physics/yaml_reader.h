@@ -27,6 +27,19 @@ class YamlFields {
   double Number(const std::string& key);
   double Number(const std::string& key, double default_value);
   std::vector<double> Numbers(const std::string& key, std::optional<size_t> size = {});
+  // A list of exactly N numbers as a vector; the second form returns `default_value` when the
+  // key is absent.
+  template <int N>
+  Eigen::Matrix<double, N, 1> Vector(const std::string& key) {
+    const std::vector<double> v = Numbers(key, static_cast<size_t>(N));
+    return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
+  }
+  template <int N>
+  Eigen::Matrix<double, N, 1> Vector(const std::string& key,
+                                     const Eigen::Matrix<double, N, 1>& default_value) {
+    read_.insert(key);
+    return Has(key) ? Vector<N>(key) : default_value;
+  }
   std::string String(const std::string& key);
   std::string String(const std::string& key, const std::string& default_value);
   YamlFields Map(const std::string& key);
