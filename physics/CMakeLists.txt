@@ -15,6 +15,7 @@ configure_file(src/vehicle_presets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/vehicle_pre
 
 add_library(dodge_physics
   src/libraries.cc
+  src/motion.cc
   src/quadrotor.cc
   src/simulation.cc
   src/vehicle.cc
