@@ -4,6 +4,7 @@
 # Vehicle presets (assets/vehicles/*.yaml) are compiled in; editing one re-runs CMake.
 file(GLOB preset_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/assets/vehicles/*.yaml)
 list(SORT preset_files)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${preset_files})
 set(DODGE_PRESET_ENTRIES "")
 foreach(file IN LISTS preset_files)
   get_filename_component(preset_name ${file} NAME_WE)

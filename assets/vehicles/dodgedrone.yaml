@@ -24,3 +24,11 @@ rate_controller_gain: [20, 20, 40] # 1/s, body-rate P gain K in tau = J K (w_cmd
 drag_linear: [0, 0, 0]             # N/(m/s), body frame
 drag_cubic: [0, 0, 0]              # N/(m/s)^3, body frame
 gravity: 9.8066                    # m/s^2 (Flightmare's value, not 9.81)
+# Collision shape: a central box plus one disc per rotor. DodgeDrone's propellers have a radius of
+# 0.0648 m; the box and the disc thickness are dodgebench's estimate of a 250 mm-class racing
+# frame (the predecessor treated the drone as a point).
+collision_body:
+  body_size: [0.12, 0.08, 0.05]    # m, full extents of the central box (x, y, z)
+  propeller_radius: 0.0648         # m
+  propeller_thickness: 0.01        # m, disc height
+  propeller_z: 0.0                 # m, disc centre height in the body frame

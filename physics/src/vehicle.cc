@@ -118,6 +118,26 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
   d.drag_linear = f.Vector<3>("drag_linear", Eigen::Vector3d::Zero());
   d.drag_cubic = f.Vector<3>("drag_cubic", Eigen::Vector3d::Zero());
   d.gravity = f.Number("gravity");
+  {
+    YamlFields c = f.Map("collision_body");
+    CollisionBodyParams& b = v.collision_body_;
+    b.body_size = c.Vector<3>("body_size");
+    b.propeller_radius = c.Number("propeller_radius");
+    b.propeller_thickness = c.Number("propeller_thickness");
+    b.propeller_z = c.Number("propeller_z", 0.0);
+    c.Finish();
+    for (int i = 0; i < 3; ++i) {
+      if (!(b.body_size(i) > 0.0)) {
+        c.Fail("body_size", "three positive extents (m)", Num(b.body_size(i)));
+      }
+    }
+    if (!(b.propeller_radius > 0.0)) {
+      c.Fail("propeller_radius", "a positive radius (m)", Num(b.propeller_radius));
+    }
+    if (!(b.propeller_thickness > 0.0)) {
+      c.Fail("propeller_thickness", "a positive thickness (m)", Num(b.propeller_thickness));
+    }
+  }
   f.Finish();
 
   // Field-level checks that need the YAML location come first, then the whole-vehicle checks.
@@ -247,6 +267,11 @@ std::string VehicleParams::ToYaml() const {
   out << "drag_linear: " << list(d.drag_linear) << "\n";
   out << "drag_cubic: " << list(d.drag_cubic) << "\n";
   out << "gravity: " << Num(d.gravity) << "\n";
+  const CollisionBodyParams& b = collision_body_;
+  out << "collision_body: {body_size: " << list(b.body_size)
+      << ", propeller_radius: " << Num(b.propeller_radius)
+      << ", propeller_thickness: " << Num(b.propeller_thickness)
+      << ", propeller_z: " << Num(b.propeller_z) << "}\n";
   return out.str();
 }
 

@@ -43,6 +43,7 @@ TEST(VehiclePresets, DodgedroneIsTheThesisTable) {
   EXPECT_EQ(d.allocation, B);
   EXPECT_LT((d.allocation * d.allocation_inv - Eigen::Matrix4d::Identity()).norm(), 1e-14);
   EXPECT_EQ(v.rotor_name(0), "front_right");
+  EXPECT_EQ(v.collision_body().propeller_radius, 0.0648);
 }
 
 TEST(VehiclePresets, KingfisherIsTheEvaluationVehicle) {
@@ -113,6 +114,16 @@ TEST(VehicleFile, ErrorsNameTheFieldAndWhatWasFound) {
   EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "colour", "red")),
               HasSubstr("unknown field 'colour'"));
   EXPECT_THAT(ErrorOf("mass: [1"), HasSubstr("bad.yaml:1: not valid YAML"));
+  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "collision_body",
+                                     "{body_size: [0.1, 0.1, 0], propeller_radius: 0.06, "
+                                     "propeller_thickness: 0.01}")),
+              HasSubstr("field 'collision_body.body_size': expected three positive extents"));
+  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "collision_body",
+                                     "{body_size: [0.1, 0.1, 0.1], propeller_radius: -1, "
+                                     "propeller_thickness: 0.01}")),
+              HasSubstr("field 'collision_body.propeller_radius': expected a positive radius"));
+  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "collision_body", "")),
+              HasSubstr("field 'collision_body': required field is missing"));
 }
 
 TEST(VehicleFile, ErrorsCarryTheLineNumber) {

@@ -11,6 +11,15 @@
 
 namespace dodge {
 
+// The drone's collision shape: a central box plus one disc (a thin cylinder about z_B) per rotor,
+// centred on the rotor position at height `propeller_z`.
+struct CollisionBodyParams {
+  Eigen::Vector3d body_size = Eigen::Vector3d::Zero();  // m, full extents of the central box
+  double propeller_radius = 0.0;                        // m
+  double propeller_thickness = 0.0;                     // m, the disc's height
+  double propeller_z = 0.0;                             // m, disc centre height in B
+};
+
 class VehicleParams {
  public:
   // A preset name (see PresetNames()) or a path to a YAML file. Throws InputError.
@@ -26,6 +35,7 @@ class VehicleParams {
   // Where it came from: "preset dodgedrone" or the file path.
   const std::string& source() const { return source_; }
   const DynamicsParams<double>& dynamics() const { return dynamics_; }
+  const CollisionBodyParams& collision_body() const { return collision_body_; }
   // True when `rotor_thrust_max` was given explicitly (a cap below the thrust map's maximum).
   bool rotor_thrust_capped() const { return rotor_thrust_capped_; }
   const std::string& rotor_name(int i) const { return rotor_names_.at(static_cast<size_t>(i)); }
@@ -45,6 +55,7 @@ class VehicleParams {
   std::string description_;
   std::string source_;
   DynamicsParams<double> dynamics_;
+  CollisionBodyParams collision_body_;
   std::array<std::string, kNumRotors> rotor_names_;
   bool rotor_thrust_capped_ = false;
 };
