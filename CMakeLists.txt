@@ -24,7 +24,9 @@ function(dodge_target_defaults target)
   target_compile_options(${target} PRIVATE
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast -Wcast-align
     -Woverloaded-virtual -Wconversion -Wsign-conversion -Wdouble-promotion
-    -Wformat=2 -Werror)
+    -Wformat=2 -Werror
+    # GCC 12 at -O3 reports false -Wrestrict overlaps inside std::string concatenation.
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   target_compile_features(${target} PUBLIC cxx_std_20)
 endfunction()
 

@@ -15,9 +15,11 @@ endforeach()
 configure_file(src/vehicle_presets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/vehicle_presets.cc @ONLY)
 
 add_library(dodge_physics
+  src/collision_world.cc
   src/libraries.cc
   src/motion.cc
   src/quadrotor.cc
+  src/shapes.cc
   src/simulation.cc
   src/vehicle.cc
   src/yaml_reader.cc

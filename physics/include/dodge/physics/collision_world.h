@@ -1,0 +1,110 @@
+// The collision world: static and moving obstacles with their true shapes, and the drone's
+// true body (central box + rotor discs, vehicle.h), answering the queries the evaluator needs:
+//   - the first contact along one control step, continuously in time (`swept`), or at the
+//     step's end only (`body`, and DodgeDrone's `point`: the drone's centre);
+//   - the signed surface distance from the drone body to one object, or to the K nearest.
+// Immutable after construction and safe to query from many threads at once.
+//
+// Which backend answers which query (both wrapped here; nothing outside includes them):
+// | query                                  | pair                                 | backend |
+// |----------------------------------------|--------------------------------------|---------|
+// | broad phase over static objects        | AABB tree                            | Bullet btDbvt |
+// | signed distance, penetration depth     | drone part vs sphere, box, capsule, cylinder | Bullet
+// GJK + EPA (btGjkEpaSolver2), margins 0, sphere/capsule as point/segment + radius | | distance (0
+// when overlapping)          | drone part vs triangle mesh          | FCL BVH (OBBRSS) distance,
+// collide for overlap | | swept contact                          | all | ours: conservative
+// advancement over the distances above | FCL's own continuous collision and signed-distance EPA are
+// not used: on these machines the first crashes against meshes and the second aborts on an internal
+// assertion for disc-sphere penetration (measured; see README).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dodge/physics/motion.h"
+#include "dodge/physics/shapes.h"
+#include "dodge/physics/vehicle.h"
+
+namespace dodge {
+
+enum class CollisionMode { kPoint, kBody, kSwept };
+const char* ToString(CollisionMode mode);
+CollisionMode ParseCollisionMode(const std::string& text);  // throws InputError
+
+struct WorldObject {
+  std::string id;
+  Shape shape;
+  MotionPtr motion;  // static objects use MakeStaticMotion
+};
+
+// The drone at one sub-step boundary. Between two keyframes the drone moves exactly as the
+// model integrates it: p(s) = p_k + v_k s + a s^2 / 2 with a = (v_k+1 - v_k) / h, and the
+// attitude by slerp (within ~1e-6 rad of the RK4 attitude for a 2.5 ms sub-step).
+struct DroneKeyframe {
+  double t = 0.0;
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d v_WB = Eigen::Vector3d::Zero();
+};
+
+struct Contact {
+  double t = 0.0;                                      // s, time of first contact
+  size_t object = 0;                                   // index into the world's objects
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();   // on the obstacle's surface
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();  // unit, from the obstacle toward the drone
+  double distance = 0.0;  // signed surface distance at t (<= tolerance; < 0 when penetrating)
+};
+
+struct ObjectDistance {
+  size_t object = 0;
+  double distance = 0.0;  // signed: negative when penetrating (0 for meshes)
+  Eigen::Vector3d point_on_drone_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d point_on_object_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_object_W = Eigen::Vector3d::Zero();  // velocity of the object's origin
+  bool present = true;
+};
+
+struct CollisionOptions {
+  // Swept contact reports a contact once the surfaces are this close (m); conservative
+  // advancement never steps past a contact, so the reported time is at most
+  // tolerance / closing speed early.
+  double contact_tolerance = 1e-4;
+  int max_advancement_steps = 200000;  // per object and control step
+};
+
+class CollisionWorld {
+ public:
+  CollisionWorld(std::vector<WorldObject> objects, const VehicleParams& vehicle,
+                 const CollisionOptions& options = {});
+  ~CollisionWorld();
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  size_t num_objects() const;
+  const WorldObject& object(size_t i) const;
+  const CollisionOptions& options() const;
+  // Radius of a sphere about the body origin containing the whole drone body.
+  double drone_bounding_radius() const;
+
+  // First contact during the control step spanned by `path` (at least two keyframes).
+  std::optional<Contact> FirstContact(const std::vector<DroneKeyframe>& path,
+                                      CollisionMode mode) const;
+
+  // Signed distance from the drone body at (p_WB, q_WB) to object i at time t.
+  ObjectDistance Distance(size_t object, const Eigen::Vector3d& p_WB,
+                          const Eigen::Quaterniond& q_WB, double t) const;
+  // The k objects nearest to the drone body by signed surface distance at time t (present
+  // objects only), nearest first; ties in object order.
+  std::vector<ObjectDistance> Nearest(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB,
+                                      double t, size_t k) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace dodge

@@ -1,0 +1,497 @@
+#include "dodge/physics/collision_world.h"
+
+#include <BulletCollision/BroadphaseCollision/btDbvt.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btCapsuleShape.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "dodge/physics/check.h"
+#include "dodge/physics/errors.h"
+
+namespace dodge {
+
+namespace {
+
+using Isometry = Eigen::Isometry3d;
+
+btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+btTransform ToBt(const Isometry& X) {
+  const Eigen::Quaterniond q(X.linear());
+  return btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), ToBt(X.translation()));
+}
+fcl::Transform3d ToFcl(const Isometry& X) {
+  fcl::Transform3d out = fcl::Transform3d::Identity();
+  out.linear() = X.linear();
+  out.translation() = X.translation();
+  return out;
+}
+
+Isometry Pose(const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  Isometry X = Isometry::Identity();
+  X.linear() = q.toRotationMatrix();
+  X.translation() = p;
+  return X;
+}
+
+// A convex piece for Bullet's GJK/EPA: the core shape (a point for spheres, a segment for
+// capsules, the shape itself otherwise) with zero margin, plus the radius to subtract.
+struct ConvexGeometry {
+  std::unique_ptr<btConvexShape> shape;
+  double core_radius = 0.0;
+};
+
+ConvexGeometry MakeConvex(const Shape& s) {
+  ConvexGeometry g;
+  switch (s.type()) {
+    case Shape::Type::kSphere:
+      g.shape = std::make_unique<btSphereShape>(0.0);
+      g.core_radius = s.radius();
+      break;
+    case Shape::Type::kCapsule:
+      // btCapsuleShapeZ's core is its segment; its margin is its radius, which GJK ignores.
+      g.shape = std::make_unique<btCapsuleShapeZ>(s.radius(), s.length());
+      g.core_radius = s.radius();
+      break;
+    case Shape::Type::kBox:
+      g.shape = std::make_unique<btBoxShape>(ToBt(0.5 * s.size()));
+      g.shape->setMargin(0.0);
+      break;
+    case Shape::Type::kCylinder:
+      g.shape =
+          std::make_unique<btCylinderShapeZ>(btVector3(s.radius(), s.radius(), 0.5 * s.length()));
+      g.shape->setMargin(0.0);
+      break;
+    case Shape::Type::kMesh:
+      break;
+  }
+  return g;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> MakeFclMesh(const TriangleMesh& mesh) {
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    triangles.emplace_back(static_cast<size_t>(t[0]), static_cast<size_t>(t[1]),
+                           static_cast<size_t>(t[2]));
+  }
+  model->beginModel();
+  model->addSubModel(mesh.vertices, triangles);
+  model->endModel();
+  model->computeLocalAABB();
+  return model;
+}
+
+// One part of the drone body, in both backends.
+struct BodyPart {
+  Isometry X_BP;
+  ConvexGeometry convex;
+  std::shared_ptr<fcl::CollisionGeometryd> fcl_shape;
+};
+
+struct PairResult {
+  double distance = 0.0;
+  Eigen::Vector3d on_drone, on_object, normal;  // normal: from the object toward the drone
+};
+
+class Leaves : public btDbvt::ICollide {
+ public:
+  explicit Leaves(std::vector<size_t>* out) : out_(out) {}
+  void Process(const btDbvtNode* leaf) override {
+    out_->push_back(*static_cast<const size_t*>(leaf->data));
+  }
+
+ private:
+  std::vector<size_t>* out_;
+};
+
+}  // namespace
+
+const char* ToString(CollisionMode mode) {
+  switch (mode) {
+    case CollisionMode::kPoint:
+      return "point";
+    case CollisionMode::kBody:
+      return "body";
+    case CollisionMode::kSwept:
+      return "swept";
+  }
+  return "?";
+}
+
+CollisionMode ParseCollisionMode(const std::string& text) {
+  if (text == "point") return CollisionMode::kPoint;
+  if (text == "body") return CollisionMode::kBody;
+  if (text == "swept") return CollisionMode::kSwept;
+  throw InputError("collision mode: expected 'point', 'body' or 'swept', found '" + text + "'");
+}
+
+struct CollisionWorld::Impl {
+  std::vector<WorldObject> objects;
+  std::vector<ConvexGeometry> convex;                              // per object (non-mesh)
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> fcl_mesh;  // per object (mesh)
+  std::vector<BodyPart> parts;
+  ConvexGeometry drone_centre;  // a point, for `point` mode
+  std::shared_ptr<fcl::CollisionGeometryd> fcl_point;
+  double drone_radius = 0.0;
+  CollisionOptions options;
+
+  btDbvt static_tree;
+  std::vector<size_t> static_index_storage;  // stable addresses for the tree's leaf data
+  std::vector<size_t> dynamic_objects;
+
+  ~Impl() { static_tree.clear(); }
+
+  // Signed distance between one convex or FCL geometry at X_WA (the drone side) and object j.
+  PairResult PairDistance(const ConvexGeometry& a_convex,
+                          const std::shared_ptr<fcl::CollisionGeometryd>& a_fcl,
+                          const Isometry& X_WA, size_t j, const Isometry& X_WO) const {
+    PairResult r;
+    if (fcl_mesh[j] != nullptr) {
+      fcl::CollisionObjectd oa(a_fcl, ToFcl(X_WA));
+      fcl::CollisionObjectd ob(fcl_mesh[j], ToFcl(X_WO));
+      fcl::DistanceRequestd request;
+      request.enable_nearest_points = true;
+      request.enable_signed_distance = false;  // FCL's mesh distance is unsigned
+      request.gjk_solver_type = fcl::GST_LIBCCD;
+      fcl::DistanceResultd result;
+      fcl::distance(&oa, &ob, request, result);
+      r.distance = std::max(0.0, result.min_distance);
+      r.on_drone = result.nearest_points[0];
+      r.on_object = result.nearest_points[1];
+      const Eigen::Vector3d gap = r.on_drone - r.on_object;
+      r.normal = gap.norm() > 0.0 ? Eigen::Vector3d(gap.normalized()) : Eigen::Vector3d::UnitZ();
+      return r;
+    }
+    const ConvexGeometry& b = convex[j];
+    btGjkEpaSolver2::sResults result;
+    const btVector3 guess = ToBt(X_WO.translation() - X_WA.translation());
+    const bool ok = btGjkEpaSolver2::SignedDistance(a_convex.shape.get(), ToBt(X_WA), b.shape.get(),
+                                                    ToBt(X_WO), guess, result);
+    if (!ok) {
+      // EPA failed on a degenerate overlap: the shapes do overlap, depth unknown.
+      r.distance = 0.0;
+      r.on_drone = r.on_object = 0.5 * (X_WA.translation() + X_WO.translation());
+      r.normal = Eigen::Vector3d::UnitZ();
+      return r;
+    }
+    // Bullet gives the normal in A's frame: the direction that moves A (the drone) out of B.
+    r.normal = X_WA.linear() * FromBt(result.normal);
+    r.distance = result.distance - a_convex.core_radius - b.core_radius;
+    r.on_drone = FromBt(result.witnesses[0]) - a_convex.core_radius * r.normal;
+    r.on_object = FromBt(result.witnesses[1]) + b.core_radius * r.normal;
+    return r;
+  }
+
+  PairResult BodyDistance(const Isometry& X_WB, size_t j, const Isometry& X_WO) const {
+    PairResult best;
+    best.distance = std::numeric_limits<double>::infinity();
+    for (const BodyPart& part : parts) {
+      const PairResult r = PairDistance(part.convex, part.fcl_shape, X_WB * part.X_BP, j, X_WO);
+      if (r.distance < best.distance) best = r;
+    }
+    return best;
+  }
+
+  // Lower bound on the body-object surface distance from bounding spheres.
+  double BoundingGap(const Eigen::Vector3d& p_WB, size_t j, const ObstacleState& o) const {
+    const Shape& s = objects[j].shape;
+    const Eigen::Vector3d c_W = o.p_WO + o.q_WO * s.bounding_centre();
+    return (c_W - p_WB).norm() - drone_radius - s.bounding_radius();
+  }
+};
+
+CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehicleParams& vehicle,
+                               const CollisionOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& w = *impl_;
+  w.options = options;
+  w.objects = std::move(objects);
+  const size_t n = w.objects.size();
+  w.convex.resize(n);
+  w.fcl_mesh.resize(n);
+  w.static_index_storage.resize(n);
+  for (size_t j = 0; j < n; ++j) {
+    const WorldObject& o = w.objects[j];
+    DODGE_CHECK(o.motion != nullptr, "every world object needs a motion");
+    if (o.shape.type() == Shape::Type::kMesh) {
+      w.fcl_mesh[j] = MakeFclMesh(*o.shape.mesh());
+    } else {
+      w.convex[j] = MakeConvex(o.shape);
+    }
+    if (o.motion->IsStatic()) {
+      const ObstacleState s = o.motion->At(0.0);
+      const Eigen::Vector3d c = s.p_WO + s.q_WO * o.shape.bounding_centre();
+      const Eigen::Vector3d r = Eigen::Vector3d::Constant(o.shape.bounding_radius());
+      // A tighter box for meshes and boxes would cut candidates; spheres bound all shapes.
+      w.static_index_storage[j] = j;
+      w.static_tree.insert(btDbvtVolume::FromMM(ToBt(c - r), ToBt(c + r)),
+                           &w.static_index_storage[j]);
+    } else {
+      w.dynamic_objects.push_back(j);
+    }
+  }
+
+  // The drone body: central box + one thin cylinder per rotor.
+  const CollisionBodyParams& b = vehicle.collision_body();
+  {
+    BodyPart box;
+    box.X_BP = Isometry::Identity();
+    box.convex = MakeConvex(Shape::Box(b.body_size));
+    box.fcl_shape = std::make_shared<fcl::Boxd>(b.body_size);
+    w.parts.push_back(std::move(box));
+    w.drone_radius = 0.5 * b.body_size.norm();
+  }
+  const auto& rotors = vehicle.dynamics().rotor_xy_B;
+  for (int i = 0; i < kNumRotors; ++i) {
+    BodyPart disc;
+    disc.X_BP = Isometry::Identity();
+    disc.X_BP.translation() = Eigen::Vector3d(rotors(0, i), rotors(1, i), b.propeller_z);
+    disc.convex = MakeConvex(Shape::Cylinder(b.propeller_radius, b.propeller_thickness));
+    disc.fcl_shape = std::make_shared<fcl::Cylinderd>(b.propeller_radius, b.propeller_thickness);
+    const double reach = std::hypot(std::hypot(rotors(0, i), rotors(1, i)) + b.propeller_radius,
+                                    std::abs(b.propeller_z) + 0.5 * b.propeller_thickness);
+    w.drone_radius = std::max(w.drone_radius, reach);
+    w.parts.push_back(std::move(disc));
+  }
+  w.drone_centre.shape = std::make_unique<btSphereShape>(0.0);
+  w.fcl_point = std::make_shared<fcl::Sphered>(1e-9);
+}
+
+CollisionWorld::~CollisionWorld() = default;
+
+size_t CollisionWorld::num_objects() const { return impl_->objects.size(); }
+const WorldObject& CollisionWorld::object(size_t i) const { return impl_->objects.at(i); }
+const CollisionOptions& CollisionWorld::options() const { return impl_->options; }
+double CollisionWorld::drone_bounding_radius() const { return impl_->drone_radius; }
+
+ObjectDistance CollisionWorld::Distance(size_t j, const Eigen::Vector3d& p_WB,
+                                        const Eigen::Quaterniond& q_WB, double t) const {
+  const Impl& w = *impl_;
+  const ObstacleState o = w.objects.at(j).motion->At(t);
+  ObjectDistance out;
+  out.object = j;
+  out.present = o.present;
+  out.v_object_W = o.v_WO;
+  if (!o.present) {
+    out.distance = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const PairResult r = w.BodyDistance(Pose(p_WB, q_WB), j, Pose(o.p_WO, o.q_WO));
+  out.distance = r.distance;
+  out.point_on_drone_W = r.on_drone;
+  out.point_on_object_W = r.on_object;
+  return out;
+}
+
+std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
+                                                    const Eigen::Quaterniond& q_WB, double t,
+                                                    size_t k) const {
+  const Impl& w = *impl_;
+  // Best-first over bounding-sphere lower bounds: exact distances only while a closer object
+  // than the current k-th is still possible.
+  struct Candidate {
+    double lower_bound;
+    size_t object;
+    ObstacleState state;
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(w.objects.size());
+  for (size_t j = 0; j < w.objects.size(); ++j) {
+    const ObstacleState o = w.objects[j].motion->At(t);
+    if (o.present) candidates.push_back({w.BoundingGap(p_WB, j, o), j, o});
+  }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.lower_bound < b.lower_bound || (a.lower_bound == b.lower_bound && a.object < b.object);
+  });
+  const Isometry X_WB = Pose(p_WB, q_WB);
+  std::vector<ObjectDistance> best;
+  for (const Candidate& c : candidates) {
+    if (best.size() >= k && c.lower_bound > best.back().distance) break;
+    const PairResult r = w.BodyDistance(X_WB, c.object, Pose(c.state.p_WO, c.state.q_WO));
+    ObjectDistance d;
+    d.object = c.object;
+    d.distance = r.distance;
+    d.point_on_drone_W = r.on_drone;
+    d.point_on_object_W = r.on_object;
+    d.v_object_W = c.state.v_WO;
+    const auto pos = std::upper_bound(
+        best.begin(), best.end(), d, [](const ObjectDistance& a, const ObjectDistance& b) {
+          return a.distance < b.distance || (a.distance == b.distance && a.object < b.object);
+        });
+    best.insert(pos, d);
+    if (best.size() > k) best.pop_back();
+  }
+  return best;
+}
+
+namespace {
+
+// The drone's pose at time t on the keyframed path (t within the path's span).
+void DroneAt(const std::vector<DroneKeyframe>& path, double t, Eigen::Vector3d* p,
+             Eigen::Quaterniond* q) {
+  size_t k = 0;
+  while (k + 2 < path.size() && path[k + 1].t <= t) ++k;
+  const DroneKeyframe& a = path[k];
+  const DroneKeyframe& b = path[k + 1];
+  const double h = b.t - a.t;
+  const double s = std::clamp(t - a.t, 0.0, h);
+  const Eigen::Vector3d acc = (b.v_WB - a.v_WB) / h;
+  *p = a.p_WB + a.v_WB * s + 0.5 * s * s * acc;
+  *q = a.q_WB.slerp(s / h, b.q_WB);
+}
+
+}  // namespace
+
+std::optional<Contact> CollisionWorld::FirstContact(const std::vector<DroneKeyframe>& path,
+                                                    CollisionMode mode) const {
+  const Impl& w = *impl_;
+  DODGE_CHECK(path.size() >= 2, "a control step needs at least two keyframes");
+  const double t0 = path.front().t, t1 = path.back().t;
+
+  // Drone motion bounds over the step: speed of any body point <= v_max + w_max R.
+  double v_max = 0.0, w_max = 0.0, a_dev = 0.0;
+  Eigen::Vector3d lo = path.front().p_WB, hi = lo;
+  for (size_t k = 0; k < path.size(); ++k) {
+    v_max = std::max(v_max, path[k].v_WB.norm());
+    lo = lo.cwiseMin(path[k].p_WB);
+    hi = hi.cwiseMax(path[k].p_WB);
+    if (k + 1 < path.size()) {
+      const double h = path[k + 1].t - path[k].t;
+      w_max = std::max(w_max, path[k].q_WB.angularDistance(path[k + 1].q_WB) / h);
+      // The quadratic path leaves the chord between keyframes by at most |a| h^2 / 8.
+      a_dev = std::max(a_dev, (path[k + 1].v_WB - path[k].v_WB).norm() * h / 8.0);
+    }
+  }
+  const double drone_speed = v_max + w_max * w.drone_radius;
+
+  auto contact_from = [](size_t j, double t, const PairResult& r) {
+    Contact c;
+    c.t = t;
+    c.object = j;
+    c.point_W = r.on_object;
+    c.normal_W = r.normal;
+    c.distance = r.distance;
+    return c;
+  };
+
+  if (mode != CollisionMode::kSwept) {
+    // Discrete checks at the end of the step only.
+    const DroneKeyframe& end = path.back();
+    std::optional<Contact> first;
+    for (size_t j = 0; j < w.objects.size(); ++j) {
+      const ObstacleState o = w.objects[j].motion->At(t1);
+      if (!o.present) continue;
+      const Isometry X_WO = Pose(o.p_WO, o.q_WO);
+      PairResult r;
+      if (mode == CollisionMode::kPoint) {
+        // The centre can only be inside the object if it is inside its bounding sphere.
+        const Eigen::Vector3d c_W = o.p_WO + o.q_WO * w.objects[j].shape.bounding_centre();
+        if ((c_W - end.p_WB).norm() > w.objects[j].shape.bounding_radius()) continue;
+        r = w.PairDistance(w.drone_centre, w.fcl_point, Pose(end.p_WB, end.q_WB), j, X_WO);
+      } else {
+        if (w.BoundingGap(end.p_WB, j, o) > 0.0) continue;
+        r = w.BodyDistance(Pose(end.p_WB, end.q_WB), j, X_WO);
+      }
+      if (r.distance <= 0.0) {
+        first = contact_from(j, t1, r);
+        break;  // object order decides among simultaneous contacts
+      }
+    }
+    return first;
+  }
+
+  // Broad phase: the drone's swept box against static objects (Bullet's tree) and each moving
+  // object's swept box over the step.
+  const Eigen::Vector3d margin = Eigen::Vector3d::Constant(w.drone_radius + a_dev);
+  const Eigen::Vector3d box_lo = lo - margin, box_hi = hi + margin;
+  std::vector<size_t> candidates;
+  Leaves collect(&candidates);
+  w.static_tree.collideTV(w.static_tree.m_root, btDbvtVolume::FromMM(ToBt(box_lo), ToBt(box_hi)),
+                          collect);
+  const double span = t1 - t0;
+  for (const size_t j : w.dynamic_objects) {
+    const Motion& m = *w.objects[j].motion;
+    const Shape& s = w.objects[j].shape;
+    const ObstacleState a = m.At(t0), b = m.At(t1);
+    // Every position in the step lies within v span / 2 of the chord's box (two-ball lens);
+    // with a jump inside the step, fall back to the pessimistic v span around both ends.
+    const double v = m.MaxSpeed(t0, t1);
+    const bool jumps = !m.Jumps(t0, t1).empty();
+    const double reach = s.max_extent_from_origin() + v * span * (jumps ? 1.0 : 0.5);
+    const Eigen::Vector3d o_lo = a.p_WO.cwiseMin(b.p_WO).array() - reach;
+    const Eigen::Vector3d o_hi = a.p_WO.cwiseMax(b.p_WO).array() + reach;
+    if (jumps) {
+      // A teleport can land anywhere: test it exactly in the narrow phase.
+      candidates.push_back(j);
+      continue;
+    }
+    if ((o_lo.array() <= box_hi.array()).all() && (box_lo.array() <= o_hi.array()).all()) {
+      candidates.push_back(j);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+
+  std::optional<Contact> first;
+  for (const size_t j : candidates) {
+    const Motion& m = *w.objects[j].motion;
+    const Shape& s = w.objects[j].shape;
+    const double obstacle_speed =
+        m.MaxSpeed(t0, t1) + m.MaxAngularSpeed(t0, t1) * s.max_extent_from_origin();
+    const double closing = drone_speed + obstacle_speed;
+    // Split the step at the obstacle's jumps; conservative advancement on each piece.
+    std::vector<double> cuts = m.Jumps(t0, t1);
+    cuts.insert(cuts.begin(), t0);
+    cuts.push_back(t1);
+    const double horizon = first ? first->t : t1;
+    for (size_t piece = 0; piece + 1 < cuts.size(); ++piece) {
+      double t = cuts[piece];
+      const double end = std::min(cuts[piece + 1], horizon);
+      if (t > end) break;
+      if (!m.At(t).present) continue;  // presence is constant between jumps
+      for (int step = 0;; ++step) {
+        DODGE_CHECK(step < w.options.max_advancement_steps,
+                    "conservative advancement did not converge");
+        Eigen::Vector3d p;
+        Eigen::Quaterniond q;
+        DroneAt(path, t, &p, &q);
+        const ObstacleState o = m.At(t);
+        double gap = w.BoundingGap(p, j, o);
+        PairResult r;
+        if (gap < 4.0 * w.options.contact_tolerance + 0.05) {
+          r = w.BodyDistance(Pose(p, q), j, Pose(o.p_WO, o.q_WO));
+          gap = r.distance;
+          if (gap <= w.options.contact_tolerance) {
+            if (!first || t < first->t || (t == first->t && j < first->object)) {
+              first = contact_from(j, t, r);
+            }
+            break;
+          }
+        }
+        if (closing <= 0.0) break;
+        // Advance by the time it takes the surfaces to close the gap at the bounding speed,
+        // less the tolerance so that a contact is caught within it.
+        t += std::max(gap - 0.5 * w.options.contact_tolerance, 0.5 * w.options.contact_tolerance) /
+             closing;
+        if (t > end) break;
+      }
+    }
+  }
+  return first;
+}
+
+}  // namespace dodge
