@@ -17,6 +17,7 @@ configure_file(src/vehicle_presets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/vehicle_pre
 add_library(dodge_physics
   src/collision_world.cc
   src/libraries.cc
+  src/mesh_loading.cc
   src/motion.cc
   src/quadrotor.cc
   src/shapes.cc

@@ -168,6 +168,9 @@ struct CollisionWorld::Impl {
       request.enable_nearest_points = true;
       request.enable_signed_distance = false;  // FCL's mesh distance is unsigned
       request.gjk_solver_type = fcl::GST_LIBCCD;
+      request.distance_tolerance = 1e-9;  // GJK convergence (FCL's default 1e-6 shows in results)
+      request.rel_err = 0.0;              // no BVH pruning slack: exact nearest triangle
+      request.abs_err = 0.0;
       fcl::DistanceResultd result;
       fcl::distance(&oa, &ob, request, result);
       r.distance = std::max(0.0, result.min_distance);
