@@ -2,6 +2,7 @@
 # episode loop, metrics and results.
 add_library(dodge_evaluation
   src/csv.cc
+  src/scenario.cc
   src/trajectory_files.cc)
 add_library(dodge::evaluation ALIAS dodge_evaluation)
 dodge_target_defaults(dodge_evaluation)

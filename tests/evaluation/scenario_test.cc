@@ -1,0 +1,172 @@
+#include "dodge/evaluation/scenario.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dodge/physics/errors.h"
+#include "dodge/physics/mesh_loading.h"
+#include "test_files.h"
+
+namespace dodge {
+namespace {
+
+using ::testing::HasSubstr;
+
+const char* kExample = R"(format: dodgebench-scenario/1
+name: example
+environment: none
+bounds: {min: [-5, -10, 0], max: [65, 10, 10]}
+start: {position: [0, 0, 1]}
+goal: {x: 60}
+time_limit_s: 30
+obstacles:
+  - id: s1
+    shape: {type: sphere, radius: 0.5}
+    pose: {position: [10, 0, 2], orientation_wxyz: [1, 0, 0, 0]}
+    motion: {type: static}
+  - id: d1
+    shape: {type: sphere, radius: 0.3}
+    pose: {position: [20, -5, 3]}
+    motion: {type: constant_velocity, velocity: [0, 4, 0], reflect_in: {min: [15, -8, 0], max: [25, 8, 6]}}
+  - id: spinner
+    shape: {type: box, size: [1, 0.2, 3]}
+    pose: {position: [30, 0, 2]}
+    motion: {type: constant_velocity, velocity: [0, 0, 0], angular_velocity: [0, 0, 1.5]}
+  - id: orbit
+    shape: {type: capsule, radius: 0.2, length: 1}
+    pose: {position: [35, 0, 4]}
+    motion: {type: periodic, path: circle, radius: 2, period: 4, axis: [1, 0, 0]}
+  - id: wave
+    shape: {type: cylinder, radius: 0.3, length: 2}
+    pose: {position: [40, 0, 4]}
+    motion: {type: periodic, path: sine, amplitude: [0, 3, 0], frequency_hz: 0.5}
+  - id: figure8
+    shape: {type: sphere, radius: 0.4}
+    pose: {position: [45, 0, 5]}
+    motion: {type: periodic, path: lissajous, amplitude: [0, 4, 2], frequency_hz: [0, 0.5, 1], phase: [0, 0, 1.5]}
+  - id: thrown
+    shape: {type: sphere, radius: 0.2}
+    pose: {position: [50, -9, 1]}
+    motion: {type: ballistic, launch_time: 2, velocity: [0, 8, 7], before_launch: absent, bounce: {z: 0.2, restitution: 0.5}}
+  - id: scripted
+    shape: {type: sphere, radius: 0.5}
+    motion:
+      type: samples
+      ends: pingpong
+      rows: [[0, 55, 0, 2], [1, 55, 2, 2], [2, absent], [3, 55, -2, 2, 1, 0, 0, 0]]
+)";
+
+TEST(Scenario, ParsesEveryMotionModel) {
+  const Scenario s = ParseScenario(kExample, "example.yaml", ".");
+  EXPECT_EQ(s.name, "example");
+  EXPECT_FALSE(s.environment.has_value());
+  EXPECT_EQ(s.bounds.min, Eigen::Vector3d(-5, -10, 0));
+  EXPECT_EQ(s.start_position, Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(s.goal_x, 60.0);
+  EXPECT_EQ(s.time_limit, 30.0);
+  ASSERT_EQ(s.obstacles.size(), 8u);
+  const char* types[] = {"static",   "constant_velocity", "constant_velocity", "periodic",
+                         "periodic", "periodic",          "ballistic",         "samples"};
+  for (size_t i = 0; i < 8; ++i) EXPECT_STREQ(s.obstacles[i].motion->type(), types[i]) << i;
+  // d1 bounces off y = 8 after 3.25 s: at t = 4 it is back at y = 8 - 4 * 0.75 = 5.
+  EXPECT_NEAR(s.obstacles[1].motion->At(4.0).p_WO.y(), 5.0, 1e-12);
+  EXPECT_NEAR(s.obstacles[2].motion->At(1.0).w_WO_W.z(), 1.5, 1e-12);
+  EXPECT_NEAR((s.obstacles[3].motion->At(1.3).p_WO - Eigen::Vector3d(35, 0, 4)).norm(), 2.0, 1e-12);
+  EXPECT_FALSE(s.obstacles[6].motion->At(1.0).present);
+  EXPECT_TRUE(s.obstacles[6].motion->At(2.5).present);
+  EXPECT_FALSE(s.obstacles[7].motion->At(1.5).present);
+  EXPECT_NEAR(s.obstacles[7].motion->At(0.5).p_WO.y(), 1.0, 1e-12);
+  EXPECT_EQ(WorldObjects(s).size(), 8u);
+}
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseScenario(yaml, "s.yaml", ".");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+TEST(Scenario, ErrorsNameTheField) {
+  const std::string ex = kExample;
+  EXPECT_THAT(ErrorOf(Replace(ex, "radius: 0.5}", "radius: -0.5}")),
+              HasSubstr("s.yaml:10: field 'obstacles[0].shape.radius': expected a positive number "
+                        "(m), found -0.5"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "radius: 0.5}", "radius: .nan}")),
+              HasSubstr("field 'obstacles[0].shape.radius': expected a finite number"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "type: sphere, radius: 0.3", "type: ball, radius: 0.3")),
+              HasSubstr("field 'obstacles[1].shape.type': expected sphere, box, capsule, cylinder "
+                        "or mesh, found 'ball'"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "velocity: [0, 4, 0]", "speed: [0, 4, 0]")),
+              HasSubstr("field 'obstacles[1].motion.velocity': required field is missing"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "time_limit_s: 30", "time_limit_s: 30\ncolour: red")),
+              HasSubstr("unknown field 'colour'"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "id: d1", "id: s1")),
+              HasSubstr("field 'obstacles[1].id': expected a unique id, found 's1' again"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "max: [25, 8, 6]", "max: [25, 8, 2]")),
+              HasSubstr("field 'obstacles[1].motion.reflect_in': expected a box containing the "
+                        "obstacle's start position"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "[2, absent]", "[2, gone]")),
+              HasSubstr("field 'obstacles[7].motion.rows[2]': expected [t, x, y, z], [t, x, y, z, "
+                        "qw, qx, qy, qz] or [t, absent], found a list of 2"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "[1, 55, 2, 2]", "[0, 55, 2, 2]")),
+              HasSubstr("sample times must increase"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "      type: samples", "      type: samples\n      file: x.csv")),
+              HasSubstr("expected either 'rows' or 'file', found both"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "environment: none", "environment: forest")),
+              HasSubstr("the built-in environments are not available yet"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}", "start: {position: [0, 0, -1]}")),
+              HasSubstr("field 'start': expected a start position inside the bounds"));
+  EXPECT_THAT(
+      ErrorOf(Replace(ex, "orientation_wxyz: [1, 0, 0, 0]", "orientation_wxyz: [1, 1, 0, 0]")),
+      HasSubstr("field 'obstacles[0].pose.orientation_wxyz': expected a unit quaternion"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "motion: {type: static}", "motion: {type: teleport}")),
+              HasSubstr("expected static, constant_velocity, periodic, ballistic or samples"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "format: dodgebench-scenario/1", "format: dodgedrone")),
+              HasSubstr("field 'format': expected 'dodgebench-scenario/1'"));
+}
+
+TEST(Scenario, FilesResolveAgainstTheScenarioFolder) {
+  testing::TempDir dir;
+  // A two-node environment mesh and a sampled trajectory in CSV next to the scenario.
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  mesh->triangles = {{0, 1, 2}};
+  auto mesh2 = std::make_shared<TriangleMesh>(*mesh);
+  for (auto& v : mesh2->vertices) v.x() += 5;
+  WriteGlb(dir.File("env.glb"), {{"floor", mesh}, {"shelf", mesh2}});
+  dir.Write("traj.csv", "t,px,py,pz,present\n0,1,2,3,1\n1,2,2,3,1\n2,3,2,3,0\n");
+  const std::string file = dir.Write("s.yaml", std::string(R"(format: dodgebench-scenario/1
+name: files
+environment: env.glb
+bounds: {min: [-5, -10, 0], max: [65, 10, 10]}
+start: {position: [0, 0, 1]}
+goal: {x: 60}
+time_limit_s: 30
+obstacles:
+  - id: csv
+    shape: {type: sphere, radius: 0.5}
+    motion: {type: samples, file: traj.csv, ends: loop}
+)"));
+  const Scenario s = LoadScenario(file);
+  ASSERT_TRUE(s.environment.has_value());
+  const auto objects = WorldObjects(s);
+  ASSERT_EQ(objects.size(), 3u);
+  EXPECT_EQ(objects[0].id, "env/floor");
+  EXPECT_EQ(objects[1].id, "env/shelf");
+  EXPECT_EQ(objects[2].id, "csv");
+  EXPECT_NEAR(objects[2].motion->At(0.5).p_WO.x(), 1.5, 1e-12);
+  EXPECT_FALSE(objects[2].motion->At(1.5).present);
+  EXPECT_THAT(ErrorOf("format: dodgebench-scenario/1\nname: x\n"),
+              HasSubstr("field 'bounds': required field is missing"));
+}
+
+}  // namespace
+}  // namespace dodge
