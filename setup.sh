@@ -65,11 +65,11 @@ case "$action" in
   demo)
     mkdir -p "$build_dir/demo"
     echo
-    echo "\$ dodgebench simulate --vehicle dodgedrone --initial assets/examples/hover_start.yaml \\"
-    echo "    --commands assets/examples/pitch_forward.csv --out $build_dir/demo/pitch_forward.csv"
-    "$build_dir/bin/dodgebench" simulate --vehicle dodgedrone \
-      --initial assets/examples/hover_start.yaml --commands assets/examples/pitch_forward.csv \
-      --out "$build_dir/demo/pitch_forward.csv"
+    args=(simulate --vehicle dodgedrone --scenario assets/examples/gate_and_ball.yaml
+          --initial assets/examples/hover_start.yaml --commands assets/examples/pitch_forward.csv
+          --out "$build_dir/demo/pitch_forward.csv" --summary "$build_dir/demo/summary.json")
+    echo "\$ dodgebench ${args[*]}"
+    "$build_dir/bin/dodgebench" "${args[@]}"
     ;;
   test)
     ctest --preset "$preset"

@@ -2,10 +2,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "commands.h"
+#include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/scenario.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/simulation.h"
@@ -22,7 +26,115 @@ struct SimulateArgs {
   double dt = 0.02;
   int delay_steps = 0;
   double max_substep = 0.0025;
+  std::string scenario;
+  std::string collision = "swept";
+  std::string summary;
+  bool continue_after_contact = false;
 };
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+      out += buffer;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string JsonVector(const Eigen::Vector3d& v) {
+  return "[" + FormatDouble(v.x()) + ", " + FormatDouble(v.y()) + ", " + FormatDouble(v.z()) + "]";
+}
+
+struct FlightResult {
+  std::vector<QuadState<double>> states;
+  std::optional<Contact> contact;
+  std::optional<ObjectDistance> min_clearance;  // over every sub-step keyframe
+  double min_clearance_time = 0.0;
+};
+
+// Flies the commands through the scenario's world, checking contact on every control step.
+FlightResult FlyThroughWorld(const VehicleParams& vehicle, const QuadState<double>& initial,
+                             const std::vector<Command<double>>& commands,
+                             const SimulationOptions& options, const CollisionWorld& world,
+                             CollisionMode mode, bool stop_at_contact) {
+  FlightResult result;
+  result.states.push_back(initial);
+  Command<double> zero;
+  if (!commands.empty()) zero.kind = commands.front().kind;
+  CommandDelay delay(options.delay_steps, zero);
+  QuadState<double> state = initial;
+  std::vector<DroneKeyframe> keyframes;
+  for (size_t k = 0; k < commands.size(); ++k) {
+    const double t0 = static_cast<double>(k) * options.dt;
+    StepWithKeyframes(vehicle, delay.Push(commands[k]), t0, options, &state, &keyframes);
+    result.states.push_back(state);
+    std::optional<Contact> contact;
+    if (!result.contact) contact = world.FirstContact(keyframes, mode);
+    // Clearance at every sub-step keyframe, up to the contact if the flight stops there.
+    const bool stop_now = contact && stop_at_contact;
+    for (size_t i = (k == 0 ? 0 : 1); i < keyframes.size(); ++i) {
+      if (stop_now && keyframes[i].t > contact->t) break;
+      const auto nearest = world.Nearest(keyframes[i].p_WB, keyframes[i].q_WB, keyframes[i].t, 1);
+      if (!nearest.empty() &&
+          (!result.min_clearance || nearest[0].distance < result.min_clearance->distance)) {
+        result.min_clearance = nearest[0];
+        result.min_clearance_time = keyframes[i].t;
+      }
+    }
+    if (contact) {
+      if (!result.min_clearance || contact->distance < result.min_clearance->distance) {
+        result.min_clearance = ObjectDistance{};
+        result.min_clearance->object = contact->object;
+        result.min_clearance->distance = contact->distance;
+        result.min_clearance_time = contact->t;
+      }
+      result.contact = contact;
+      if (stop_at_contact) break;
+    }
+  }
+  return result;
+}
+
+void WriteSummary(const std::string& file, const Scenario& scenario, const VehicleParams& vehicle,
+                  const CollisionWorld& world, CollisionMode mode, const FlightResult& r) {
+  AtomicFileWriter writer(file);
+  std::ofstream& out = writer.stream();
+  const auto id = [&](size_t i) { return JsonString(world.object(i).id); };
+  out << "{\n";
+  out << "  \"scenario\": " << JsonString(scenario.name) << ",\n";
+  out << "  \"vehicle\": " << JsonString(vehicle.name()) << ",\n";
+  out << "  \"collision_mode\": " << JsonString(ToString(mode)) << ",\n";
+  out << "  \"contact_tolerance_m\": " << FormatDouble(world.options().contact_tolerance) << ",\n";
+  out << "  \"steps_simulated\": " << r.states.size() - 1 << ",\n";
+  out << "  \"collided\": " << (r.contact ? "true" : "false") << ",\n";
+  if (r.contact) {
+    out << "  \"first_contact_time_s\": " << FormatDouble(r.contact->t) << ",\n";
+    out << "  \"first_contact_obstacle\": " << id(r.contact->object) << ",\n";
+    out << "  \"first_contact_point_m\": " << JsonVector(r.contact->point_W) << ",\n";
+    out << "  \"first_contact_normal\": " << JsonVector(r.contact->normal_W) << ",\n";
+  } else {
+    out << "  \"first_contact_time_s\": null,\n  \"first_contact_obstacle\": null,\n";
+    out << "  \"first_contact_point_m\": null,\n  \"first_contact_normal\": null,\n";
+  }
+  if (r.min_clearance) {
+    out << "  \"min_clearance_m\": " << FormatDouble(r.min_clearance->distance) << ",\n";
+    out << "  \"min_clearance_time_s\": " << FormatDouble(r.min_clearance_time) << ",\n";
+    out << "  \"min_clearance_obstacle\": " << id(r.min_clearance->object) << "\n";
+  } else {
+    out << "  \"min_clearance_m\": null,\n  \"min_clearance_time_s\": null,\n";
+    out << "  \"min_clearance_obstacle\": null\n";
+  }
+  out << "}\n";
+  writer.Commit();
+}
 
 void RunSimulate(const SimulateArgs& args) {
   if (!(std::isfinite(args.dt) && args.dt > 0.0)) {
@@ -46,8 +158,22 @@ void RunSimulate(const SimulateArgs& args) {
   options.dt = args.dt;
   options.delay_steps = args.delay_steps;
   options.dynamics.max_substep = args.max_substep;
-  const std::vector<QuadState<double>> states =
-      SimulateOpenLoop(vehicle, initial, commands, options);
+  if (args.scenario.empty() && (!args.summary.empty() || args.collision != "swept")) {
+    throw InputError("--summary and --collision need --scenario");
+  }
+  const CollisionMode mode = ParseCollisionMode(args.collision);
+  std::optional<Scenario> scenario;
+  std::unique_ptr<CollisionWorld> world;
+  FlightResult flight;
+  if (!args.scenario.empty()) {
+    scenario = LoadScenario(args.scenario);
+    world = std::make_unique<CollisionWorld>(WorldObjects(*scenario), vehicle);
+    flight = FlyThroughWorld(vehicle, initial, commands, options, *world, mode,
+                             !args.continue_after_contact);
+  } else {
+    flight.states = SimulateOpenLoop(vehicle, initial, commands, options);
+  }
+  const std::vector<QuadState<double>>& states = flight.states;
   for (size_t k = 0; k < states.size(); ++k) {
     const QuadState<double>& s = states[k];
     if (!(s.p_WB.allFinite() && s.v_WB.allFinite() && s.w_WB_B.allFinite() &&
@@ -57,6 +183,7 @@ void RunSimulate(const SimulateArgs& args) {
     }
   }
   WriteTrajectory(args.out, states, args.dt, vehicle);
+  if (!args.summary.empty()) WriteSummary(args.summary, *scenario, vehicle, *world, mode, flight);
 
   double max_speed = 0.0;
   double min_z = states.front().p_WB.z(), max_z = min_z;
@@ -75,9 +202,10 @@ void RunSimulate(const SimulateArgs& args) {
       std::atan2(2 * (q.w() * q.z() + q.x() * q.y()), 1 - 2 * (q.y() * q.y() + q.z() * q.z()));
   const double deg = 180.0 / M_PI;
   std::printf("vehicle   %s (%s)\n", vehicle.name().c_str(), vehicle.source().c_str());
+  const size_t steps = states.size() - 1;
   std::printf("simulated %zu steps of %.4g s = %.4g s (action delay %d steps, sub-step %.4g s)\n",
-              commands.size(), args.dt, static_cast<double>(commands.size()) * args.dt,
-              args.delay_steps, args.max_substep);
+              steps, args.dt, static_cast<double>(steps) * args.dt, args.delay_steps,
+              args.max_substep);
   std::printf("start     position (%.3f, %.3f, %.3f) m\n", initial.p_WB.x(), initial.p_WB.y(),
               initial.p_WB.z());
   std::printf("end       position (%.3f, %.3f, %.3f) m, velocity (%.3f, %.3f, %.3f) m/s\n",
@@ -88,7 +216,25 @@ void RunSimulate(const SimulateArgs& args) {
       "rad/s\n",
       yaw * deg, pitch * deg, roll * deg, last.w_WB_B.x(), last.w_WB_B.y(), last.w_WB_B.z());
   std::printf("extremes  max speed %.3f m/s, height %.3f .. %.3f m\n", max_speed, min_z, max_z);
-  std::printf("wrote     %s (%zu rows)\n", args.out.c_str(), states.size());
+  if (scenario) {
+    std::printf("world     %s: %zu objects, collision mode %s\n", scenario->name.c_str(),
+                world->num_objects(), ToString(mode));
+    if (flight.contact) {
+      const Contact& c = *flight.contact;
+      std::printf("contact   with '%s' at t = %.4f s, point (%.3f, %.3f, %.3f) m%s\n",
+                  world->object(c.object).id.c_str(), c.t, c.point_W.x(), c.point_W.y(),
+                  c.point_W.z(), args.continue_after_contact ? "" : " (stopped there)");
+    } else {
+      std::printf("contact   none\n");
+    }
+    if (flight.min_clearance) {
+      std::printf("clearance min %.4f m to '%s' at t = %.4f s\n", flight.min_clearance->distance,
+                  world->object(flight.min_clearance->object).id.c_str(),
+                  flight.min_clearance_time);
+    }
+  }
+  std::printf("wrote     %s (%zu rows)%s%s\n", args.out.c_str(), states.size(),
+              args.summary.empty() ? "" : " and ", args.summary.c_str());
 }
 
 }  // namespace
@@ -115,6 +261,14 @@ void AddSimulate(CLI::App* app) {
       ->capture_default_str();
   sub->add_option("--substep", args->max_substep, "Longest integration sub-step in seconds")
       ->capture_default_str();
+  sub->add_option("--scenario", args->scenario,
+                  "Scenario YAML: fly through its world and check contact on every step");
+  sub->add_option("--collision", args->collision, "Collision mode: swept, body or point")
+      ->capture_default_str();
+  sub->add_option("--summary", args->summary,
+                  "JSON file for the flight's verdict (contact, clearance); needs --scenario");
+  sub->add_flag("--continue-after-contact", args->continue_after_contact,
+                "Fly every command even after the first contact (default: stop there)");
   sub->callback([args] { RunSimulate(*args); });
 }
 

@@ -17,6 +17,17 @@ Command<double> CommandDelay::Push(const Command<double>& next) {
   return out;
 }
 
+void StepWithKeyframes(const VehicleParams& vehicle, const Command<double>& command, double t0,
+                       const SimulationOptions& options, QuadState<double>* state,
+                       std::vector<DroneKeyframe>* keyframes) {
+  keyframes->clear();
+  keyframes->push_back({t0, state->p_WB, state->q_WB, state->v_WB});
+  Step(vehicle.dynamics(), command, options.dt, options.dynamics, state,
+       [&](double elapsed, const QuadState<double>& s) {
+         keyframes->push_back({t0 + elapsed, s.p_WB, s.q_WB.normalized(), s.v_WB});
+       });
+}
+
 std::vector<QuadState<double>> SimulateOpenLoop(const VehicleParams& vehicle,
                                                 const QuadState<double>& initial,
                                                 const std::vector<Command<double>>& commands,

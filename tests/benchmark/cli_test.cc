@@ -89,6 +89,56 @@ TEST(Cli, SimulateBadInputNamesFileAndLineAndWritesNothing) {
   EXPECT_THAT(no_out_dir.output, HasSubstr("cannot write"));
 }
 
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(Cli, SimulateThroughAScenarioWritesTheVerdict) {
+  testing::TempDir dir;
+  const std::string base = "simulate --scenario " + kExamples + "/gate_and_ball.yaml --initial " +
+                           kExamples + "/hover_start.yaml --commands " + kExamples +
+                           "/pitch_forward.csv --out " + dir.File("t.csv");
+  const Result swept = Dodgebench(base + " --summary " + dir.File("swept.json"));
+  ASSERT_EQ(swept.exit_code, 0) << swept.output;
+  EXPECT_THAT(swept.output, HasSubstr("contact   with 'ball' at t = 2.47"));
+  const std::string json = ReadFile(dir.File("swept.json"));
+  EXPECT_THAT(json, HasSubstr("\"collision_mode\": \"swept\""));
+  EXPECT_THAT(json, HasSubstr("\"collided\": true"));
+  EXPECT_THAT(json, HasSubstr("\"first_contact_obstacle\": \"ball\""));
+  EXPECT_THAT(json, HasSubstr("\"first_contact_time_s\": 2.47"));
+  EXPECT_THAT(json, HasSubstr("\"min_clearance_m\": "));
+  // The flight stops at the contact: 124 steps of the 150.
+  EXPECT_EQ(ReadNumericCsv(dir.File("t.csv"), TrajectoryHeader()).rows.size(), 125u);
+
+  // DodgeDrone's point check sees the ball only at a control step, later.
+  const Result point = Dodgebench(base + " --collision point --summary " + dir.File("point.json"));
+  ASSERT_EQ(point.exit_code, 0) << point.output;
+  EXPECT_THAT(ReadFile(dir.File("point.json")), HasSubstr("\"first_contact_time_s\": 2.5"));
+
+  const Result on = Dodgebench(base + " --continue-after-contact");
+  ASSERT_EQ(on.exit_code, 0) << on.output;
+  EXPECT_THAT(on.output, HasSubstr("simulated 150 steps"));
+}
+
+TEST(Cli, SimulateScenarioErrors) {
+  testing::TempDir dir;
+  const std::string cmds = dir.Write("c.csv", "thrust,wx,wy,wz\n9.8,0,0,0\n");
+  const std::string bad = dir.Write("bad.yaml", "format: dodgebench-scenario/1\nname: x\n");
+  const Result r = Dodgebench("simulate --commands " + cmds + " --out " + dir.File("t.csv") +
+                              " --scenario " + bad);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr(bad + ":1: field 'bounds': required field is missing"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("t.csv")));
+  const Result no_scenario = Dodgebench("simulate --commands " + cmds + " --out " +
+                                        dir.File("t.csv") + " --summary x.json");
+  EXPECT_THAT(no_scenario.output, HasSubstr("--summary and --collision need --scenario"));
+  const Result mode =
+      Dodgebench("simulate --commands " + cmds + " --out " + dir.File("t.csv") + " --scenario " +
+                 kExamples + "/gate_and_ball.yaml --collision exact");
+  EXPECT_THAT(mode.output, HasSubstr("collision mode: expected 'point', 'body' or 'swept'"));
+}
+
 TEST(Cli, SimulateRequiresItsArguments) {
   const Result r = Dodgebench("simulate --out x.csv");
   EXPECT_NE(r.exit_code, 0);

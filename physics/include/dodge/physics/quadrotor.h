@@ -213,21 +213,35 @@ struct SubStepPlan {
 SubStepPlan PlanSubSteps(double dt, const DynamicsOptions& options);
 
 // One control step: hold `cmd` for dt, integrate in sub-steps, then normalise the quaternion.
-template <typename T>
+// `on_substep(elapsed, state)` is called after every sub-step (elapsed time within the step);
+// the collision checker uses it to follow the drone's path between control steps.
+template <typename T, typename OnSubStep>
 void Step(const DynamicsParams<T>& p, const Command<T>& cmd, double dt,
-          const DynamicsOptions& options, QuadState<T>* s) {
+          const DynamicsOptions& options, QuadState<T>* s, OnSubStep&& on_substep) {
   using std::exp;
   const SubStepPlan plan = PlanSubSteps(dt, options);
   if (plan.full_substeps > 0) {
     const T h = T(options.max_substep);
     const T alpha = exp(-h / p.motor_time_constant);
-    for (int i = 0; i < plan.full_substeps; ++i) model::SubStep(p, cmd, h, alpha, s);
+    for (int i = 0; i < plan.full_substeps; ++i) {
+      model::SubStep(p, cmd, h, alpha, s);
+      on_substep(
+          plan.remainder > 0.0 || i + 1 < plan.full_substeps ? (i + 1) * options.max_substep : dt,
+          *s);
+    }
   }
   if (plan.remainder > 0.0) {
     const T h = T(plan.remainder);
     model::SubStep(p, cmd, h, T(exp(-h / p.motor_time_constant)), s);
+    on_substep(dt, *s);
   }
   s->q_WB.normalize();
+}
+
+template <typename T>
+void Step(const DynamicsParams<T>& p, const Command<T>& cmd, double dt,
+          const DynamicsOptions& options, QuadState<T>* s) {
+  Step(p, cmd, dt, options, s, [](double, const QuadState<T>&) {});
 }
 
 // Rotor thrusts (N) that the state's motor speeds produce.

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "dodge/physics/collision_world.h"
 #include "dodge/physics/quadrotor.h"
 #include "dodge/physics/vehicle.h"
 
@@ -27,6 +28,13 @@ class CommandDelay {
   std::vector<Command<double>> buffer_;  // ring of `steps` pending commands
   size_t head_ = 0;
 };
+
+// One control step starting at time t0 that also records the drone's path for the collision
+// checker: `keyframes` is cleared and filled with the start state and the state after each
+// sub-step (times t0 .. t0 + dt).
+void StepWithKeyframes(const VehicleParams& vehicle, const Command<double>& command, double t0,
+                       const SimulationOptions& options, QuadState<double>* state,
+                       std::vector<DroneKeyframe>* keyframes);
 
 // The delay line starts with zero commands of the same kind as commands[0].
 // Returns commands.size() + 1 states: the initial one, then the state after each step.
