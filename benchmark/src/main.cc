@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "dodgebench " DODGE_VERSION " (" DODGE_GIT_COMMIT ")");
   dodge::cli::AddSimulate(&app);
+  dodge::cli::AddCompareModes(&app);
   dodge::cli::AddVersion(&app);
   try {
     app.parse(argc, argv);

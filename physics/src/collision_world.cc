@@ -150,6 +150,8 @@ struct CollisionWorld::Impl {
   double drone_radius = 0.0;
   CollisionOptions options;
 
+  std::vector<Eigen::Vector3d> static_sphere_centre;  // world bounding spheres of static objects
+  std::vector<double> static_sphere_radius;           // -1 for moving objects
   btDbvt static_tree;
   std::vector<size_t> static_index_storage;  // stable addresses for the tree's leaf data
   std::vector<size_t> dynamic_objects;
@@ -162,8 +164,6 @@ struct CollisionWorld::Impl {
                           const Isometry& X_WA, size_t j, const Isometry& X_WO) const {
     PairResult r;
     if (fcl_mesh[j] != nullptr) {
-      fcl::CollisionObjectd oa(a_fcl, ToFcl(X_WA));
-      fcl::CollisionObjectd ob(fcl_mesh[j], ToFcl(X_WO));
       fcl::DistanceRequestd request;
       request.enable_nearest_points = true;
       request.enable_signed_distance = false;  // FCL's mesh distance is unsigned
@@ -172,7 +172,8 @@ struct CollisionWorld::Impl {
       request.rel_err = 0.0;              // no BVH pruning slack: exact nearest triangle
       request.abs_err = 0.0;
       fcl::DistanceResultd result;
-      fcl::distance(&oa, &ob, request, result);
+      // The geometry overload: a CollisionObject would recompute the mesh's AABB every call.
+      fcl::distance(a_fcl.get(), ToFcl(X_WA), fcl_mesh[j].get(), ToFcl(X_WO), request, result);
       r.distance = std::max(0.0, result.min_distance);
       r.on_drone = result.nearest_points[0];
       r.on_object = result.nearest_points[1];
@@ -228,6 +229,8 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
   w.convex.resize(n);
   w.fcl_mesh.resize(n);
   w.static_index_storage.resize(n);
+  w.static_sphere_centre.assign(n, Eigen::Vector3d::Zero());
+  w.static_sphere_radius.assign(n, -1.0);
   for (size_t j = 0; j < n; ++j) {
     const WorldObject& o = w.objects[j];
     DODGE_CHECK(o.motion != nullptr, "every world object needs a motion");
@@ -240,6 +243,8 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
       const ObstacleState s = o.motion->At(0.0);
       const Eigen::Vector3d c = s.p_WO + s.q_WO * o.shape.bounding_centre();
       const Eigen::Vector3d r = Eigen::Vector3d::Constant(o.shape.bounding_radius());
+      w.static_sphere_centre[j] = c;
+      w.static_sphere_radius[j] = o.shape.bounding_radius();
       // A tighter box for meshes and boxes would cut candidates; spheres bound all shapes.
       w.static_index_storage[j] = j;
       w.static_tree.insert(btDbvtVolume::FromMM(ToBt(c - r), ToBt(c + r)),
@@ -306,32 +311,50 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
                                                     size_t k) const {
   const Impl& w = *impl_;
   // Best-first over bounding-sphere lower bounds: exact distances only while a closer object
-  // than the current k-th is still possible.
+  // than the current k-th is still possible. Static objects' spheres are precomputed.
   struct Candidate {
     double lower_bound;
     size_t object;
-    ObstacleState state;
   };
   std::vector<Candidate> candidates;
   candidates.reserve(w.objects.size());
   for (size_t j = 0; j < w.objects.size(); ++j) {
+    if (w.static_sphere_radius[j] >= 0.0) {
+      candidates.push_back(
+          {(w.static_sphere_centre[j] - p_WB).norm() - w.drone_radius - w.static_sphere_radius[j],
+           j});
+      continue;
+    }
     const ObstacleState o = w.objects[j].motion->At(t);
-    if (o.present) candidates.push_back({w.BoundingGap(p_WB, j, o), j, o});
+    if (o.present) candidates.push_back({w.BoundingGap(p_WB, j, o), j});
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+  const auto by_bound = [](const Candidate& a, const Candidate& b) {
     return a.lower_bound < b.lower_bound || (a.lower_bound == b.lower_bound && a.object < b.object);
-  });
+  };
+  // Usually a few times k candidates settle the answer: order only those, and the rest if
+  // they do not.
+  const size_t head = std::min(candidates.size(), 4 * k + 8);
+  std::nth_element(candidates.begin(), candidates.begin() + static_cast<long>(head),
+                   candidates.end(), by_bound);
+  std::sort(candidates.begin(), candidates.begin() + static_cast<long>(head), by_bound);
+  bool rest_sorted = head == candidates.size();
   const Isometry X_WB = Pose(p_WB, q_WB);
   std::vector<ObjectDistance> best;
-  for (const Candidate& c : candidates) {
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    if (i == head && !rest_sorted) {
+      std::sort(candidates.begin() + static_cast<long>(head), candidates.end(), by_bound);
+      rest_sorted = true;
+    }
+    const Candidate& c = candidates[i];
     if (best.size() >= k && c.lower_bound > best.back().distance) break;
-    const PairResult r = w.BodyDistance(X_WB, c.object, Pose(c.state.p_WO, c.state.q_WO));
+    const ObstacleState state = w.objects[c.object].motion->At(t);
+    const PairResult r = w.BodyDistance(X_WB, c.object, Pose(state.p_WO, state.q_WO));
     ObjectDistance d;
     d.object = c.object;
     d.distance = r.distance;
     d.point_on_drone_W = r.on_drone;
     d.point_on_object_W = r.on_object;
-    d.v_object_W = c.state.v_WO;
+    d.v_object_W = state.v_WO;
     const auto pos = std::upper_bound(
         best.begin(), best.end(), d, [](const ObjectDistance& a, const ObjectDistance& b) {
           return a.distance < b.distance || (a.distance == b.distance && a.object < b.object);

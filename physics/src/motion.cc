@@ -329,7 +329,10 @@ class SampledMotion final : public Motion {
 
 std::vector<double> Motion::Jumps(double, double) const { return {}; }
 
-Eigen::Quaterniond Spin::At(double t) const { return (Exp(w_W * t) * q0).normalized(); }
+Eigen::Quaterniond Spin::At(double t) const {
+  if (w_W.isZero(0.0)) return q0.normalized();
+  return (Exp(w_W * t) * q0).normalized();
+}
 
 MotionPtr MakeStaticMotion(const Eigen::Vector3d& p_WO, const Eigen::Quaterniond& q_WO) {
   return std::make_shared<StaticMotion>(p_WO, q_WO);

@@ -139,6 +139,28 @@ TEST(Cli, SimulateScenarioErrors) {
   EXPECT_THAT(mode.output, HasSubstr("collision mode: expected 'point', 'body' or 'swept'"));
 }
 
+TEST(Cli, CompareModesPrintsTheTableAndSweptMissesNothing) {
+  const Result r = Dodgebench("compare-modes --passes 40 --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string line;
+  int rows = 0;
+  while (std::getline(lines, line)) {
+    if (line.rfind("| ", 0) != 0 || line.find("speed") != std::string::npos) continue;
+    std::vector<std::string> cells;
+    std::stringstream cell_stream(line);
+    std::string cell;
+    while (std::getline(cell_stream, cell, '|')) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 8u) << line;  // leading empty cell
+    ++rows;
+    if (std::stoi(cells[3]) > 0) {
+      EXPECT_EQ(cells[6], " 100.0 % ") << line;
+    }
+    EXPECT_EQ(cells[7], " 0 ") << line;
+  }
+  EXPECT_EQ(rows, 16);
+}
+
 TEST(Cli, SimulateRequiresItsArguments) {
   const Result r = Dodgebench("simulate --out x.csv");
   EXPECT_NE(r.exit_code, 0);
