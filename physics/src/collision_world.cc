@@ -1,10 +1,14 @@
 #include "dodge/physics/collision_world.h"
 
 #include <BulletCollision/BroadphaseCollision/btDbvt.h>
+#include <BulletCollision/CollisionDispatch/btCollisionObject.h>
+#include <BulletCollision/CollisionDispatch/btCollisionWorld.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletCollision/CollisionShapes/btBvhTriangleMeshShape.h>
 #include <BulletCollision/CollisionShapes/btCapsuleShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btSphereShape.h>
+#include <BulletCollision/CollisionShapes/btTriangleIndexVertexArray.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
@@ -140,10 +144,61 @@ CollisionMode ParseCollisionMode(const std::string& text) {
   throw InputError("collision mode: expected 'point', 'body' or 'swept', found '" + text + "'");
 }
 
+// Full-size Bullet shapes for ray casts (the distance queries use cores and zero margins).
+struct RayGeometry {
+  std::unique_ptr<btTriangleIndexVertexArray> triangles;
+  std::unique_ptr<btCollisionShape> shape;
+  std::unique_ptr<btCollisionObject> object;  // only carries the shape into Bullet's callback
+};
+
+RayGeometry MakeRayGeometry(const Shape& s) {
+  RayGeometry g;
+  switch (s.type()) {
+    case Shape::Type::kSphere:
+      g.shape = std::make_unique<btSphereShape>(s.radius());
+      break;
+    case Shape::Type::kCapsule:
+      g.shape = std::make_unique<btCapsuleShapeZ>(s.radius(), s.length());
+      break;
+    case Shape::Type::kBox:
+      g.shape = std::make_unique<btBoxShape>(ToBt(0.5 * s.size()));
+      g.shape->setMargin(0.0);
+      break;
+    case Shape::Type::kCylinder:
+      g.shape =
+          std::make_unique<btCylinderShapeZ>(btVector3(s.radius(), s.radius(), 0.5 * s.length()));
+      g.shape->setMargin(0.0);
+      break;
+    case Shape::Type::kMesh: {
+      // Bullet reads the mesh in place: Eigen::Vector3d is three packed btScalar (double).
+      const TriangleMesh& m = *s.mesh();
+      btIndexedMesh part;
+      part.m_numTriangles = static_cast<int>(m.triangles.size());
+      part.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(m.triangles.data());
+      part.m_triangleIndexStride = static_cast<int>(sizeof(m.triangles[0]));
+      part.m_numVertices = static_cast<int>(m.vertices.size());
+      part.m_vertexBase = reinterpret_cast<const unsigned char*>(m.vertices.data());
+      part.m_vertexStride = static_cast<int>(sizeof(m.vertices[0]));
+      part.m_indexType = PHY_INTEGER;
+      part.m_vertexType = PHY_DOUBLE;
+      g.triangles = std::make_unique<btTriangleIndexVertexArray>();
+      g.triangles->addIndexedMesh(part, PHY_INTEGER);
+      g.shape = std::make_unique<btBvhTriangleMeshShape>(g.triangles.get(), true);
+      break;
+    }
+  }
+  g.object = std::make_unique<btCollisionObject>();
+  g.object->setCollisionShape(g.shape.get());
+  return g;
+}
+
+static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(btScalar), "mesh vertices are read in place");
+
 struct CollisionWorld::Impl {
   std::vector<WorldObject> objects;
   std::vector<ConvexGeometry> convex;                              // per object (non-mesh)
   std::vector<std::shared_ptr<fcl::CollisionGeometryd>> fcl_mesh;  // per object (mesh)
+  std::vector<RayGeometry> rays;                                   // per object
   std::vector<BodyPart> parts;
   ConvexGeometry drone_centre;  // a point, for `point` mode
   std::shared_ptr<fcl::CollisionGeometryd> fcl_point;
@@ -229,11 +284,13 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
   w.convex.resize(n);
   w.fcl_mesh.resize(n);
   w.static_index_storage.resize(n);
+  w.rays.resize(n);
   w.static_sphere_centre.assign(n, Eigen::Vector3d::Zero());
   w.static_sphere_radius.assign(n, -1.0);
   for (size_t j = 0; j < n; ++j) {
     const WorldObject& o = w.objects[j];
     DODGE_CHECK(o.motion != nullptr, "every world object needs a motion");
+    w.rays[j] = MakeRayGeometry(o.shape);
     if (o.shape.type() == Shape::Type::kMesh) {
       w.fcl_mesh[j] = MakeFclMesh(*o.shape.mesh());
     } else {
@@ -361,6 +418,58 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
         });
     best.insert(pos, d);
     if (best.size() > k) best.pop_back();
+  }
+  return best;
+}
+
+std::optional<RayHit> CollisionWorld::CastRay(const Eigen::Vector3d& from_W,
+                                              const Eigen::Vector3d& to_W, double t) const {
+  const Impl& w = *impl_;
+  std::vector<size_t> candidates;
+  Leaves collect(&candidates);
+  btDbvt::rayTest(w.static_tree.m_root, ToBt(from_W), ToBt(to_W), collect);
+  const Eigen::Vector3d d = to_W - from_W;
+  const double length = d.norm();
+  if (!(length > 0.0)) return std::nullopt;
+  for (const size_t j : w.dynamic_objects) candidates.push_back(j);
+  std::sort(candidates.begin(), candidates.end());
+  btTransform from, to;
+  from.setIdentity();
+  to.setIdentity();
+  from.setOrigin(ToBt(from_W));
+  to.setOrigin(ToBt(to_W));
+  std::optional<RayHit> best;
+  for (const size_t j : candidates) {
+    const ObstacleState o = w.objects[j].motion->At(t);
+    if (!o.present) continue;
+    // Skip objects whose bounding sphere the segment misses.
+    const Shape& s = w.objects[j].shape;
+    const Eigen::Vector3d c = o.p_WO + o.q_WO * s.bounding_centre();
+    const double along = std::clamp((c - from_W).dot(d) / (length * length), 0.0, 1.0);
+    if ((from_W + along * d - c).norm() > s.bounding_radius()) continue;
+    RayHit hit;
+    hit.object = j;
+    if (s.type() == Shape::Type::kSphere) {
+      // Exact: Bullet's convex casts stop up to ~1e-5 (sub-simplex) or ~2e-4 m (GJK) short of
+      // a sphere's surface.
+      const Eigen::Vector3d u = d / length, m = from_W - o.p_WO;
+      const double b = m.dot(u), disc = b * b - (m.squaredNorm() - s.radius() * s.radius());
+      if (disc < 0.0) continue;
+      hit.distance = -b - std::sqrt(disc);
+      if (hit.distance < 0.0 || hit.distance > length) continue;
+      hit.point_W = from_W + hit.distance * u;
+      hit.normal_W = (hit.point_W - o.p_WO).normalized();
+    } else {
+      btCollisionWorld::ClosestRayResultCallback callback(ToBt(from_W), ToBt(to_W));
+      btCollisionWorld::rayTestSingle(from, to, w.rays[j].object.get(), w.rays[j].shape.get(),
+                                      ToBt(Pose(o.p_WO, o.q_WO)), callback);
+      if (!callback.hasHit()) continue;
+      hit.distance = callback.m_closestHitFraction * length;
+      hit.point_W = FromBt(callback.m_hitPointWorld);
+      hit.normal_W = FromBt(callback.m_hitNormalWorld).normalized();
+    }
+    if (best && !(hit.distance < best->distance)) continue;
+    best = hit;
   }
   return best;
 }

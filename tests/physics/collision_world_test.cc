@@ -401,6 +401,65 @@ TEST(Nearest, KNearestBySurfaceDistanceMatchTheOracle) {
   }
 }
 
+// Exact first hit of a segment with a solid sphere or box (slab method); -1 when it misses.
+double RaySphere(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Eigen::Vector3d& c,
+                 double r) {
+  const Eigen::Vector3d m = o - c;
+  const double b = m.dot(d), cc = m.squaredNorm() - r * r;
+  const double disc = b * b - cc;
+  if (disc < 0) return -1;
+  const double s = -b - std::sqrt(disc);
+  return s >= 0 ? s : -1;
+}
+double RayBox(const Eigen::Vector3d& o_W, const Eigen::Vector3d& d_W, const Eigen::Isometry3d& X,
+              const Eigen::Vector3d& half) {
+  const Eigen::Vector3d o = X.inverse() * o_W, d = X.linear().transpose() * d_W;
+  double lo = 0, hi = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 3; ++i) {
+    const double a = (-half(i) - o(i)) / d(i), b = (half(i) - o(i)) / d(i);
+    lo = std::max(lo, std::min(a, b));
+    hi = std::min(hi, std::max(a, b));
+  }
+  return lo <= hi ? lo : -1;
+}
+
+TEST(Rays, FirstHitsMatchAnalyticIntersections) {
+  std::mt19937_64 rng(71);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int hits = 0;
+  for (int i = 0; i < 300; ++i) {
+    const bool sphere = i % 2 == 0;
+    const Eigen::Vector3d c(3 * u(rng), 3 * u(rng), 3 * u(rng));
+    const Eigen::Quaterniond q = RandomRotation(rng);
+    const Eigen::Vector3d size(0.5 + u(rng) * 0.4, 1.0 + u(rng) * 0.5, 0.8 + u(rng) * 0.3);
+    const double radius = 0.7 + 0.5 * u(rng);
+    std::vector<WorldObject> objects = {
+        {"o", sphere ? Shape::Sphere(radius) : Shape::Box(size),
+         MakeConstantVelocityMotion(c - Eigen::Vector3d(1, 0, 0), {2, 0, 0}, Spin{q, {0, 0, 0}},
+                                    nullptr)}};  // at c when t = 0.5
+    const CollisionWorld world(std::move(objects), Drone());
+    const Eigen::Vector3d from(-8, u(rng), u(rng));
+    const Eigen::Vector3d dir =
+        (c + Eigen::Vector3d(0, 1.5 * u(rng), 1.5 * u(rng)) - from).normalized();
+    const double truth =
+        sphere ? RaySphere(from, dir, c, radius) : RayBox(from, dir, Pose(c, q), 0.5 * size);
+    const auto hit = world.CastRay(from, from + 20 * dir, 0.5);
+    if (truth < 0) {
+      EXPECT_FALSE(hit.has_value()) << "case " << i;
+      continue;
+    }
+    ++hits;
+    ASSERT_TRUE(hit.has_value()) << "case " << i;
+    EXPECT_NEAR(hit->distance, truth, 1e-6) << (sphere ? "sphere" : "box") << " case " << i;
+    EXPECT_LT((hit->point_W - (from + truth * dir)).norm(), 1e-6);
+    EXPECT_LT(hit->normal_W.dot(dir), 0.0);
+    // Too short a segment misses.
+    EXPECT_FALSE(world.CastRay(from, from + 0.99 * truth * dir, 0.5).has_value());
+  }
+  EXPECT_GT(hits, 40);
+  EXPECT_LT(hits, 260);
+}
+
 TEST(CollisionModes, ParseAndPrint) {
   EXPECT_EQ(ParseCollisionMode("swept"), CollisionMode::kSwept);
   EXPECT_STREQ(ToString(ParseCollisionMode("point")), "point");

@@ -127,6 +127,32 @@ TEST(MeshInWorld, ATessellatedBoxBehavesLikeTheBox) {
   EXPECT_GT(touching, 20);
 }
 
+TEST(MeshInWorld, RaysHitTheTessellatedBoxWhereTheyHitTheBox) {
+  testing::TempDir dir;
+  const Eigen::Vector3d lo(-0.4, -0.3, -0.2), hi(0.4, 0.3, 0.2);
+  const auto nodes = LoadMeshNodes(dir.Write("box.obj", ObjBox("box", lo, hi, 0)));
+  const VehicleParams drone = VehicleParams::Preset("dodgedrone");
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, -1, 2).normalized()));
+  std::vector<WorldObject> mesh = {
+      {"m", Shape::Mesh(nodes[0].mesh), MakeStaticMotion({2, 0, 1}, q)}};
+  std::vector<WorldObject> box = {{"b", Shape::Box(hi - lo), MakeStaticMotion({2, 0, 1}, q)}};
+  const CollisionWorld with_mesh(std::move(mesh), drone), with_box(std::move(box), drone);
+  std::mt19937_64 rng(62);
+  std::uniform_real_distribution<double> u(-0.3, 0.3);
+  int hits = 0;
+  for (int i = 0; i < 100; ++i) {
+    const Eigen::Vector3d from(-3, u(rng), 1 + u(rng));
+    const Eigen::Vector3d to =
+        Eigen::Vector3d(2, u(rng), 1 + u(rng)) + (Eigen::Vector3d(2, 0, 1) - from);
+    const auto a = with_mesh.CastRay(from, to, 0.0), b = with_box.CastRay(from, to, 0.0);
+    ASSERT_EQ(a.has_value(), b.has_value()) << i;
+    if (!a) continue;
+    ++hits;
+    EXPECT_NEAR(a->distance, b->distance, 1e-6) << i;
+  }
+  EXPECT_GT(hits, 50);
+}
+
 TEST(MeshInWorld, SweptContactWithAMeshMatchesTheBox) {
   testing::TempDir dir;
   const Eigen::Vector3d lo(-0.4, -0.3, -0.2), hi(0.4, 0.3, 0.2);

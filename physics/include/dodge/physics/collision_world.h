@@ -6,16 +6,18 @@
 // Immutable after construction and safe to query from many threads at once.
 //
 // Which backend answers which query (both wrapped here; nothing outside includes them):
-// | query                                  | pair                                 | backend |
-// |----------------------------------------|--------------------------------------|---------|
-// | broad phase over static objects        | AABB tree                            | Bullet btDbvt |
-// | signed distance, penetration depth     | drone part vs sphere, box, capsule, cylinder | Bullet
-// GJK + EPA (btGjkEpaSolver2), margins 0, sphere/capsule as point/segment + radius | | distance (0
-// when overlapping)          | drone part vs triangle mesh          | FCL BVH (OBBRSS) distance,
-// collide for overlap | | swept contact                          | all | ours: conservative
-// advancement over the distances above | FCL's own continuous collision and signed-distance EPA are
-// not used: on these machines the first crashes against meshes and the second aborts on an internal
-// assertion for disc-sphere penetration (measured; see README).
+//   - broad phase over static objects: Bullet's AABB tree (btDbvt);
+//   - signed distance and penetration, drone part vs sphere, box, capsule or cylinder: Bullet
+//     GJK + EPA (btGjkEpaSolver2) with zero margins, spheres and capsules as their point or
+//     segment core plus the radius;
+//   - distance, drone part vs triangle mesh: FCL's BVH (OBBRSS) distance; 0 when overlapping
+//     (FCL gives no depth for meshes);
+//   - swept contact, every pair: ours, conservative advancement over the distances above;
+//   - rays: Bullet's rayTestSingle (btDbvt for static candidates) for boxes, capsules,
+//     cylinders and meshes; spheres analytically (Bullet's convex cast stops short of them).
+// FCL's continuous collision and its signed-distance EPA are not used: the first crashes
+// against meshes, the second aborts on an internal assertion for disc-sphere penetration
+// (reproduced on these machines).
 #pragma once
 
 #include <Eigen/Core>
@@ -68,6 +70,13 @@ struct ObjectDistance {
   bool present = true;
 };
 
+struct RayHit {
+  size_t object = 0;
+  double distance = 0.0;  // m from the ray's origin
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d normal_W = Eigen::Vector3d::Zero();  // surface normal, against the ray
+};
+
 struct CollisionOptions {
   // Swept contact reports a contact once the surfaces are this close (m); conservative
   // advancement never steps past a contact, so the reported time is at most
@@ -101,6 +110,11 @@ class CollisionWorld {
   // objects only), nearest first; ties in object order.
   std::vector<ObjectDistance> Nearest(const Eigen::Vector3d& p_WB, const Eigen::Quaterniond& q_WB,
                                       double t, size_t k) const;
+
+  // The first surface a ray from `from_W` toward `to_W` hits at time t (obstacles posed at t),
+  // within the segment; for a later depth sensor.
+  std::optional<RayHit> CastRay(const Eigen::Vector3d& from_W, const Eigen::Vector3d& to_W,
+                                double t) const;
 
  private:
   struct Impl;
