@@ -207,6 +207,16 @@ struct CollisionWorld::Impl {
 
   std::vector<Eigen::Vector3d> static_sphere_centre;  // world bounding spheres of static objects
   std::vector<double> static_sphere_radius;           // -1 for moving objects
+  std::vector<Eigen::Vector3d> static_box_lo, static_box_hi;  // world AABBs of static objects
+
+  // Lower bound on the body-object surface distance for a static object: the larger of the
+  // bounding-sphere and bounding-box gaps.
+  double StaticGap(const Eigen::Vector3d& p_WB, size_t j) const {
+    const double sphere = (static_sphere_centre[j] - p_WB).norm() - static_sphere_radius[j];
+    const Eigen::Vector3d outside =
+        (static_box_lo[j] - p_WB).cwiseMax(p_WB - static_box_hi[j]).cwiseMax(0.0);
+    return std::max(sphere, outside.norm()) - drone_radius;
+  }
   btDbvt static_tree;
   std::vector<size_t> static_index_storage;  // stable addresses for the tree's leaf data
   std::vector<size_t> dynamic_objects;
@@ -268,6 +278,7 @@ struct CollisionWorld::Impl {
 
   // Lower bound on the body-object surface distance from bounding spheres.
   double BoundingGap(const Eigen::Vector3d& p_WB, size_t j, const ObstacleState& o) const {
+    if (static_sphere_radius[j] >= 0.0) return StaticGap(p_WB, j);
     const Shape& s = objects[j].shape;
     const Eigen::Vector3d c_W = o.p_WO + o.q_WO * s.bounding_centre();
     return (c_W - p_WB).norm() - drone_radius - s.bounding_radius();
@@ -286,6 +297,8 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
   w.static_index_storage.resize(n);
   w.rays.resize(n);
   w.static_sphere_centre.assign(n, Eigen::Vector3d::Zero());
+  w.static_box_lo.assign(n, Eigen::Vector3d::Zero());
+  w.static_box_hi.assign(n, Eigen::Vector3d::Zero());
   w.static_sphere_radius.assign(n, -1.0);
   for (size_t j = 0; j < n; ++j) {
     const WorldObject& o = w.objects[j];
@@ -302,10 +315,19 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
       const Eigen::Vector3d r = Eigen::Vector3d::Constant(o.shape.bounding_radius());
       w.static_sphere_centre[j] = c;
       w.static_sphere_radius[j] = o.shape.bounding_radius();
-      // A tighter box for meshes and boxes would cut candidates; spheres bound all shapes.
+      Eigen::Vector3d lo = c - r, hi = c + r;
+      if (o.shape.type() == Shape::Type::kMesh) {  // meshes: the box of the posed vertices
+        lo = hi = s.p_WO + s.q_WO * o.shape.mesh()->vertices.front();
+        for (const auto& v : o.shape.mesh()->vertices) {
+          const Eigen::Vector3d v_W = s.p_WO + s.q_WO * v;
+          lo = lo.cwiseMin(v_W);
+          hi = hi.cwiseMax(v_W);
+        }
+      }
+      w.static_box_lo[j] = lo;
+      w.static_box_hi[j] = hi;
       w.static_index_storage[j] = j;
-      w.static_tree.insert(btDbvtVolume::FromMM(ToBt(c - r), ToBt(c + r)),
-                           &w.static_index_storage[j]);
+      w.static_tree.insert(btDbvtVolume::FromMM(ToBt(lo), ToBt(hi)), &w.static_index_storage[j]);
     } else {
       w.dynamic_objects.push_back(j);
     }
