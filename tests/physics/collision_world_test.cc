@@ -90,9 +90,9 @@ struct DistanceBound {
 // Error bounds of CollisionWorld::Distance per shape pair (drone box/disc vs obstacle).
 constexpr DistanceBound kDistanceBounds[] = {
     {Shape::Type::kSphere, 1e-9},
-    {Shape::Type::kBox, 1e-6},
-    {Shape::Type::kCapsule, 1e-6},
-    {Shape::Type::kCylinder, 1e-6},
+    {Shape::Type::kBox, 1e-8},
+    {Shape::Type::kCapsule, 1e-8},
+    {Shape::Type::kCylinder, 1e-8},
 };
 
 TEST(CollisionWorld, DistancesMatchTheOracleForEveryShape) {
