@@ -113,6 +113,7 @@ void WriteSummary(const std::string& file, const Scenario& scenario, const Vehic
   out << "  \"vehicle\": " << JsonString(vehicle.name()) << ",\n";
   out << "  \"collision_mode\": " << JsonString(ToString(mode)) << ",\n";
   out << "  \"contact_tolerance_m\": " << FormatDouble(world.options().contact_tolerance) << ",\n";
+  out << "  \"collision_backends\": " << JsonString(CollisionBackendDescription()) << ",\n";
   out << "  \"steps_simulated\": " << r.states.size() - 1 << ",\n";
   out << "  \"collided\": " << (r.contact ? "true" : "false") << ",\n";
   if (r.contact) {

@@ -19,8 +19,11 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <queue>
 
 #include "dodge/physics/check.h"
 #include "dodge/physics/errors.h"
@@ -30,6 +33,12 @@ namespace dodge {
 namespace {
 
 using Isometry = Eigen::Isometry3d;
+
+// FCL mesh-distance settings, set explicitly (FCL's defaults change answers) and reported by
+// CollisionBackendDescription().
+constexpr double kFclDistanceTolerance = 1e-9;  // GJK convergence; FCL's 1e-6 shows in results
+constexpr double kFclRelativeError = 0.0;       // no BVH pruning slack: exact nearest triangle
+constexpr double kFclAbsoluteError = 0.0;
 
 btVector3 ToBt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d FromBt(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
@@ -105,6 +114,7 @@ struct BodyPart {
   Isometry X_BP;
   ConvexGeometry convex;
   std::shared_ptr<fcl::CollisionGeometryd> fcl_shape;
+  double bounding_radius = 0.0;  // about the part's origin
 };
 
 struct PairResult {
@@ -124,6 +134,19 @@ class Leaves : public btDbvt::ICollide {
 };
 
 }  // namespace
+
+std::string CollisionBackendDescription() {
+  char fcl[160];
+  std::snprintf(fcl, sizeof(fcl),
+                "fcl BVH OBBRSS distance, GST_LIBCCD, distance_tolerance %g, rel_err %g, "
+                "abs_err %g, unsigned",
+                kFclDistanceTolerance, kFclRelativeError, kFclAbsoluteError);
+  return std::string(
+             "broad phase: bullet btDbvt over static AABBs; convex distance: bullet "
+             "btGjkEpaSolver2::SignedDistance, margins 0, spheres/capsules as core + "
+             "radius; mesh distance: ") +
+         fcl + "; swept: conservative advancement; rays: bullet rayTestSingle, spheres analytic";
+}
 
 const char* ToString(CollisionMode mode) {
   switch (mode) {
@@ -233,9 +256,9 @@ struct CollisionWorld::Impl {
       request.enable_nearest_points = true;
       request.enable_signed_distance = false;  // FCL's mesh distance is unsigned
       request.gjk_solver_type = fcl::GST_LIBCCD;
-      request.distance_tolerance = 1e-9;  // GJK convergence (FCL's default 1e-6 shows in results)
-      request.rel_err = 0.0;              // no BVH pruning slack: exact nearest triangle
-      request.abs_err = 0.0;
+      request.distance_tolerance = kFclDistanceTolerance;
+      request.rel_err = kFclRelativeError;
+      request.abs_err = kFclAbsoluteError;
       fcl::DistanceResultd result;
       // The geometry overload: a CollisionObject would recompute the mesh's AABB every call.
       fcl::distance(a_fcl.get(), ToFcl(X_WA), fcl_mesh[j].get(), ToFcl(X_WO), request, result);
@@ -266,10 +289,22 @@ struct CollisionWorld::Impl {
     return r;
   }
 
+  // The body's distance is the smallest over its parts; parts are taken nearest first by
+  // bounding spheres, and a part whose sphere is farther than the best so far is skipped.
   PairResult BodyDistance(const Isometry& X_WB, size_t j, const Isometry& X_WO) const {
+    const Shape& shape = objects[j].shape;
+    const Eigen::Vector3d c_W = X_WO * shape.bounding_centre();
+    std::array<std::pair<double, size_t>, 1 + kNumRotors> order;
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const Eigen::Vector3d part_W = X_WB * parts[i].X_BP.translation();
+      order[i] = {(c_W - part_W).norm() - shape.bounding_radius() - parts[i].bounding_radius, i};
+    }
+    std::sort(order.begin(), order.begin() + static_cast<long>(parts.size()));
     PairResult best;
     best.distance = std::numeric_limits<double>::infinity();
-    for (const BodyPart& part : parts) {
+    for (size_t n = 0; n < parts.size(); ++n) {
+      if (order[n].first >= best.distance) break;
+      const BodyPart& part = parts[order[n].second];
       const PairResult r = PairDistance(part.convex, part.fcl_shape, X_WB * part.X_BP, j, X_WO);
       if (r.distance < best.distance) best = r;
     }
@@ -340,8 +375,9 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
     box.X_BP = Isometry::Identity();
     box.convex = MakeConvex(Shape::Box(b.body_size));
     box.fcl_shape = std::make_shared<fcl::Boxd>(b.body_size);
+    box.bounding_radius = 0.5 * b.body_size.norm();
+    w.drone_radius = box.bounding_radius;
     w.parts.push_back(std::move(box));
-    w.drone_radius = 0.5 * b.body_size.norm();
   }
   const auto& rotors = vehicle.dynamics().rotor_xy_B;
   for (int i = 0; i < kNumRotors; ++i) {
@@ -350,6 +386,7 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
     disc.X_BP.translation() = Eigen::Vector3d(rotors(0, i), rotors(1, i), b.propeller_z);
     disc.convex = MakeConvex(Shape::Cylinder(b.propeller_radius, b.propeller_thickness));
     disc.fcl_shape = std::make_shared<fcl::Cylinderd>(b.propeller_radius, b.propeller_thickness);
+    disc.bounding_radius = std::hypot(b.propeller_radius, 0.5 * b.propeller_thickness);
     const double reach = std::hypot(std::hypot(rotors(0, i), rotors(1, i)) + b.propeller_radius,
                                     std::abs(b.propeller_z) + 0.5 * b.propeller_thickness);
     w.drone_radius = std::max(w.drone_radius, reach);
@@ -389,47 +426,53 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
                                                     const Eigen::Quaterniond& q_WB, double t,
                                                     size_t k) const {
   const Impl& w = *impl_;
-  // Best-first over bounding-sphere lower bounds: exact distances only while a closer object
-  // than the current k-th is still possible. Static objects' spheres are precomputed.
-  struct Candidate {
+  std::vector<ObjectDistance> best;
+  if (k == 0) return best;
+  // Best-first search: one queue holds Bullet tree nodes (keyed by the distance to their box)
+  // and objects (keyed by a lower bound of their surface distance); an object's exact distance
+  // is computed only when it reaches the front, and the search ends when the front's bound
+  // exceeds the k-th exact distance found.
+  struct Entry {
     double lower_bound;
+    const btDbvtNode* node;  // nullptr for an object
     size_t object;
+    bool operator>(const Entry& other) const {
+      return lower_bound > other.lower_bound ||
+             (lower_bound == other.lower_bound && object > other.object);
+    }
   };
-  std::vector<Candidate> candidates;
-  candidates.reserve(w.objects.size());
-  for (size_t j = 0; j < w.objects.size(); ++j) {
-    if (w.static_sphere_radius[j] >= 0.0) {
-      candidates.push_back(
-          {(w.static_sphere_centre[j] - p_WB).norm() - w.drone_radius - w.static_sphere_radius[j],
-           j});
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  const auto box_gap = [&](const btDbvtVolume& v) {
+    const Eigen::Vector3d lo = FromBt(v.Mins()), hi = FromBt(v.Maxs());
+    return (lo - p_WB).cwiseMax(p_WB - hi).cwiseMax(0.0).norm() - w.drone_radius;
+  };
+  if (w.static_tree.m_root != nullptr) {
+    queue.push({box_gap(w.static_tree.m_root->volume), w.static_tree.m_root, 0});
+  }
+  for (const size_t j : w.dynamic_objects) {
+    const ObstacleState o = w.objects[j].motion->At(t);
+    if (o.present) queue.push({w.BoundingGap(p_WB, j, o), nullptr, j});
+  }
+  const Isometry X_WB = Pose(p_WB, q_WB);
+  while (!queue.empty()) {
+    const Entry e = queue.top();
+    if (best.size() >= k && e.lower_bound > best.back().distance) break;
+    queue.pop();
+    if (e.node != nullptr) {
+      if (e.node->isleaf()) {
+        const size_t j = *static_cast<const size_t*>(e.node->data);
+        queue.push({w.StaticGap(p_WB, j), nullptr, j});
+      } else {
+        for (const btDbvtNode* child : e.node->childs) {
+          queue.push({box_gap(child->volume), child, 0});
+        }
+      }
       continue;
     }
-    const ObstacleState o = w.objects[j].motion->At(t);
-    if (o.present) candidates.push_back({w.BoundingGap(p_WB, j, o), j});
-  }
-  const auto by_bound = [](const Candidate& a, const Candidate& b) {
-    return a.lower_bound < b.lower_bound || (a.lower_bound == b.lower_bound && a.object < b.object);
-  };
-  // Usually a few times k candidates settle the answer: order only those, and the rest if
-  // they do not.
-  const size_t head = std::min(candidates.size(), 4 * k + 8);
-  std::nth_element(candidates.begin(), candidates.begin() + static_cast<long>(head),
-                   candidates.end(), by_bound);
-  std::sort(candidates.begin(), candidates.begin() + static_cast<long>(head), by_bound);
-  bool rest_sorted = head == candidates.size();
-  const Isometry X_WB = Pose(p_WB, q_WB);
-  std::vector<ObjectDistance> best;
-  for (size_t i = 0; i < candidates.size(); ++i) {
-    if (i == head && !rest_sorted) {
-      std::sort(candidates.begin() + static_cast<long>(head), candidates.end(), by_bound);
-      rest_sorted = true;
-    }
-    const Candidate& c = candidates[i];
-    if (best.size() >= k && c.lower_bound > best.back().distance) break;
-    const ObstacleState state = w.objects[c.object].motion->At(t);
-    const PairResult r = w.BodyDistance(X_WB, c.object, Pose(state.p_WO, state.q_WO));
+    const ObstacleState state = w.objects[e.object].motion->At(t);
+    const PairResult r = w.BodyDistance(X_WB, e.object, Pose(state.p_WO, state.q_WO));
     ObjectDistance d;
-    d.object = c.object;
+    d.object = e.object;
     d.distance = r.distance;
     d.point_on_drone_W = r.on_drone;
     d.point_on_object_W = r.on_object;

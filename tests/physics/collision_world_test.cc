@@ -375,11 +375,18 @@ TEST(Nearest, KNearestBySurfaceDistanceMatchTheOracle) {
     const Shape shape = RandomShape(i % 2 == 0 ? Shape::Type::kSphere : Shape::Type::kBox, rng);
     const Eigen::Vector3d p(u(rng), u(rng), u(rng));
     const Eigen::Quaterniond q = RandomRotation(rng);
-    poses.push_back(Pose(p, q));
-    objects.push_back({"o" + std::to_string(i), shape, MakeStaticMotion(p, q)});
+    // A quarter move: at the query time t = 0.5 s they are at p + 0.5 v.
+    const Eigen::Vector3d v =
+        i % 4 == 0 ? Eigen::Vector3d(u(rng), u(rng), u(rng)) : Eigen::Vector3d::Zero();
+    poses.push_back(Pose(p + 0.5 * v, q));
+    objects.push_back(
+        {"o" + std::to_string(i), shape,
+         i % 4 == 0 ? MakeConstantVelocityMotion(p, v, Spin{q, Eigen::Vector3d::Zero()}, nullptr)
+                    : MakeStaticMotion(p, q)});
   }
   const CollisionWorld world(objects, Drone());
-  for (int trial = 0; trial < 20; ++trial) {
+  int moving_among_nearest = 0;
+  for (int trial = 0; trial < 40; ++trial) {
     const Eigen::Vector3d p(u(rng), u(rng), u(rng));
     const Eigen::Quaterniond q = RandomRotation(rng);
     std::vector<std::pair<double, size_t>> truth;
@@ -388,17 +395,26 @@ TEST(Nearest, KNearestBySurfaceDistanceMatchTheOracle) {
       truth.emplace_back(d, j);
     }
     std::sort(truth.begin(), truth.end());
-    const auto nearest = world.Nearest(p, q, 0.0, 10);
+    const auto nearest = world.Nearest(p, q, 0.5, 10);
     ASSERT_EQ(nearest.size(), 10u);
     for (size_t i = 0; i < 10; ++i) {
       // Overlapping boxes have oracle distance 0 but a negative world distance: compare the
       // clearance, and the order where the oracle separates them by more than the bound.
       EXPECT_NEAR(std::max(nearest[i].distance, 0.0), std::max(truth[i].first, 0.0), 1e-6);
-      if (truth[i].first > 0 && (i + 1 == 10 || truth[i + 1].first - truth[i].first > 1e-5)) {
-        EXPECT_EQ(nearest[i].object, truth[i].second) << "rank " << i;
+      const bool apart_from_next = truth[i + 1].first - truth[i].first > 1e-5;
+      const bool apart_from_previous = i == 0 || truth[i].first - truth[i - 1].first > 1e-5;
+      if (truth[i].first > 1e-6 && apart_from_next && apart_from_previous) {
+        EXPECT_EQ(nearest[i].object, truth[i].second)
+            << "rank " << i << " world " << nearest[i].distance << " truth " << truth[i].first
+            << " (next " << truth[i + 1].first << ", previous " << (i ? truth[i - 1].first : -1.0)
+            << "), world's pick has oracle distance "
+            << OracleDistance(Pose(p, q), objects[nearest[i].object].shape,
+                              poses[nearest[i].object]);
       }
+      moving_among_nearest += nearest[i].object % 4 == 0 ? 1 : 0;
     }
   }
+  EXPECT_GT(moving_among_nearest, 40);  // the moving objects were really ranked
 }
 
 // Exact first hit of a segment with a solid sphere or box (slab method); -1 when it misses.

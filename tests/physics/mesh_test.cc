@@ -75,6 +75,26 @@ TEST(MeshLoading, GlbRoundTripKeepsNodesAndZUp) {
   EXPECT_NEAR(Shape::Mesh(side[0].mesh).bounding_centre().y(), 1.5, 1e-6);
 }
 
+TEST(MeshLoading, ReadsStlAndPly) {
+  testing::TempDir dir;
+  const std::string stl = dir.Write("tri.stl",
+                                    "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"
+                                    "vertex 2 0 0\nvertex 0 2 0\nendloop\nendfacet\nendsolid t\n");
+  const std::string ply = dir.Write(
+      "tri.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n2 0 0\n0 2 0\n3 0 1 2\n");
+  for (const std::string& file : {stl, ply}) {
+    const auto nodes = LoadMeshNodes(file);
+    ASSERT_EQ(nodes.size(), 1u) << file;
+    ASSERT_EQ(nodes[0].mesh->triangles.size(), 1u) << file;
+    Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e9);
+    for (const auto& v : nodes[0].mesh->vertices) hi = hi.cwiseMax(v);
+    EXPECT_LT((hi - Eigen::Vector3d(2, 2, 0)).norm(), 1e-6) << file;  // z-up, metres, unscaled
+  }
+}
+
 TEST(MeshLoading, BadFilesAreInputErrors) {
   testing::TempDir dir;
   EXPECT_THROW(LoadMeshNodes(dir.File("none.glb")), InputError);

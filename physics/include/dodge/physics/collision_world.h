@@ -34,6 +34,9 @@
 namespace dodge {
 
 enum class CollisionMode { kPoint, kBody, kSwept };
+
+// Every backend query option the world sets, in one line for results headers.
+std::string CollisionBackendDescription();
 const char* ToString(CollisionMode mode);
 CollisionMode ParseCollisionMode(const std::string& text);  // throws InputError
 
