@@ -297,8 +297,7 @@ MotionPtr ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positio
 Scenario ParseScenario(const std::string& yaml, const std::string& source,
                        const std::string& base_dir) {
   YamlFields f(YamlFields::ParseDocument(yaml, source), source);
-  const std::string format = f.String("format");
-  if (format != kFormat) f.Fail("format", std::string("'") + kFormat + "'", "'" + format + "'");
+  f.RequireFormat(kFormat);
   Scenario s;
   s.source = source;
   s.name = f.String("name");

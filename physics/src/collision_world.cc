@@ -67,30 +67,39 @@ struct ConvexGeometry {
   double core_radius = 0.0;
 };
 
-ConvexGeometry MakeConvex(const Shape& s) {
-  ConvexGeometry g;
+// A primitive at full size as a Bullet convex: boxes and cylinders with zero margin (Bullet
+// would round them), spheres and capsules with their radius as the margin.
+std::unique_ptr<btConvexShape> MakeBulletConvex(const Shape& s) {
+  std::unique_ptr<btConvexShape> shape;
   switch (s.type()) {
     case Shape::Type::kSphere:
-      g.shape = std::make_unique<btSphereShape>(0.0);
-      g.core_radius = s.radius();
-      break;
+      return std::make_unique<btSphereShape>(s.radius());
     case Shape::Type::kCapsule:
-      // btCapsuleShapeZ's core is its segment; its margin is its radius, which GJK ignores.
-      g.shape = std::make_unique<btCapsuleShapeZ>(s.radius(), s.length());
-      g.core_radius = s.radius();
-      break;
+      return std::make_unique<btCapsuleShapeZ>(s.radius(), s.length());
     case Shape::Type::kBox:
-      g.shape = std::make_unique<btBoxShape>(ToBt(0.5 * s.size()));
-      g.shape->setMargin(0.0);
+      shape = std::make_unique<btBoxShape>(ToBt(0.5 * s.size()));
       break;
     case Shape::Type::kCylinder:
-      g.shape =
+      shape =
           std::make_unique<btCylinderShapeZ>(btVector3(s.radius(), s.radius(), 0.5 * s.length()));
-      g.shape->setMargin(0.0);
       break;
     case Shape::Type::kMesh:
-      break;
+      DODGE_CHECK(false, "a mesh is not a convex primitive");
   }
+  shape->setMargin(0.0);
+  return shape;
+}
+
+ConvexGeometry MakeConvex(const Shape& s) {
+  ConvexGeometry g;
+  if (s.type() == Shape::Type::kSphere) {
+    g.shape = std::make_unique<btSphereShape>(0.0);  // the core: a point
+    g.core_radius = s.radius();
+    return g;
+  }
+  // btCapsuleShapeZ's core is its segment; its margin is its radius, which GJK ignores.
+  g.shape = MakeBulletConvex(s);
+  g.core_radius = s.type() == Shape::Type::kCapsule ? s.radius() : 0.0;
   return g;
 }
 
@@ -178,19 +187,10 @@ RayGeometry MakeRayGeometry(const Shape& s) {
   RayGeometry g;
   switch (s.type()) {
     case Shape::Type::kSphere:
-      g.shape = std::make_unique<btSphereShape>(s.radius());
-      break;
     case Shape::Type::kCapsule:
-      g.shape = std::make_unique<btCapsuleShapeZ>(s.radius(), s.length());
-      break;
     case Shape::Type::kBox:
-      g.shape = std::make_unique<btBoxShape>(ToBt(0.5 * s.size()));
-      g.shape->setMargin(0.0);
-      break;
     case Shape::Type::kCylinder:
-      g.shape =
-          std::make_unique<btCylinderShapeZ>(btVector3(s.radius(), s.radius(), 0.5 * s.length()));
-      g.shape->setMargin(0.0);
+      g.shape = MakeBulletConvex(s);
       break;
     case Shape::Type::kMesh: {
       // Bullet reads the mesh in place: Eigen::Vector3d is three packed btScalar (double).

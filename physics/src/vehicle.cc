@@ -69,8 +69,7 @@ std::vector<std::string> VehicleParams::PresetNames() {
 
 VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string& source) {
   YamlFields f(YamlFields::ParseDocument(text, source), source);
-  const std::string format = f.String("format");
-  if (format != kFormat) f.Fail("format", std::string("'") + kFormat + "'", "'" + format + "'");
+  f.RequireFormat(kFormat);
 
   VehicleParams v;
   v.source_ = source;

@@ -137,6 +137,11 @@ std::vector<YamlFields> YamlFields::MapList(const std::string& key) {
   return out;
 }
 
+void YamlFields::RequireFormat(const std::string& expected) {
+  const std::string format = String("format");
+  if (format != expected) Fail("format", "'" + expected + "'", "'" + format + "'");
+}
+
 void YamlFields::Finish() const {
   for (const auto& entry : node_) {
     const std::string key = entry.first.Scalar();

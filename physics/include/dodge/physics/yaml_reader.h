@@ -47,6 +47,9 @@ class YamlFields {
   // The raw node, marked as read (for fields with several accepted forms).
   YAML::Node Raw(const std::string& key);
 
+  // Reads the `format` key and throws unless it equals `expected` ("dodgebench-vehicle/1").
+  void RequireFormat(const std::string& expected);
+
   // Throws if the mapping has a key that was never read, listing the keys that were.
   void Finish() const;
 
