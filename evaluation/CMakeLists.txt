@@ -3,6 +3,7 @@
 add_library(dodge_evaluation
   src/csv.cc
   src/scenario.cc
+  src/sysid_files.cc
   src/trajectory_files.cc)
 add_library(dodge::evaluation ALIAS dodge_evaluation)
 dodge_target_defaults(dodge_evaluation)

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "dodgebench " DODGE_VERSION " (" DODGE_GIT_COMMIT ")");
   dodge::cli::AddSimulate(&app);
   dodge::cli::AddCompareModes(&app);
+  dodge::cli::AddFit(&app);
   dodge::cli::AddVersion(&app);
   try {
     app.parse(argc, argv);

@@ -75,6 +75,18 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
   v.source_ = source;
   v.name_ = f.String("name");
   v.description_ = f.String("description", "");
+  if (f.Has("provenance")) {
+    const YAML::Node prov = f.Raw("provenance");
+    if (!prov.IsMap()) f.Fail("provenance", "a mapping of keys to text", DescribeYaml(prov));
+    for (const auto& entry : prov) {
+      if (!entry.second.IsScalar()) {
+        f.Fail("provenance", "text values", DescribeYaml(entry.second));
+      }
+      v.provenance_.emplace_back(entry.first.Scalar(), entry.second.Scalar());
+    }
+  } else {
+    f.String("provenance", "");  // a known key
+  }
   DynamicsParams<double>& d = v.dynamics_;
 
   d.mass = f.Number("mass");
@@ -267,6 +279,12 @@ std::string VehicleParams::ToYaml() const {
   out << "drag_cubic: " << list(d.drag_cubic) << "\n";
   out << "gravity: " << Num(d.gravity) << "\n";
   const CollisionBodyParams& b = collision_body_;
+  if (!provenance_.empty()) {
+    out << "provenance:\n";
+    for (const auto& [key, text] : provenance_) {
+      out << "  " << key << ": " << YAML::Node(text) << "\n";
+    }
+  }
   out << "collision_body: {body_size: " << list(b.body_size)
       << ", propeller_radius: " << Num(b.propeller_radius)
       << ", propeller_thickness: " << Num(b.propeller_thickness)

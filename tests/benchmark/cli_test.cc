@@ -12,6 +12,7 @@
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
+#include "dodge/physics/vehicle.h"
 
 namespace dodge {
 namespace {
@@ -159,6 +160,62 @@ TEST(Cli, CompareModesPrintsTheTableAndSweptMissesNothing) {
     EXPECT_EQ(cells[7], " 0 ") << line;
   }
   EXPECT_EQ(rows, 16);
+}
+
+TEST(Cli, FitThrustStandOnTheCrazyflieTable) {
+  testing::TempDir dir;
+  const std::string table =
+      std::string(DODGE_SOURCE_DIR) + "/assets/thrust-stand/crazyflie21/cf21_stock_prop.csv";
+  const std::string base = "fit --thrust-stand " + table + " --vehicle " + kExamples +
+                           "/crazyflie21_initial.yaml --date 2026-01-01";
+  const Result quadratic =
+      Dodgebench(base + " --thrust-terms quadratic --out " + dir.File("q.yaml"));
+  ASSERT_EQ(quadratic.exit_code, 0) << quadratic.output;
+  // The data's curators report k_T = 2.02e-8 N/(rad/s)^2 for this file (T = k_T w^2).
+  const VehicleParams q = VehicleParams::FromFile(dir.File("q.yaml"));
+  EXPECT_NEAR(q.dynamics().thrust_map(0), 2.02e-8, 0.01 * 2.02e-8);
+  EXPECT_EQ(q.dynamics().thrust_map(1), 0.0);
+  ASSERT_FALSE(q.provenance().empty());
+  EXPECT_EQ(q.provenance()[0].first, "method");
+
+  const Result full =
+      Dodgebench(base + " --out " + dir.File("f.yaml") + " --report " + dir.File("r.md"));
+  ASSERT_EQ(full.exit_code, 0) << full.output;
+  EXPECT_THAT(ReadFile(dir.File("r.md")), HasSubstr("| c1 (N/(rad/s)) |"));
+  // Same inputs and date, same bytes.
+  const Result again = Dodgebench(base + " --out " + dir.File("f2.yaml"));
+  ASSERT_EQ(again.exit_code, 0);
+  EXPECT_EQ(ReadFile(dir.File("f.yaml")), ReadFile(dir.File("f2.yaml")));
+  // The fitted vehicle is usable by every command.
+  const std::string cmds = dir.Write("c.csv", "thrust,wx,wy,wz\n9.81,0,0,0\n");
+  EXPECT_EQ(Dodgebench("simulate --vehicle " + dir.File("f.yaml") + " --commands " + cmds +
+                       " --out " + dir.File("t.csv"))
+                .exit_code,
+            0);
+}
+
+TEST(Cli, FitRejectsBadTablesAndUnusableFits) {
+  testing::TempDir dir;
+  const std::string vehicle = kExamples + "/crazyflie21_initial.yaml";
+  const std::string rpm = dir.Write("rpm.csv", "speed_rad_s,thrust_n\n12000,0.01\n23000,0.1\n");
+  const Result r1 = Dodgebench("fit --thrust-stand " + rpm + " --vehicle " + vehicle + " --out " +
+                               dir.File("o.yaml"));
+  EXPECT_NE(r1.exit_code, 0);
+  EXPECT_THAT(r1.output, HasSubstr(rpm + ":3: column 'speed_rad_s': 23000 rad/s is implausible"));
+  const std::string header = dir.Write("h.csv", "rpm,grams\n1,2\n");
+  const Result r2 = Dodgebench("fit --thrust-stand " + header + " --vehicle " + vehicle +
+                               " --out " + dir.File("o.yaml"));
+  EXPECT_THAT(r2.output, HasSubstr("expected header 'speed_rad_s,thrust_n'"));
+  // A table far too weak for the dodgedrone's 0.75 kg: the fit cannot hover it.
+  const std::string weak =
+      dir.Write("w.csv", "speed_rad_s,thrust_n\n500,0.001\n1000,0.004\n1500,0.009\n2000,0.016\n");
+  const Result r3 =
+      Dodgebench("fit --thrust-stand " + weak +
+                 " --vehicle dodgedrone --thrust-terms quadratic --out " + dir.File("o.yaml"));
+  EXPECT_NE(r3.exit_code, 0);
+  EXPECT_THAT(r3.output, HasSubstr("does not give a valid vehicle"));
+  EXPECT_THAT(r3.output, HasSubstr("cannot hover"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("o.yaml")));
 }
 
 TEST(Cli, SimulateRequiresItsArguments) {

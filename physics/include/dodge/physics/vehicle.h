@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dodge/physics/dynamics_params.h"
@@ -39,6 +40,8 @@ class VehicleParams {
   // True when `rotor_thrust_max` was given explicitly (a cap below the thrust map's maximum).
   bool rotor_thrust_capped() const { return rotor_thrust_capped_; }
   const std::string& rotor_name(int i) const { return rotor_names_.at(static_cast<size_t>(i)); }
+  // Free-form `provenance` entries (key, text) in file order, e.g. how a fit made the vehicle.
+  const std::vector<std::pair<std::string, std::string>>& provenance() const { return provenance_; }
 
   // Rotor thrusts and motor speeds that hold the vehicle still (zero torque, thrust m g).
   Vector4<double> HoverRotorThrusts() const;
@@ -57,6 +60,7 @@ class VehicleParams {
   DynamicsParams<double> dynamics_;
   CollisionBodyParams collision_body_;
   std::array<std::string, kNumRotors> rotor_names_;
+  std::vector<std::pair<std::string, std::string>> provenance_;
   bool rotor_thrust_capped_ = false;
 };
 
