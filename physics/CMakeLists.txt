@@ -22,6 +22,7 @@ add_library(dodge_physics
   src/quadrotor.cc
   src/shapes.cc
   src/simulation.cc
+  src/sysid.cc
   src/thrust_stand.cc
   src/vehicle.cc
   src/yaml_reader.cc

@@ -17,6 +17,7 @@ dodge_test(test_physics
           physics/libraries_test.cc physics/reference_model_test.cc
           physics/motion_test.cc physics/collision_world_test.cc
           physics/mesh_test.cc physics/thrust_stand_test.cc
+          physics/sysid_test.cc
   LIBS dodge::physics Ceres::ceres)
 dodge_test(test_evaluation
   SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc evaluation/scenario_test.cc

@@ -1,0 +1,56 @@
+// System identification from flight logs: fits parameters of the SAME templated model the
+// simulator runs (quadrotor.h) by prediction error over short windows (multiple shooting from
+// the measured state at each window's start), with Ceres automatic differentiation through the
+// motor lag and the rigid-body integration, parameter bounds, and standard errors from Ceres'
+// covariance scaled by the residual variance.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dodge/physics/quadrotor.h"
+#include "dodge/physics/thrust_stand.h"
+#include "dodge/physics/vehicle.h"
+
+namespace dodge {
+
+// One log row: the measured state at time t and the command applied from t to the next row.
+struct LogSample {
+  double t = 0.0;
+  QuadState<double> state;
+  Command<double> command;
+};
+
+// Parameters a log fit can estimate (mass is always given).
+enum class SysIdParameter { kC0, kMotorTimeConstant, kYawTorqueCoefficient, kJxx, kJyy, kJzz };
+const char* ToString(SysIdParameter p);
+
+struct SysIdOptions {
+  int window_steps = 25;  // rows per shooting window
+  // Measurement noise standard deviations that weight the residuals.
+  double position_sigma = 0.005;   // m
+  double velocity_sigma = 0.02;    // m/s
+  double body_rate_sigma = 0.02;   // rad/s
+  double motor_speed_sigma = 5.0;  // rad/s
+  DynamicsOptions dynamics;
+};
+
+struct SysIdEstimate {
+  SysIdParameter parameter;
+  double initial = 0.0;
+  FittedValue fitted;
+};
+
+struct SysIdResult {
+  std::vector<SysIdEstimate> estimates;
+  DynamicsParams<double> dynamics;  // the initial vehicle's model with the fitted values
+  double rms_position = 0.0, rms_velocity = 0.0, rms_body_rate = 0.0, rms_motor_speed = 0.0;
+  int iterations = 0;
+  size_t windows = 0;
+};
+
+// Throws InputError when the log is too short for one window or the fit is singular.
+SysIdResult FitFlightLog(const std::vector<LogSample>& log, const VehicleParams& initial,
+                         const std::vector<SysIdParameter>& free, const SysIdOptions& options);
+
+}  // namespace dodge

@@ -1,0 +1,204 @@
+#include "dodge/physics/sysid.h"
+
+#include <ceres/ceres.h>
+#include <ceres/dynamic_autodiff_cost_function.h>
+
+#include <cmath>
+
+#include "dodge/physics/errors.h"
+
+namespace dodge {
+
+namespace {
+
+constexpr int kResidualsPerRow = 13;  // p (3), v (3), w (3), motor speeds (4)
+
+template <typename T>
+T& ParameterRef(DynamicsParams<T>* p, SysIdParameter which) {
+  switch (which) {
+    case SysIdParameter::kC0:
+      return p->thrust_map(0);
+    case SysIdParameter::kMotorTimeConstant:
+      return p->motor_time_constant;
+    case SysIdParameter::kYawTorqueCoefficient:
+      return p->yaw_torque_coefficient;
+    case SysIdParameter::kJxx:
+      return p->inertia(0, 0);
+    case SysIdParameter::kJyy:
+      return p->inertia(1, 1);
+    case SysIdParameter::kJzz:
+      return p->inertia(2, 2);
+  }
+  return p->thrust_map(0);
+}
+
+template <typename T>
+T ParameterValue(const DynamicsParams<T>& p, SysIdParameter which) {
+  return ParameterRef(const_cast<DynamicsParams<T>*>(&p), which);  // read only
+}
+
+template <typename T>
+QuadState<T> CastState(const QuadState<double>& s) {
+  QuadState<T> out;
+  out.p_WB = s.p_WB.cast<T>();
+  out.q_WB = s.q_WB.cast<T>();
+  out.v_WB = s.v_WB.cast<T>();
+  out.w_WB_B = s.w_WB_B.cast<T>();
+  out.motor_speeds = s.motor_speeds.cast<T>();
+  return out;
+}
+
+template <typename T>
+Command<T> CastCommand(const Command<double>& c) {
+  Command<T> out;
+  out.kind = c.kind == Command<double>::Kind::kRotorThrusts
+                 ? Command<T>::Kind::kRotorThrusts
+                 : Command<T>::Kind::kCollectiveThrustBodyRates;
+  out.collective_thrust = T(c.collective_thrust);
+  out.w_cmd_B = c.w_cmd_B.cast<T>();
+  out.rotor_thrusts = c.rotor_thrusts.cast<T>();
+  return out;
+}
+
+// One shooting window: start at the measured state, fly the logged commands, compare.
+// The unknowns are scale factors on the initial values (all near 1: well conditioned).
+struct Window {
+  const DynamicsParams<double>* initial;
+  const std::vector<SysIdParameter>* free;
+  const std::vector<LogSample>* log;
+  const SysIdOptions* options;
+  size_t start, steps;
+
+  template <typename T>
+  bool operator()(T const* const* scales, T* residuals) const {
+    DynamicsParams<T> p = initial->Cast<T>();
+    for (size_t k = 0; k < free->size(); ++k) {
+      ParameterRef(&p, (*free)[k]) = T(ParameterValue(*initial, (*free)[k])) * scales[0][k];
+    }
+    p.UpdateDerived();
+    QuadState<T> s = CastState<T>((*log)[start].state);
+    for (size_t j = 0; j < steps; ++j) {
+      const LogSample& now = (*log)[start + j];
+      const LogSample& next = (*log)[start + j + 1];
+      Step(p, CastCommand<T>(now.command), next.t - now.t, options->dynamics, &s);
+      T* r = residuals + j * kResidualsPerRow;
+      for (int i = 0; i < 3; ++i) {
+        r[i] = (s.p_WB(i) - next.state.p_WB(i)) / options->position_sigma;
+        r[3 + i] = (s.v_WB(i) - next.state.v_WB(i)) / options->velocity_sigma;
+        r[6 + i] = (s.w_WB_B(i) - next.state.w_WB_B(i)) / options->body_rate_sigma;
+      }
+      for (int i = 0; i < 4; ++i) {
+        r[9 + i] = (s.motor_speeds(i) - next.state.motor_speeds(i)) / options->motor_speed_sigma;
+      }
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
+const char* ToString(SysIdParameter p) {
+  switch (p) {
+    case SysIdParameter::kC0:
+      return "c0";
+    case SysIdParameter::kMotorTimeConstant:
+      return "motor_time_constant";
+    case SysIdParameter::kYawTorqueCoefficient:
+      return "yaw_torque_coefficient";
+    case SysIdParameter::kJxx:
+      return "Jxx";
+    case SysIdParameter::kJyy:
+      return "Jyy";
+    case SysIdParameter::kJzz:
+      return "Jzz";
+  }
+  return "?";
+}
+
+SysIdResult FitFlightLog(const std::vector<LogSample>& log, const VehicleParams& initial,
+                         const std::vector<SysIdParameter>& free, const SysIdOptions& options) {
+  const size_t w = static_cast<size_t>(options.window_steps);
+  if (free.empty()) throw InputError("log fit: no parameter to fit");
+  if (options.window_steps < 1 || log.size() < w + 1) {
+    throw InputError("log fit: the log has " + std::to_string(log.size()) +
+                     " rows, fewer than one window of " + std::to_string(w + 1));
+  }
+  const DynamicsParams<double> nominal = initial.dynamics();
+  std::vector<double> scales(free.size(), 1.0);
+  ceres::Problem problem;
+  SysIdResult result;
+  for (size_t start = 0; start + w < log.size(); start += w) {
+    auto* cost = new ceres::DynamicAutoDiffCostFunction<Window, 4>(
+        new Window{&nominal, &free, &log, &options, start, w});
+    cost->AddParameterBlock(static_cast<int>(free.size()));
+    cost->SetNumResiduals(static_cast<int>(w) * kResidualsPerRow);
+    problem.AddResidualBlock(cost, new ceres::HuberLoss(3.0), scales.data());
+    ++result.windows;
+  }
+  for (size_t k = 0; k < free.size(); ++k) {
+    problem.SetParameterLowerBound(scales.data(), static_cast<int>(k), 0.2);
+    problem.SetParameterUpperBound(scales.data(), static_cast<int>(k), 5.0);
+  }
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.logging_type = ceres::SILENT;
+  solver.max_num_iterations = 50;
+  solver.function_tolerance = 1e-12;
+  solver.parameter_tolerance = 1e-12;
+  ceres::Solver::Summary summary;
+  ceres::Solve(solver, &problem, &summary);
+  result.iterations = static_cast<int>(summary.iterations.size());
+
+  // Residual statistics per signal at the solution (unweighted, SI units).
+  const size_t n = result.windows * w;
+  {
+    double sp = 0, sv = 0, sw = 0, sm = 0;
+    std::vector<double> residuals;
+    ceres::Problem::EvaluateOptions eval;
+    eval.apply_loss_function = false;
+    problem.Evaluate(eval, nullptr, &residuals, nullptr, nullptr);
+    for (size_t row = 0; row < n; ++row) {
+      const double* r = residuals.data() + row * kResidualsPerRow;
+      for (int i = 0; i < 3; ++i) {
+        sp += r[i] * r[i];
+        sv += r[3 + i] * r[3 + i];
+        sw += r[6 + i] * r[6 + i];
+      }
+      for (int i = 0; i < 4; ++i) sm += r[9 + i] * r[9 + i];
+    }
+    const double rows = static_cast<double>(n);
+    result.rms_position = std::sqrt(sp / (3 * rows)) * options.position_sigma;
+    result.rms_velocity = std::sqrt(sv / (3 * rows)) * options.velocity_sigma;
+    result.rms_body_rate = std::sqrt(sw / (3 * rows)) * options.body_rate_sigma;
+    result.rms_motor_speed = std::sqrt(sm / (4 * rows)) * options.motor_speed_sigma;
+    // Covariance of the scales, scaled by the reduced chi-square of the weighted residuals.
+    double ssr = 0;
+    for (double r : residuals) ssr += r * r;
+    const double dof = static_cast<double>(residuals.size()) - static_cast<double>(free.size());
+    ceres::Covariance::Options cov_options;
+    cov_options.algorithm_type = ceres::DENSE_SVD;
+    ceres::Covariance covariance(cov_options);
+    const std::vector<std::pair<const double*, const double*>> blocks = {
+        {scales.data(), scales.data()}};
+    if (!covariance.Compute(blocks, &problem)) {
+      throw InputError("log fit: the log does not determine the parameters (excitation too weak?)");
+    }
+    std::vector<double> cov(free.size() * free.size());
+    covariance.GetCovarianceBlock(scales.data(), scales.data(), cov.data());
+    result.dynamics = nominal;
+    for (size_t k = 0; k < free.size(); ++k) {
+      const double x0 = ParameterValue(nominal, free[k]);
+      SysIdEstimate e;
+      e.parameter = free[k];
+      e.initial = x0;
+      e.fitted.value = x0 * scales[k];
+      e.fitted.standard_error = x0 * std::sqrt(cov[k * free.size() + k] * ssr / dof);
+      ParameterRef(&result.dynamics, free[k]) = e.fitted.value;
+      result.estimates.push_back(e);
+    }
+    result.dynamics.UpdateDerived();
+  }
+  return result;
+}
+
+}  // namespace dodge

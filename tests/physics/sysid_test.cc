@@ -1,0 +1,96 @@
+// The log fit recovers the dodgedrone's dynamics table from a noisy simulated log, starting
+// 10-20 % off, with standard errors consistent with the actual errors.
+#include "dodge/physics/sysid.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "dodge/physics/errors.h"
+#include "dodge/physics/simulation.h"
+#include "test_vehicles.h"
+
+namespace dodge {
+namespace {
+
+std::vector<LogSample> NoisyLog(const VehicleParams& truth, double seconds, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const double dt = 0.02;
+  QuadState<double> s;
+  s.p_WB = Eigen::Vector3d(0, 0, 20);
+  s.motor_speeds = truth.HoverMotorSpeeds();
+  std::vector<LogSample> log;
+  Eigen::Vector3d rates = Eigen::Vector3d::Zero();
+  const int steps = static_cast<int>(seconds / dt);
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * dt;
+    if (k % 10 == 0) rates = Eigen::Vector3d(3 * u(rng), 3 * u(rng), 1.5 * u(rng));  // 5 Hz steps
+    // Stay roughly upright: rates also pull the attitude back.
+    const Eigen::Vector3d tilt = s.q_WB.conjugate() * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d command = rates + 4.0 * Eigen::Vector3d(tilt.y(), -tilt.x(), 0);
+    const double thrust = truth.dynamics().gravity * (1.0 + 0.3 * std::sin(2.3 * t)) + 2 * u(rng);
+    LogSample row;
+    row.t = t;
+    row.state = s;
+    row.state.p_WB += 0.002 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    row.state.v_WB += 0.01 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    row.state.w_WB_B += 0.01 * Eigen::Vector3d(n(rng), n(rng), n(rng));
+    row.state.motor_speeds += 2.0 * Eigen::Vector4d(n(rng), n(rng), n(rng), n(rng));
+    row.command = Command<double>::Ctbr(thrust, command);
+    log.push_back(row);
+    Step(truth.dynamics(), row.command, dt, DynamicsOptions{}, &s);
+  }
+  return log;
+}
+
+TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
+  const VehicleParams truth = VehicleParams::Preset("dodgedrone");
+  // Start 10-20 % off on every fitted parameter.
+  YAML::Node doc = YAML::Load(truth.ToYaml());
+  doc["thrust_map"] = YAML::Load("[1.72e-6, 0, 0]");
+  doc["inertia"] = YAML::Load("[0.0022, 0.0024, 0.0049]");
+  doc["motor_time_constant"] = 0.028;
+  doc["yaw_torque_coefficient"] = 0.026;
+  std::ostringstream text;
+  text << doc;
+  const VehicleParams initial = VehicleParams::FromYaml(text.str(), "initial");
+  const auto log = NoisyLog(truth, 12.0, 5);
+  SysIdOptions options;
+  options.position_sigma = 0.002;
+  options.velocity_sigma = 0.01;
+  options.body_rate_sigma = 0.01;
+  options.motor_speed_sigma = 2.0;
+  const std::vector<SysIdParameter> free = {SysIdParameter::kC0,
+                                            SysIdParameter::kMotorTimeConstant,
+                                            SysIdParameter::kYawTorqueCoefficient,
+                                            SysIdParameter::kJxx,
+                                            SysIdParameter::kJyy,
+                                            SysIdParameter::kJzz};
+  const SysIdResult r = FitFlightLog(log, initial, free, options);
+  ASSERT_EQ(r.estimates.size(), 6u);
+  const double truths[] = {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043};
+  for (size_t i = 0; i < 6; ++i) {
+    const SysIdEstimate& e = r.estimates[i];
+    const double error = e.fitted.value - truths[i];
+    std::printf("%-24s true %.6g fitted %.6g (error %+.3g %%, %.2f standard errors)\n",
+                ToString(e.parameter), truths[i], e.fitted.value, 100 * error / truths[i],
+                error / e.fitted.standard_error);
+    EXPECT_LT(std::abs(error) / truths[i], 0.01) << ToString(e.parameter);
+    EXPECT_LT(std::abs(error), 4.0 * e.fitted.standard_error) << ToString(e.parameter);
+    EXPECT_LT(e.fitted.standard_error / truths[i], 0.03) << ToString(e.parameter);  // informative
+  }
+  EXPECT_NEAR(r.rms_velocity, 0.01 * std::sqrt(2.0), 0.01);  // measured noise at both ends
+}
+
+TEST(SysId, ATooShortLogIsAnInputError) {
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  const auto log = NoisyLog(v, 0.2, 1);
+  EXPECT_THROW(FitFlightLog(log, v, {SysIdParameter::kC0}, SysIdOptions{}), InputError);
+}
+
+}  // namespace
+}  // namespace dodge
