@@ -1,9 +1,11 @@
-// `dodgebench fit --thrust-stand`: fits a vehicle's thrust map (and yaw torque coefficient) to a
-// static thrust-stand table and writes the fitted vehicle with its provenance and a report.
-// (The dynamic fit to flight logs, `--log`, is not built yet.)
+// `dodgebench fit`: fits vehicle parameters either to flight logs (`--log`, multiple shooting
+// through the model) or to a static thrust-stand table (`--thrust-stand`), and writes the
+// fitted vehicle with its provenance and a report.
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
@@ -22,6 +24,10 @@ namespace dodge::cli {
 namespace {
 
 struct FitArgs {
+  std::vector<std::string> logs;
+  std::vector<std::string> fix;
+  double holdout = 0.2;
+  int window = 25;
   std::string thrust_stand;
   std::string vehicle;
   std::string out;
@@ -45,7 +51,153 @@ std::string Sci(double x) {
   return buffer;
 }
 
+// The initial vehicle's YAML with some fields replaced and a provenance block, re-read so that
+// the result passes every check a vehicle file must.
+VehicleParams FittedVehicle(const VehicleParams& initial, YAML::Node changes,
+                            const std::string& method, const std::string& inputs,
+                            const std::string& date) {
+  YAML::Node doc = YAML::Load(initial.ToYaml());
+  for (const auto& entry : changes) doc[entry.first.Scalar()] = entry.second;
+  YAML::Node provenance;
+  provenance["method"] = method;
+  provenance["inputs"] = inputs;
+  provenance["initial_vehicle"] = initial.source();
+  provenance["date"] = date.empty() ? Today() : date;
+  provenance["dodgebench"] = std::string(DODGE_VERSION) + " " + DODGE_GIT_COMMIT;
+  doc["provenance"] = provenance;
+  std::ostringstream text;
+  text << doc;
+  try {
+    return VehicleParams::FromYaml(text.str(), "fitted vehicle");
+  } catch (const InputError& e) {
+    throw InputError(std::string("the fit does not give a valid vehicle (check the initial "
+                                 "vehicle's ranges): ") +
+                     e.what() + "; nothing written");
+  }
+}
+
+void WriteText(const std::string& file, const std::string& text) {
+  AtomicFileWriter writer(file);
+  writer.stream() << text;
+  writer.Commit();
+}
+
+void RunLogFit(const FitArgs& args) {
+  const VehicleParams initial = VehicleParams::Load(args.vehicle);
+  if (!(args.holdout >= 0.0 && args.holdout < 1.0)) {
+    throw InputError("--holdout: expected a share in [0, 1)");
+  }
+  std::vector<SysIdParameter> free = {SysIdParameter::kC0,
+                                      SysIdParameter::kMotorTimeConstant,
+                                      SysIdParameter::kYawTorqueCoefficient,
+                                      SysIdParameter::kJxx,
+                                      SysIdParameter::kJyy,
+                                      SysIdParameter::kJzz};
+  for (const std::string& name : args.fix) {
+    if (name == "mass") continue;  // always given
+    const auto it = std::find_if(free.begin(), free.end(),
+                                 [&](SysIdParameter p) { return name == ToString(p); });
+    if (it == free.end()) {
+      throw InputError("--fix: unknown parameter '" + name +
+                       "' (mass, c0, motor_time_constant, yaw_torque_coefficient, Jxx, Jyy, Jzz)");
+    }
+    free.erase(it);
+  }
+  // Each log: the first (1 - holdout) for the fit, the rest for validation.
+  std::vector<std::vector<LogSample>> fit_part, check_part;
+  size_t rows = 0;
+  for (const std::string& file : args.logs) {
+    const std::vector<LogSample> log = ReadFlightLog(file);
+    rows += log.size();
+    const size_t cut =
+        static_cast<size_t>(std::lround(static_cast<double>(log.size()) * (1.0 - args.holdout)));
+    fit_part.emplace_back(log.begin(), log.begin() + static_cast<long>(cut));
+    check_part.emplace_back(log.begin() + static_cast<long>(cut), log.end());
+  }
+  SysIdOptions options;
+  options.window_steps = args.window;
+  const auto started = std::chrono::steady_clock::now();
+  const SysIdResult r = FitFlightLogs(fit_part, initial, free, options);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  YAML::Node changes;
+  for (const SysIdEstimate& e : r.estimates) {
+    switch (e.parameter) {
+      case SysIdParameter::kC0: {
+        YAML::Node map(YAML::NodeType::Sequence);
+        map.push_back(FormatDouble(e.fitted.value));
+        map.push_back(FormatDouble(initial.dynamics().thrust_map(1)));
+        map.push_back(FormatDouble(initial.dynamics().thrust_map(2)));
+        changes["thrust_map"] = map;
+        break;
+      }
+      case SysIdParameter::kMotorTimeConstant:
+        changes["motor_time_constant"] = FormatDouble(e.fitted.value);
+        break;
+      case SysIdParameter::kYawTorqueCoefficient:
+        changes["yaw_torque_coefficient"] = FormatDouble(e.fitted.value);
+        break;
+      default:
+        break;
+    }
+  }
+  YAML::Node inertia(YAML::NodeType::Sequence);
+  for (int i = 0; i < 3; ++i) inertia.push_back(FormatDouble(r.dynamics.inertia(i, i)));
+  if (!initial.dynamics().inertia.isDiagonal()) {
+    throw InputError("--log: fitting a vehicle with off-diagonal inertia is not supported");
+  }
+  changes["inertia"] = inertia;
+  std::string inputs;
+  for (const auto& f : args.logs) inputs += (inputs.empty() ? "" : ", ") + f;
+  const VehicleParams fitted = FittedVehicle(
+      initial, changes, "flight-log fit (multiple shooting), dodgebench fit", inputs, args.date);
+  WriteText(args.out, "# Fitted by dodgebench fit from " + inputs + "\n" + fitted.ToYaml());
+
+  std::ostringstream report;
+  report << "# Flight-log fit\n\n- logs: `" << inputs << "` (" << rows << " rows; the last "
+         << 100 * args.holdout << " % of each held out)\n- initial vehicle: `" << initial.source()
+         << "`\n- " << r.windows << " windows of " << args.window << " rows, " << r.iterations
+         << " iterations, " << Sci(seconds) << " s\n\n"
+         << "| parameter | initial | fitted | standard error |\n|---|---|---|---|\n";
+  for (const SysIdEstimate& e : r.estimates) {
+    report << "| " << ToString(e.parameter) << " | " << Sci(e.initial) << " | "
+           << Sci(e.fitted.value) << " | " << Sci(e.fitted.standard_error) << " |\n";
+  }
+  report << "\nResidual RMS (one window step ahead and beyond): position " << Sci(r.rms_position)
+         << " m, velocity " << Sci(r.rms_velocity) << " m/s, body rates " << Sci(r.rms_body_rate)
+         << " rad/s, motor speeds " << Sci(r.rms_motor_speed) << " rad/s.\n\n"
+         << "Validation on the held-out segments (mean open-loop position error):\n\n"
+         << "| horizon | initial vehicle | fitted vehicle |\n|---|---|---|\n";
+  for (const double horizon : {0.5, 2.0}) {
+    double before = 0, after = 0;
+    int n = 0;
+    for (const auto& part : check_part) {
+      const double a = MeanOpenLoopError(part, initial.dynamics(), horizon, 0.5, options.dynamics);
+      const double b = MeanOpenLoopError(part, r.dynamics, horizon, 0.5, options.dynamics);
+      if (a < 0 || b < 0) continue;
+      before += a;
+      after += b;
+      ++n;
+    }
+    report << "| " << horizon << " s | "
+           << (n ? Sci(before / n) + " m" : std::string("(held-out part too short)")) << " | "
+           << (n ? Sci(after / n) + " m" : std::string("")) << " |\n";
+  }
+  std::printf("%s", report.str().c_str());
+  if (!args.report.empty()) WriteText(args.report, report.str());
+  std::printf("\nwrote %s%s%s\n", args.out.c_str(), args.report.empty() ? "" : " and ",
+              args.report.c_str());
+}
+
 void RunFit(const FitArgs& args) {
+  if (args.logs.empty() == args.thrust_stand.empty()) {
+    throw InputError("give either --log (one or more) or --thrust-stand");
+  }
+  if (!args.logs.empty()) {
+    RunLogFit(args);
+    return;
+  }
   if (args.terms != "full" && args.terms != "quadratic") {
     throw InputError("--thrust-terms: expected 'full' or 'quadratic', found '" + args.terms + "'");
   }
@@ -54,41 +206,20 @@ void RunFit(const FitArgs& args) {
   const ThrustStandFit fit =
       FitThrustStand(table, args.terms == "full" ? ThrustTerms::kFull : ThrustTerms::kQuadratic);
 
-  YAML::Node doc = YAML::Load(initial.ToYaml());
+  YAML::Node changes;
   YAML::Node map(YAML::NodeType::Sequence);
   map.push_back(FormatDouble(fit.c0.value));
   map.push_back(FormatDouble(fit.c1.value));
   map.push_back(FormatDouble(fit.c2.value));
-  doc["thrust_map"] = map;
+  changes["thrust_map"] = map;
   if (fit.yaw_torque_coefficient) {
-    doc["yaw_torque_coefficient"] = FormatDouble(fit.yaw_torque_coefficient->value);
+    changes["yaw_torque_coefficient"] = FormatDouble(fit.yaw_torque_coefficient->value);
   }
-  YAML::Node provenance;
-  provenance["method"] = "thrust-stand fit (" + args.terms + " thrust map), dodgebench fit";
-  provenance["thrust_stand"] = args.thrust_stand;
-  provenance["initial_vehicle"] = initial.source();
-  provenance["date"] = args.date.empty() ? Today() : args.date;
-  provenance["dodgebench"] = std::string(DODGE_VERSION) + " " + DODGE_GIT_COMMIT;
-  doc["provenance"] = provenance;
-  std::ostringstream text;
-  text << doc;
-  // Re-read: the fitted vehicle must pass every check the original did (it must still hover).
-  VehicleParams fitted = [&] {
-    try {
-      return VehicleParams::FromYaml(text.str(), "fitted vehicle");
-    } catch (const InputError& e) {
-      throw InputError(std::string("the fitted thrust map does not give a valid vehicle (check "
-                                   "motor_speed_range, or try --thrust-terms quadratic): ") +
-                       e.what() + "; nothing written");
-    }
-  }();
-
-  {
-    AtomicFileWriter writer(args.out);
-    writer.stream() << "# Fitted by dodgebench fit from " << args.thrust_stand << "\n"
-                    << fitted.ToYaml();
-    writer.Commit();
-  }
+  const VehicleParams fitted = FittedVehicle(
+      initial, changes, "thrust-stand fit (" + args.terms + " thrust map), dodgebench fit",
+      args.thrust_stand, args.date);
+  WriteText(args.out,
+            "# Fitted by dodgebench fit from " + args.thrust_stand + "\n" + fitted.ToYaml());
   const auto& d0 = initial.dynamics();
   std::ostringstream report;
   report << "# Thrust-stand fit\n\n"
@@ -114,11 +245,7 @@ void RunFit(const FitArgs& args) {
          << (fit.yaw_torque_coefficient ? "" : ", yaw torque coefficient (no torque column)")
          << ".\n";
   std::printf("%s", report.str().c_str());
-  if (!args.report.empty()) {
-    AtomicFileWriter writer(args.report);
-    writer.stream() << report.str();
-    writer.Commit();
-  }
+  if (!args.report.empty()) WriteText(args.report, report.str());
   std::printf("\nwrote %s%s%s\n", args.out.c_str(), args.report.empty() ? "" : " and ",
               args.report.c_str());
 }
@@ -128,10 +255,15 @@ void RunFit(const FitArgs& args) {
 void AddFit(CLI::App* app) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* sub = app->add_subcommand(
-      "fit", "Fit vehicle parameters to measurements (today: a static thrust-stand table)");
+      "fit", "Fit vehicle parameters to flight logs or to a thrust-stand table");
+  sub->add_option("--log", args->logs, "Flight log CSV (repeatable); see README for the columns");
+  sub->add_option("--fix", args->fix, "Parameters to keep (comma-separated; mass is always kept)")
+      ->delimiter(',');
+  sub->add_option("--holdout", args->holdout, "Share of each log held out for validation")
+      ->capture_default_str();
+  sub->add_option("--window", args->window, "Rows per shooting window")->capture_default_str();
   sub->add_option("--thrust-stand", args->thrust_stand,
-                  "Thrust-stand CSV: speed_rad_s,thrust_n[,torque_nm], one rotor per row")
-      ->required();
+                  "Thrust-stand CSV: speed_rad_s,thrust_n[,torque_nm], one rotor per row");
   sub->add_option("--vehicle", args->vehicle, "Initial vehicle: preset or YAML file")->required();
   sub->add_option("--out", args->out, "Fitted vehicle YAML to write")->required();
   sub->add_option("--report", args->report, "Markdown report to write");

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/scenario.h"
+#include "dodge/evaluation/sysid_files.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/simulation.h"
@@ -30,6 +31,9 @@ struct SimulateArgs {
   std::string collision = "swept";
   std::string summary;
   bool continue_after_contact = false;
+  std::string log_out;
+  std::vector<double> log_noise = {0.0, 0.0, 0.0, 0.0};
+  uint64_t seed = 1;
 };
 
 std::string JsonString(const std::string& s) {
@@ -184,6 +188,18 @@ void RunSimulate(const SimulateArgs& args) {
     }
   }
   WriteTrajectory(args.out, states, args.dt, vehicle);
+  if (!args.log_out.empty()) {
+    // The commands as applied (after the delay), so the log pairs each state with its cause.
+    std::vector<Command<double>> applied;
+    Command<double> zero;
+    if (!commands.empty()) zero.kind = commands.front().kind;
+    CommandDelay delay(args.delay_steps, zero);
+    for (size_t k = 0; k + 1 < states.size(); ++k) applied.push_back(delay.Push(commands[k]));
+    WriteFlightLog(
+        args.log_out, states, applied, args.dt,
+        LogNoise{args.log_noise[0], args.log_noise[1], args.log_noise[2], args.log_noise[3]},
+        args.seed);
+  }
   if (!args.summary.empty()) WriteSummary(args.summary, *scenario, vehicle, *world, mode, flight);
 
   double max_speed = 0.0;
@@ -268,6 +284,13 @@ void AddSimulate(CLI::App* app) {
       ->capture_default_str();
   sub->add_option("--summary", args->summary,
                   "JSON file for the flight's verdict (contact, clearance); needs --scenario");
+  sub->add_option("--log-out", args->log_out,
+                  "Also write a flight log (state + applied command per row) for dodgebench fit");
+  sub->add_option("--log-noise", args->log_noise,
+                  "Sensor noise std devs in the log: position,velocity,body_rates,motor_speeds")
+      ->delimiter(',')
+      ->expected(4);
+  sub->add_option("--seed", args->seed, "Seed of the log noise")->capture_default_str();
   sub->add_flag("--continue-after-contact", args->continue_after_contact,
                 "Fly every command even after the first contact (default: stop there)");
   sub->callback([args] { RunSimulate(*args); });

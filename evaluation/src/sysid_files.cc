@@ -1,5 +1,10 @@
 #include "dodge/evaluation/sysid_files.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+
 #include "dodge/evaluation/csv.h"
 #include "dodge/physics/errors.h"
 
@@ -32,6 +37,137 @@ std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file) {
     out.push_back(s);
   }
   return out;
+}
+
+std::vector<LogSample> ReadFlightLog(const std::string& file) {
+  const NumericTable table = ReadNumericCsv(file);
+  std::map<std::string, size_t> column;
+  for (size_t i = 0; i < table.header.size(); ++i) column[table.header[i]] = i;
+  const std::vector<std::string> state = {"t",
+                                          "px",
+                                          "py",
+                                          "pz",
+                                          "qw",
+                                          "qx",
+                                          "qy",
+                                          "qz",
+                                          "vx",
+                                          "vy",
+                                          "vz",
+                                          "wx",
+                                          "wy",
+                                          "wz",
+                                          "motor_speed_0",
+                                          "motor_speed_1",
+                                          "motor_speed_2",
+                                          "motor_speed_3"};
+  std::string missing;
+  for (const auto& name : state) {
+    if (column.count(name) == 0) missing += (missing.empty() ? "" : ", ") + name;
+  }
+  const std::vector<std::string> ctbr = {"cmd_thrust", "cmd_wx", "cmd_wy", "cmd_wz"};
+  const std::vector<std::string> rotor = {"cmd_rotor_thrust_0", "cmd_rotor_thrust_1",
+                                          "cmd_rotor_thrust_2", "cmd_rotor_thrust_3"};
+  const auto has_all = [&](const std::vector<std::string>& names) {
+    return std::all_of(names.begin(), names.end(),
+                       [&](const std::string& n) { return column.count(n) > 0; });
+  };
+  const bool use_ctbr = has_all(ctbr);
+  if (!use_ctbr && !has_all(rotor)) {
+    missing += std::string(missing.empty() ? "" : ", ") +
+               "cmd_thrust,cmd_wx,cmd_wy,cmd_wz (or cmd_rotor_thrust_0..3)";
+  }
+  if (!missing.empty()) {
+    throw InputError(file + ": missing columns: " + missing +
+                     " (today the log fit needs the full state, motor speeds and the commands)");
+  }
+  const auto at = [&](size_t r, const std::string& name) { return table.rows[r][column[name]]; };
+  std::vector<LogSample> log;
+  for (size_t r = 0; r < table.rows.size(); ++r) {
+    const std::string where = file + ":" + std::to_string(table.row_lines[r]) + ": column ";
+    LogSample s;
+    s.t = at(r, "t");
+    if (r > 0 && !(s.t > log.back().t)) {
+      throw InputError(where + "'t': time must increase, " + FormatDouble(s.t) + " after " +
+                       FormatDouble(log.back().t));
+    }
+    s.state.p_WB = Eigen::Vector3d(at(r, "px"), at(r, "py"), at(r, "pz"));
+    const Eigen::Vector4d q(at(r, "qw"), at(r, "qx"), at(r, "qy"), at(r, "qz"));
+    if (std::abs(q.norm() - 1.0) > 1e-3) {
+      throw InputError(where + "'qw'..'qz': expected a unit quaternion, length " +
+                       FormatDouble(q.norm()));
+    }
+    s.state.q_WB = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized();
+    s.state.v_WB = Eigen::Vector3d(at(r, "vx"), at(r, "vy"), at(r, "vz"));
+    s.state.w_WB_B = Eigen::Vector3d(at(r, "wx"), at(r, "wy"), at(r, "wz"));
+    for (int i = 0; i < 4; ++i) {
+      const std::string name = "motor_speed_" + std::to_string(i);
+      s.state.motor_speeds(i) = at(r, name);
+      if (s.state.motor_speeds(i) > 20000.0) {
+        throw InputError(where + "'" + name + "': " + FormatDouble(s.state.motor_speeds(i)) +
+                         " rad/s is implausible (rpm? divide by 9.549)");
+      }
+    }
+    if (use_ctbr) {
+      s.command = Command<double>::Ctbr(
+          at(r, "cmd_thrust"), Eigen::Vector3d(at(r, "cmd_wx"), at(r, "cmd_wy"), at(r, "cmd_wz")));
+    } else {
+      s.command = Command<double>::RotorThrusts(
+          Eigen::Vector4d(at(r, rotor[0]), at(r, rotor[1]), at(r, rotor[2]), at(r, rotor[3])));
+    }
+    log.push_back(s);
+  }
+  if (log.size() >= 3) {
+    std::vector<double> steps;
+    for (size_t r = 1; r < log.size(); ++r) steps.push_back(log[r].t - log[r - 1].t);
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2),
+                     sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (size_t r = 0; r < steps.size(); ++r) {
+      if (steps[r] > 5.0 * median) {
+        throw InputError(file + ":" + std::to_string(table.row_lines[r + 1]) +
+                         ": column 't': a gap of " + FormatDouble(steps[r]) + " s (median step " +
+                         FormatDouble(median) + " s); split the log there");
+      }
+    }
+  }
+  return log;
+}
+
+void WriteFlightLog(const std::string& file, const std::vector<QuadState<double>>& states,
+                    const std::vector<Command<double>>& commands, double dt, const LogNoise& noise,
+                    uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  const bool ctbr = commands.empty() ||
+                    commands.front().kind == Command<double>::Kind::kCollectiveThrustBodyRates;
+  AtomicFileWriter writer(file);
+  std::ofstream& out = writer.stream();
+  out << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,motor_speed_0,motor_speed_1,motor_speed_2,"
+         "motor_speed_3,"
+      << (ctbr ? "cmd_thrust,cmd_wx,cmd_wy,cmd_wz"
+               : "cmd_rotor_thrust_0,cmd_rotor_thrust_1,cmd_rotor_thrust_2,cmd_rotor_thrust_3")
+      << "\n";
+  for (size_t k = 0; k < states.size(); ++k) {
+    const QuadState<double>& s = states[k];
+    const Command<double>& c =
+        commands.empty() ? Command<double>{} : commands[std::min(k, commands.size() - 1)];
+    std::vector<double> v = {static_cast<double>(k) * dt};
+    for (int i = 0; i < 3; ++i) v.push_back(s.p_WB(i) + noise.position * n(rng));
+    v.insert(v.end(), {s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z()});
+    for (int i = 0; i < 3; ++i) v.push_back(s.v_WB(i) + noise.velocity * n(rng));
+    for (int i = 0; i < 3; ++i) v.push_back(s.w_WB_B(i) + noise.body_rate * n(rng));
+    for (int i = 0; i < 4; ++i) v.push_back(s.motor_speeds(i) + noise.motor_speed * n(rng));
+    if (ctbr) {
+      v.insert(v.end(), {c.collective_thrust, c.w_cmd_B.x(), c.w_cmd_B.y(), c.w_cmd_B.z()});
+    } else {
+      for (int i = 0; i < 4; ++i) v.push_back(c.rotor_thrusts(i));
+    }
+    for (size_t i = 0; i < v.size(); ++i) out << (i ? "," : "") << FormatDouble(v[i]);
+    out << "\n";
+  }
+  writer.Commit();
 }
 
 }  // namespace dodge

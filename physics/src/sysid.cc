@@ -117,23 +117,50 @@ const char* ToString(SysIdParameter p) {
 
 SysIdResult FitFlightLog(const std::vector<LogSample>& log, const VehicleParams& initial,
                          const std::vector<SysIdParameter>& free, const SysIdOptions& options) {
+  return FitFlightLogs({log}, initial, free, options);
+}
+
+double MeanOpenLoopError(const std::vector<LogSample>& log, const DynamicsParams<double>& dynamics,
+                         double horizon, double spacing, const DynamicsOptions& options) {
+  double total = 0.0;
+  int count = 0;
+  for (size_t start = 0; start < log.size(); ++start) {
+    if (start > 0 && log[start].t - log[0].t < count * spacing) continue;
+    QuadState<double> s = log[start].state;
+    size_t k = start;
+    while (k + 1 < log.size() && log[k + 1].t - log[start].t <= horizon + 1e-9) {
+      Step(dynamics, log[k].command, log[k + 1].t - log[k].t, options, &s);
+      ++k;
+    }
+    if (log[k].t - log[start].t < horizon - 1e-9) break;  // ran out of log
+    total += (s.p_WB - log[k].state.p_WB).norm();
+    ++count;
+  }
+  return count == 0 ? -1.0 : total / count;
+}
+
+SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
+                          const VehicleParams& initial, const std::vector<SysIdParameter>& free,
+                          const SysIdOptions& options) {
   const size_t w = static_cast<size_t>(options.window_steps);
   if (free.empty()) throw InputError("log fit: no parameter to fit");
-  if (options.window_steps < 1 || log.size() < w + 1) {
-    throw InputError("log fit: the log has " + std::to_string(log.size()) +
-                     " rows, fewer than one window of " + std::to_string(w + 1));
-  }
+  if (options.window_steps < 1) throw InputError("log fit: windows need at least one step");
   const DynamicsParams<double> nominal = initial.dynamics();
   std::vector<double> scales(free.size(), 1.0);
   ceres::Problem problem;
   SysIdResult result;
-  for (size_t start = 0; start + w < log.size(); start += w) {
-    auto* cost = new ceres::DynamicAutoDiffCostFunction<Window, 4>(
-        new Window{&nominal, &free, &log, &options, start, w});
-    cost->AddParameterBlock(static_cast<int>(free.size()));
-    cost->SetNumResiduals(static_cast<int>(w) * kResidualsPerRow);
-    problem.AddResidualBlock(cost, new ceres::HuberLoss(3.0), scales.data());
-    ++result.windows;
+  for (const auto& log : logs) {
+    for (size_t start = 0; start + w < log.size(); start += w) {
+      auto* cost = new ceres::DynamicAutoDiffCostFunction<Window, 4>(
+          new Window{&nominal, &free, &log, &options, start, w});
+      cost->AddParameterBlock(static_cast<int>(free.size()));
+      cost->SetNumResiduals(static_cast<int>(w) * kResidualsPerRow);
+      problem.AddResidualBlock(cost, new ceres::HuberLoss(3.0), scales.data());
+      ++result.windows;
+    }
+  }
+  if (result.windows == 0) {
+    throw InputError("log fit: no log holds one window of " + std::to_string(w + 1) + " rows");
   }
   for (size_t k = 0; k < free.size(); ++k) {
     problem.SetParameterLowerBound(scales.data(), static_cast<int>(k), 0.2);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -216,6 +217,60 @@ TEST(Cli, FitRejectsBadTablesAndUnusableFits) {
   EXPECT_THAT(r3.output, HasSubstr("does not give a valid vehicle"));
   EXPECT_THAT(r3.output, HasSubstr("cannot hover"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("o.yaml")));
+}
+
+TEST(Cli, FitLogRecoversTheTableFromASimulatedNoisyLog) {
+  testing::TempDir dir;
+  // 12 s of sum-of-sines excitation at 50 Hz, as assets/examples/make_excitation.awk makes it.
+  std::ostringstream cmds;
+  cmds << "thrust,wx,wy,wz\n";
+  for (int k = 0; k < 600; ++k) {
+    const double t = 0.02 * k;
+    cmds << 9.8066 * (1.06 + 0.25 * std::sin(2.3 * t) + 0.15 * std::sin(7.1 * t + 1)) << ","
+         << 2.5 * std::sin(6.3 * t) + 1.5 * std::sin(15.7 * t + 0.5) << ","
+         << 2.5 * std::sin(5.1 * t + 2) + 1.5 * std::sin(13.3 * t) << ","
+         << 1.2 * std::sin(3.7 * t + 1) + 0.8 * std::sin(11.9 * t + 2) << "\n";
+  }
+  const std::string commands = dir.Write("excite.csv", cmds.str());
+  const Result sim =
+      Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples +
+                 "/hover_start.yaml --commands " + commands + " --out " + dir.File("t.csv") +
+                 " --log-out " + dir.File("log.csv") + " --log-noise 0.002,0.01,0.01,2 --seed 3");
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const Result fit = Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
+                                "/dodgedrone_guess.yaml --out " + dir.File("fit.yaml") +
+                                " --report " + dir.File("report.md"));
+  ASSERT_EQ(fit.exit_code, 0) << fit.output;
+  EXPECT_THAT(ReadFile(dir.File("report.md")), HasSubstr("| 2 s |"));
+  const VehicleParams fitted = VehicleParams::FromFile(dir.File("fit.yaml"));
+  const auto& d = fitted.dynamics();
+  EXPECT_NEAR(d.thrust_map(0), 1.562522e-6, 0.01 * 1.562522e-6);
+  EXPECT_NEAR(d.motor_time_constant, 0.033, 0.01 * 0.033);
+  EXPECT_NEAR(d.yaw_torque_coefficient, 0.022, 0.01 * 0.022);
+  EXPECT_NEAR(d.inertia(0, 0), 0.0025, 0.01 * 0.0025);
+  EXPECT_NEAR(d.inertia(1, 1), 0.0021, 0.01 * 0.0021);
+  EXPECT_NEAR(d.inertia(2, 2), 0.0043, 0.01 * 0.0043);
+  // --fix keeps a parameter; a bad log names its row.
+  const Result fixed =
+      Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
+                 "/dodgedrone_guess.yaml --fix mass,Jzz --out " + dir.File("f2.yaml"));
+  ASSERT_EQ(fixed.exit_code, 0) << fixed.output;
+  EXPECT_EQ(VehicleParams::FromFile(dir.File("f2.yaml")).dynamics().inertia(2, 2), 0.0049);
+  std::istringstream log_lines(ReadFile(dir.File("log.csv")));
+  std::string head, line;
+  for (int i = 0; i < 6 && std::getline(log_lines, line); ++i) head += line + "\n";
+  // Row 7 goes back in time.
+  const std::string bad =
+      dir.Write("bad.csv", head + "0.01,0,0,1,1,0,0,0,0,0,0,0,0,0,1,1,1,1,9,0,0,0\n");
+  const Result r =
+      Dodgebench("fit --log " + bad + " --vehicle dodgedrone --out " + dir.File("x.yaml"));
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("bad.csv:7: column 't': time must increase"));
+  const std::string missing = dir.Write("m.csv", "t,px\n0,1\n");
+  EXPECT_THAT(
+      Dodgebench("fit --log " + missing + " --vehicle dodgedrone --out " + dir.File("x.yaml"))
+          .output,
+      HasSubstr("missing columns: py, pz"));
 }
 
 TEST(Cli, SimulateRequiresItsArguments) {

@@ -1,9 +1,11 @@
 // Input files of system identification: thrust-stand tables (CSV, documented in the README).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "dodge/physics/sysid.h"
 #include "dodge/physics/thrust_stand.h"
 
 namespace dodge {
@@ -13,5 +15,22 @@ namespace dodge {
 // 20000 rad/s, which are rpm far more often than real). Small negative thrusts are kept: a
 // load cell's tare drift gives them near zero speed.
 std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file);
+
+// Flight logs: CSV with `t` (s, strictly increasing, no gaps over 5x the median step), the
+// state `px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,motor_speed_0..3` (as `simulate` writes it)
+// and the command applied from each row to the next, either `cmd_thrust,cmd_wx,cmd_wy,cmd_wz`
+// or `cmd_rotor_thrust_0..3`. Extra columns are ignored. Throws InputError naming the file, row
+// and column.
+std::vector<LogSample> ReadFlightLog(const std::string& file);
+
+// Writes a log of a simulated flight (states[k] with commands[k] applied after it; the last
+// state has no command and repeats the previous one), with Gaussian sensor noise of the given
+// standard deviations drawn from `seed`.
+struct LogNoise {
+  double position = 0.0, velocity = 0.0, body_rate = 0.0, motor_speed = 0.0;
+};
+void WriteFlightLog(const std::string& file, const std::vector<QuadState<double>>& states,
+                    const std::vector<Command<double>>& commands, double dt, const LogNoise& noise,
+                    uint64_t seed);
 
 }  // namespace dodge

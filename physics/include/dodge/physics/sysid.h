@@ -52,5 +52,15 @@ struct SysIdResult {
 // Throws InputError when the log is too short for one window or the fit is singular.
 SysIdResult FitFlightLog(const std::vector<LogSample>& log, const VehicleParams& initial,
                          const std::vector<SysIdParameter>& free, const SysIdOptions& options);
+// Several logs: windows never cross from one log into the next.
+SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
+                          const VehicleParams& initial, const std::vector<SysIdParameter>& free,
+                          const SysIdOptions& options);
+
+// Validation: from starts every `spacing` seconds, fly the logged commands open loop with
+// `dynamics` for `horizon` seconds and average the position error against the log (m).
+// Returns -1 when the log is shorter than the horizon.
+double MeanOpenLoopError(const std::vector<LogSample>& log, const DynamicsParams<double>& dynamics,
+                         double horizon, double spacing, const DynamicsOptions& options);
 
 }  // namespace dodge
