@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
 
+#include <array>
 #include <cmath>
 
 #include "dodge/physics/errors.h"
@@ -60,7 +61,56 @@ Command<T> CastCommand(const Command<double>& c) {
   return out;
 }
 
-// One shooting window: start at the measured state, fly the logged commands, compare.
+// A window's start state is an unknown too (multiple shooting): p, v, w, motor speeds and a
+// small body-frame attitude correction d, q = q_measured (x) normalise(1, d / 2).
+constexpr int kStartStateSize = 16;
+
+template <typename T>
+QuadState<T> StartState(const QuadState<double>& measured, const T* x) {
+  QuadState<T> s;
+  s.p_WB = Vector3<T>(x[0], x[1], x[2]);
+  s.v_WB = Vector3<T>(x[3], x[4], x[5]);
+  s.w_WB_B = Vector3<T>(x[6], x[7], x[8]);
+  s.motor_speeds = Vector4<T>(x[9], x[10], x[11], x[12]);
+  Eigen::Quaternion<T> delta(T(1), T(0.5) * x[13], T(0.5) * x[14], T(0.5) * x[15]);
+  delta.normalize();
+  s.q_WB = measured.q_WB.cast<T>() * delta;
+  return s;
+}
+
+std::vector<double> MeasuredStart(const QuadState<double>& m) {
+  return {m.p_WB.x(),
+          m.p_WB.y(),
+          m.p_WB.z(),
+          m.v_WB.x(),
+          m.v_WB.y(),
+          m.v_WB.z(),
+          m.w_WB_B.x(),
+          m.w_WB_B.y(),
+          m.w_WB_B.z(),
+          m.motor_speeds(0),
+          m.motor_speeds(1),
+          m.motor_speeds(2),
+          m.motor_speeds(3),
+          0.0,
+          0.0,
+          0.0};
+}
+
+// Ties a window's start state to the measurement, weighted by the measurement noise.
+struct StartPrior {
+  std::vector<double> measured;
+  std::array<double, kStartStateSize> sigma;
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    for (int i = 0; i < kStartStateSize; ++i) {
+      r[i] = (x[i] - T(measured[static_cast<size_t>(i)])) / sigma[static_cast<size_t>(i)];
+    }
+    return true;
+  }
+};
+
+// One shooting window: start at the window's start state, fly the logged commands, compare.
 // The unknowns are scale factors on the initial values (all near 1: well conditioned).
 struct Window {
   const DynamicsParams<double>* initial;
@@ -70,13 +120,14 @@ struct Window {
   size_t start, steps;
 
   template <typename T>
-  bool operator()(T const* const* scales, T* residuals) const {
+  bool operator()(T const* const* blocks, T* residuals) const {
+    const T* scales = blocks[0];
     DynamicsParams<T> p = initial->Cast<T>();
     for (size_t k = 0; k < free->size(); ++k) {
-      ParameterRef(&p, (*free)[k]) = T(ParameterValue(*initial, (*free)[k])) * scales[0][k];
+      ParameterRef(&p, (*free)[k]) = T(ParameterValue(*initial, (*free)[k])) * scales[k];
     }
     p.UpdateDerived();
-    QuadState<T> s = CastState<T>((*log)[start].state);
+    QuadState<T> s = StartState<T>((*log)[start].state, blocks[1]);
     for (size_t j = 0; j < steps; ++j) {
       const LogSample& now = (*log)[start + j];
       const LogSample& next = (*log)[start + j + 1];
@@ -149,13 +200,36 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   std::vector<double> scales(free.size(), 1.0);
   ceres::Problem problem;
   SysIdResult result;
+  std::array<double, kStartStateSize> sigma;
+  for (int i = 0; i < 3; ++i) {
+    sigma[static_cast<size_t>(i)] = options.position_sigma;
+    sigma[static_cast<size_t>(3 + i)] = options.velocity_sigma;
+    sigma[static_cast<size_t>(6 + i)] = options.body_rate_sigma;
+    sigma[static_cast<size_t>(13 + i)] = options.attitude_sigma;
+  }
+  for (int i = 0; i < 4; ++i) sigma[static_cast<size_t>(9 + i)] = options.motor_speed_sigma;
+  size_t windows = 0;
+  for (const auto& log : logs) {
+    for (size_t start = 0; start + w < log.size(); start += w) ++windows;
+  }
+  std::vector<std::vector<double>> starts;
+  starts.reserve(windows);  // stable addresses for Ceres
+  std::vector<ceres::ResidualBlockId> window_blocks;
   for (const auto& log : logs) {
     for (size_t start = 0; start + w < log.size(); start += w) {
+      starts.push_back(MeasuredStart(log[start].state));
+      double* x0 = starts.back().data();
       auto* cost = new ceres::DynamicAutoDiffCostFunction<Window, 4>(
           new Window{&nominal, &free, &log, &options, start, w});
       cost->AddParameterBlock(static_cast<int>(free.size()));
+      cost->AddParameterBlock(kStartStateSize);
       cost->SetNumResiduals(static_cast<int>(w) * kResidualsPerRow);
-      problem.AddResidualBlock(cost, new ceres::HuberLoss(3.0), scales.data());
+      window_blocks.push_back(
+          problem.AddResidualBlock(cost, new ceres::HuberLoss(3.0), scales.data(), x0));
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<StartPrior, kStartStateSize, kStartStateSize>(
+              new StartPrior{starts.back(), sigma}),
+          nullptr, x0);
       ++result.windows;
     }
   }
@@ -167,7 +241,7 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     problem.SetParameterUpperBound(scales.data(), static_cast<int>(k), 5.0);
   }
   ceres::Solver::Options solver;
-  solver.linear_solver_type = ceres::DENSE_QR;
+  solver.linear_solver_type = ceres::DENSE_SCHUR;  // start states eliminated per window
   solver.logging_type = ceres::SILENT;
   solver.max_num_iterations = 50;
   solver.function_tolerance = 1e-12;
@@ -180,9 +254,11 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   const size_t n = result.windows * w;
   {
     double sp = 0, sv = 0, sw = 0, sm = 0;
-    std::vector<double> residuals;
+    std::vector<double> residuals, all;
     ceres::Problem::EvaluateOptions eval;
     eval.apply_loss_function = false;
+    problem.Evaluate(eval, nullptr, &all, nullptr, nullptr);
+    eval.residual_blocks = window_blocks;
     problem.Evaluate(eval, nullptr, &residuals, nullptr, nullptr);
     for (size_t row = 0; row < n; ++row) {
       const double* r = residuals.data() + row * kResidualsPerRow;
@@ -200,10 +276,11 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     result.rms_motor_speed = std::sqrt(sm / (4 * rows)) * options.motor_speed_sigma;
     // Covariance of the scales, scaled by the reduced chi-square of the weighted residuals.
     double ssr = 0;
-    for (double r : residuals) ssr += r * r;
-    const double dof = static_cast<double>(residuals.size()) - static_cast<double>(free.size());
+    for (double r : all) ssr += r * r;
+    const double dof = static_cast<double>(all.size()) - static_cast<double>(free.size()) -
+                       static_cast<double>(windows * kStartStateSize);
     ceres::Covariance::Options cov_options;
-    cov_options.algorithm_type = ceres::DENSE_SVD;
+    cov_options.algorithm_type = ceres::SPARSE_QR;
     ceres::Covariance covariance(cov_options);
     const std::vector<std::pair<const double*, const double*>> blocks = {
         {scales.data(), scales.data()}};

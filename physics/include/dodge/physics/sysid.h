@@ -1,7 +1,7 @@
 // System identification from flight logs: fits parameters of the SAME templated model the
-// simulator runs (quadrotor.h) by prediction error over short windows (multiple shooting from
-// the measured state at each window's start), with Ceres automatic differentiation through the
-// motor lag and the rigid-body integration, parameter bounds, and standard errors from Ceres'
+// simulator runs (quadrotor.h) by multiple shooting over short windows (each window's start
+// state is estimated too, tied to its measurement), with Ceres automatic differentiation through
+// the motor lag and the rigid-body integration, parameter bounds, and standard errors from Ceres'
 // covariance scaled by the residual variance.
 #pragma once
 
@@ -32,6 +32,7 @@ struct SysIdOptions {
   double velocity_sigma = 0.02;    // m/s
   double body_rate_sigma = 0.02;   // rad/s
   double motor_speed_sigma = 5.0;  // rad/s
+  double attitude_sigma = 0.005;   // rad, for the window start states
   DynamicsOptions dynamics;
 };
 
