@@ -3,8 +3,10 @@
 #include <ceres/ceres.h>
 #include <ceres/dynamic_autodiff_cost_function.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 
 #include "dodge/physics/errors.h"
 
@@ -284,8 +286,35 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     ceres::Covariance covariance(cov_options);
     const std::vector<std::pair<const double*, const double*>> blocks = {
         {scales.data(), scales.data()}};
+    {
+      // A parameter the residuals do not depend on at all (its Jacobian column is zero) is
+      // not determined: name it before the covariance fails on the rank deficiency.
+      ceres::CRSMatrix jacobian;
+      ceres::Problem::EvaluateOptions jac_options;
+      jac_options.parameter_blocks = {scales.data()};
+      problem.Evaluate(jac_options, nullptr, nullptr, nullptr, &jacobian);
+      std::vector<double> column(free.size(), 0.0);
+      for (size_t i = 0; i < jacobian.values.size(); ++i) {
+        const double v = jacobian.values[i];
+        column[static_cast<size_t>(jacobian.cols[i])] += v * v;
+      }
+      const double largest = *std::max_element(column.begin(), column.end());
+      std::string none;
+      for (size_t k = 0; k < free.size(); ++k) {
+        if (!(column[k] > 1e-16 * largest)) {
+          none += (none.empty() ? "" : ", ") + std::string(ToString(free[k]));
+        }
+      }
+      if (!none.empty()) {
+        throw InputError("log fit: the logs do not determine " + none +
+                         " (no effect on any logged signal); excite those axes, add logs, or "
+                         "keep them with --fix");
+      }
+    }
     if (!covariance.Compute(blocks, &problem)) {
-      throw InputError("log fit: the log does not determine the parameters (excitation too weak?)");
+      throw InputError(
+          "log fit: the logs do not determine the parameters together (their "
+          "effects are not independent); add excitation or --fix some");
     }
     std::vector<double> cov(free.size() * free.size());
     covariance.GetCovarianceBlock(scales.data(), scales.data(), cov.data());
@@ -301,6 +330,21 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
       result.estimates.push_back(e);
     }
     result.dynamics.UpdateDerived();
+  }
+  // Refuse what the logs do not determine, rather than return a number that means nothing.
+  std::string undetermined;
+  for (const SysIdEstimate& e : result.estimates) {
+    const double relative = e.fitted.standard_error / std::abs(e.fitted.value);
+    if (!(relative <= options.max_relative_error)) {
+      char text[96];
+      std::snprintf(text, sizeof(text), "%s%s (standard error %.3g %%)",
+                    undetermined.empty() ? "" : ", ", ToString(e.parameter), 100 * relative);
+      undetermined += text;
+    }
+  }
+  if (!undetermined.empty()) {
+    throw InputError("log fit: the logs do not determine " + undetermined +
+                     "; excite those axes more, add logs, or keep them with --fix");
   }
   return result;
 }

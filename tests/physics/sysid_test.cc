@@ -86,6 +86,35 @@ TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
   EXPECT_NEAR(r.rms_velocity, 0.01 * std::sqrt(2.0), 0.01);  // measured noise at both ends
 }
 
+TEST(SysId, RefusesWhatTheLogDoesNotDetermine) {
+  // Hover with no yaw excitation at all: the yaw torque coefficient and Jzz are not observable.
+  const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  std::vector<LogSample> log;
+  QuadState<double> s;
+  s.motor_speeds = v.HoverMotorSpeeds();
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.02 * k;
+    LogSample row;
+    row.t = t;
+    row.state = s;
+    row.command = Command<double>::Ctbr(9.8066 * (1 + 0.2 * std::sin(3 * t)),
+                                        Eigen::Vector3d(1.5 * std::sin(5 * t), 0, 0));
+    log.push_back(row);
+    Step(v.dynamics(), row.command, 0.02, DynamicsOptions{}, &s);
+  }
+  try {
+    FitFlightLog(log, v,
+                 {SysIdParameter::kC0, SysIdParameter::kYawTorqueCoefficient, SysIdParameter::kJzz},
+                 SysIdOptions{});
+    FAIL() << "fitted an unobservable parameter";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("do not determine"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("Jzz"), std::string::npos) << e.what();
+  }
+  // The same log determines c0.
+  EXPECT_NO_THROW(FitFlightLog(log, v, {SysIdParameter::kC0}, SysIdOptions{}));
+}
+
 TEST(SysId, ATooShortLogIsAnInputError) {
   const VehicleParams v = VehicleParams::Preset("dodgedrone");
   const auto log = NoisyLog(v, 0.2, 1);

@@ -33,6 +33,9 @@ struct SysIdOptions {
   double body_rate_sigma = 0.02;   // rad/s
   double motor_speed_sigma = 5.0;  // rad/s
   double attitude_sigma = 0.005;   // rad, for the window start states
+  // A parameter whose standard error exceeds this share of its value is not determined by
+  // the logs: the fit refuses it (InputError) instead of returning it.
+  double max_relative_error = 0.1;
   DynamicsOptions dynamics;
 };
 
