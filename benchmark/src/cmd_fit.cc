@@ -87,19 +87,15 @@ void RunLogFit(const FitArgs& args) {
   if (!(args.holdout >= 0.0 && args.holdout < 1.0)) {
     throw InputError("--holdout: expected a share in [0, 1)");
   }
-  std::vector<SysIdParameter> free = {SysIdParameter::kC0,
-                                      SysIdParameter::kMotorTimeConstant,
-                                      SysIdParameter::kYawTorqueCoefficient,
-                                      SysIdParameter::kJxx,
-                                      SysIdParameter::kJyy,
-                                      SysIdParameter::kJzz};
+  std::vector<SysIdParameter> free = AllSysIdParameters();
   for (const std::string& name : args.fix) {
     if (name == "mass") continue;  // always given
     const auto it = std::find_if(free.begin(), free.end(),
                                  [&](SysIdParameter p) { return name == ToString(p); });
     if (it == free.end()) {
-      throw InputError("--fix: unknown parameter '" + name +
-                       "' (mass, c0, motor_time_constant, yaw_torque_coefficient, Jxx, Jyy, Jzz)");
+      std::string known = "mass";
+      for (const SysIdParameter p : AllSysIdParameters()) known += std::string(", ") + ToString(p);
+      throw InputError("--fix: unknown parameter '" + name + "' (" + known + ")");
     }
     free.erase(it);
   }
@@ -121,33 +117,22 @@ void RunLogFit(const FitArgs& args) {
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  YAML::Node changes;
-  for (const SysIdEstimate& e : r.estimates) {
-    switch (e.parameter) {
-      case SysIdParameter::kC0: {
-        YAML::Node map(YAML::NodeType::Sequence);
-        map.push_back(FormatDouble(e.fitted.value));
-        map.push_back(FormatDouble(initial.dynamics().thrust_map(1)));
-        map.push_back(FormatDouble(initial.dynamics().thrust_map(2)));
-        changes["thrust_map"] = map;
-        break;
-      }
-      case SysIdParameter::kMotorTimeConstant:
-        changes["motor_time_constant"] = FormatDouble(e.fitted.value);
-        break;
-      case SysIdParameter::kYawTorqueCoefficient:
-        changes["yaw_torque_coefficient"] = FormatDouble(e.fitted.value);
-        break;
-      default:
-        break;
-    }
-  }
-  YAML::Node inertia(YAML::NodeType::Sequence);
-  for (int i = 0; i < 3; ++i) inertia.push_back(FormatDouble(r.dynamics.inertia(i, i)));
+  // Every field a log fit can touch, from the fitted model (unchanged ones equal the initial).
   if (!initial.dynamics().inertia.isDiagonal()) {
     throw InputError("--log: fitting a vehicle with off-diagonal inertia is not supported");
   }
-  changes["inertia"] = inertia;
+  const auto list = [](const auto& v) {
+    YAML::Node node(YAML::NodeType::Sequence);
+    for (int i = 0; i < v.size(); ++i) node.push_back(FormatDouble(v(i)));
+    return node;
+  };
+  YAML::Node changes;
+  changes["thrust_map"] = list(r.dynamics.thrust_map);
+  changes["motor_time_constant"] = FormatDouble(r.dynamics.motor_time_constant);
+  changes["yaw_torque_coefficient"] = FormatDouble(r.dynamics.yaw_torque_coefficient);
+  changes["inertia"] = list(Eigen::Vector3d(r.dynamics.inertia.diagonal()));
+  changes["drag_linear"] = list(r.dynamics.drag_linear);
+  changes["rate_controller_gain"] = list(r.dynamics.rate_gain);
   std::string inputs;
   for (const auto& f : args.logs) inputs += (inputs.empty() ? "" : ", ") + f;
   const VehicleParams fitted = FittedVehicle(

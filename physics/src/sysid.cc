@@ -31,6 +31,18 @@ T& ParameterRef(DynamicsParams<T>* p, SysIdParameter which) {
       return p->inertia(1, 1);
     case SysIdParameter::kJzz:
       return p->inertia(2, 2);
+    case SysIdParameter::kDragX:
+      return p->drag_linear(0);
+    case SysIdParameter::kDragY:
+      return p->drag_linear(1);
+    case SysIdParameter::kDragZ:
+      return p->drag_linear(2);
+    case SysIdParameter::kRateGainX:
+      return p->rate_gain(0);
+    case SysIdParameter::kRateGainY:
+      return p->rate_gain(1);
+    case SysIdParameter::kRateGainZ:
+      return p->rate_gain(2);
   }
   return p->thrust_map(0);
 }
@@ -38,6 +50,20 @@ T& ParameterRef(DynamicsParams<T>* p, SysIdParameter which) {
 template <typename T>
 T ParameterValue(const DynamicsParams<T>& p, SysIdParameter which) {
   return ParameterRef(const_cast<DynamicsParams<T>*>(&p), which);  // read only
+}
+
+// Each unknown is value = initial + unit (x - 1) with x starting at 1: a scale factor
+// (unit = initial) for parameters that start non-zero, an offset on a typical size for those
+// that may start at zero (drag: 10 % of the mass per m/s).
+double Unit(const DynamicsParams<double>& p, SysIdParameter which) {
+  const double initial = ParameterValue(p, which);
+  if (initial != 0.0) return std::abs(initial);
+  return 0.1 * p.mass;
+}
+
+bool IsDrag(SysIdParameter which) {
+  return which == SysIdParameter::kDragX || which == SysIdParameter::kDragY ||
+         which == SysIdParameter::kDragZ;
 }
 
 template <typename T>
@@ -125,8 +151,11 @@ struct Window {
   bool operator()(T const* const* blocks, T* residuals) const {
     const T* scales = blocks[0];
     DynamicsParams<T> p = initial->Cast<T>();
+    for (const SysIdParameter which : *free) p.always_drag = p.always_drag || IsDrag(which);
     for (size_t k = 0; k < free->size(); ++k) {
-      ParameterRef(&p, (*free)[k]) = T(ParameterValue(*initial, (*free)[k])) * scales[k];
+      const SysIdParameter which = (*free)[k];
+      ParameterRef(&p, which) =
+          T(ParameterValue(*initial, which)) + T(Unit(*initial, which)) * (scales[k] - T(1));
     }
     p.UpdateDerived();
     QuadState<T> s = StartState<T>((*log)[start].state, blocks[1]);
@@ -164,8 +193,35 @@ const char* ToString(SysIdParameter p) {
       return "Jyy";
     case SysIdParameter::kJzz:
       return "Jzz";
+    case SysIdParameter::kDragX:
+      return "drag_linear_x";
+    case SysIdParameter::kDragY:
+      return "drag_linear_y";
+    case SysIdParameter::kDragZ:
+      return "drag_linear_z";
+    case SysIdParameter::kRateGainX:
+      return "rate_gain_x";
+    case SysIdParameter::kRateGainY:
+      return "rate_gain_y";
+    case SysIdParameter::kRateGainZ:
+      return "rate_gain_z";
   }
   return "?";
+}
+
+std::vector<SysIdParameter> AllSysIdParameters() {
+  return {SysIdParameter::kC0,
+          SysIdParameter::kMotorTimeConstant,
+          SysIdParameter::kYawTorqueCoefficient,
+          SysIdParameter::kJxx,
+          SysIdParameter::kJyy,
+          SysIdParameter::kJzz,
+          SysIdParameter::kDragX,
+          SysIdParameter::kDragY,
+          SysIdParameter::kDragZ,
+          SysIdParameter::kRateGainX,
+          SysIdParameter::kRateGainY,
+          SysIdParameter::kRateGainZ};
 }
 
 SysIdResult FitFlightLog(const std::vector<LogSample>& log, const VehicleParams& initial,
@@ -239,8 +295,11 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     throw InputError("log fit: no log holds one window of " + std::to_string(w + 1) + " rows");
   }
   for (size_t k = 0; k < free.size(); ++k) {
-    problem.SetParameterLowerBound(scales.data(), static_cast<int>(k), 0.2);
-    problem.SetParameterUpperBound(scales.data(), static_cast<int>(k), 5.0);
+    // Scales between 0.2x and 5x; drag offsets from 0 (no negative drag) to 10x the unit.
+    const bool zero_start = ParameterValue(nominal, free[k]) == 0.0;
+    problem.SetParameterLowerBound(scales.data(), static_cast<int>(k),
+                                   zero_start && IsDrag(free[k]) ? 1.0 : 0.2);
+    problem.SetParameterUpperBound(scales.data(), static_cast<int>(k), zero_start ? 11.0 : 5.0);
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_SCHUR;  // start states eliminated per window
@@ -321,11 +380,12 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     result.dynamics = nominal;
     for (size_t k = 0; k < free.size(); ++k) {
       const double x0 = ParameterValue(nominal, free[k]);
+      const double unit = Unit(nominal, free[k]);
       SysIdEstimate e;
       e.parameter = free[k];
       e.initial = x0;
-      e.fitted.value = x0 * scales[k];
-      e.fitted.standard_error = x0 * std::sqrt(cov[k * free.size() + k] * ssr / dof);
+      e.fitted.value = x0 + unit * (scales[k] - 1.0);
+      e.fitted.standard_error = unit * std::sqrt(cov[k * free.size() + k] * ssr / dof);
       ParameterRef(&result.dynamics, free[k]) = e.fitted.value;
       result.estimates.push_back(e);
     }
@@ -334,7 +394,9 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   // Refuse what the logs do not determine, rather than return a number that means nothing.
   std::string undetermined;
   for (const SysIdEstimate& e : result.estimates) {
-    const double relative = e.fitted.standard_error / std::abs(e.fitted.value);
+    // Relative to the value, or to the typical size for parameters that may be zero.
+    const double relative =
+        e.fitted.standard_error / std::max(std::abs(e.fitted.value), Unit(nominal, e.parameter));
     if (!(relative <= options.max_relative_error)) {
       char text[96];
       std::snprintf(text, sizeof(text), "%s%s (standard error %.3g %%)",

@@ -86,6 +86,39 @@ TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
   EXPECT_NEAR(r.rms_velocity, 0.01 * std::sqrt(2.0), 0.01);  // measured noise at both ends
 }
 
+TEST(SysId, RecoversDragAndRateGainsStartingFromNone) {
+  // A vehicle with body drag; the guess has no drag at all and rate gains 10-15 % off.
+  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
+  doc["drag_linear"] = YAML::Load("[0.05, 0.08, 0.12]");
+  std::ostringstream truth_text;
+  truth_text << doc;
+  const VehicleParams truth = VehicleParams::FromYaml(truth_text.str(), "truth");
+  doc["drag_linear"] = YAML::Load("[0, 0, 0]");
+  doc["rate_controller_gain"] = YAML::Load("[17, 23, 35]");
+  std::ostringstream guess_text;
+  guess_text << doc;
+  const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
+  const auto log = NoisyLog(truth, 12.0, 7);
+  SysIdOptions options;
+  options.position_sigma = 0.002;
+  options.velocity_sigma = 0.01;
+  options.body_rate_sigma = 0.01;
+  options.motor_speed_sigma = 2.0;
+  const SysIdResult r = FitFlightLog(log, guess, AllSysIdParameters(), options);
+  const double truths[] = {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043,
+                           0.05,        0.08,  0.12,  20,     20,     40};
+  ASSERT_EQ(r.estimates.size(), 12u);
+  for (size_t i = 0; i < 12; ++i) {
+    const SysIdEstimate& e = r.estimates[i];
+    const double error = e.fitted.value - truths[i];
+    std::printf("%-24s true %.6g fitted %.6g (error %+.3g %%, %.2f standard errors)\n",
+                ToString(e.parameter), truths[i], e.fitted.value, 100 * error / truths[i],
+                error / e.fitted.standard_error);
+    EXPECT_LT(std::abs(error) / truths[i], i >= 6 && i < 9 ? 0.05 : 0.01) << ToString(e.parameter);
+    EXPECT_LT(std::abs(error), 4.0 * e.fitted.standard_error) << ToString(e.parameter);
+  }
+}
+
 TEST(SysId, RefusesWhatTheLogDoesNotDetermine) {
   // Hover with no yaw excitation at all: the yaw torque coefficient and Jzz are not observable.
   const VehicleParams v = VehicleParams::Preset("dodgedrone");

@@ -40,6 +40,9 @@ struct DynamicsParams {
   Vector3<T> drag_linear = Vector3<T>::Zero();      // N/(m/s), body frame, per axis
   Vector3<T> drag_cubic = Vector3<T>::Zero();       // N/(m/s)^3, body frame, per axis
   T gravity{};                                      // m/s^2, acts along -z_W
+  // Take the drag path even when every coefficient is zero: a fit differentiating with
+  // respect to drag that starts at zero needs it (the fast path has no drag derivative).
+  bool always_drag = false;
 
   // Derived by UpdateDerived(); never set by hand.
   Matrix3<T> inertia_inv = Matrix3<T>::Zero();
@@ -56,7 +59,7 @@ struct DynamicsParams {
     inertia_diagonal = inertia(0, 1) == T(0) && inertia(0, 2) == T(0) && inertia(1, 0) == T(0) &&
                        inertia(1, 2) == T(0) && inertia(2, 0) == T(0) && inertia(2, 1) == T(0);
     half_inverse_c0 = T(0) < thrust_map(0) ? T(1) / (T(2) * thrust_map(0)) : T(0);
-    has_drag = false;
+    has_drag = always_drag;
     for (int i = 0; i < 3; ++i) {
       has_drag = has_drag || !(drag_linear(i) == T(0)) || !(drag_cubic(i) == T(0));
     }
@@ -94,6 +97,7 @@ struct DynamicsParams {
     out.drag_linear = drag_linear.template cast<U>();
     out.drag_cubic = drag_cubic.template cast<U>();
     out.gravity = U(gravity);
+    out.always_drag = always_drag;
     out.UpdateDerived();
     return out;
   }

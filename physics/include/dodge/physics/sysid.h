@@ -22,8 +22,23 @@ struct LogSample {
 };
 
 // Parameters a log fit can estimate (mass is always given).
-enum class SysIdParameter { kC0, kMotorTimeConstant, kYawTorqueCoefficient, kJxx, kJyy, kJzz };
+enum class SysIdParameter {
+  kC0,
+  kMotorTimeConstant,
+  kYawTorqueCoefficient,
+  kJxx,
+  kJyy,
+  kJzz,
+  kDragX,  // linear body drag per axis, N/(m/s)
+  kDragY,
+  kDragZ,
+  kRateGainX,  // body-rate controller gain per axis, 1/s
+  kRateGainY,
+  kRateGainZ,
+};
 const char* ToString(SysIdParameter p);
+// Every parameter a log fit can estimate, in a fixed order.
+std::vector<SysIdParameter> AllSysIdParameters();
 
 struct SysIdOptions {
   int window_steps = 25;  // rows per shooting window
