@@ -6,6 +6,7 @@
 #include <random>
 
 #include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
 
 namespace dodge {
@@ -43,24 +44,10 @@ std::vector<LogSample> ReadFlightLog(const std::string& file) {
   const NumericTable table = ReadNumericCsv(file);
   std::map<std::string, size_t> column;
   for (size_t i = 0; i < table.header.size(); ++i) column[table.header[i]] = i;
-  const std::vector<std::string> state = {"t",
-                                          "px",
-                                          "py",
-                                          "pz",
-                                          "qw",
-                                          "qx",
-                                          "qy",
-                                          "qz",
-                                          "vx",
-                                          "vy",
-                                          "vz",
-                                          "wx",
-                                          "wy",
-                                          "wz",
-                                          "motor_speed_0",
-                                          "motor_speed_1",
-                                          "motor_speed_2",
-                                          "motor_speed_3"};
+  // The state columns are those `simulate` writes, up to the motor speeds.
+  const std::vector<std::string>& trajectory = TrajectoryHeader();
+  const std::vector<std::string> state(
+      trajectory.begin(), std::find(trajectory.begin(), trajectory.end(), "motor_speed_3") + 1);
   std::string missing;
   for (const auto& name : state) {
     if (column.count(name) == 0) missing += (missing.empty() ? "" : ", ") + name;
