@@ -64,21 +64,19 @@ struct FlightResult {
   double min_clearance_time = 0.0;
 };
 
-// Flies the commands through the scenario's world, checking contact on every control step.
+// Flies the applied (already delayed) commands through the scenario's world, checking contact
+// on every control step.
 FlightResult FlyThroughWorld(const VehicleParams& vehicle, const QuadState<double>& initial,
-                             const std::vector<Command<double>>& commands,
+                             const std::vector<Command<double>>& applied,
                              const SimulationOptions& options, const CollisionWorld& world,
                              CollisionMode mode, bool stop_at_contact) {
   FlightResult result;
   result.states.push_back(initial);
-  Command<double> zero;
-  if (!commands.empty()) zero.kind = commands.front().kind;
-  CommandDelay delay(options.delay_steps, zero);
   QuadState<double> state = initial;
   std::vector<DroneKeyframe> keyframes;
-  for (size_t k = 0; k < commands.size(); ++k) {
+  for (size_t k = 0; k < applied.size(); ++k) {
     const double t0 = static_cast<double>(k) * options.dt;
-    StepWithKeyframes(vehicle, delay.Push(commands[k]), t0, options, &state, &keyframes);
+    StepWithKeyframes(vehicle, applied[k], t0, options, &state, &keyframes);
     result.states.push_back(state);
     std::optional<Contact> contact;
     if (!result.contact) contact = world.FirstContact(keyframes, mode);
@@ -170,13 +168,17 @@ void RunSimulate(const SimulateArgs& args) {
   std::optional<Scenario> scenario;
   std::unique_ptr<CollisionWorld> world;
   FlightResult flight;
+  // The commands as the delay applies them: flown, and written into the log with their states.
+  const std::vector<Command<double>> applied = ApplyDelay(commands, options.delay_steps);
   if (!args.scenario.empty()) {
     scenario = LoadScenario(args.scenario);
     world = std::make_unique<CollisionWorld>(WorldObjects(*scenario), vehicle);
-    flight = FlyThroughWorld(vehicle, initial, commands, options, *world, mode,
+    flight = FlyThroughWorld(vehicle, initial, applied, options, *world, mode,
                              !args.continue_after_contact);
   } else {
-    flight.states = SimulateOpenLoop(vehicle, initial, commands, options);
+    SimulationOptions undelayed = options;
+    undelayed.delay_steps = 0;
+    flight.states = SimulateOpenLoop(vehicle, initial, applied, undelayed);
   }
   const std::vector<QuadState<double>>& states = flight.states;
   for (size_t k = 0; k < states.size(); ++k) {
@@ -189,12 +191,6 @@ void RunSimulate(const SimulateArgs& args) {
   }
   WriteTrajectory(args.out, states, args.dt, vehicle);
   if (!args.log_out.empty()) {
-    // The commands as applied (after the delay), so the log pairs each state with its cause.
-    std::vector<Command<double>> applied;
-    Command<double> zero;
-    if (!commands.empty()) zero.kind = commands.front().kind;
-    CommandDelay delay(args.delay_steps, zero);
-    for (size_t k = 0; k + 1 < states.size(); ++k) applied.push_back(delay.Push(commands[k]));
     WriteFlightLog(
         args.log_out, states, applied, args.dt,
         LogNoise{args.log_noise[0], args.log_noise[1], args.log_noise[2], args.log_noise[3]},

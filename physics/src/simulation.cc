@@ -17,6 +17,16 @@ Command<double> CommandDelay::Push(const Command<double>& next) {
   return out;
 }
 
+std::vector<Command<double>> ApplyDelay(const std::vector<Command<double>>& commands, int steps) {
+  Command<double> zero;  // all fields zero
+  if (!commands.empty()) zero.kind = commands.front().kind;
+  CommandDelay delay(steps, zero);
+  std::vector<Command<double>> applied;
+  applied.reserve(commands.size());
+  for (const Command<double>& c : commands) applied.push_back(delay.Push(c));
+  return applied;
+}
+
 void StepWithKeyframes(const VehicleParams& vehicle, const Command<double>& command, double t0,
                        const SimulationOptions& options, QuadState<double>* state,
                        std::vector<DroneKeyframe>* keyframes) {
@@ -35,12 +45,9 @@ std::vector<QuadState<double>> SimulateOpenLoop(const VehicleParams& vehicle,
   std::vector<QuadState<double>> states;
   states.reserve(commands.size() + 1);
   states.push_back(initial);
-  Command<double> zero;  // all fields zero
-  if (!commands.empty()) zero.kind = commands.front().kind;
-  CommandDelay delay(options.delay_steps, zero);
   QuadState<double> state = initial;
-  for (const Command<double>& command : commands) {
-    Step(vehicle.dynamics(), delay.Push(command), options.dt, options.dynamics, &state);
+  for (const Command<double>& command : ApplyDelay(commands, options.delay_steps)) {
+    Step(vehicle.dynamics(), command, options.dt, options.dynamics, &state);
     states.push_back(state);
   }
   return states;

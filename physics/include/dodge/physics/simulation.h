@@ -29,6 +29,10 @@ class CommandDelay {
   size_t head_ = 0;
 };
 
+// The commands as a delay of `steps` applies them: the first `steps` are zero commands of the
+// sequence's kind, then the sequence shifted (same length).
+std::vector<Command<double>> ApplyDelay(const std::vector<Command<double>>& commands, int steps);
+
 // One control step starting at time t0 that also records the drone's path for the collision
 // checker: `keyframes` is cleared and filled with the start state and the state after each
 // sub-step (times t0 .. t0 + dt).
@@ -36,8 +40,8 @@ void StepWithKeyframes(const VehicleParams& vehicle, const Command<double>& comm
                        const SimulationOptions& options, QuadState<double>* state,
                        std::vector<DroneKeyframe>* keyframes);
 
-// The delay line starts with zero commands of the same kind as commands[0].
-// Returns commands.size() + 1 states: the initial one, then the state after each step.
+// Applies `options.delay_steps` with ApplyDelay. Returns commands.size() + 1 states: the initial
+// one, then the state after each step.
 std::vector<QuadState<double>> SimulateOpenLoop(const VehicleParams& vehicle,
                                                 const QuadState<double>& initial,
                                                 const std::vector<Command<double>>& commands,
