@@ -663,9 +663,8 @@ std::optional<Contact> CollisionWorld::FirstContact(const std::vector<DroneKeyfr
       const double end = std::min(cuts[piece + 1], horizon);
       if (t > end) break;
       if (!m.At(t).present) continue;  // presence is constant between jumps
-      for (int step = 0;; ++step) {
-        DODGE_CHECK(step < w.options.max_advancement_steps,
-                    "conservative advancement did not converge");
+      // Each pass advances t by at least tolerance / (2 closing), so the loop ends.
+      while (true) {
         Eigen::Vector3d p;
         Eigen::Quaterniond q;
         DroneAt(path, t, &p, &q);

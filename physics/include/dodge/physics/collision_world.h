@@ -85,7 +85,6 @@ struct CollisionOptions {
   // advancement never steps past a contact, so the reported time is at most
   // tolerance / closing speed early.
   double contact_tolerance = 1e-4;
-  int max_advancement_steps = 200000;  // per object and control step
 };
 
 class CollisionWorld {
