@@ -146,12 +146,13 @@ struct Window {
   const std::vector<LogSample>* log;
   const SysIdOptions* options;
   size_t start, steps;
+  bool fits_drag;  // take the drag path, which carries the drag derivatives
 
   template <typename T>
   bool operator()(T const* const* blocks, T* residuals) const {
     const T* scales = blocks[0];
     DynamicsParams<T> p = initial->Cast<T>();
-    for (const SysIdParameter which : *free) p.always_drag = p.always_drag || IsDrag(which);
+    p.always_drag = fits_drag;
     for (size_t k = 0; k < free->size(); ++k) {
       const SysIdParameter which = (*free)[k];
       ParameterRef(&p, which) =
@@ -273,12 +274,13 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   std::vector<std::vector<double>> starts;
   starts.reserve(windows);  // stable addresses for Ceres
   std::vector<ceres::ResidualBlockId> window_blocks;
+  const bool fits_drag = std::any_of(free.begin(), free.end(), IsDrag);
   for (const auto& log : logs) {
     for (size_t start = 0; start + w < log.size(); start += w) {
       starts.push_back(MeasuredStart(log[start].state));
       double* x0 = starts.back().data();
       auto* cost = new ceres::DynamicAutoDiffCostFunction<Window, 4>(
-          new Window{&nominal, &free, &log, &options, start, w});
+          new Window{&nominal, &free, &log, &options, start, w, fits_drag});
       cost->AddParameterBlock(static_cast<int>(free.size()));
       cost->AddParameterBlock(kStartStateSize);
       cost->SetNumResiduals(static_cast<int>(w) * kResidualsPerRow);

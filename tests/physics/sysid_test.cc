@@ -47,6 +47,32 @@ std::vector<LogSample> NoisyLog(const VehicleParams& truth, double seconds, uint
   return log;
 }
 
+// Residual weights equal to the noise NoisyLog adds.
+SysIdOptions MatchingNoise() {
+  SysIdOptions options;
+  options.position_sigma = 0.002;
+  options.velocity_sigma = 0.01;
+  options.body_rate_sigma = 0.01;
+  options.motor_speed_sigma = 2.0;
+  return options;
+}
+
+// Prints each estimate and checks it against the truth: within `tolerance` (relative) and
+// within 4 of its reported standard errors.
+void ExpectRecovered(const SysIdResult& r, const std::vector<double>& truths,
+                     const std::vector<double>& tolerance) {
+  ASSERT_EQ(r.estimates.size(), truths.size());
+  for (size_t i = 0; i < truths.size(); ++i) {
+    const SysIdEstimate& e = r.estimates[i];
+    const double error = e.fitted.value - truths[i];
+    std::printf("%-24s true %.6g fitted %.6g (error %+.3g %%, %.2f standard errors)\n",
+                ToString(e.parameter), truths[i], e.fitted.value, 100 * error / truths[i],
+                error / e.fitted.standard_error);
+    EXPECT_LT(std::abs(error) / truths[i], tolerance[i]) << ToString(e.parameter);
+    EXPECT_LT(std::abs(error), 4.0 * e.fitted.standard_error) << ToString(e.parameter);
+  }
+}
+
 TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
   const VehicleParams truth = VehicleParams::Preset("dodgedrone");
   // Start 10-20 % off on every fitted parameter.
@@ -59,11 +85,7 @@ TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
   text << doc;
   const VehicleParams initial = VehicleParams::FromYaml(text.str(), "initial");
   const auto log = NoisyLog(truth, 12.0, 5);
-  SysIdOptions options;
-  options.position_sigma = 0.002;
-  options.velocity_sigma = 0.01;
-  options.body_rate_sigma = 0.01;
-  options.motor_speed_sigma = 2.0;
+  const SysIdOptions options = MatchingNoise();
   const std::vector<SysIdParameter> free = {SysIdParameter::kC0,
                                             SysIdParameter::kMotorTimeConstant,
                                             SysIdParameter::kYawTorqueCoefficient,
@@ -71,17 +93,11 @@ TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
                                             SysIdParameter::kJyy,
                                             SysIdParameter::kJzz};
   const SysIdResult r = FitFlightLog(log, initial, free, options);
-  ASSERT_EQ(r.estimates.size(), 6u);
-  const double truths[] = {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043};
-  for (size_t i = 0; i < 6; ++i) {
-    const SysIdEstimate& e = r.estimates[i];
-    const double error = e.fitted.value - truths[i];
-    std::printf("%-24s true %.6g fitted %.6g (error %+.3g %%, %.2f standard errors)\n",
-                ToString(e.parameter), truths[i], e.fitted.value, 100 * error / truths[i],
-                error / e.fitted.standard_error);
-    EXPECT_LT(std::abs(error) / truths[i], 0.01) << ToString(e.parameter);
-    EXPECT_LT(std::abs(error), 4.0 * e.fitted.standard_error) << ToString(e.parameter);
-    EXPECT_LT(e.fitted.standard_error / truths[i], 0.03) << ToString(e.parameter);  // informative
+  ExpectRecovered(r, {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043},
+                  std::vector<double>(6, 0.01));
+  for (const SysIdEstimate& e : r.estimates) {
+    EXPECT_LT(e.fitted.standard_error / e.fitted.value, 0.03)
+        << ToString(e.parameter);  // informative
   }
   EXPECT_NEAR(r.rms_velocity, 0.01 * std::sqrt(2.0), 0.01);  // measured noise at both ends
 }
@@ -99,24 +115,12 @@ TEST(SysId, RecoversDragAndRateGainsStartingFromNone) {
   guess_text << doc;
   const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
   const auto log = NoisyLog(truth, 12.0, 7);
-  SysIdOptions options;
-  options.position_sigma = 0.002;
-  options.velocity_sigma = 0.01;
-  options.body_rate_sigma = 0.01;
-  options.motor_speed_sigma = 2.0;
+  const SysIdOptions options = MatchingNoise();
   const SysIdResult r = FitFlightLog(log, guess, AllSysIdParameters(), options);
-  const double truths[] = {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043,
-                           0.05,        0.08,  0.12,  20,     20,     40};
-  ASSERT_EQ(r.estimates.size(), 12u);
-  for (size_t i = 0; i < 12; ++i) {
-    const SysIdEstimate& e = r.estimates[i];
-    const double error = e.fitted.value - truths[i];
-    std::printf("%-24s true %.6g fitted %.6g (error %+.3g %%, %.2f standard errors)\n",
-                ToString(e.parameter), truths[i], e.fitted.value, 100 * error / truths[i],
-                error / e.fitted.standard_error);
-    EXPECT_LT(std::abs(error) / truths[i], i >= 6 && i < 9 ? 0.05 : 0.01) << ToString(e.parameter);
-    EXPECT_LT(std::abs(error), 4.0 * e.fitted.standard_error) << ToString(e.parameter);
-  }
+  // Drag to 5 %, everything else to 1 %.
+  ExpectRecovered(r,
+                  {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043, 0.05, 0.08, 0.12, 20, 20, 40},
+                  {0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.05, 0.05, 0.05, 0.01, 0.01, 0.01});
 }
 
 TEST(SysId, RefusesWhatTheLogDoesNotDetermine) {
