@@ -329,6 +329,41 @@ class SampledMotion final : public Motion {
 
 std::vector<double> Motion::Jumps(double, double) const { return {}; }
 
+namespace {
+
+class TimeShiftedMotion final : public Motion {
+ public:
+  TimeShiftedMotion(MotionPtr base, double offset) : base_(std::move(base)), offset_(offset) {}
+  ObstacleState At(double t) const override { return base_->At(t + offset_); }
+  double MaxSpeed(double t0, double t1) const override {
+    return base_->MaxSpeed(t0 + offset_, t1 + offset_);
+  }
+  double MaxAngularSpeed(double t0, double t1) const override {
+    return base_->MaxAngularSpeed(t0 + offset_, t1 + offset_);
+  }
+  std::vector<double> Jumps(double t0, double t1) const override {
+    std::vector<double> out = base_->Jumps(t0 + offset_, t1 + offset_);
+    for (double& t : out) t -= offset_;
+    // Rounding in the shift must not move an instant outside (t0, t1].
+    for (double& t : out) t = std::clamp(t, std::nextafter(t0, t1), t1);
+    return out;
+  }
+  bool IsStatic() const override { return base_->IsStatic(); }
+  const char* type() const override { return base_->type(); }
+
+ private:
+  MotionPtr base_;
+  double offset_;
+};
+
+}  // namespace
+
+MotionPtr MakeTimeShiftedMotion(MotionPtr base, double offset) {
+  DODGE_CHECK(base != nullptr && offset >= 0.0 && std::isfinite(offset), "time shift");
+  if (offset == 0.0) return base;
+  return std::make_shared<TimeShiftedMotion>(std::move(base), offset);
+}
+
 Eigen::Quaterniond Spin::At(double t) const {
   if (w_W.isZero(0.0)) return q0.normalized();
   return (Exp(w_W * t) * q0).normalized();

@@ -62,7 +62,8 @@ TEST(Csv, FormatDoubleRoundTripsExactly) {
     const std::string text = FormatDouble(x);
     EXPECT_EQ(std::stod(text), x) << text;
   }
-  EXPECT_EQ(FormatDouble(0.1), "0.10000000000000001");  // 17 significant digits
+  EXPECT_EQ(FormatDouble(0.1), "0.1");  // the shortest exact text
+  EXPECT_EQ(FormatDouble(0.1 + 0.2), "0.30000000000000004");
   EXPECT_EQ(FormatDouble(2.0), "2");
 }
 

@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "dodge/physics/errors.h"
 #include "dodge/physics/mesh_loading.h"
 #include "test_files.h"
@@ -61,7 +64,9 @@ TEST(Scenario, ParsesEveryMotionModel) {
   EXPECT_EQ(s.name, "example");
   EXPECT_FALSE(s.environment.has_value());
   EXPECT_EQ(s.bounds.min, Eigen::Vector3d(-5, -10, 0));
-  EXPECT_EQ(s.start_position, Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(s.start.position_min, Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(s.start.position_max, Eigen::Vector3d(0, 0, 1));
+  EXPECT_EQ(s.start.motors, StartMotors::kHover);
   EXPECT_EQ(s.goal_x, 60.0);
   EXPECT_EQ(s.time_limit, 30.0);
   ASSERT_EQ(s.obstacles.size(), 8u);
@@ -120,10 +125,12 @@ TEST(Scenario, ErrorsNameTheField) {
               HasSubstr("sample times must increase"));
   EXPECT_THAT(ErrorOf(Replace(ex, "      type: samples", "      type: samples\n      file: x.csv")),
               HasSubstr("expected either 'rows' or 'file', found both"));
-  EXPECT_THAT(ErrorOf(Replace(ex, "environment: none", "environment: forest")),
-              HasSubstr("the built-in environments are not available yet"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}", "start: {position: [0, 0, 1], motors: off}")),
+              HasSubstr("field 'start.motors': expected 'hover' or 'rest', found 'off'"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}", "start: sky")),
+              HasSubstr("expected a mapping, 'dodgedrone_evaluation' or 'dodgedrone_training'"));
   EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}", "start: {position: [0, 0, -1]}")),
-              HasSubstr("field 'start': expected a start position inside the bounds"));
+              HasSubstr("field 'start.position': expected start positions inside the bounds"));
   EXPECT_THAT(
       ErrorOf(Replace(ex, "orientation_wxyz: [1, 0, 0, 0]", "orientation_wxyz: [1, 1, 0, 0]")),
       HasSubstr("field 'obstacles[0].pose.orientation_wxyz': expected a unit quaternion"));
@@ -166,6 +173,81 @@ obstacles:
   EXPECT_FALSE(objects[2].motion->At(1.5).present);
   EXPECT_THAT(ErrorOf("format: dodgebench-scenario/1\nname: x\n"),
               HasSubstr("field 'bounds': required field is missing"));
+}
+
+TEST(Scenario, StartDistributionsAreSampledFromTheSeed) {
+  const Scenario s = ParseScenario(
+      Replace(kExample, "start: {position: [0, 0, 1]}",
+              "start: {position_min: [-1, -9, 1], position_max: [1, 9, 9], yaw_range: [-0.5, 0.5], "
+              "motors: rest}"),
+      "s.yaml", ".");
+  EXPECT_EQ(s.start.motors, StartMotors::kRest);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (uint64_t seed = 0; seed < 2000; ++seed) {
+    const StartState a = SampleStart(s.start, seed);
+    const StartState b = SampleStart(s.start, seed);
+    ASSERT_EQ(a.p_WB, b.p_WB);
+    ASSERT_EQ(a.yaw, b.yaw);
+    lo = lo.cwiseMin(a.p_WB);
+    hi = hi.cwiseMax(a.p_WB);
+    ASSERT_LE(std::abs(a.yaw), 0.5);
+  }
+  // 2000 uniform draws come within 1 % of every face of the box.
+  EXPECT_LT((lo - Eigen::Vector3d(-1, -9, 1)).maxCoeff(), 0.09);
+  EXPECT_GE(lo.minCoeff() - Eigen::Vector3d(-1, -9, 1).minCoeff(), 0.0);
+  EXPECT_LT((Eigen::Vector3d(1, 9, 9) - hi).maxCoeff(), 0.09);
+  EXPECT_NE(SampleStart(s.start, 1).p_WB, SampleStart(s.start, 2).p_WB);
+  const Scenario named = ParseScenario(
+      Replace(kExample, "start: {position: [0, 0, 1]}", "start: dodgedrone_training"), "s.yaml",
+      ".");
+  EXPECT_EQ(named.start.position_max, Eigen::Vector3d(1, 9, 9));
+  EXPECT_EQ(named.start.motors, StartMotors::kRest);
+}
+
+TEST(Scenario, SaveThenLoadGivesTheSameScenario) {
+  testing::TempDir dir;
+  // Long sampled motions go to CSV files; a time offset, absent rows and orientations survive.
+  std::string yaml = kExample;
+  std::string rows = "[";
+  for (int k = 0; k < 40; ++k) {
+    rows += (k ? ", " : "") + std::string("[") + std::to_string(0.02 * k) + ", " +
+            std::to_string(50 + 0.1 * k) + ", 1.0000000000000002, 3" + (k == 20 ? "" : "") + "]";
+  }
+  rows += ", [0.81, absent], [0.9, 1, 2, 3, 0.6, 0.8, 0, 0]]";
+  yaml += R"(  - id: long/recorded
+    shape: {type: sphere, radius: 0.1}
+    pose: {orientation_wxyz: [0, 0, 0, 1]}
+    motion: {type: samples, ends: pingpong, time_offset_s: 0.3, rows: )" + rows + "}\n";
+  const Scenario a = ParseScenario(yaml, "a.yaml", ".");
+  SaveScenario(a, dir.File("b.yaml"));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("b.samples/long_recorded.csv")));
+  const Scenario b = LoadScenario(dir.File("b.yaml"));
+  std::string difference;
+  EXPECT_TRUE(SameScenario(a, b, &difference)) << difference;
+  // Same motion, every obstacle, at odd times.
+  for (size_t i = 0; i < a.obstacles.size(); ++i) {
+    for (double t : {0.0, 0.37, 1.91, 4.2}) {
+      EXPECT_EQ(a.obstacles[i].motion->At(t).p_WO, b.obstacles[i].motion->At(t).p_WO) << i;
+    }
+  }
+  // The offset plays the recording from 0.3 s on.
+  EXPECT_NEAR(a.obstacles.back().motion->At(0.0).p_WO.x(), 51.5, 1e-9);
+  // Writing again gives the same bytes.
+  SaveScenario(b, dir.File("c.yaml"));
+  auto read = [](const std::string& f) {
+    std::ifstream in(f);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  std::string b_text = read(dir.File("b.yaml")), c_text = read(dir.File("c.yaml"));
+  b_text = Replace(b_text, "b.samples", "c.samples");
+  EXPECT_EQ(b_text, c_text);
+  EXPECT_EQ(read(dir.File("b.samples/long_recorded.csv")),
+            read(dir.File("c.samples/long_recorded.csv")));
+  // A change is found and named.
+  Scenario changed = ParseScenario(Replace(yaml, "radius: 0.3}", "radius: 0.30000000000000004}"),
+                                   "a.yaml", ".");
+  EXPECT_FALSE(SameScenario(a, changed, &difference));
+  EXPECT_EQ(difference, "obstacles[1] (d1).shape.radius");
 }
 
 }  // namespace

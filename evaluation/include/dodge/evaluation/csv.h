@@ -1,8 +1,8 @@
 // Strict CSV for numeric tables, and output files that appear only when complete.
 // Reading: optional leading '#' comment lines, one header line, then rows of numbers; any
 // deviation (wrong header, wrong column count, a non-numeric, NaN or infinite cell) is an
-// InputError naming the file, the line and the column. Writing: 17 significant digits, so
-// every double round-trips exactly.
+// InputError naming the file, the line and the column. Writing: the shortest text that reads
+// back as the same double, so every number round-trips exactly.
 #pragma once
 
 #include <fstream>
@@ -22,7 +22,7 @@ struct NumericTable {
 NumericTable ReadNumericCsv(const std::string& file,
                             const std::vector<std::string>& expected_header = {});
 
-// Shortest text with 17 significant digits ("%.17g").
+// The shortest text that reads back as exactly `x` (std::to_chars).
 std::string FormatDouble(double x);
 
 // Writes to a temporary file beside `path` and renames it into place on Commit(); if the

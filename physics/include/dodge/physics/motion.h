@@ -92,4 +92,8 @@ enum class SampleEnds { kHold, kLoop, kPingPong };
 MotionPtr MakeSampledMotion(std::vector<PoseSample> samples, SampleEnds ends,
                             const std::string& where);
 
+// `base` started `offset` seconds into its own time: At(t) = base.At(t + offset), offset >= 0.
+// Replays a recorded obstacle from a given phase (DodgeDrone never reset its obstacles).
+MotionPtr MakeTimeShiftedMotion(MotionPtr base, double offset);
+
 }  // namespace dodge
