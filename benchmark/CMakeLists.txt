@@ -9,6 +9,7 @@ add_custom_target(dodge_git_commit
 add_executable(dodgebench
   src/main.cc
   src/cmd_compare_modes.cc
+  src/cmd_dodgedrone.cc
   src/cmd_fit.cc
   src/cmd_simulate.cc
   src/cmd_version.cc)

@@ -2,6 +2,7 @@
 # episode loop, metrics and results.
 add_library(dodge_evaluation
   src/csv.cc
+  src/dodgedrone.cc
   src/random.cc
   src/scenario.cc
   src/sysid_files.cc

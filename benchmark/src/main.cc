@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   dodge::cli::AddSimulate(&app);
   dodge::cli::AddCompareModes(&app);
   dodge::cli::AddFit(&app);
+  dodge::cli::AddDodgeDrone(&app);
   dodge::cli::AddVersion(&app);
   try {
     app.parse(argc, argv);

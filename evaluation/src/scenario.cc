@@ -37,7 +37,7 @@ Eigen::Quaterniond Orientation(YamlFields* f, const std::string& key) {
   if (std::abs(q.norm() - 1.0) > 1e-3) {
     f->Fail(key, "a unit quaternion [w, x, y, z]", "length " + FormatDouble(q.norm()));
   }
-  return Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized();
+  return Eigen::Quaterniond(q(0), q(1), q(2), q(3));  // normalised where motions are built
 }
 
 AxisBox ReadBox(YamlFields f) {
@@ -738,7 +738,6 @@ class Differ {
 
 bool SameScenario(const Scenario& a, const Scenario& b, std::string* difference) {
   Differ d(difference);
-  d.Check(a.name, b.name, "name");
   d.Check(a.environment.has_value(), b.environment.has_value(), "environment");
   if (a.environment && b.environment) {
     d.Check(a.environment->name, b.environment->name, "environment");
@@ -756,7 +755,6 @@ bool SameScenario(const Scenario& a, const Scenario& b, std::string* difference)
   d.Check(a.start.motors, b.start.motors, "start.motors");
   d.Check(a.goal_x, b.goal_x, "goal.x");
   d.Check(a.time_limit, b.time_limit, "time_limit_s");
-  d.Check(a.provenance, b.provenance, "provenance");
   d.Check(a.obstacles.size(), b.obstacles.size(), "number of obstacles");
   for (size_t i = 0; d.ok() && i < a.obstacles.size(); ++i) {
     const ObstacleSpec& x = a.obstacles[i];

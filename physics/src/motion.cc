@@ -406,9 +406,12 @@ MotionPtr MakeBallisticMotion(const BallisticParams& params, const Spin& spin) {
 
 MotionPtr MakeSampledMotion(std::vector<PoseSample> samples, SampleEnds ends,
                             const std::string& where) {
-  if (samples.size() < 2) {
-    throw InputError(where + ": expected at least 2 samples, found " +
-                     std::to_string(samples.size()));
+  if (samples.empty()) throw InputError(where + ": expected at least 1 sample, found none");
+  if (samples.size() == 1) {
+    // One recorded pose: the obstacle stays there (and the model needs a segment).
+    PoseSample again = samples[0];
+    again.t += 1.0;
+    samples.push_back(again);
   }
   for (size_t k = 1; k < samples.size(); ++k) {
     if (!(samples[k].t > samples[k - 1].t)) {

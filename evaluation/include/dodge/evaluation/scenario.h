@@ -111,8 +111,8 @@ Scenario ParseScenario(const std::string& yaml, const std::string& source,
 // files in the folder `<file without .yaml>.samples/`, referenced relatively; mesh files are
 // referenced relative to the new file's folder. Byte-identical output for equal scenarios.
 void SaveScenario(const Scenario& scenario, const std::string& file);
-// True when both describe the same world (every field, every number exactly); `difference`
-// gets the first field that differs.
+// True when both describe the same world: every field but the name and the provenance, every
+// number exactly. `difference` gets the first field that differs.
 bool SameScenario(const Scenario& a, const Scenario& b, std::string* difference);
 
 // The world objects of a scenario: the environment's mesh nodes (ids "env/<node>"), then the

@@ -88,7 +88,8 @@ struct PoseSample {
   bool present = true;
 };
 enum class SampleEnds { kHold, kLoop, kPingPong };
-// Throws InputError (with `where` in the message) on fewer than 2 rows or non-increasing times.
+// Throws InputError (with `where` in the message) on no rows, non-increasing times or no row
+// present; a single row holds still.
 MotionPtr MakeSampledMotion(std::vector<PoseSample> samples, SampleEnds ends,
                             const std::string& where);
 
