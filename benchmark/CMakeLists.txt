@@ -11,6 +11,7 @@ add_executable(dodgebench
   src/cmd_compare_modes.cc
   src/cmd_dodgedrone.cc
   src/cmd_fit.cc
+  src/cmd_generate.cc
   src/cmd_simulate.cc
   src/cmd_version.cc)
 dodge_target_defaults(dodgebench)

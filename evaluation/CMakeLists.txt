@@ -3,6 +3,8 @@
 add_library(dodge_evaluation
   src/csv.cc
   src/dodgedrone.cc
+  src/environment_clearance.cc
+  src/generator.cc
   src/random.cc
   src/scenario.cc
   src/sysid_files.cc

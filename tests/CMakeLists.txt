@@ -21,7 +21,7 @@ dodge_test(test_physics
   LIBS dodge::physics Ceres::ceres)
 dodge_test(test_evaluation
   SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc evaluation/scenario_test.cc
-          evaluation/dodgedrone_test.cc
+          evaluation/dodgedrone_test.cc evaluation/generator_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc

@@ -9,6 +9,7 @@ namespace dodge::cli {
 void AddCompareModes(CLI::App* app);
 void AddDodgeDrone(CLI::App* app);
 void AddFit(CLI::App* app);
+void AddGenerate(CLI::App* app);
 void AddSimulate(CLI::App* app);
 void AddVersion(CLI::App* app);
 

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   dodge::cli::AddCompareModes(&app);
   dodge::cli::AddFit(&app);
   dodge::cli::AddDodgeDrone(&app);
+  dodge::cli::AddGenerate(&app);
   dodge::cli::AddVersion(&app);
   try {
     app.parse(argc, argv);
