@@ -274,7 +274,12 @@ TEST(Samples, BadRowsAreInputErrors) {
     EXPECT_THAT(e.what(),
                 ::testing::HasSubstr("obstacles[2].motion: sample times must increase; row 4"));
   }
-  EXPECT_THROW(MakeSampledMotion({rows[0]}, SampleEnds::kHold, "x"), InputError);
+  EXPECT_THROW(MakeSampledMotion({}, SampleEnds::kHold, "x"), InputError);
+  // One row: the obstacle holds that pose, with any ends.
+  const MotionPtr one = MakeSampledMotion({rows[1]}, SampleEnds::kPingPong, "x");
+  EXPECT_EQ(one->At(0.0).p_WO, rows[1].p_WO);
+  EXPECT_EQ(one->At(7.3).p_WO, rows[1].p_WO);
+  EXPECT_EQ(one->MaxSpeed(0.0, 10.0), 0.0);
 }
 
 }  // namespace
