@@ -12,6 +12,7 @@ add_executable(dodgebench
   src/cmd_dodgedrone.cc
   src/cmd_fit.cc
   src/cmd_generate.cc
+  src/cmd_scenario.cc
   src/cmd_simulate.cc
   src/cmd_version.cc)
 dodge_target_defaults(dodgebench)
@@ -24,3 +25,10 @@ target_compile_definitions(dodgebench PRIVATE DODGE_VERSION="${PROJECT_VERSION}"
 if(DODGE_BUILD_PERF)
   add_subdirectory(perf)
 endif()
+
+# The generator of the built-in environments (assets/environments/ is its committed output).
+find_package(ZLIB REQUIRED)
+add_executable(make_environments tools/make_environments.cc)
+dodge_target_defaults(make_environments)
+target_link_libraries(make_environments PRIVATE dodge::physics dodge::evaluation
+                                               PkgConfig::BULLET ZLIB::ZLIB)

@@ -7,6 +7,7 @@ add_library(dodge_evaluation
   src/generator.cc
   src/random.cc
   src/scenario.cc
+  src/suite.cc
   src/sysid_files.cc
   src/trajectory_files.cc)
 add_library(dodge::evaluation ALIAS dodge_evaluation)
@@ -15,4 +16,5 @@ target_include_directories(dodge_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/i
 target_link_libraries(dodge_evaluation PUBLIC dodge::physics)
 # Built-in environments are found in the source tree unless DODGEBENCH_ASSETS says otherwise.
 target_compile_definitions(dodge_evaluation PRIVATE
-  DODGE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+  DODGE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+  DODGE_SOURCE_SUITE_DIR="${PROJECT_SOURCE_DIR}/benchmark/suites")

@@ -22,6 +22,7 @@ dodge_test(test_physics
 dodge_test(test_evaluation
   SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc evaluation/scenario_test.cc
           evaluation/dodgedrone_test.cc evaluation/generator_test.cc
+          evaluation/suite_test.cc evaluation/environments_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc
@@ -31,3 +32,10 @@ dodge_test(test_cli
   LIBS dodge::evaluation)
 add_dependencies(test_cli dodgebench)
 target_compile_definitions(test_cli PRIVATE DODGEBENCH_BIN="$<TARGET_FILE:dodgebench>")
+
+# The committed environments are exactly what their generator writes.
+add_test(NAME Environments.AreReproducible
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:make_environments>
+          -DEXPECTED=${PROJECT_SOURCE_DIR}/assets/environments
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/environments_check
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_environments.cmake)

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   dodge::cli::AddFit(&app);
   dodge::cli::AddDodgeDrone(&app);
   dodge::cli::AddGenerate(&app);
+  dodge::cli::AddScenario(&app);
   dodge::cli::AddVersion(&app);
   try {
     app.parse(argc, argv);

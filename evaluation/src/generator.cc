@@ -394,7 +394,7 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
       s.obstacles.push_back(std::move(o));
     }
   }
-  s.provenance["difficulty"] = Summarize(s).OneLine();
+  if (options.summarize) s.provenance["difficulty"] = Summarize(s).OneLine();
   return s;
 }
 

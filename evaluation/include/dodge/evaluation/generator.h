@@ -68,6 +68,7 @@ struct GenerateOptions {
   uint64_t seed = 0;
   std::string environment = "none";  // "none", a built-in environment, or a mesh file
   int max_attempts = 1000;           // per object, with Placement::kResample
+  bool summarize = true;             // add the difficulty summary to the provenance
 };
 
 // Throws InputError when an object cannot be placed within max_attempts.

@@ -1,0 +1,9 @@
+# The street environment (assets/environments/street.glb) with level "easy" obstacles: 50 scenarios from
+# the frozen test seed range. Never train on these.
+format: dodgebench-suite/1
+name: street-easy
+version: 1
+split: test
+description: street environment, level easy
+scenarios:
+  - generate: {level: easy, environment: street, first_seed: 1000000, count: 50}
