@@ -22,6 +22,6 @@ groups:
   - {name: static_far, traj_type: cc0000, density: 0.08, pos_bb: [30, 60, -10, 10, 0, 10]}
   - {name: drifting, traj_type: ccc000, density: 0.04, pos_bb: [10, 60, -10, 10, 0, 10], scale: [0.5, 1.5]}
   - {name: crossers, motion: periodic, count: 4, pos_bb: [15, 55, -2, 2, 1, 6], scale: [0.6, 1.2],
-     amplitude: [4, 8], period: [6, 12]}
+     amplitude: [3, 6], period: [8, 14]}
   - {name: thrown, motion: ballistic, count: 3, pos_bb: [20, 55, -10, 10, 0.5, 2], scale: [0.3, 0.6],
-     vel_bb: [-1, 1, 4, 8, 5, 8], launch_time: [1, 8]}
+     vel_bb: [-0.5, 0.5, 2, 4, 3, 4.5], launch_time: [1, 8]}

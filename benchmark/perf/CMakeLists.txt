@@ -5,3 +5,8 @@ target_link_libraries(perf_physics PRIVATE dodge::physics benchmark::benchmark)
 add_executable(perf_collision perf_collision.cc)
 dodge_target_defaults(perf_collision)
 target_link_libraries(perf_collision PRIVATE dodge::physics benchmark::benchmark)
+
+add_executable(perf_scenarios perf_scenarios.cc)
+dodge_target_defaults(perf_scenarios)
+target_link_libraries(perf_scenarios PRIVATE dodge::evaluation benchmark::benchmark)
+target_compile_definitions(perf_scenarios PRIVATE DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,7 @@
 
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/scenario.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/vehicle.h"
 
@@ -288,6 +289,95 @@ TEST(Cli, VersionCheckPassesForEveryLibrary) {
   EXPECT_THAT(r.output, ::testing::Not(HasSubstr("FAILED")));
   EXPECT_THAT(r.output, HasSubstr("libtorch  1.13"));
   EXPECT_THAT(r.output, HasSubstr("vehicle presets: dodgedrone kingfisher"));
+}
+
+const std::string kDodgeDroneData = std::string(DODGE_SOURCE_DIR) + "/tests/data/dodgedrone";
+
+TEST(Cli, GenerateOneFileOrAFolderDeterministically) {
+  testing::TempDir dir;
+  const Result one = Dodgebench("generate --level hard --seed 7 --out " + dir.File("a.yaml"));
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_THAT(one.output, HasSubstr("988 static + 132 moving obstacles"));
+  EXPECT_THAT(one.output, HasSubstr("static gap"));
+  const Result again = Dodgebench("generate --level hard --seed 7 --out " + dir.File("b.yaml"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  std::string b = ReadFile(dir.File("b.yaml"));
+  for (size_t at; (at = b.find("b.samples")) != std::string::npos;) b.replace(at, 9, "a.samples");
+  EXPECT_EQ(ReadFile(dir.File("a.yaml")), b);
+  const Result many = Dodgebench("generate --level easy --environment warehouse --seed 3 --count 2 --out " + dir.File("suite"));
+  ASSERT_EQ(many.exit_code, 0) << many.output;
+  EXPECT_THAT(many.output, HasSubstr("[2/2]"));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("suite/easy-warehouse-seed4.yaml")));
+  const Scenario s = LoadScenario(dir.File("suite/easy-warehouse-seed3.yaml"));
+  ASSERT_TRUE(s.environment.has_value());
+  EXPECT_EQ(s.environment->name, "warehouse");
+  // A DodgeDrone generator file works as a level.
+  const Result dd = Dodgebench("generate --level " + kDodgeDroneData +
+                               "/generator_configs/obstacle_config.c0a8250.yaml --out " + dir.File("dd.yaml"));
+  ASSERT_EQ(dd.exit_code, 0) << dd.output;
+  EXPECT_EQ(LoadScenario(dir.File("dd.yaml")).provenance.at("placement"), "dodgedrone");
+  const Result bad = Dodgebench("generate --level hard --count 3 --out " + dir.File("x.yaml"));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_THAT(bad.output, HasSubstr("3 scenarios go to a folder"));
+  const Result no_level = Dodgebench("generate --level impossible --out " + dir.File("x.yaml"));
+  EXPECT_EQ(no_level.exit_code, 1);
+  EXPECT_THAT(no_level.output, HasSubstr("level 'impossible': expected easy, medium, hard or a level file"));
+}
+
+TEST(Cli, ImportAndExportDodgeDrone) {
+  testing::TempDir dir;
+  const Result imp = Dodgebench("import-dodgedrone " + kDodgeDroneData + "/fm-median/environment_0 --out " + dir.File("m.yaml"));
+  ASSERT_EQ(imp.exit_code, 0) << imp.output;
+  EXPECT_THAT(imp.output, HasSubstr("100 obstacles"));
+  const Result exp = Dodgebench("export-dodgedrone " + dir.File("m.yaml") + " --out " + dir.File("back"));
+  ASSERT_EQ(exp.exit_code, 0) << exp.output;
+  EXPECT_THAT(exp.output, HasSubstr("50 static + 50 dynamic spheres"));
+  const Result again = Dodgebench("import-dodgedrone " + dir.File("back") + " --out " + dir.File("m2.yaml"));
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  std::string difference;
+  EXPECT_TRUE(SameScenario(LoadScenario(dir.File("m.yaml")), LoadScenario(dir.File("m2.yaml")), &difference)) << difference;
+  // A suite folder: every <level>/environment_<N>/ and a suite file listing them.
+  const Result suite = Dodgebench("import-dodgedrone " + kDodgeDroneData + "/static-only --out " + dir.File("so") + " --playback ros");
+  ASSERT_EQ(suite.exit_code, 0) << suite.output;
+  EXPECT_THAT(suite.output, HasSubstr("imported 3 scenes"));
+  const Result stats = Dodgebench("scenario stats " + dir.File("so/suite.yaml"));
+  ASSERT_EQ(stats.exit_code, 0) << stats.output;
+  EXPECT_THAT(stats.output, HasSubstr("static-only-imported/2"));
+  // Exporting a box is refused, and nothing claims success.
+  const Result box = Dodgebench("export-dodgedrone " + kExamples + "/gate_and_ball.yaml --out " + dir.File("gb"));
+  EXPECT_EQ(box.exit_code, 1);
+  EXPECT_THAT(box.output, HasSubstr("obstacle 'column_left' is a cylinder; DodgeDrone's format has spheres only"));
+  const Result missing = Dodgebench("import-dodgedrone " + dir.File("nowhere") + " --out " + dir.File("n.yaml"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.output, HasSubstr("not a folder"));
+}
+
+TEST(Cli, ScenarioStatsValidateAndSuites) {
+  testing::TempDir dir;
+  const Result suites = Dodgebench("scenario suites");
+  ASSERT_EQ(suites.exit_code, 0) << suites.output;
+  for (const char* name : {"dodgedrone-easy", "dodgedrone-medium", "dodgedrone-hard", "forest-hard", "train"})
+    EXPECT_THAT(suites.output, HasSubstr(name));
+  const Result stats = Dodgebench("scenario stats dodgedrone-prerelease " + kExamples + "/gate_and_ball.yaml --csv " + dir.File("s.csv"));
+  ASSERT_EQ(stats.exit_code, 0) << stats.output;
+  EXPECT_THAT(stats.output, HasSubstr("988 static"));
+  EXPECT_THAT(stats.output, HasSubstr("peak speed of the moving obstacles"));
+  const std::string csv = ReadFile(dir.File("s.csv"));
+  EXPECT_THAT(csv, HasSubstr("scenario,name,seed,static_obstacles"));
+  EXPECT_THAT(csv, HasSubstr("dodgedrone-prerelease/0,fm-hard-prerelease/environment_0,0,988,132,0,"));
+  const Result ok = Dodgebench("scenario validate " + kExamples + "/gate_and_ball.yaml");
+  EXPECT_EQ(ok.exit_code, 0) << ok.output;
+  EXPECT_THAT(ok.output, HasSubstr("1 of 1 scenarios valid"));
+  // A start inside an obstacle, and a broken file: both reported, non-zero exit.
+  std::string text = ReadFile(kExamples + "/gate_and_ball.yaml");
+  text.replace(text.find("position: [5.5, 0.8, 1.5]"), 25, "position: [0.1, 0.0, 1.1]");
+  const std::string inside = dir.Write("inside.yaml", text);
+  const std::string broken = dir.Write("broken.yaml", "format: dodgebench-scenario/1\nname: x\n");
+  const Result bad = Dodgebench("scenario validate " + inside + " " + broken);
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_THAT(bad.output, HasSubstr("the drone starts in contact with 'column_left'"));
+  EXPECT_THAT(bad.output, HasSubstr("field 'bounds': required field is missing"));
+  EXPECT_THAT(bad.output, HasSubstr("0 of 2 scenarios valid"));
 }
 
 }  // namespace
