@@ -36,7 +36,7 @@ esac
 # yaml-cpp, CLI11 and Google Benchmark. This list is the single source of truth.
 packages=(
   build-essential cmake ninja-build pkg-config ccache git
-  libeigen3-dev libbullet-dev libfcl-dev libassimp-dev libceres-dev
+  libeigen3-dev libbullet-dev libfcl-dev libassimp-dev libceres-dev zlib1g-dev
   libtorch-dev libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
