@@ -12,6 +12,7 @@ add_executable(dodgebench
   src/cmd_dodgedrone.cc
   src/cmd_fit.cc
   src/cmd_generate.cc
+  src/cmd_run.cc
   src/cmd_scenario.cc
   src/cmd_simulate.cc
   src/cmd_version.cc)

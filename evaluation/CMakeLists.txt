@@ -4,8 +4,11 @@ add_library(dodge_evaluation
   src/csv.cc
   src/dodgedrone.cc
   src/environment_clearance.cc
+  src/episode.cc
   src/generator.cc
+  src/observation.cc
   src/random.cc
+  src/run.cc
   src/scenario.cc
   src/suite.cc
   src/sysid_files.cc
@@ -18,3 +21,5 @@ target_link_libraries(dodge_evaluation PUBLIC dodge::physics)
 target_compile_definitions(dodge_evaluation PRIVATE
   DODGE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
   DODGE_SOURCE_SUITE_DIR="${PROJECT_SOURCE_DIR}/benchmark/suites")
+find_package(Threads REQUIRED)
+target_link_libraries(dodge_evaluation PRIVATE Threads::Threads)

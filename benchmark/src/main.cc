@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   dodge::cli::AddDodgeDrone(&app);
   dodge::cli::AddGenerate(&app);
   dodge::cli::AddScenario(&app);
+  dodge::cli::AddRun(&app);
   dodge::cli::AddVersion(&app);
   try {
     app.parse(argc, argv);

@@ -12,3 +12,7 @@ TorchRuntime GetTorchRuntime() {
 }
 
 }  // namespace dodge
+
+namespace dodge {
+void SetTorchThreads(int threads) { at::set_num_threads(threads); }
+}  // namespace dodge

@@ -16,3 +16,8 @@ struct TorchRuntime {
 TorchRuntime GetTorchRuntime();
 
 }  // namespace dodge
+
+namespace dodge {
+// LibTorch's intra-op threads (the benchmark runs episodes in parallel instead: 1).
+void SetTorchThreads(int threads);
+}  // namespace dodge

@@ -1,0 +1,160 @@
+// `dodgebench run`: policies x suites, episodes in parallel, DodgeDrone-style metrics, CSV
+// results with a provenance header, resumable; ends with the comparison table.
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "commands.h"
+#include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/run.h"
+#include "dodge/physics/errors.h"
+#include "dodge/physics/libraries.h"
+#include "dodge/policies/load.h"
+#include "dodge/policies/torch_runtime.h"
+#include "git_commit.h"
+
+namespace dodge::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunArgs {
+  std::vector<std::string> policies;
+  std::vector<std::string> suites;
+  std::vector<std::string> scenarios;
+  int episodes = 1;
+  int threads = 0;
+  std::string collision = "swept";
+  std::string out;
+  bool resume = false;
+  bool record = false;
+  bool compat = false;
+  std::string vehicle = "dodgedrone";
+  int action_delay = -1;
+  uint64_t seed = 0;
+  bool quiet = false;
+};
+
+std::string Machine() {
+  std::ifstream cpu("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpu, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      model = line.substr(line.find(':') + 2);
+      break;
+    }
+  }
+  return model + ", " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+}
+
+Suite FilesSuite(const std::vector<std::string>& paths) {
+  Suite s;
+  s.name = "scenarios";
+  s.description = "scenario files given with --scenarios";
+  for (const std::string& p : paths) {
+    std::vector<std::string> files;
+    if (fs::is_directory(p)) {
+      for (const auto& f : fs::directory_iterator(p))
+        if (f.path().extension() == ".yaml") files.push_back(f.path().string());
+      std::sort(files.begin(), files.end());
+      if (files.empty()) throw InputError("--scenarios " + p + ": no .yaml files in the folder");
+    } else if (fs::exists(p)) {
+      files.push_back(p);
+    } else {
+      throw InputError("--scenarios " + p + ": no such file or folder");
+    }
+    for (const auto& f : files) {
+      SuiteEntry e;
+      e.file = f;
+      s.entries.push_back(e);
+    }
+  }
+  return s;
+}
+
+void RunRun(RunArgs args) {
+  const bool default_out = args.out.empty();
+  if (args.policies.empty()) args.policies = {"builtin:hover", "builtin:straight", "builtin:reactive"};
+  if (args.suites.empty() && args.scenarios.empty()) args.suites = {"dodgedrone-medium"};
+  if (default_out) args.out = "runs/latest";
+  const VehicleParams vehicle = VehicleParams::Load(args.vehicle);
+  SetTorchThreads(1);
+  RunConfig config;
+  for (const std::string& s : args.suites) config.suites.push_back(LoadSuiteByName(s));
+  if (!args.scenarios.empty()) config.suites.push_back(FilesSuite(args.scenarios));
+  config.episodes_per_scenario = args.episodes;
+  config.threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  config.seed = args.seed;
+  config.episode.mode = ParseCollisionMode(args.collision);
+  config.episode.dodgedrone_compat = args.compat;
+  config.episode.record = args.record;
+  config.out_dir = args.out;
+  config.resume = args.resume;
+  config.progress = !args.quiet;
+  std::vector<NamedPolicy> policies;
+  for (const std::string& spec : args.policies) {
+    NamedPolicy p{spec, LoadPolicy(spec, vehicle), 1};
+    const PolicySpec& ps = p.policy->spec();
+    if (args.action_delay >= 0) {
+      p.action_delay_steps = args.action_delay;
+      if (ps.action_delay_steps && *ps.action_delay_steps != args.action_delay)
+        std::fprintf(stderr, "warning: %s was trained with an action delay of %d steps; running with %d\n",
+                     spec.c_str(), *ps.action_delay_steps, args.action_delay);
+    } else if (ps.action_delay_steps) {
+      p.action_delay_steps = *ps.action_delay_steps;
+    }
+    if (ps.vehicle_mass && std::abs(*ps.vehicle_mass - vehicle.dynamics().mass) > 1e-3 * vehicle.dynamics().mass)
+      std::fprintf(stderr, "warning: %s assumes a %.4g kg vehicle; running on '%s' (%.4g kg)\n", spec.c_str(),
+                   *ps.vehicle_mass, vehicle.name().c_str(), vehicle.dynamics().mass);
+    policies.push_back(p);
+  }
+  if (default_out && !args.resume && fs::exists(args.out)) fs::remove_all(args.out);
+  std::ostringstream h;
+  h << "# dodgebench " << DODGE_VERSION << " (commit " << DODGE_GIT_COMMIT << ")\n";
+  h << "# vehicle: " << vehicle.name() << " (" << vehicle.source() << ")\n";
+  h << "# collision backends: " << CollisionBackendDescription() << "\n";
+  h << "# libraries:";
+  for (const auto& [name, version] : PhysicsLibraryVersions()) h << " " << name << " " << version << ";";
+  h << " LibTorch " << GetTorchRuntime().version << "\n";
+  h << "# machine: " << Machine() << "\n";
+  config.header_comment = h.str();
+  const auto rows = RunBenchmark(config, policies, vehicle);
+  std::printf("%s", FormatSummaryTable(rows).c_str());
+  std::printf("wrote %s/episodes.csv, summary.csv, latency.csv%s\n", args.out.c_str(),
+              args.record ? " and recordings/" : "");
+}
+
+}  // namespace
+
+void AddRun(CLI::App* app) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* sub = app->add_subcommand("run", "Evaluate policies on suites (defaults: the built-ins on dodgedrone-medium)");
+  sub->add_option("--policy", args->policies,
+                  "builtin:hover|straight[:speed=S]|reactive[:speed=S], replay:CMDS.csv, plugin:LIB.so or a "
+                  "TorchScript .pt (repeatable)");
+  sub->add_option("--suite", args->suites, "Built-in suite name or suite file (repeatable)");
+  sub->add_option("--scenarios", args->scenarios, "Scenario files or folders of them (repeatable)");
+  sub->add_option("--episodes-per-scenario", args->episodes, "Episodes per scenario and policy")->capture_default_str();
+  sub->add_option("--threads", args->threads, "Worker threads (default: all cores)");
+  sub->add_option("--collision", args->collision, "swept, body or point")->capture_default_str();
+  sub->add_option("--out", args->out, "Results folder (default runs/latest, replaced)");
+  sub->add_flag("--resume", args->resume, "Continue an interrupted run in --out");
+  sub->add_flag("--record", args->record, "Write one trajectory CSV per episode");
+  sub->add_flag("--dodgedrone-compat", args->compat,
+                "DodgeDrone's counting: contacts do not end episodes, each step in contact is a crash");
+  sub->add_option("--vehicle", args->vehicle, "Vehicle preset or file")->capture_default_str();
+  sub->add_option("--action-delay", args->action_delay,
+                  "Control steps between computing and applying a command (default: the policy's "
+                  "action_delay_steps, else 1)");
+  sub->add_option("--seed", args->seed, "Run seed (start states)")->capture_default_str();
+  sub->add_flag("--quiet", args->quiet, "No progress line");
+  sub->callback([args] { RunRun(*args); });
+}
+
+}  // namespace dodge::cli

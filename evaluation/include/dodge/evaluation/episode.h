@@ -1,0 +1,68 @@
+// One episode: a policy flies the vehicle through a scenario's world at its control rate until
+// the goal plane, the first contact (in the run's collision mode), leaving the bounds, the time
+// limit, or a policy error; the metrics of DodgeDrone-style evaluation and more are gathered on
+// the way. Everything that changes lives here, per episode; the scenario, the world, the vehicle
+// and the policy are shared, read-only.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dodge/evaluation/policy.h"
+#include "dodge/evaluation/scenario.h"
+#include "dodge/physics/collision_world.h"
+#include "dodge/physics/vehicle.h"
+
+namespace dodge {
+
+enum class EpisodeEnd { kGoal, kContact, kOutOfBounds, kTimeout, kPolicyError, kDiverged };
+const char* ToString(EpisodeEnd end);
+
+struct EpisodeConfig {
+  CollisionMode mode = CollisionMode::kSwept;
+  // The command applied during a step was computed this many steps earlier (DodgeDrone's
+  // training environment: 1). The first ones are zero-thrust commands with the motors' start.
+  int action_delay_steps = 1;
+  // DodgeDrone's evaluation: contacts do not end the episode; each control step that ends in
+  // contact counts one crash; success = goal reached with zero crashes.
+  bool dodgedrone_compat = false;
+  double near_miss_distance = 0.1;  // m
+  bool record = false;              // keep one row per step in EpisodeResult::steps
+};
+
+struct EpisodeStep {
+  double t = 0.0;
+  QuadState<double> state;
+  Command<double> command;  // applied during the step that ended at t
+  double clearance = 0.0;   // signed, body to the nearest surface
+};
+
+struct EpisodeResult {
+  bool success = false;
+  EpisodeEnd end = EpisodeEnd::kTimeout;
+  std::string error;  // for kPolicyError / kDiverged
+  double duration = 0.0;  // s, simulated
+  std::optional<double> time_to_finish;  // s, when x crossed the goal plane
+  std::array<std::optional<double>, 6> segment_times{};  // first time x >= 10, 20, ... 60 m
+  double max_speed = 0.0, average_speed = 0.0, path_length = 0.0;  // m/s, m
+  double min_clearance = 1e9;  // m, signed
+  std::string min_clearance_object;
+  int near_misses = 0;  // separate approaches closer than near_miss_distance without contact
+  int crashes = 0;      // DodgeDrone-compatible count (steps ending in contact)
+  std::optional<double> contact_time;
+  std::string contact_object;
+  Eigen::Vector3d contact_point = Eigen::Vector3d::Zero();
+  double mean_jerk = 0.0;  // m/s^3, mean |d a / dt| over the flight
+  int policy_calls = 0;
+  std::vector<double> latencies_us;  // wall time of every policy call (not deterministic)
+  std::vector<EpisodeStep> steps;    // with EpisodeConfig::record
+};
+
+EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
+                         const VehicleParams& vehicle, const Policy& policy,
+                         const EpisodeConfig& config, uint64_t seed);
+
+}  // namespace dodge

@@ -1,0 +1,39 @@
+// Builds a policy's observation vector from the drone state and the world at the same instant,
+// exactly as its layout says (policy.h). One builder per episode: it keeps scratch space so that
+// building does not allocate.
+#pragma once
+
+#include <vector>
+
+#include "dodge/evaluation/policy.h"
+#include "dodge/evaluation/scenario.h"
+#include "dodge/physics/collision_world.h"
+
+namespace dodge {
+
+class ObservationBuilder {
+ public:
+  ObservationBuilder(const ObservationLayout& layout, const Scenario& scenario,
+                     const CollisionWorld& world);
+  size_t size() const { return size_; }
+  // Writes size() values for the drone state `s` at time t.
+  void Build(const QuadState<double>& s, double t, double* out);
+
+ private:
+  void Obstacles(const ObservationComponent& c, const QuadState<double>& s,
+                 const Eigen::Matrix3d& R_WB, double t, double* out);
+
+  const ObservationLayout& layout_;
+  const Scenario& scenario_;
+  const CollisionWorld& world_;
+  size_t size_ = 0;
+  std::vector<size_t> dynamic_first_;  // object indices: moving ones, then static ones
+  struct Candidate {
+    double key;
+    size_t order;
+    size_t object;
+  };
+  std::vector<Candidate> scratch_;
+};
+
+}  // namespace dodge

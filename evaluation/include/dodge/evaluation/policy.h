@@ -1,0 +1,102 @@
+// The policy contract the evaluator calls, and the observation layouts policies declare.
+//
+// A policy states a spec (name, observation layout, action, control rate, recurrent or not),
+// creates a per-episode state and maps an observation to a command. A loaded policy is const and
+// shared by every thread; everything that changes during an episode lives in its PolicyState.
+//
+// Observation layouts are ordered lists of named components (README "Observations" documents
+// the vocabulary and the presets index by index). Frames: world x toward the goal, y left, z up;
+// R_WB maps body to world; SI units; built from the state after the step, obstacles at the same
+// instant.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dodge/physics/quadrotor.h"
+
+namespace dodge {
+
+enum class ObstacleField {
+  kRelativePositionWorld,  // centre minus drone, world axes (3)
+  kRelativePositionBody,   // the same in body axes (3)
+  kClosestPointWorld,      // nearest surface point minus drone position, world axes (3)
+  kClosestPointBody,       // the same in body axes (3)
+  kSurfaceDistance,        // signed distance, drone body to obstacle surface (1)
+  kRadius,                 // bounding radius (the radius for spheres) (1)
+  kDiameter,               // twice that (DodgeDrone's "scale") (1)
+  kVelocityWorld,          // obstacle velocity, world axes (3) [privileged]
+  kRelativeVelocityBody,   // obstacle minus drone velocity, body axes (3) [privileged]
+  kVelocityDirection,      // unit obstacle velocity, world axes, 0 when still (3) [privileged]
+};
+
+struct ObservationComponent {
+  enum class Kind { kGoalVelocity, kRotationMatrix, kPosition, kVelocity, kBodyRates,
+                    kWorldBoxDistance, kObstacles };
+  Kind kind = Kind::kPosition;
+  Eigen::Vector3d value = Eigen::Vector3d::Zero();  // goal_velocity
+  bool column_major = true;                         // rotation_matrix
+  bool body_frame = false;                          // velocity
+  std::vector<int> faces;  // world_box_distance: 0..5 = x_min, x_max, y_min, y_max, z_min, z_max
+  // obstacles
+  int count = 0;
+  std::vector<ObstacleField> fields;
+  bool clamp_velocity_direction = false;  // velocity_direction {clamp: true}: negatives -> 0
+  enum class Sort { kClippedCentreDistance, kSurfaceDistance } sort = Sort::kSurfaceDistance;
+  double clip_range = 1e9;  // m
+  enum class TieOrder { kSceneList, kDynamicFirst } tie_order = TieOrder::kDynamicFirst;
+  bool pad_beyond_range = true;  // false: DodgeDrone's "true_value"
+  std::vector<double> padding;   // one slot's values when there is no obstacle (or beyond range)
+
+  size_t Size() const;
+  size_t SlotSize() const;  // obstacles: values per slot
+};
+
+struct ObservationLayout {
+  std::string name;  // the preset's name, or "custom"
+  std::vector<ObservationComponent> components;
+  size_t Size() const;
+  bool Privileged() const;  // any velocity-bearing obstacle field: a teacher layout
+  std::string Describe() const;  // one line per value index, for the README and errors
+};
+
+// "dodgedrone-v1", "teacher-v1", "student-v1"; throws InputError for other names.
+ObservationLayout ObservationPreset(const std::string& name);
+std::vector<std::string> ObservationPresetNames();
+// A preset name (scalar) or a component list, as in a policy's metadata. Sizes stated in the
+// metadata (`size` per component) are checked. Unknown keys are ignored.
+ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::string& where);
+
+struct PolicySpec {
+  std::string name;
+  std::string source;  // where it was loaded from ("builtin:straight", a file)
+  ObservationLayout observation;
+  double control_hz = 50.0;
+  bool recurrent = false;
+  std::optional<int> action_delay_steps;  // what it was trained with, when it says
+  std::optional<double> vehicle_mass;     // kg, from `vehicle_assumed`, when it says
+  std::string vehicle_assumed;            // free text, for warnings
+};
+
+class PolicyState {
+ public:
+  virtual ~PolicyState() = default;
+};
+
+class Policy {
+ public:
+  virtual ~Policy() = default;
+  virtual const PolicySpec& spec() const = 0;
+  // A fresh per-episode state (recurrent memory, counters); nullptr when the policy has none.
+  virtual std::unique_ptr<PolicyState> NewEpisode() const { return nullptr; }
+  // The command for `observation` (spec().observation.Size() values): mass-normalised collective
+  // thrust (m/s^2) and body rates (rad/s). May throw; the episode then ends as a policy error.
+  virtual Command<double> Act(const double* observation, PolicyState* state) const = 0;
+};
+
+}  // namespace dodge

@@ -1,0 +1,469 @@
+#include "dodge/evaluation/observation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "dodge/evaluation/csv.h"
+#include "dodge/physics/errors.h"
+#include "dodge/physics/yaml_reader.h"
+
+namespace dodge {
+
+namespace {
+
+using Kind = ObservationComponent::Kind;
+
+size_t FieldSize(ObstacleField f) {
+  switch (f) {
+    case ObstacleField::kSurfaceDistance:
+    case ObstacleField::kRadius:
+    case ObstacleField::kDiameter:
+      return 1;
+    default:
+      return 3;
+  }
+}
+
+const char* FieldName(ObstacleField f) {
+  switch (f) {
+    case ObstacleField::kRelativePositionWorld: return "relative_position_world";
+    case ObstacleField::kRelativePositionBody: return "relative_position_body";
+    case ObstacleField::kClosestPointWorld: return "closest_point_world";
+    case ObstacleField::kClosestPointBody: return "closest_point_body";
+    case ObstacleField::kSurfaceDistance: return "surface_distance";
+    case ObstacleField::kRadius: return "radius";
+    case ObstacleField::kDiameter: return "diameter";
+    case ObstacleField::kVelocityWorld: return "velocity_world";
+    case ObstacleField::kRelativeVelocityBody: return "relative_velocity_body";
+    case ObstacleField::kVelocityDirection: return "velocity_direction";
+  }
+  return "?";
+}
+
+bool Privileged(ObstacleField f) {
+  return f == ObstacleField::kVelocityWorld || f == ObstacleField::kRelativeVelocityBody ||
+         f == ObstacleField::kVelocityDirection;
+}
+
+const char* kFaces[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+
+ObservationComponent Obstacles(int count, std::vector<ObstacleField> fields,
+                               ObservationComponent::Sort sort, double clip, bool pad,
+                               std::vector<double> padding) {
+  ObservationComponent c;
+  c.kind = Kind::kObstacles;
+  c.count = count;
+  c.fields = std::move(fields);
+  c.sort = sort;
+  c.clip_range = clip;
+  c.pad_beyond_range = pad;
+  c.padding = std::move(padding);
+  return c;
+}
+
+ObservationComponent Simple(Kind kind) {
+  ObservationComponent c;
+  c.kind = kind;
+  return c;
+}
+
+}  // namespace
+
+size_t ObservationComponent::SlotSize() const {
+  size_t n = 0;
+  for (ObstacleField f : fields) n += FieldSize(f);
+  return n;
+}
+
+size_t ObservationComponent::Size() const {
+  switch (kind) {
+    case Kind::kGoalVelocity:
+    case Kind::kPosition:
+    case Kind::kVelocity:
+    case Kind::kBodyRates:
+      return 3;
+    case Kind::kRotationMatrix:
+      return 9;
+    case Kind::kWorldBoxDistance:
+      return faces.size();
+    case Kind::kObstacles:
+      return static_cast<size_t>(count) * SlotSize();
+  }
+  return 0;
+}
+
+size_t ObservationLayout::Size() const {
+  size_t n = 0;
+  for (const auto& c : components) n += c.Size();
+  return n;
+}
+
+bool ObservationLayout::Privileged() const {
+  for (const auto& c : components) {
+    for (ObstacleField f : c.fields)
+      if (dodge::Privileged(f)) return true;
+  }
+  return false;
+}
+
+std::string ObservationLayout::Describe() const {
+  std::ostringstream out;
+  size_t i = 0;
+  auto line = [&](size_t n, const std::string& what) {
+    out << "| " << i << (n > 1 ? "-" + std::to_string(i + n - 1) : "") << " | " << what << " |\n";
+    i += n;
+  };
+  for (const auto& c : components) {
+    switch (c.kind) {
+      case Kind::kGoalVelocity:
+        line(3, "goal velocity, the constant (" + FormatDouble(c.value.x()) + ", " +
+                    FormatDouble(c.value.y()) + ", " + FormatDouble(c.value.z()) + ") m/s");
+        break;
+      case Kind::kRotationMatrix:
+        line(9, std::string("R_WB, ") + (c.column_major ? "column-major (body x, y, z axes in W)"
+                                                         : "row-major"));
+        break;
+      case Kind::kPosition:
+        line(3, "position p_WB (m)");
+        break;
+      case Kind::kVelocity:
+        line(3, std::string("velocity (m/s), ") + (c.body_frame ? "body axes" : "world axes"));
+        break;
+      case Kind::kBodyRates:
+        line(3, "body rates w_WB_B (rad/s)");
+        break;
+      case Kind::kWorldBoxDistance: {
+        std::string f;
+        for (int face : c.faces) f += std::string(f.empty() ? "" : ", ") + kFaces[face] + " - p";
+        line(c.faces.size(), "distance to the bounds: " + f + " (m)");
+        break;
+      }
+      case Kind::kObstacles: {
+        std::string f;
+        for (ObstacleField field : c.fields)
+          f += std::string(f.empty() ? "" : ", ") + FieldName(field) + " (" + std::to_string(FieldSize(field)) + ")";
+        if (c.clamp_velocity_direction) f += " [velocity_direction: negative components clamped to 0]";
+        std::string sort = c.sort == ObservationComponent::Sort::kSurfaceDistance
+                               ? "nearest by signed surface distance"
+                               : "nearest by centre distance clipped at " + FormatDouble(c.clip_range) +
+                                     " m (stable sort)";
+        std::string beyond = c.pad_beyond_range ? "slots beyond " + FormatDouble(c.clip_range) + " m padded"
+                                                : "slots beyond the range keep true values";
+        std::string pad;
+        for (double v : c.padding) pad += (pad.empty() ? "" : ", ") + FormatDouble(v);
+        line(c.Size(), std::to_string(c.count) + " obstacle slots, " + sort + ", each: " + f + "; " + beyond +
+                           "; empty slots (" + pad + ")");
+        break;
+      }
+    }
+  }
+  return out.str();
+}
+
+std::vector<std::string> ObservationPresetNames() { return {"dodgedrone-v1", "teacher-v1", "student-v1"}; }
+
+ObservationLayout ObservationPreset(const std::string& name) {
+  using F = ObstacleField;
+  using S = ObservationComponent::Sort;
+  ObservationLayout l;
+  l.name = name;
+  ObservationComponent goal = Simple(Kind::kGoalVelocity);
+  goal.value = Eigen::Vector3d(3, 0, 0);
+  ObservationComponent rot = Simple(Kind::kRotationMatrix);
+  ObservationComponent vel = Simple(Kind::kVelocity);
+  if (name == "dodgedrone-v1") {
+    ObservationComponent obs = Obstacles(10, {F::kRelativePositionWorld, F::kRadius},
+                                         S::kClippedCentreDistance, 10.0, false, {10, 10, 10, 0});
+    obs.tie_order = ObservationComponent::TieOrder::kDynamicFirst;
+    l.components = {goal, rot, vel, obs};
+    return l;
+  }
+  if (name == "teacher-v1" || name == "student-v1") {
+    ObservationComponent box = Simple(Kind::kWorldBoxDistance);
+    box.faces = {2, 3, 4, 5};
+    std::vector<F> fields = {F::kClosestPointBody, F::kSurfaceDistance, F::kRadius};
+    std::vector<double> padding = {10, 0, 0, 10, 0};
+    if (name == "teacher-v1") {
+      fields.push_back(F::kRelativeVelocityBody);
+      padding.insert(padding.end(), {0, 0, 0});
+    }
+    ObservationComponent obs = Obstacles(10, fields, S::kSurfaceDistance, 10.0, true, padding);
+    l.components = {goal, rot, Simple(Kind::kPosition), vel, Simple(Kind::kBodyRates), box, obs};
+    return l;
+  }
+  std::string names;
+  for (const auto& n : ObservationPresetNames()) names += (names.empty() ? "" : ", ") + n;
+  throw InputError("observation preset '" + name + "': expected one of " + names);
+}
+
+namespace {
+
+[[noreturn]] void Bad(const std::string& where, const std::string& what) {
+  throw InputError(where + ": " + what);
+}
+
+std::vector<double> Doubles(const YAML::Node& n, const std::string& where) {
+  if (!n.IsSequence()) Bad(where, "expected a list of numbers");
+  std::vector<double> out;
+  for (const auto& v : n) {
+    try {
+      out.push_back(v.as<double>());
+    } catch (const YAML::Exception&) {
+      Bad(where, "expected numbers, found " + DescribeYaml(v));
+    }
+  }
+  return out;
+}
+
+std::string Text(const YAML::Node& n, const std::string& key, const std::string& fallback,
+                 const std::string& where) {
+  if (!n[key]) return fallback;
+  if (!n[key].IsScalar()) Bad(where + "." + key, "expected text");
+  return n[key].Scalar();
+}
+
+}  // namespace
+
+ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::string& where) {
+  if (node.IsScalar()) return ObservationPreset(node.Scalar());
+  if (!node.IsSequence()) Bad(where, "expected a preset name or a list of components");
+  ObservationLayout l;
+  l.name = "custom";
+  for (size_t i = 0; i < node.size(); ++i) {
+    const YAML::Node n = node[i];
+    const std::string at = where + "[" + std::to_string(i) + "]";
+    if (!n.IsMap() || !n["component"]) Bad(at, "expected a mapping with a 'component'");
+    const std::string kind = n["component"].Scalar();
+    ObservationComponent c;
+    if (kind == "goal_velocity") {
+      c.kind = Kind::kGoalVelocity;
+      const auto v = Doubles(n["value"], at + ".value");
+      if (v.size() != 3) Bad(at + ".value", "expected 3 numbers");
+      c.value = Eigen::Vector3d(v[0], v[1], v[2]);
+    } else if (kind == "rotation_matrix") {
+      c.kind = Kind::kRotationMatrix;
+      const std::string order = Text(n, "order", "column_major", at);
+      if (order != "column_major" && order != "row_major") Bad(at + ".order", "expected column_major or row_major, found '" + order + "'");
+      c.column_major = order == "column_major";
+    } else if (kind == "position") {
+      c.kind = Kind::kPosition;
+    } else if (kind == "velocity") {
+      c.kind = Kind::kVelocity;
+      const std::string frame = Text(n, "frame", "world", at);
+      if (frame != "world" && frame != "body") Bad(at + ".frame", "expected world or body, found '" + frame + "'");
+      c.body_frame = frame == "body";
+    } else if (kind == "body_rates") {
+      c.kind = Kind::kBodyRates;
+    } else if (kind == "world_box_distance") {
+      c.kind = Kind::kWorldBoxDistance;
+      if (!n["faces"] || !n["faces"].IsSequence()) Bad(at + ".faces", "expected a list of faces");
+      for (const auto& f : n["faces"]) {
+        const auto* it = std::find_if(std::begin(kFaces), std::end(kFaces), [&](const char* s) { return f.Scalar() == s; });
+        if (it == std::end(kFaces)) Bad(at + ".faces", "expected x_min, x_max, y_min, y_max, z_min or z_max, found '" + f.Scalar() + "'");
+        c.faces.push_back(static_cast<int>(it - std::begin(kFaces)));
+      }
+    } else if (kind == "obstacles") {
+      c.kind = Kind::kObstacles;
+      double count = 0;
+      try {
+        count = n["count"].as<double>();
+      } catch (const YAML::Exception&) {
+        Bad(at + ".count", "expected a number of slots");
+      }
+      if (!(count >= 1 && count <= 1000 && count == std::floor(count))) Bad(at + ".count", "expected a whole number of slots (1 to 1000)");
+      c.count = static_cast<int>(count);
+      if (!n["fields"] || !n["fields"].IsSequence()) Bad(at + ".fields", "expected a list of fields");
+      for (const auto& f : n["fields"]) {
+        std::string name = f.IsScalar() ? f.Scalar() : "";
+        if (f.IsMap() && f.size() == 1) {
+          name = f.begin()->first.Scalar();
+          if (name == "velocity_direction" && f.begin()->second.IsMap() && f.begin()->second["clamp"])
+            c.clamp_velocity_direction = f.begin()->second["clamp"].as<bool>();
+        }
+        bool found = false;
+        for (int k = 0; k <= static_cast<int>(ObstacleField::kVelocityDirection); ++k) {
+          if (name == FieldName(static_cast<ObstacleField>(k))) {
+            c.fields.push_back(static_cast<ObstacleField>(k));
+            found = true;
+          }
+        }
+        if (!found) Bad(at + ".fields", "unknown obstacle field '" + name + "'");
+      }
+      const std::string sort = Text(n, "sort", "surface_distance", at);
+      if (sort == "clipped_centre_distance")
+        c.sort = ObservationComponent::Sort::kClippedCentreDistance;
+      else if (sort != "surface_distance")
+        Bad(at + ".sort", "expected clipped_centre_distance or surface_distance, found '" + sort + "'");
+      if (n["clip_range"]) c.clip_range = n["clip_range"].as<double>();
+      if (!(c.clip_range > 0)) Bad(at + ".clip_range", "expected a positive range (m)");
+      const std::string tie = Text(n, "tie_order", "dynamic_first", at);
+      if (tie == "scene_list")
+        c.tie_order = ObservationComponent::TieOrder::kSceneList;
+      else if (tie != "dynamic_first")
+        Bad(at + ".tie_order", "expected dynamic_first or scene_list, found '" + tie + "'");
+      const std::string beyond = Text(n, "beyond_range", "pad", at);
+      if (beyond != "pad" && beyond != "true_value") Bad(at + ".beyond_range", "expected pad or true_value, found '" + beyond + "'");
+      c.pad_beyond_range = beyond == "pad";
+      c.padding = n["padding"] ? Doubles(n["padding"], at + ".padding") : std::vector<double>(c.SlotSize(), 0.0);
+      if (c.padding.size() != c.SlotSize())
+        Bad(at + ".padding", "expected " + std::to_string(c.SlotSize()) + " values (one slot), found " + std::to_string(c.padding.size()));
+    } else {
+      Bad(at + ".component", "unknown component '" + kind + "' (goal_velocity, rotation_matrix, position, velocity, body_rates, world_box_distance, obstacles)");
+    }
+    if (n["size"]) {
+      const double size = n["size"].as<double>();
+      if (size != static_cast<double>(c.Size()))
+        Bad(at + ".size", "the component declares " + FormatDouble(size) + " values; the benchmark computes " + std::to_string(c.Size()) + " for it");
+    }
+    l.components.push_back(c);
+  }
+  return l;
+}
+
+ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Scenario& scenario,
+                                       const CollisionWorld& world)
+    : layout_(layout), scenario_(scenario), world_(world), size_(layout.Size()) {
+  for (int pass = 0; pass < 2; ++pass) {
+    for (size_t i = 0; i < world.num_objects(); ++i) {
+      if (world.object(i).motion->IsStatic() == (pass == 1)) dynamic_first_.push_back(i);
+    }
+  }
+  scratch_.reserve(world.num_objects());
+}
+
+void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out) {
+  const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
+  for (const ObservationComponent& c : layout_.components) {
+    switch (c.kind) {
+      case Kind::kGoalVelocity:
+        for (int i = 0; i < 3; ++i) *out++ = c.value(i);
+        break;
+      case Kind::kRotationMatrix:
+        for (int k = 0; k < 9; ++k) *out++ = c.column_major ? R(k % 3, k / 3) : R(k / 3, k % 3);
+        break;
+      case Kind::kPosition:
+        for (int i = 0; i < 3; ++i) *out++ = s.p_WB(i);
+        break;
+      case Kind::kVelocity: {
+        const Eigen::Vector3d v = c.body_frame ? Eigen::Vector3d(R.transpose() * s.v_WB) : s.v_WB;
+        for (int i = 0; i < 3; ++i) *out++ = v(i);
+        break;
+      }
+      case Kind::kBodyRates:
+        for (int i = 0; i < 3; ++i) *out++ = s.w_WB_B(i);
+        break;
+      case Kind::kWorldBoxDistance:
+        for (int face : c.faces) {
+          const int axis = face / 2;
+          const double bound = face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis);
+          *out++ = bound - s.p_WB(axis);
+        }
+        break;
+      case Kind::kObstacles:
+        Obstacles(c, s, R, t, out);
+        out += c.Size();
+        break;
+    }
+  }
+}
+
+void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadState<double>& s,
+                                   const Eigen::Matrix3d& R, double t, double* out) {
+  const size_t slots = static_cast<size_t>(c.count);
+  // The chosen objects, nearest first, with their surface distances when known.
+  scratch_.clear();
+  std::vector<ObjectDistance> nearest;
+  if (c.sort == ObservationComponent::Sort::kSurfaceDistance) {
+    nearest = world_.Nearest(s.p_WB, s.q_WB, t, slots);
+    for (size_t k = 0; k < nearest.size(); ++k) scratch_.push_back({nearest[k].distance, k, nearest[k].object});
+  } else {
+    const std::vector<size_t>* order = nullptr;
+    std::vector<size_t> scene;
+    if (c.tie_order == ObservationComponent::TieOrder::kDynamicFirst) {
+      order = &dynamic_first_;
+    } else {
+      scene.resize(world_.num_objects());
+      for (size_t i = 0; i < scene.size(); ++i) scene[i] = i;
+      order = &scene;
+    }
+    for (size_t k = 0; k < order->size(); ++k) {
+      const size_t i = (*order)[k];
+      const WorldObject& o = world_.object(i);
+      const ObstacleState st = o.motion->At(t);
+      if (!st.present) continue;
+      const Eigen::Vector3d centre = st.p_WO + st.q_WO * o.shape.bounding_centre();
+      scratch_.push_back({std::min((centre - s.p_WB).norm(), c.clip_range), k, i});
+    }
+    // Stable by key: equal keys (everything beyond the range) keep list order.
+    const size_t keep = std::min(slots, scratch_.size());
+    std::partial_sort(scratch_.begin(), scratch_.begin() + static_cast<long>(keep), scratch_.end(),
+                      [](const Candidate& a, const Candidate& b) {
+                        return a.key != b.key ? a.key < b.key : a.order < b.order;
+                      });
+    scratch_.resize(keep);
+  }
+  const Eigen::Matrix3d Rt = R.transpose();
+  for (size_t slot = 0; slot < slots; ++slot) {
+    const bool have = slot < scratch_.size();
+    const bool beyond = have && c.pad_beyond_range && scratch_[slot].key >= c.clip_range;
+    if (!have || beyond) {
+      std::copy(c.padding.begin(), c.padding.end(), out);
+      out += c.padding.size();
+      continue;
+    }
+    const size_t i = scratch_[slot].object;
+    const WorldObject& o = world_.object(i);
+    const ObstacleState st = o.motion->At(t);
+    const Eigen::Vector3d centre = st.p_WO + st.q_WO * o.shape.bounding_centre();
+    std::optional<ObjectDistance> surface;
+    if (c.sort == ObservationComponent::Sort::kSurfaceDistance) surface = nearest[scratch_[slot].order];
+    auto need_surface = [&]() -> const ObjectDistance& {
+      if (!surface) surface = world_.Distance(i, s.p_WB, s.q_WB, t);
+      return *surface;
+    };
+    auto put3 = [&](const Eigen::Vector3d& v) {
+      for (int k = 0; k < 3; ++k) *out++ = v(k);
+    };
+    for (ObstacleField f : c.fields) {
+      switch (f) {
+        case ObstacleField::kRelativePositionWorld:
+          put3(centre - s.p_WB);
+          break;
+        case ObstacleField::kRelativePositionBody:
+          put3(Rt * (centre - s.p_WB));
+          break;
+        case ObstacleField::kClosestPointWorld:
+          put3(need_surface().point_on_object_W - s.p_WB);
+          break;
+        case ObstacleField::kClosestPointBody:
+          put3(Rt * (need_surface().point_on_object_W - s.p_WB));
+          break;
+        case ObstacleField::kSurfaceDistance:
+          *out++ = need_surface().distance;
+          break;
+        case ObstacleField::kRadius:
+          *out++ = o.shape.bounding_radius();
+          break;
+        case ObstacleField::kDiameter:
+          *out++ = 2.0 * o.shape.bounding_radius();
+          break;
+        case ObstacleField::kVelocityWorld:
+          put3(st.v_WO);
+          break;
+        case ObstacleField::kRelativeVelocityBody:
+          put3(Rt * (st.v_WO - s.v_WB));
+          break;
+        case ObstacleField::kVelocityDirection: {
+          const double speed = st.v_WO.norm();
+          Eigen::Vector3d d = speed > 1e-9 ? Eigen::Vector3d(st.v_WO / speed) : Eigen::Vector3d::Zero();
+          if (c.clamp_velocity_direction) d = d.cwiseMax(0.0);
+          put3(d);
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace dodge

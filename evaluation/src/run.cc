@@ -1,0 +1,415 @@
+#include "dodge/evaluation/run.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include <unistd.h>
+
+#include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/random.h"
+#include "dodge/physics/errors.h"
+
+namespace dodge {
+
+namespace fs = std::filesystem;
+
+std::pair<double, double> WilsonInterval(int k, int n, double z) {
+  if (n == 0) return {0.0, 1.0};
+  const double p = static_cast<double>(k) / n, z2 = z * z, nn = static_cast<double>(n);
+  const double centre = (p + z2 / (2 * nn)) / (1 + z2 / nn);
+  const double half = z * std::sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn)) / (1 + z2 / nn);
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+namespace {
+
+const char* kEpisodeColumns =
+    "policy,suite,scenario_index,scenario,episode,seed,collision_mode,success,end_reason,"
+    "time_to_finish_s,segment_10m_s,segment_20m_s,segment_30m_s,segment_40m_s,segment_50m_s,"
+    "segment_60m_s,duration_s,max_speed_mps,avg_speed_mps,path_length_m,min_clearance_m,"
+    "min_clearance_object,near_misses,crashes,contact_time_s,contact_object,contact_x_m,"
+    "contact_y_m,contact_z_m,mean_jerk_mps3,policy_calls,error";
+const char* kLatencyColumns = "policy,suite,scenario_index,episode,policy_calls,latency_mean_us,latency_p99_us,latency_max_us";
+
+std::string Csv(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+  return out + "\"";
+}
+
+std::string Opt(const std::optional<double>& v) { return v ? FormatDouble(*v) : ""; }
+
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        cell += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      out.push_back(cell);
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  out.push_back(cell);
+  return out;
+}
+
+struct Key {
+  size_t policy, suite, scenario;
+  int episode;
+  auto operator<=>(const Key&) const = default;
+};
+
+std::string SafeName(const std::string& s) {
+  std::string out;
+  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  return out;
+}
+
+double Percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
+  return v[i];
+}
+
+// Lines of a results file after its header: complete lines only (a line cut by a kill is
+// dropped and redone).
+std::vector<std::string> ReadRows(const std::string& file, const std::string& header) {
+  std::vector<std::string> rows;
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return rows;
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.compare(0, header.size(), header) != 0) {
+    throw InputError(file + ": --resume needs the same run (header, policies, suites, options); this file "
+                            "was written by a different one");
+  }
+  size_t start = header.size();
+  while (start < text.size()) {
+    const size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // incomplete last line
+    rows.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return rows;
+}
+
+}  // namespace
+
+std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<NamedPolicy>& policies,
+                                     const VehicleParams& vehicle) {
+  if (policies.empty()) throw InputError("no policy to run");
+  if (config.suites.empty()) throw InputError("no suite to run");
+  if (config.episodes_per_scenario < 1) throw InputError("--episodes-per-scenario: expected at least 1");
+  fs::create_directories(config.out_dir);
+  const std::string episodes_file = (fs::path(config.out_dir) / "episodes.csv").string();
+  const std::string latency_file = (fs::path(config.out_dir) / "latency.csv").string();
+  // The header says everything that decides the rows: resuming checks it.
+  std::ostringstream h;
+  h << config.header_comment;
+  h << "# collision mode: " << ToString(config.episode.mode)
+    << (config.episode.dodgedrone_compat ? " (DodgeDrone compatibility: contacts counted, not ending episodes)" : "")
+    << "\n# episodes per scenario: " << config.episodes_per_scenario << ", seed: " << config.seed << "\n";
+  for (const NamedPolicy& p : policies) {
+    h << "# policy " << p.label << ": " << p.policy->spec().name << ", observation " << p.policy->spec().observation.name
+      << " (" << p.policy->spec().observation.Size() << " values), " << FormatDouble(p.policy->spec().control_hz)
+      << " Hz, action delay " << p.action_delay_steps << " steps\n";
+  }
+  for (const Suite& s : config.suites) h << "# suite " << s.name << " version " << s.version << ": " << s.size() << " scenarios\n";
+  const std::string episodes_header = h.str() + kEpisodeColumns + "\n";
+  const std::string latency_header = h.str() + kLatencyColumns + "\n";
+
+  std::map<Key, std::string> done, done_latency;
+  auto key_of = [&](const std::vector<std::string>& cells, bool latency) -> std::optional<Key> {
+    Key k{};
+    const auto p = std::find_if(policies.begin(), policies.end(), [&](const auto& x) { return x.label == cells[0]; });
+    const auto s = std::find_if(config.suites.begin(), config.suites.end(), [&](const auto& x) { return x.name == cells[1]; });
+    if (p == policies.end() || s == config.suites.end()) return std::nullopt;
+    k.policy = static_cast<size_t>(p - policies.begin());
+    k.suite = static_cast<size_t>(s - config.suites.begin());
+    k.scenario = std::stoul(cells[2]);
+    k.episode = std::stoi(cells[latency ? 3 : 4]);
+    return k;
+  };
+  if (config.resume) {
+    for (const std::string& row : ReadRows(episodes_file, episodes_header)) {
+      if (auto k = key_of(SplitCsv(row), false)) done[*k] = row;
+    }
+    for (const std::string& row : ReadRows(latency_file, latency_header)) {
+      if (auto k = key_of(SplitCsv(row), true)) done_latency[*k] = row;
+    }
+  } else if (fs::exists(episodes_file)) {
+    throw InputError(episodes_file + " exists: use --resume to continue that run, or another --out");
+  }
+  // Rewrite what was kept (a cut last line is gone), then append.
+  auto rewrite = [](const std::string& file, const std::string& header, const std::map<Key, std::string>& rows) {
+    AtomicFileWriter w(file);
+    w.stream() << header;
+    for (const auto& [k, row] : rows) w.stream() << row << '\n';
+    w.Commit();
+  };
+  rewrite(episodes_file, episodes_header, done);
+  rewrite(latency_file, latency_header, done_latency);
+  std::ofstream episodes_out(episodes_file, std::ios::app | std::ios::binary);
+  std::ofstream latency_out(latency_file, std::ios::app | std::ios::binary);
+
+  struct Job {
+    size_t suite, scenario;
+  };
+  std::vector<Job> jobs;
+  size_t total = 0;
+  for (size_t si = 0; si < config.suites.size(); ++si) {
+    for (size_t i = 0; i < config.suites[si].size(); ++i) {
+      jobs.push_back({si, i});
+      total += policies.size() * static_cast<size_t>(config.episodes_per_scenario);
+    }
+  }
+  std::atomic<size_t> next{0}, finished{done.size()};
+  std::mutex out_mutex;
+  std::exception_ptr failure;
+  const size_t already = done.size();
+  const auto begin = std::chrono::steady_clock::now();
+  const bool tty = isatty(fileno(stderr)) != 0;
+  double last_report = -1e9;
+  auto report = [&](bool final_line) {
+    if (!config.progress) return;
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    // At most twice a second on a terminal (overwriting), every 10 s into a log.
+    if (!final_line && elapsed - last_report < (tty ? 0.5 : 10.0)) return;
+    last_report = elapsed;
+    const size_t n = finished.load();
+    const double rate = elapsed > 0 ? static_cast<double>(n - already) / elapsed : 0.0;
+    const double eta = rate > 0 ? static_cast<double>(total - n) / rate : 0.0;
+    std::fprintf(stderr, "%s[run] %zu/%zu episodes, %.1f episodes/s, ETA %.0f s%s", tty ? "\r" : "", n, total,
+                 rate, eta, tty && !final_line ? "   " : "\n");
+  };
+  auto worker = [&]() {
+    try {
+      while (true) {
+        const size_t j = next.fetch_add(1);
+        if (j >= jobs.size()) return;
+        const Job job = jobs[j];
+        const Suite& suite = config.suites[job.suite];
+        bool all_done = true;
+        for (size_t p = 0; p < policies.size(); ++p)
+          for (int e = 0; e < config.episodes_per_scenario; ++e)
+            all_done = all_done && done.count(Key{p, job.suite, job.scenario, e});
+        if (all_done) continue;
+        const SuiteItem item = SuiteScenario(suite, job.scenario);
+        const CollisionWorld world(WorldObjects(item.scenario), vehicle);
+        for (size_t p = 0; p < policies.size(); ++p) {
+          for (int e = 0; e < config.episodes_per_scenario; ++e) {
+            const Key key{p, job.suite, job.scenario, e};
+            if (done.count(key)) continue;
+            const uint64_t seed = DeriveSeed(DeriveSeed(DeriveSeed(config.seed, Fingerprint(item.scenario)), job.scenario),
+                                             static_cast<uint64_t>(e));
+            EpisodeConfig ec = config.episode;
+            ec.action_delay_steps = policies[p].action_delay_steps;
+            const EpisodeResult r = RunEpisode(item.scenario, world, vehicle, *policies[p].policy, ec, seed);
+            std::ostringstream row;
+            row << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ',' << Csv(item.scenario.name)
+                << ',' << e << ',' << seed << ',' << ToString(config.episode.mode) << ',' << (r.success ? 1 : 0) << ','
+                << ToString(r.end) << ',' << Opt(r.time_to_finish);
+            for (const auto& seg : r.segment_times) row << ',' << Opt(seg);
+            row << ',' << FormatDouble(r.duration) << ',' << FormatDouble(r.max_speed) << ','
+                << FormatDouble(r.average_speed) << ',' << FormatDouble(r.path_length) << ','
+                << FormatDouble(r.min_clearance) << ',' << Csv(r.min_clearance_object) << ',' << r.near_misses << ','
+                << r.crashes << ',' << Opt(r.contact_time) << ',' << Csv(r.contact_object) << ',';
+            if (r.contact_time)
+              row << FormatDouble(r.contact_point.x()) << ',' << FormatDouble(r.contact_point.y()) << ','
+                  << FormatDouble(r.contact_point.z());
+            else
+              row << ",,";
+            row << ',' << FormatDouble(r.mean_jerk) << ',' << r.policy_calls << ',' << Csv(r.error);
+            double mean = 0;
+            for (double l : r.latencies_us) mean += l;
+            mean = r.latencies_us.empty() ? 0 : mean / static_cast<double>(r.latencies_us.size());
+            const double maximum = r.latencies_us.empty() ? 0 : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
+            std::ostringstream lat;
+            lat << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ',' << e << ','
+                << r.policy_calls << ',' << FormatDouble(mean) << ',' << FormatDouble(Percentile(r.latencies_us, 0.99))
+                << ',' << FormatDouble(maximum);
+            if (ec.record) {
+              const fs::path dir = fs::path(config.out_dir) / "recordings" / SafeName(policies[p].label) / SafeName(suite.name);
+              fs::create_directories(dir);
+              AtomicFileWriter w((dir / (std::to_string(job.scenario) + "_" + std::to_string(e) + ".csv")).string());
+              w.stream() << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,thrust_cmd,wx_cmd,wy_cmd,wz_cmd,clearance_m\n";
+              for (const EpisodeStep& st : r.steps) {
+                const auto& s = st.state;
+                w.stream() << FormatDouble(st.t);
+                for (double v : {s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z(),
+                                 s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.w_WB_B.x(), s.w_WB_B.y(), s.w_WB_B.z(),
+                                 st.command.collective_thrust, st.command.w_cmd_B.x(), st.command.w_cmd_B.y(),
+                                 st.command.w_cmd_B.z(), st.clearance})
+                  w.stream() << ',' << FormatDouble(v);
+                w.stream() << '\n';
+              }
+              w.Commit();
+            }
+            {
+              std::lock_guard<std::mutex> lock(out_mutex);
+              episodes_out << row.str() << '\n' << std::flush;
+              latency_out << lat.str() << '\n' << std::flush;
+              ++finished;
+              report(false);
+            }
+          }
+        }
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(out_mutex);
+      if (!failure) failure = std::current_exception();
+      next = jobs.size();
+    }
+  };
+  const int threads = std::max(1, config.threads);
+  std::vector<std::thread> pool;
+  for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  report(true);
+  if (failure) std::rethrow_exception(failure);
+  episodes_out.close();
+  latency_out.close();
+
+  // Canonical order: every row re-read and sorted by (policy, suite, scenario, episode).
+  std::map<Key, std::string> rows, latency_rows;
+  for (const std::string& row : ReadRows(episodes_file, episodes_header))
+    if (auto k = key_of(SplitCsv(row), false)) rows[*k] = row;
+  for (const std::string& row : ReadRows(latency_file, latency_header))
+    if (auto k = key_of(SplitCsv(row), true)) latency_rows[*k] = row;
+  rewrite(episodes_file, episodes_header, rows);
+  rewrite(latency_file, latency_header, latency_rows);
+
+  // Summary per policy x suite.
+  const std::vector<std::string> columns = SplitCsv(kEpisodeColumns);
+  auto col = [&](const char* name) {
+    return static_cast<size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  std::vector<SummaryRow> summary;
+  for (size_t p = 0; p < policies.size(); ++p) {
+    for (size_t si = 0; si < config.suites.size(); ++si) {
+      SummaryRow s;
+      s.policy = policies[p].label;
+      s.suite = config.suites[si].name;
+      std::vector<double> times, clearances, latencies, p99s;
+      double avg = 0, maxs = 0;
+      std::map<std::string, int> ends;
+      for (const auto& [k, row] : rows) {
+        if (k.policy != p || k.suite != si) continue;
+        const auto c = SplitCsv(row);
+        ++s.episodes;
+        const bool ok = c[col("success")] == "1";
+        s.successes += ok;
+        if (ok) times.push_back(std::stod(c[col("time_to_finish_s")]));
+        ++ends[c[col("end_reason")]];
+        avg += std::stod(c[col("avg_speed_mps")]);
+        maxs += std::stod(c[col("max_speed_mps")]);
+        clearances.push_back(std::stod(c[col("min_clearance_m")]));
+      }
+      for (const auto& [k, row] : latency_rows) {
+        if (k.policy != p || k.suite != si) continue;
+        const auto c = SplitCsv(row);
+        latencies.push_back(std::stod(c[5]));
+        p99s.push_back(std::stod(c[6]));
+      }
+      if (s.episodes > 0) {
+        s.success_rate = static_cast<double>(s.successes) / s.episodes;
+        std::tie(s.ci_low, s.ci_high) = WilsonInterval(s.successes, s.episodes);
+        s.average_speed_mean = avg / s.episodes;
+        s.max_speed_mean = maxs / s.episodes;
+        s.min_clearance_median = Percentile(clearances, 0.5);
+      }
+      if (!times.empty()) {
+        double sum = 0;
+        for (double t : times) sum += t;
+        s.time_to_finish_mean = sum / static_cast<double>(times.size());
+        s.time_to_finish_median = Percentile(times, 0.5);
+      }
+      if (!latencies.empty()) {
+        double sum = 0;
+        for (double l : latencies) sum += l;
+        s.latency_mean_us = sum / static_cast<double>(latencies.size());
+        s.latency_p99_us = Percentile(p99s, 0.99);
+      }
+      for (const auto& kv : ends) s.ends.push_back(kv);
+      summary.push_back(s);
+    }
+  }
+  AtomicFileWriter w((fs::path(config.out_dir) / "summary.csv").string());
+  w.stream() << h.str()
+             << "policy,suite,episodes,successes,success_rate,success_ci95_low,success_ci95_high,"
+                "time_to_finish_mean_s,time_to_finish_median_s,avg_speed_mean_mps,max_speed_mean_mps,"
+                "min_clearance_median_m,ends_goal,ends_contact,ends_out_of_bounds,ends_timeout,"
+                "ends_policy_error,ends_diverged\n";
+  for (const SummaryRow& s : summary) {
+    auto count = [&](const char* e) {
+      for (const auto& [k, v] : s.ends)
+        if (k == e) return v;
+      return 0;
+    };
+    w.stream() << Csv(s.policy) << ',' << Csv(s.suite) << ',' << s.episodes << ',' << s.successes << ','
+               << FormatDouble(s.success_rate) << ',' << FormatDouble(s.ci_low) << ',' << FormatDouble(s.ci_high) << ','
+               << (s.successes ? FormatDouble(s.time_to_finish_mean) : "") << ','
+               << (s.successes ? FormatDouble(s.time_to_finish_median) : "") << ','
+               << FormatDouble(s.average_speed_mean) << ',' << FormatDouble(s.max_speed_mean) << ','
+               << FormatDouble(s.min_clearance_median) << ',' << count("goal") << ',' << count("contact") << ','
+               << count("out_of_bounds") << ',' << count("timeout") << ',' << count("policy_error") << ','
+               << count("diverged") << '\n';
+  }
+  w.Commit();
+  return summary;
+}
+
+std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
+  std::ostringstream out;
+  char line[512];
+  std::snprintf(line, sizeof line, "%-28s %-20s %5s %-22s %9s %9s %9s %9s %12s  %s\n", "policy", "suite", "n",
+                "success [95% CI]", "time_s", "avg_mps", "max_mps", "clear_m", "latency_us", "ends");
+  out << line;
+  for (const SummaryRow& s : rows) {
+    char success[64], time[32];
+    std::snprintf(success, sizeof success, "%5.1f%% [%4.1f, %5.1f]", 100 * s.success_rate, 100 * s.ci_low, 100 * s.ci_high);
+    if (s.successes)
+      std::snprintf(time, sizeof time, "%.2f", s.time_to_finish_mean);
+    else
+      std::snprintf(time, sizeof time, "-");
+    std::string ends;
+    for (const auto& [k, v] : s.ends) ends += (ends.empty() ? "" : " ") + k + ":" + std::to_string(v);
+    char latency[48];
+    std::snprintf(latency, sizeof latency, "%.1f/%.1f", s.latency_mean_us, s.latency_p99_us);
+    std::snprintf(line, sizeof line, "%-28s %-20s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", s.policy.c_str(),
+                  s.suite.c_str(), s.episodes, success, time, s.average_speed_mean, s.max_speed_mean,
+                  s.min_clearance_median, latency, ends.c_str());
+    out << line;
+  }
+  out << "(success: goal reached without contact; time: mean time to finish of the successful episodes; "
+         "avg/max: mean over episodes; clear: median of the minimum signed clearance; latency: mean/p99 "
+         "wall time per policy call)\n";
+  return out.str();
+}
+
+}  // namespace dodge

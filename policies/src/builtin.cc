@@ -1,0 +1,250 @@
+// The built-in policies: hover, straight, reactive (a classical avoidance planner on privileged
+// obstacle positions and velocities) and replay (open-loop commands from a CSV file).
+#include "builtin.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/trajectory_files.h"
+#include "dodge/physics/errors.h"
+
+namespace dodge {
+
+namespace {
+
+using Kind = ObservationComponent::Kind;
+
+ObservationComponent Component(Kind kind) {
+  ObservationComponent c;
+  c.kind = kind;
+  return c;
+}
+
+// The state part every built-in reads first: position (3), world velocity (3), R_WB
+// column-major (9), body rates (3).
+std::vector<ObservationComponent> StateComponents() {
+  return {Component(Kind::kPosition), Component(Kind::kVelocity), Component(Kind::kRotationMatrix),
+          Component(Kind::kBodyRates)};
+}
+constexpr size_t kStateSize = 18;
+
+struct StateView {
+  Eigen::Vector3d p, v;
+  Eigen::Matrix3d R;
+  explicit StateView(const double* o) {
+    p = Eigen::Vector3d(o[0], o[1], o[2]);
+    v = Eigen::Vector3d(o[3], o[4], o[5]);
+    for (int k = 0; k < 9; ++k) R(k % 3, k / 3) = o[6 + k];
+  }
+};
+
+// Collective thrust and body rates that produce the world acceleration `a_cmd` (gravity
+// compensated here) with heading `yaw_des`: thrust along the current body z, rates turning body
+// z toward the needed direction.
+Command<double> TrackAcceleration(const VehicleParams& vehicle, const StateView& s, Eigen::Vector3d a_cmd,
+                                  double yaw_des) {
+  const auto& d = vehicle.dynamics();
+  const double a_max = 0.8 * d.collective_thrust_max;
+  Eigen::Vector3d a_des = a_cmd + Eigen::Vector3d(0, 0, d.gravity);
+  // Keep a minimum upward component so the drone never tries to fly upside down.
+  a_des.z() = std::max(a_des.z(), 0.3 * d.gravity);
+  if (a_des.norm() > a_max) a_des *= a_max / a_des.norm();
+  const Eigen::Vector3d z_b = s.R.col(2);
+  const Eigen::Vector3d z_des = a_des.normalized();
+  const double thrust = std::clamp(a_des.dot(z_b), 0.0, d.collective_thrust_max);
+  const Eigen::Vector3d err_B = s.R.transpose() * z_b.cross(z_des);
+  constexpr double kAttitude = 9.0;  // 1/s
+  const double yaw = std::atan2(s.R(1, 0), s.R(0, 0));
+  const double yaw_err = std::remainder(yaw_des - yaw, 2.0 * M_PI);
+  Eigen::Vector3d w(kAttitude * err_B.x(), kAttitude * err_B.y(), 2.0 * yaw_err);
+  w = w.cwiseMax(-d.body_rate_limit).cwiseMin(d.body_rate_limit);
+  return Command<double>::Ctbr(thrust, w);
+}
+
+struct AnchorState final : PolicyState {
+  bool have = false;
+  Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
+};
+
+class Hover final : public Policy {
+ public:
+  explicit Hover(const VehicleParams& vehicle) : vehicle_(vehicle) {
+    spec_.name = "hover";
+    spec_.source = "builtin:hover";
+    spec_.observation.name = "builtin-state";
+    spec_.observation.components = StateComponents();
+  }
+  const PolicySpec& spec() const override { return spec_; }
+  std::unique_ptr<PolicyState> NewEpisode() const override { return std::make_unique<AnchorState>(); }
+  Command<double> Act(const double* o, PolicyState* state) const override {
+    auto* a = static_cast<AnchorState*>(state);
+    const StateView s(o);
+    if (!a->have) {
+      a->p0 = s.p;
+      a->have = true;
+    }
+    return TrackAcceleration(vehicle_, s, 4.0 * (a->p0 - s.p) - 3.0 * s.v, 0.0);
+  }
+
+ private:
+  VehicleParams vehicle_;
+  PolicySpec spec_;
+};
+
+class Straight final : public Policy {
+ public:
+  Straight(const VehicleParams& vehicle, double speed) : vehicle_(vehicle), speed_(speed) {
+    spec_.name = "straight (" + FormatDouble(speed) + " m/s)";
+    spec_.source = "builtin:straight";
+    spec_.observation.name = "builtin-state";
+    spec_.observation.components = StateComponents();
+  }
+  const PolicySpec& spec() const override { return spec_; }
+  std::unique_ptr<PolicyState> NewEpisode() const override { return std::make_unique<AnchorState>(); }
+  Command<double> Act(const double* o, PolicyState* state) const override {
+    auto* a = static_cast<AnchorState*>(state);
+    const StateView s(o);
+    if (!a->have) {
+      a->p0 = s.p;
+      a->have = true;
+    }
+    // Forward at the set speed along x, holding the start's y and height.
+    Eigen::Vector3d acc(2.0 * (speed_ - s.v.x()), 3.0 * (a->p0.y() - s.p.y()) - 2.5 * s.v.y(),
+                        4.0 * (a->p0.z() - s.p.z()) - 3.0 * s.v.z());
+    acc.x() = std::clamp(acc.x(), -6.0, 6.0);
+    return TrackAcceleration(vehicle_, s, acc, 0.0);
+  }
+
+ private:
+  VehicleParams vehicle_;
+  double speed_;
+  PolicySpec spec_;
+};
+
+constexpr int kReactiveSlots = 12;
+
+class Reactive final : public Policy {
+ public:
+  Reactive(const VehicleParams& vehicle, double speed) : vehicle_(vehicle), speed_(speed) {
+    spec_.name = "reactive (" + FormatDouble(speed) + " m/s)";
+    spec_.source = "builtin:reactive";
+    spec_.observation.name = "builtin-reactive";
+    spec_.observation.components = StateComponents();
+    ObservationComponent box = Component(Kind::kWorldBoxDistance);
+    box.faces = {0, 1, 2, 3, 4, 5};
+    spec_.observation.components.push_back(box);
+    ObservationComponent obs = Component(Kind::kObstacles);
+    obs.count = kReactiveSlots;
+    obs.fields = {ObstacleField::kClosestPointWorld, ObstacleField::kSurfaceDistance, ObstacleField::kVelocityWorld};
+    obs.sort = ObservationComponent::Sort::kSurfaceDistance;
+    obs.clip_range = 8.0;
+    obs.pad_beyond_range = true;
+    obs.padding = {0, 0, 0, 1e9, 0, 0, 0};
+    spec_.observation.components.push_back(obs);
+  }
+  const PolicySpec& spec() const override { return spec_; }
+  Command<double> Act(const double* o, PolicyState*) const override {
+    const StateView s(o);
+    const double* box = o + kStateSize;  // x_min - x, x_max - x, y_min - y, ...
+    const double* slots = box + 6;
+    constexpr double kBody = 0.25;     // m, the drone's reach
+    constexpr double kMargin = 0.55;   // m, wanted clearance beyond it
+    constexpr double kHorizon = 1.6;   // s
+    double nearest = 1e9;
+    Eigen::Vector3d avoid = Eigen::Vector3d::Zero();
+    for (int k = 0; k < kReactiveSlots; ++k) {
+      const double* f = slots + 7 * k;
+      const double dist = f[3];
+      if (dist > 1e8) break;
+      nearest = std::min(nearest, dist);
+      const Eigen::Vector3d c(f[0], f[1], f[2]);  // nearest obstacle point, from the drone centre
+      const Eigen::Vector3d vo(f[4], f[5], f[6]);
+      const Eigen::Vector3d vr = s.v - vo;       // drone relative to the obstacle
+      const double closing = vr.squaredNorm() > 1e-9 ? c.dot(vr) / vr.squaredNorm() : 0.0;
+      const double tc = std::clamp(closing, 0.0, kHorizon);
+      const Eigen::Vector3d miss = c - vr * tc;  // where the obstacle point will be, seen from us
+      const double miss_d = miss.norm();
+      if (miss_d < kBody + kMargin) {
+        Eigen::Vector3d away = miss_d > 1e-6 ? Eigen::Vector3d(-miss / miss_d) : Eigen::Vector3d(0, 0, 1);
+        // Prefer sideways and vertical escapes: do not brake into the obstacle's path.
+        const double urgency = (kBody + kMargin - miss_d) / (kBody + kMargin) / (tc + 0.25);
+        avoid += 9.0 * urgency * away;
+      }
+      if (dist < 0.6) avoid += 14.0 * (0.6 - dist) / 0.6 * (c.norm() > 1e-6 ? Eigen::Vector3d(-c.normalized()) : Eigen::Vector3d::UnitZ());
+    }
+    // Keep off the floor, the ceiling and the side walls.
+    Eigen::Vector3d walls = Eigen::Vector3d::Zero();
+    for (int axis = 1; axis < 3; ++axis) {
+      const double below = -box[2 * axis];    // distance above the min face
+      const double above = box[2 * axis + 1];  // distance below the max face
+      if (below < 1.5) walls(axis) += 6.0 * (1.5 - below);
+      if (above < 1.5) walls(axis) -= 6.0 * (1.5 - above);
+    }
+    const double cruise = speed_ * std::clamp((nearest - 0.3) / 2.5, 0.35, 1.0);
+    const Eigen::Vector3d v_goal(cruise, -0.15 * s.p.y(), 0.6 * (2.5 - s.p.z()));
+    Eigen::Vector3d acc = 2.5 * (v_goal - s.v) + avoid + walls;
+    return TrackAcceleration(vehicle_, s, acc, 0.0);
+  }
+
+ private:
+  VehicleParams vehicle_;
+  double speed_;
+  PolicySpec spec_;
+};
+
+struct Counter final : PolicyState {
+  size_t step = 0;
+};
+
+class Replay final : public Policy {
+ public:
+  explicit Replay(const std::string& file) : commands_(ReadCommands(file)) {
+    if (commands_.empty()) throw InputError(file + ": no commands to replay");
+    spec_.name = "replay " + file;
+    spec_.source = "replay:" + file;
+    spec_.observation.name = "none";
+  }
+  const PolicySpec& spec() const override { return spec_; }
+  std::unique_ptr<PolicyState> NewEpisode() const override { return std::make_unique<Counter>(); }
+  Command<double> Act(const double*, PolicyState* state) const override {
+    auto* c = static_cast<Counter*>(state);
+    const size_t k = std::min(c->step++, commands_.size() - 1);  // the last one held
+    return commands_[k];
+  }
+
+ private:
+  std::vector<Command<double>> commands_;
+  PolicySpec spec_;
+};
+
+double Option(const std::string& options, const std::string& key, double fallback, const std::string& spec) {
+  if (options.empty()) return fallback;
+  const std::string prefix = key + "=";
+  if (options.rfind(prefix, 0) != 0) throw InputError("policy '" + spec + "': expected option '" + key + "=<number>', found '" + options + "'");
+  try {
+    size_t used = 0;
+    const double v = std::stod(options.substr(prefix.size()), &used);
+    if (used != options.size() - prefix.size() || !(v > 0)) throw std::invalid_argument("");
+    return v;
+  } catch (const std::exception&) {
+    throw InputError("policy '" + spec + "': expected a positive number after '" + prefix + "'");
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
+                                                const std::string& spec, const VehicleParams& vehicle) {
+  if (name == "hover") {
+    if (!options.empty()) throw InputError("policy '" + spec + "': builtin:hover takes no options");
+    return std::make_shared<Hover>(vehicle);
+  }
+  if (name == "straight") return std::make_shared<Straight>(vehicle, Option(options, "speed", 5.0, spec));
+  if (name == "reactive") return std::make_shared<Reactive>(vehicle, Option(options, "speed", 6.0, spec));
+  throw InputError("policy '" + spec + "': unknown built-in (hover, straight, reactive)");
+}
+
+std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file) { return std::make_shared<Replay>(file); }
+
+}  // namespace dodge

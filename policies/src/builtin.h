@@ -1,0 +1,18 @@
+// Built-in policies (builtin.cc) and the loaders behind LoadPolicy (load.h).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "dodge/evaluation/policy.h"
+#include "dodge/physics/vehicle.h"
+
+namespace dodge {
+
+std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
+                                                const std::string& spec, const VehicleParams& vehicle);
+std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
+std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
+std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);
+
+}  // namespace dodge
