@@ -8,3 +8,16 @@ target_link_libraries(dodge_policies PUBLIC dodge::evaluation PRIVATE ${TORCH_LI
                                                 yaml-cpp)
 # Torch's headers trip our warning set; include them as system headers.
 target_include_directories(dodge_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+
+# The example C plugin (also what the tests load), and one built for a wrong ABI version.
+add_library(dodge_example_plugin MODULE examples/example_plugin.c)
+target_include_directories(dodge_example_plugin PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(dodge_example_plugin PRIVATE m)
+set_target_properties(dodge_example_plugin PROPERTIES OUTPUT_NAME example_policy PREFIX lib
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+add_library(dodge_example_plugin_v99 MODULE examples/example_plugin.c)
+target_include_directories(dodge_example_plugin_v99 PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_definitions(dodge_example_plugin_v99 PRIVATE EXAMPLE_ABI_VERSION=99)
+target_link_libraries(dodge_example_plugin_v99 PRIVATE m)
+set_target_properties(dodge_example_plugin_v99 PROPERTIES OUTPUT_NAME example_policy_v99 PREFIX lib
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

@@ -23,6 +23,7 @@ dodge_test(test_evaluation
   SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc evaluation/scenario_test.cc
           evaluation/dodgedrone_test.cc evaluation/generator_test.cc
           evaluation/suite_test.cc evaluation/environments_test.cc
+          evaluation/observation_test.cc evaluation/episode_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc

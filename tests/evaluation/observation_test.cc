@@ -1,0 +1,141 @@
+#include "dodge/evaluation/observation.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "dodge/physics/errors.h"
+
+namespace dodge {
+namespace {
+
+using ::testing::HasSubstr;
+
+Scenario Spheres(const std::vector<std::pair<Eigen::Vector3d, double>>& statics,
+                 const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& movers) {
+  Scenario s;
+  s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
+  s.goal_x = 60;
+  s.time_limit = 30;
+  int k = 0;
+  for (const auto& [p, r] : statics) {
+    ObstacleSpec o{"s" + std::to_string(k++), Shape::Sphere(r), "", {}, {}, nullptr};
+    o.motion_spec.position = p;
+    o.motion = MakeMotion(o.motion_spec, o.id);
+    s.obstacles.push_back(o);
+  }
+  for (const auto& [p, v] : movers) {
+    ObstacleSpec o{"m" + std::to_string(k++), Shape::Sphere(0.5), "", {}, {}, nullptr};
+    o.motion_spec.type = MotionSpec::Type::kConstantVelocity;
+    o.motion_spec.position = p;
+    o.motion_spec.velocity = v;
+    o.motion = MakeMotion(o.motion_spec, o.id);
+    s.obstacles.push_back(o);
+  }
+  return s;
+}
+
+TEST(Observation, PresetSizes) {
+  EXPECT_EQ(ObservationPreset("dodgedrone-v1").Size(), 55u);
+  EXPECT_EQ(ObservationPreset("teacher-v1").Size(), 105u);
+  EXPECT_EQ(ObservationPreset("student-v1").Size(), 75u);
+  EXPECT_FALSE(ObservationPreset("dodgedrone-v1").Privileged());
+  EXPECT_TRUE(ObservationPreset("teacher-v1").Privileged());
+  EXPECT_FALSE(ObservationPreset("student-v1").Privileged());
+  EXPECT_THROW(ObservationPreset("teacher-v2"), InputError);
+}
+
+TEST(Observation, DodgeDroneLayoutValueByValue) {
+  // Static spheres listed s0 (12 m away: beyond the 10 m clip), s1 (3 m), s2 (11 m), then one
+  // moving sphere m3 at 5 m. DodgeDrone: moving first, stable sort on min(distance, 10).
+  const Scenario s = Spheres({{{12, 0, 1}, 0.5}, {{0, 3, 1}, 0.25}, {{0, -11, 1}, 1.0}},
+                             {{{5, 0, 1}, {0, 1, 0}}});
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const CollisionWorld world(WorldObjects(s), vehicle);
+  const ObservationLayout layout = ObservationPreset("dodgedrone-v1");
+  ObservationBuilder b(layout, s, world);
+  QuadState<double> q;
+  q.p_WB = Eigen::Vector3d(0, 0, 1);
+  q.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  q.v_WB = Eigen::Vector3d(1, 2, 3);
+  std::vector<double> o(b.size());
+  b.Build(q, 2.0, o.data());
+  EXPECT_EQ(o[0], 3.0);
+  EXPECT_EQ(o[1], 0.0);
+  const Eigen::Matrix3d R = q.q_WB.toRotationMatrix();
+  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(o[static_cast<size_t>(3 + k)], R(k % 3, k / 3)) << k;  // column-major
+  EXPECT_EQ(o[12], 1.0);
+  EXPECT_EQ(o[14], 3.0);
+  // Slot 0: s1 (3 m); slot 1: m3 at t = 2 is at (5, 2, 1), 5.39 m; then the clipped ones in list
+  // order: m3 is moving so it comes first overall, but both beyond-range statics keep file order.
+  auto slot = [&](size_t k) { return Eigen::Vector4d(o[15 + 4 * k], o[16 + 4 * k], o[17 + 4 * k], o[18 + 4 * k]); };
+  EXPECT_TRUE(slot(0).isApprox(Eigen::Vector4d(0, 3, 0, 0.25)));
+  EXPECT_TRUE(slot(1).isApprox(Eigen::Vector4d(5, 2, 0, 0.5)));
+  EXPECT_TRUE(slot(2).isApprox(Eigen::Vector4d(12, 0, 0, 0.5)));   // true value beyond range
+  EXPECT_TRUE(slot(3).isApprox(Eigen::Vector4d(0, -11, 0, 1.0)));
+  for (size_t k = 4; k < 10; ++k) EXPECT_EQ(slot(k), Eigen::Vector4d(10, 10, 10, 0)) << k;  // padding
+}
+
+TEST(Observation, TeacherAndStudentUseSurfaceDistanceAndPad) {
+  const Scenario s = Spheres({{{12, 0, 1}, 0.5}, {{0, 3, 1}, 0.25}}, {{{5, 0, 1}, {0, 1, 0}}});
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const CollisionWorld world(WorldObjects(s), vehicle);
+  const ObservationLayout teacher = ObservationPreset("teacher-v1");
+  ObservationBuilder b(teacher, s, world);
+  QuadState<double> q;
+  q.p_WB = Eigen::Vector3d(0, 0, 1);
+  std::vector<double> o(b.size());
+  b.Build(q, 0.0, o.data());
+  // Walls: y_min - y, y_max - y, z_min - z, z_max - z.
+  EXPECT_EQ(o[21], -10.0);
+  EXPECT_EQ(o[22], 10.0);
+  EXPECT_EQ(o[23], -1.0);
+  EXPECT_EQ(o[24], 9.0);
+  // Slot 0: s1 (3 m centre, radius 0.25): the point of its surface nearest the body (a rotor
+  // disc, slightly off the centre line), in body axes.
+  const double* slot0 = o.data() + 25;
+  const Eigen::Vector3d closest(slot0[0], slot0[1], slot0[2]);
+  EXPECT_NEAR((closest - Eigen::Vector3d(0, 3, 0)).norm(), 0.25, 1e-9);
+  EXPECT_NEAR((closest - Eigen::Vector3d(0, 2.75, 0)).norm(), 0.0, 0.02);
+  const double reach = 3.0 - 0.25 - slot0[3];  // body reach toward +y
+  EXPECT_GT(reach, 0.0);
+  EXPECT_LT(reach, 0.25);
+  EXPECT_EQ(slot0[4], 0.25);
+  // Slot 1: the moving sphere, relative velocity (0, 1, 0).
+  const double* slot1 = slot0 + 8;
+  EXPECT_NEAR(slot1[5], 0.0, 1e-12);
+  EXPECT_NEAR(slot1[6], 1.0, 1e-12);
+  // s0 is 11.5 m from the surface: beyond 10 m, padded.
+  const double* slot2 = slot1 + 8;
+  EXPECT_EQ(std::vector<double>(slot2, slot2 + 8), (std::vector<double>{10, 0, 0, 10, 0, 0, 0, 0}));
+}
+
+TEST(Observation, MetadataLayoutsAreChecked) {
+  const YAML::Node list = YAML::Load(R"([
+    {component: goal_velocity, value: [3, 0, 0], size: 3},
+    {component: rotation_matrix, order: column_major, frame: R_WB, size: 9},
+    {component: velocity, frame: world},
+    {component: obstacles, count: 10, fields: [relative_position_world, diameter], sort: clipped_centre_distance,
+     clip_range: 10, tie_order: scene_list, beyond_range: true_value, padding: [10, 10, 10, 0], candidates: all}])");
+  const ObservationLayout l = ParseObservationLayout(list, "p.json");
+  EXPECT_EQ(l.Size(), 55u);
+  EXPECT_EQ(l.components[3].fields[1], ObstacleField::kDiameter);
+  EXPECT_FALSE(l.components[3].pad_beyond_range);
+  auto error = [](const std::string& text) {
+    try {
+      ParseObservationLayout(YAML::Load(text), "p.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_THAT(error("[{component: position, size: 4}]"),
+              HasSubstr("p.json[0].size: the component declares 4 values; the benchmark computes 3"));
+  EXPECT_THAT(error("[{component: lidar}]"), HasSubstr("unknown component 'lidar'"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [speed]}]"), HasSubstr("unknown obstacle field 'speed'"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], padding: [1, 2]}]"),
+              HasSubstr("expected 1 values (one slot), found 2"));
+  EXPECT_THAT(error("nonsense-v9"), HasSubstr("observation preset 'nonsense-v9'"));
+}
+
+}  // namespace
+}  // namespace dodge
