@@ -26,8 +26,11 @@ dodge_test(test_evaluation
           evaluation/observation_test.cc evaluation/episode_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
-  SOURCES policies/torch_runtime_test.cc
-  LIBS dodge::policies)
+  SOURCES policies/torch_runtime_test.cc policies/policies_test.cc
+  LIBS dodge::policies ${TORCH_LIBRARIES})
+target_include_directories(test_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_compile_definitions(test_policies PRIVATE DODGE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
+add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
 dodge_test(test_cli
   SOURCES benchmark/cli_test.cc
   LIBS dodge::evaluation)

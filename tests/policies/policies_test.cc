@@ -1,0 +1,196 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <torch/script.h>
+
+#include <cmath>
+
+#include "../evaluation/test_files.h"
+#include "dodge/evaluation/episode.h"
+#include "dodge/evaluation/suite.h"
+#include "dodge/physics/errors.h"
+#include "dodge/policies/load.h"
+
+namespace dodge {
+namespace {
+
+using ::testing::HasSubstr;
+
+const VehicleParams& Drone() {
+  static const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  return v;
+}
+
+std::string LoadError(const std::string& spec) {
+  try {
+    LoadPolicy(spec, Drone());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+Scenario Empty() {
+  Scenario s;
+  s.name = "empty";
+  s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
+  s.start.position_min = s.start.position_max = Eigen::Vector3d(0, 0, 1);
+  s.goal_x = 60;
+  s.time_limit = 30;
+  return s;
+}
+
+std::string Meta(const std::string& name, const std::string& action = "ctbr", bool recurrent = false,
+                 int obs_dim = 6, const std::string& extra = "") {
+  return "{\"format\": \"dodgebench-policy/1\", \"name\": \"" + name + "\", \"action\": \"" + action +
+         "\", \"control_hz\": 50, \"recurrent\": " + (recurrent ? "true" : "false") + ", " + extra +
+         " \"observation\": [{\"component\": \"position\"}, {\"component\": \"velocity\", \"frame\": \"world\"}],"
+         " \"obs_dim\": " + std::to_string(obs_dim) + ", \"future_key\": {\"ignored\": true}}";
+}
+
+std::string SaveModule(const testing::TempDir& dir, const std::string& file, const std::string& code,
+                       const std::string& meta) {
+  torch::jit::Module m("Policy");
+  m.define(code);
+  torch::jit::ExtraFilesMap extra{{"dodgebench.json", meta}};
+  m.save(dir.File(file), extra);
+  return dir.File(file);
+}
+
+TEST(Builtins, LoadAndFly) {
+  for (const char* spec : {"builtin:hover", "builtin:straight", "builtin:straight:speed=7", "builtin:reactive"}) {
+    EXPECT_NE(LoadPolicy(spec, Drone()), nullptr) << spec;
+  }
+  EXPECT_THAT(LoadError("builtin:teleport"), HasSubstr("unknown built-in"));
+  EXPECT_THAT(LoadError("builtin:straight:speed=-1"), HasSubstr("expected a positive number after 'speed='"));
+  EXPECT_THAT(LoadError("nothing.pt"), HasSubstr("no such file"));
+  const Scenario s = Empty();
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig config;
+  const EpisodeResult straight = RunEpisode(s, world, Drone(), *LoadPolicy("builtin:straight:speed=7", Drone()), config, 0);
+  EXPECT_TRUE(straight.success);
+  EXPECT_NEAR(straight.max_speed, 7.0, 0.5);
+  const EpisodeResult hover = RunEpisode(s, world, Drone(), *LoadPolicy("builtin:hover", Drone()), config, 0);
+  EXPECT_EQ(hover.end, EpisodeEnd::kTimeout);
+  EXPECT_LT(hover.max_speed, 0.5);
+  const EpisodeResult reactive = RunEpisode(s, world, Drone(), *LoadPolicy("builtin:reactive", Drone()), config, 0);
+  EXPECT_TRUE(reactive.success);
+}
+
+TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
+  const auto p = LoadPolicy("replay:" + std::string(DODGE_SOURCE_DIR) + "/assets/examples/pitch_forward.csv", Drone());
+  auto state = p->NewEpisode();
+  const Command<double> first = p->Act(nullptr, state.get());
+  Command<double> last = first;
+  for (int k = 0; k < 500; ++k) last = p->Act(nullptr, state.get());
+  EXPECT_GT(first.collective_thrust, 0.0);
+  const Command<double> again = p->Act(nullptr, state.get());
+  EXPECT_EQ(again.collective_thrust, last.collective_thrust);
+}
+
+TEST(TorchScript, AModuleMadeHereRunsAnEpisode) {
+  testing::TempDir dir;
+  const std::string file = SaveModule(dir, "hover.pt", R"(
+def forward(self, obs):
+    z = obs[:, 2:3]
+    vz = obs[:, 5:6]
+    thrust = 9.8066 + 3.0 * (1.0 - z) - 2.0 * vz
+    return torch.cat([thrust, obs[:, 0:3] * 0.0], 1)
+)", Meta("torch hover", "ctbr", false, 6, R"("action_delay_steps": 0, "vehicle_assumed": {"mass_kg": 0.752},)"));
+  const auto p = LoadPolicy(file, Drone());
+  EXPECT_EQ(p->spec().name, "torch hover");
+  EXPECT_EQ(p->spec().observation.Size(), 6u);
+  EXPECT_EQ(*p->spec().action_delay_steps, 0);
+  EXPECT_EQ(*p->spec().vehicle_mass, 0.752);
+  const Scenario s = Empty();
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig config;
+  config.action_delay_steps = 0;
+  config.record = true;
+  const EpisodeResult r = RunEpisode(s, world, Drone(), *p, config, 0);
+  EXPECT_EQ(r.end, EpisodeEnd::kTimeout);
+  EXPECT_NEAR(r.steps.back().state.p_WB.z(), 1.0, 0.05);
+  EXPECT_EQ(r.policy_calls, 1500);
+}
+
+TEST(TorchScript, RecurrentStateIsCarriedAndResetPerEpisode) {
+  testing::TempDir dir;
+  const std::string file = SaveModule(dir, "counter.pt", R"(
+def forward(self, obs, state: List[Tensor]):
+    count = state[0] + 1.0
+    out = torch.cat([obs[:, 0:1] * 0.0 + 9.8066, count[0], obs[:, 0:2] * 0.0], 1)
+    return out, [count]
+)", Meta("counter", "ctbr", true, 6, R"("state_shapes": [[1, 1, 1]],)"));
+  const auto p = LoadPolicy(file, Drone());
+  EXPECT_TRUE(p->spec().recurrent);
+  const std::vector<double> obs(6, 0.0);
+  auto a = p->NewEpisode();
+  EXPECT_EQ(p->Act(obs.data(), a.get()).w_cmd_B.x(), 1.0);
+  EXPECT_EQ(p->Act(obs.data(), a.get()).w_cmd_B.x(), 2.0);
+  EXPECT_EQ(p->Act(obs.data(), a.get()).w_cmd_B.x(), 3.0);
+  auto b = p->NewEpisode();  // a new episode starts from a zero state
+  EXPECT_EQ(p->Act(obs.data(), b.get()).w_cmd_B.x(), 1.0);
+}
+
+TEST(TorchScript, MismatchesFailAtLoadTime) {
+  testing::TempDir dir;
+  const std::string code = "\ndef forward(self, obs):\n    return obs[:, 0:4]\n";
+  EXPECT_THAT(LoadError(SaveModule(dir, "a.pt", code, Meta("a", "rotor_thrusts"))),
+              HasSubstr("declares action 'rotor_thrusts'; the benchmark offers 'ctbr'"));
+  EXPECT_THAT(LoadError(SaveModule(dir, "b.pt", code, Meta("b", "ctbr", false, 7))),
+              HasSubstr("declares obs_dim 7; its observation layout gives 6 values"));
+  EXPECT_THAT(LoadError(SaveModule(dir, "c.pt", "\ndef forward(self, obs):\n    return obs[:, 0:3]\n", Meta("c"))),
+              HasSubstr("forward returned shape [1, 3]; expected [1, 4]"));
+  EXPECT_THAT(LoadError(SaveModule(dir, "d.pt", code, "{\"format\": \"other/2\"}")),
+              HasSubstr("expected format 'dodgebench-policy/1'"));
+  EXPECT_THAT(LoadError(SaveModule(dir, "e.pt", code, Meta("e", "ctbr", true))),
+              HasSubstr("a recurrent policy needs 'state_shapes'"));
+  torch::jit::Module bare("Bare");
+  bare.define(code);
+  bare.save(dir.File("f.pt"));
+  EXPECT_THAT(LoadError(dir.File("f.pt")), HasSubstr("no dodgebench.json inside"));
+  dir.Write("g.pt", "not a zip");
+  EXPECT_THAT(LoadError(dir.File("g.pt")), HasSubstr("not a TorchScript archive LibTorch can load"));
+}
+
+TEST(TorchScript, DodgeDronesOwnBaselineLoadsWithItsDiameterLayout) {
+  const std::string file = std::string(DODGE_TEST_DATA_DIR) + "/policies/dodgedrone_ppo_iter00800.pt";
+  const auto p = LoadPolicy(file, Drone());
+  const PolicySpec& spec = p->spec();
+  EXPECT_EQ(spec.observation.Size(), 55u);
+  ASSERT_EQ(spec.observation.components.size(), 4u);
+  EXPECT_EQ(spec.observation.components[3].fields[1], ObstacleField::kDiameter);
+  EXPECT_FALSE(spec.observation.components[3].pad_beyond_range);
+  EXPECT_EQ(*spec.action_delay_steps, 1);
+  EXPECT_EQ(*spec.vehicle_mass, 0.752);
+  // In the pre-release hard scene it was trained in: finite commands within its range.
+  const Scenario s = SuiteScenario(LoadSuiteByName("dodgedrone-prerelease"), 0).scenario;
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig config;
+  config.record = true;
+  const EpisodeResult r = RunEpisode(s, world, Drone(), *p, config, 0);
+  EXPECT_NE(r.end, EpisodeEnd::kPolicyError) << r.error;
+  ASSERT_FALSE(r.steps.empty());
+  for (const auto& st : r.steps) {
+    ASSERT_GE(st.command.collective_thrust, 0.0);
+    ASSERT_LE(st.command.collective_thrust, 65.17);
+    ASSERT_LE(st.command.w_cmd_B.cwiseAbs().maxCoeff(), 6.0 + 1e-6);
+  }
+}
+
+TEST(Plugin, TheExampleCPluginFliesAndAWrongAbiIsRefused) {
+  const auto p = LoadPolicy(std::string("plugin:") + DODGE_PLUGIN_DIR + "/libexample_policy.so", Drone());
+  EXPECT_EQ(p->spec().name, "example C plugin");
+  EXPECT_EQ(p->spec().observation.Size(), 15u);
+  const Scenario s = Empty();
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig config;
+  const EpisodeResult r = RunEpisode(s, world, Drone(), *p, config, 0);
+  EXPECT_TRUE(r.success) << ToString(r.end);
+  EXPECT_NEAR(*r.time_to_finish, 21.0, 2.0);  // 60 m at 3 m/s after a climb
+  EXPECT_THAT(LoadError(std::string("plugin:") + DODGE_PLUGIN_DIR + "/libexample_policy_v99.so"),
+              HasSubstr("built for ABI version 99; this benchmark offers version 1"));
+  EXPECT_THAT(LoadError("plugin:/nonexistent/libx.so"), HasSubstr("cannot load"));
+}
+
+}  // namespace
+}  // namespace dodge
