@@ -178,9 +178,13 @@ class Reactive final : public Policy {
     for (int axis = 1; axis < 3; ++axis) {
       const double below = -box[2 * axis];    // distance above the min face
       const double above = box[2 * axis + 1];  // distance below the max face
-      if (below < 1.5) walls(axis) += 6.0 * (1.5 - below);
-      if (above < 1.5) walls(axis) -= 6.0 * (1.5 - above);
+      if (below < 1.5) walls(axis) += 10.0 * (1.5 - below) - (axis == 2 ? 2.0 * std::min(0.0, s.v.z()) : 0.0);
+      if (above < 1.5) walls(axis) -= 10.0 * (1.5 - above);
     }
+    // Near the floor or the ceiling, escapes go sideways or away from the surface only.
+    const double height = -box[4], headroom = box[5];
+    if (height < 2.0 && avoid.z() < 0) avoid.z() *= std::max(0.0, (height - 1.0));
+    if (headroom < 2.0 && avoid.z() > 0) avoid.z() *= std::max(0.0, (headroom - 1.0));
     const double cruise = speed_ * std::clamp((nearest - 0.3) / 2.5, 0.35, 1.0);
     const Eigen::Vector3d v_goal(cruise, -0.15 * s.p.y(), 0.6 * (2.5 - s.p.z()));
     Eigen::Vector3d acc = 2.5 * (v_goal - s.v) + avoid + walls;
