@@ -10,3 +10,8 @@ add_executable(perf_scenarios perf_scenarios.cc)
 dodge_target_defaults(perf_scenarios)
 target_link_libraries(perf_scenarios PRIVATE dodge::evaluation benchmark::benchmark)
 target_compile_definitions(perf_scenarios PRIVATE DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(perf_episodes perf_episodes.cc)
+dodge_target_defaults(perf_episodes)
+target_link_libraries(perf_episodes PRIVATE dodge::policies benchmark::benchmark)
+target_compile_definitions(perf_episodes PRIVATE DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -202,6 +202,9 @@ class SampledMotion final : public Motion {
     }
     max_speed_ = *std::max_element(segment_speed_.begin(), segment_speed_.end());
     max_rate_ = *std::max_element(segment_rate_.begin(), segment_rate_.end());
+    for (size_t k = 1; k + 1 < rows_.size(); ++k) {
+      has_presence_changes_ = has_presence_changes_ || SegmentPresent(k - 1) != SegmentPresent(k);
+    }
   }
 
   ObstacleState At(double t) const override {
@@ -219,9 +222,13 @@ class SampledMotion final : public Motion {
     const double dt = b.t - a.t;
     const double u = std::clamp((s - a.t) / dt, 0.0, 1.0);
     out.p_WO = a.p_WO + u * (b.p_WO - a.p_WO);
-    out.q_WO = a.q_WO.slerp(u, b.q_WO);
+    // Recordings often keep one attitude: no slerp (and no rotation rate) then.
+    const bool same_q = a.q_WO.coeffs() == b.q_WO.coeffs();
+    out.q_WO = same_q ? a.q_WO : a.q_WO.slerp(u, b.q_WO);
     const bool holding = t < rows_.front().t || (ends_ == SampleEnds::kHold && t > rows_.back().t);
-    if (!holding) {
+    if (!holding && same_q) {
+      out.v_WO = direction * (b.p_WO - a.p_WO) / dt;
+    } else if (!holding) {
       out.v_WO = direction * (b.p_WO - a.p_WO) / dt;
       const Eigen::AngleAxisd delta(b.q_WO * a.q_WO.conjugate());
       // Shortest rotation, matching slerp's path.
@@ -244,7 +251,9 @@ class SampledMotion final : public Motion {
   }
 
   std::vector<double> Jumps(double t0, double t1) const override {
-    // Walk the segment boundaries crossed in (t0, t1] in episode time.
+    // Walk the segment boundaries crossed in (t0, t1] in episode time. Most recordings have
+    // no presence changes and no teleporting wrap: nothing to walk (the common, hot case).
+    if (!has_presence_changes_ && ends_ != SampleEnds::kLoop) return {};
     std::vector<double> out;
     const double first = rows_.front().t, last = rows_.back().t, span = last - first;
     auto add_cycle = [&](double offset, bool reversed) {
@@ -321,6 +330,7 @@ class SampledMotion final : public Motion {
 
   std::vector<PoseSample> rows_;
   SampleEnds ends_;
+  bool has_presence_changes_ = false;
   std::vector<double> segment_speed_, segment_rate_;
   double max_speed_ = 0.0, max_rate_ = 0.0;
 };
