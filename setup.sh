@@ -4,7 +4,8 @@
 # and built it only checks the packages and runs an incremental build (seconds).
 #
 #   ./setup.sh               install missing dependencies, configure, build (Release, ./build)
-#   ./setup.sh demo          ... then run the main job (the `dodgebench simulate` demo)
+#   ./setup.sh demo          ... then run the main job (`dodgebench run`: the built-in policies
+#                            on the dodgedrone-medium test suite, about half a minute on 2 cores)
 #   ./setup.sh test          ... then run the whole test suite (ctest)
 #   ./setup.sh --deps-only   only install dependencies
 #   ./setup.sh --preset debug [test]   the ASan/UBSan build in ./build-debug instead
@@ -63,13 +64,10 @@ cmake --build --preset "$preset" -j "$(nproc)"
 
 case "$action" in
   demo)
-    mkdir -p "$build_dir/demo"
     echo
-    args=(simulate --vehicle dodgedrone --scenario assets/examples/gate_and_ball.yaml
-          --initial assets/examples/hover_start.yaml --commands assets/examples/pitch_forward.csv
-          --out "$build_dir/demo/pitch_forward.csv" --summary "$build_dir/demo/summary.json")
-    echo "\$ dodgebench ${args[*]}"
-    "$build_dir/bin/dodgebench" "${args[@]}"
+    echo "\$ dodgebench run --out $build_dir/demo-run"
+    rm -rf "$build_dir/demo-run"
+    "$build_dir/bin/dodgebench" run --out "$build_dir/demo-run"
     ;;
   test)
     ctest --preset "$preset"

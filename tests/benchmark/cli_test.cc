@@ -380,5 +380,34 @@ TEST(Cli, ScenarioStatsValidateAndSuites) {
   EXPECT_THAT(bad.output, HasSubstr("0 of 2 scenarios valid"));
 }
 
+TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
+  testing::TempDir dir;
+  const std::string suite = dir.Write("tiny.yaml", "format: dodgebench-suite/1\nname: tiny\nversion: 1\nsplit: any\n"
+                                      "scenarios:\n  - generate: {level: easy, first_seed: 3, count: 2}\n");
+  const std::string args = "run --policy builtin:straight --policy builtin:reactive --suite " + suite +
+                           " --scenarios " + kExamples + "/gate_and_ball.yaml --threads 2 --quiet --record --out ";
+  const Result r = Dodgebench(args + dir.File("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("success [95% CI]"));
+  EXPECT_THAT(r.output, HasSubstr("builtin:reactive"));
+  const std::string episodes = ReadFile(dir.File("out/episodes.csv"));
+  EXPECT_THAT(episodes, HasSubstr("# collision mode: swept"));
+  EXPECT_THAT(episodes, HasSubstr("policy,suite,scenario_index,scenario,episode,seed"));
+  EXPECT_THAT(episodes, HasSubstr("builtin:straight,scenarios,0,gate_and_ball,0,"));
+  EXPECT_THAT(ReadFile(dir.File("out/summary.csv")), HasSubstr("success_ci95_low"));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/recordings/builtin_straight/tiny/1_0.csv")));
+  // Resuming a finished run changes nothing; a second run into the same folder is refused.
+  const Result again = Dodgebench(args + dir.File("out") + " --resume");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(ReadFile(dir.File("out/episodes.csv")), episodes);
+  const Result refused = Dodgebench(args + dir.File("out"));
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_THAT(refused.output, HasSubstr("exists: use --resume"));
+  const Result bad = Dodgebench("run --policy builtin:teleport --suite " + suite + " --out " + dir.File("bad"));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_THAT(bad.output, HasSubstr("unknown built-in"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("bad/episodes.csv")));
+}
+
 }  // namespace
 }  // namespace dodge

@@ -1,0 +1,68 @@
+// Episode throughput on the dodgedrone-hard test suite, one core: builtin:straight (the goal:
+// at least 1000x real time) and DodgeDrone's own TorchScript MLP baseline (55 -> 256 -> 256 -> 4).
+// Each iteration flies one episode of the next scenario; `x_realtime` is simulated seconds per
+// wall second, `steps_per_s` control steps per second. The README quotes the medians from:
+//   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "dodge/evaluation/episode.h"
+#include "dodge/evaluation/suite.h"
+#include "dodge/policies/load.h"
+#include "dodge/policies/torch_runtime.h"
+
+namespace {
+
+struct World {
+  dodge::Scenario scenario;
+  std::unique_ptr<dodge::CollisionWorld> world;
+};
+
+const std::vector<World>& Worlds() {
+  static const std::vector<World> worlds = [] {
+    const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+    const dodge::Suite suite = dodge::LoadSuiteByName("dodgedrone-hard");
+    std::vector<World> out;
+    for (size_t i = 0; i < 10; ++i) {
+      World w{dodge::SuiteScenario(suite, i).scenario, nullptr};
+      w.world = std::make_unique<dodge::CollisionWorld>(dodge::WorldObjects(w.scenario), vehicle);
+      out.push_back(std::move(w));
+    }
+    return out;
+  }();
+  return worlds;
+}
+
+void Episodes(benchmark::State& state, const std::string& policy_spec) {
+  dodge::SetTorchThreads(1);
+  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  const auto policy = dodge::LoadPolicy(policy_spec, vehicle);
+  const auto& worlds = Worlds();
+  dodge::EpisodeConfig config;
+  size_t i = 0;
+  double simulated = 0, steps = 0, wall = 0;
+  for (auto _ : state) {
+    const World& w = worlds[i++ % worlds.size()];
+    const auto begin = std::chrono::steady_clock::now();
+    const dodge::EpisodeResult r = dodge::RunEpisode(w.scenario, *w.world, vehicle, *policy, config, i);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    simulated += r.duration;
+    steps += r.policy_calls;
+  }
+  state.counters["x_realtime"] = simulated / wall;
+  state.counters["steps_per_s"] = steps / wall;
+}
+
+void BM_EpisodeStraightHard(benchmark::State& state) { Episodes(state, "builtin:straight"); }
+void BM_EpisodeReactiveHard(benchmark::State& state) { Episodes(state, "builtin:reactive"); }
+void BM_EpisodeTorchScriptMlpHard(benchmark::State& state) {
+  Episodes(state, std::string(DODGE_SOURCE_DIR) + "/tests/data/policies/dodgedrone_ppo_iter00800.pt");
+}
+BENCHMARK(BM_EpisodeStraightHard)->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK(BM_EpisodeReactiveHard)->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK(BM_EpisodeTorchScriptMlpHard)->Unit(benchmark::kMillisecond)->Iterations(40);
+
+}  // namespace
+
+BENCHMARK_MAIN();
