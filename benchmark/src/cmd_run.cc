@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/run.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/libraries.h"
@@ -130,6 +131,25 @@ void RunRun(RunArgs args) {
               args.record ? " and recordings/" : "");
 }
 
+void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
+  const bool preset = what.find(':') == std::string::npos && !fs::exists(what);
+  if (preset) {
+    const ObservationLayout l = ObservationPreset(what);
+    std::printf("observation preset %s: %zu values%s\n\n| index | value |\n|---|---|\n%s", what.c_str(), l.Size(),
+                l.Privileged() ? " (privileged: obstacle velocities)" : "", l.Describe().c_str());
+    return;
+  }
+  const VehicleParams vehicle = VehicleParams::Load(vehicle_name);
+  const auto policy = LoadPolicy(what, vehicle);
+  const PolicySpec& s = policy->spec();
+  std::printf("policy %s\n  name: %s\n  control: %.6g Hz, %s\n", what.c_str(), s.name.c_str(), s.control_hz,
+              s.recurrent ? "recurrent" : "feed-forward");
+  if (s.action_delay_steps) std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
+  if (s.vehicle_mass) std::printf("  assumes a %.6g kg vehicle\n", *s.vehicle_mass);
+  std::printf("  observation: %s, %zu values%s\n\n| index | value |\n|---|---|\n%s", s.observation.name.c_str(),
+              s.observation.Size(), s.observation.Privileged() ? " (privileged)" : "", s.observation.Describe().c_str());
+}
+
 }  // namespace
 
 void AddRun(CLI::App* app) {
@@ -155,6 +175,14 @@ void AddRun(CLI::App* app) {
   sub->add_option("--seed", args->seed, "Run seed (start states)")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress line");
   sub->callback([args] { RunRun(*args); });
+
+  auto what = std::make_shared<std::string>();
+  auto vehicle = std::make_shared<std::string>("dodgedrone");
+  CLI::App* info = app->add_subcommand("policy-info", "What a policy or an observation preset expects, index by index");
+  info->add_option("policy", *what, "A policy (as for run --policy) or a preset: dodgedrone-v1, teacher-v1, student-v1")
+      ->required();
+  info->add_option("--vehicle", *vehicle, "Vehicle preset or file")->capture_default_str();
+  info->callback([what, vehicle] { RunPolicyInfo(*what, *vehicle); });
 }
 
 }  // namespace dodge::cli
