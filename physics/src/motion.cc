@@ -205,6 +205,27 @@ class SampledMotion final : public Motion {
     for (size_t k = 1; k + 1 < rows_.size(); ++k) {
       has_presence_changes_ = has_presence_changes_ || SegmentPresent(k - 1) != SegmentPresent(k);
     }
+    // Each segment's rotation rate (world axes), the shortest rotation as slerp takes it.
+    segment_w_.assign(rows_.size() - 1, Eigen::Vector3d::Zero());
+    for (size_t k = 0; k + 1 < rows_.size(); ++k) {
+      const PoseSample& a = rows_[k];
+      const PoseSample& b = rows_[k + 1];
+      if (a.q_WO.coeffs() == b.q_WO.coeffs()) continue;
+      const Eigen::AngleAxisd delta(b.q_WO * a.q_WO.conjugate());
+      double angle = delta.angle();
+      Eigen::Vector3d axis = delta.axis();
+      if (angle > M_PI) {
+        angle = 2.0 * M_PI - angle;
+        axis = -axis;
+      }
+      segment_w_[k] = axis * (angle / (b.t - a.t));
+    }
+    const double step = (rows_.back().t - rows_.front().t) / static_cast<double>(rows_.size() - 1);
+    bool uniform = true;
+    for (size_t k = 0; k + 1 < rows_.size() && uniform; ++k) {
+      uniform = std::abs(rows_[k + 1].t - rows_[k].t - step) <= 1e-9 * step;
+    }
+    if (uniform) uniform_step_ = step;
   }
 
   ObstacleState At(double t) const override {
@@ -230,15 +251,7 @@ class SampledMotion final : public Motion {
       out.v_WO = direction * (b.p_WO - a.p_WO) / dt;
     } else if (!holding) {
       out.v_WO = direction * (b.p_WO - a.p_WO) / dt;
-      const Eigen::AngleAxisd delta(b.q_WO * a.q_WO.conjugate());
-      // Shortest rotation, matching slerp's path.
-      double angle = delta.angle();
-      Eigen::Vector3d axis = delta.axis();
-      if (angle > M_PI) {
-        angle = 2.0 * M_PI - angle;
-        axis = -axis;
-      }
-      out.w_WO_W = direction * axis * (angle / dt);
+      out.w_WO_W = direction * segment_w_[k];
     }
     return out;
   }
@@ -310,6 +323,15 @@ class SampledMotion final : public Motion {
     return first;
   }
   size_t SegmentAt(double s) const {
+    if (uniform_step_ > 0.0) {
+      // Evenly spaced rows (every recording and generated trajectory): a guess by division,
+      // corrected by at most one row either way against the rows' own times.
+      const double guess = std::floor((s - rows_.front().t) / uniform_step_);
+      size_t k = static_cast<size_t>(std::clamp(guess, 0.0, static_cast<double>(rows_.size() - 2)));
+      while (k > 0 && rows_[k].t > s) --k;
+      while (k + 2 < rows_.size() && rows_[k + 1].t <= s) ++k;
+      return k;
+    }
     const auto it = std::upper_bound(rows_.begin(), rows_.end(), s,
                                      [](double x, const PoseSample& r) { return x < r.t; });
     const size_t k = static_cast<size_t>(it - rows_.begin());
@@ -331,6 +353,8 @@ class SampledMotion final : public Motion {
   std::vector<PoseSample> rows_;
   SampleEnds ends_;
   bool has_presence_changes_ = false;
+  double uniform_step_ = 0.0;  // row spacing when all rows are evenly spaced, else 0
+  std::vector<Eigen::Vector3d> segment_w_;
   std::vector<double> segment_speed_, segment_rate_;
   double max_speed_ = 0.0, max_rate_ = 0.0;
 };
