@@ -122,8 +122,13 @@ class Straight final : public Policy {
   PolicySpec spec_;
 };
 
-constexpr int kReactiveSlots = 12;
+constexpr int kReactiveSlots = 16;
+constexpr int kReactiveSlotSize = 8;  // centre (3), radius, velocity (3), surface distance
 
+// A velocity-obstacle planner: every step it scores a fan of candidate velocities (9 headings
+// x 5 climb angles x 3 speeds) by the closest approach, over the next second, to each observed
+// obstacle modelled as its bounding sphere moving at its current velocity, and tracks the
+// fastest forward candidate that keeps a margin (or, if none does, the one that keeps the most).
 class Reactive final : public Policy {
  public:
   Reactive(const VehicleParams& vehicle, double speed) : vehicle_(vehicle), speed_(speed) {
@@ -136,59 +141,74 @@ class Reactive final : public Policy {
     spec_.observation.components.push_back(box);
     ObservationComponent obs = Component(Kind::kObstacles);
     obs.count = kReactiveSlots;
-    obs.fields = {ObstacleField::kClosestPointWorld, ObstacleField::kSurfaceDistance, ObstacleField::kVelocityWorld};
+    obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius, ObstacleField::kVelocityWorld,
+                  ObstacleField::kSurfaceDistance};
     obs.sort = ObservationComponent::Sort::kSurfaceDistance;
-    obs.clip_range = 8.0;
+    obs.clip_range = 12.0;
     obs.pad_beyond_range = true;
-    obs.padding = {0, 0, 0, 1e9, 0, 0, 0};
+    obs.padding = {0, 0, 0, 0, 0, 0, 0, 1e9};
     spec_.observation.components.push_back(obs);
   }
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
     const StateView s(o);
-    const double* box = o + kStateSize;  // x_min - x, x_max - x, y_min - y, ...
+    const double* box = o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
     const double* slots = box + 6;
-    constexpr double kBody = 0.25;     // m, the drone's reach
-    constexpr double kMargin = 0.55;   // m, wanted clearance beyond it
-    constexpr double kHorizon = 1.6;   // s
-    double nearest = 1e9;
-    Eigen::Vector3d avoid = Eigen::Vector3d::Zero();
-    for (int k = 0; k < kReactiveSlots; ++k) {
-      const double* f = slots + 7 * k;
-      const double dist = f[3];
-      if (dist > 1e8) break;
-      nearest = std::min(nearest, dist);
-      const Eigen::Vector3d c(f[0], f[1], f[2]);  // nearest obstacle point, from the drone centre
-      const Eigen::Vector3d vo(f[4], f[5], f[6]);
-      const Eigen::Vector3d vr = s.v - vo;       // drone relative to the obstacle
-      const double closing = vr.squaredNorm() > 1e-9 ? c.dot(vr) / vr.squaredNorm() : 0.0;
-      const double tc = std::clamp(closing, 0.0, kHorizon);
-      const Eigen::Vector3d miss = c - vr * tc;  // where the obstacle point will be, seen from us
-      const double miss_d = miss.norm();
-      if (miss_d < kBody + kMargin) {
-        Eigen::Vector3d away = miss_d > 1e-6 ? Eigen::Vector3d(-miss / miss_d) : Eigen::Vector3d(0, 0, 1);
-        // Prefer sideways and vertical escapes: do not brake into the obstacle's path.
-        const double urgency = (kBody + kMargin - miss_d) / (kBody + kMargin) / (tc + 0.25);
-        avoid += 9.0 * urgency * away;
+    constexpr double kBody = 0.25;     // m, the drone's reach from its centre
+    constexpr double kMargin = 0.4;    // m, clearance wanted beyond it
+    constexpr double kHorizon = 1.2;   // s, after the turn
+    constexpr double kLag = 0.25;      // s, how long the velocity takes to change
+    constexpr double kLargest = 5.0;   // m: larger bounding spheres (environment parts) are ignored
+    double best_score = -1e18, best_unsafe = -1e18;
+    Eigen::Vector3d best = Eigen::Vector3d::Zero(), best_fallback = Eigen::Vector3d::Zero();
+    const double cruise_z = 2.5;
+    for (double fraction : {1.0, 0.6, 0.3}) {
+      for (int h = -4; h <= 4; ++h) {
+        for (int c = -2; c <= 2; ++c) {
+          const double yaw = h * 15.0 * M_PI / 180.0, climb = c * 15.0 * M_PI / 180.0;
+          const Eigen::Vector3d v = speed_ * fraction *
+                                    Eigen::Vector3d(std::cos(climb) * std::cos(yaw), std::cos(climb) * std::sin(yaw),
+                                                    std::sin(climb));
+          // Closest approach to every obstacle over the horizon.
+          double clearance = 1e9;
+          for (int k = 0; k < kReactiveSlots; ++k) {
+            const double* f = slots + kReactiveSlotSize * k;
+            if (f[7] > 1e8) break;
+            const double radius = f[3];
+            if (radius > kLargest) continue;
+            const Eigen::Vector3d vo(f[4], f[5], f[6]);
+            // Two legs: the current velocity while the controller turns (kLag), then the candidate.
+            const Eigen::Vector3d rel0(f[0], f[1], f[2]);
+            const Eigen::Vector3d dv0 = vo - s.v;
+            const double t0 = dv0.squaredNorm() > 1e-12 ? std::clamp(-rel0.dot(dv0) / dv0.squaredNorm(), 0.0, kLag) : 0.0;
+            clearance = std::min(clearance, (rel0 + dv0 * t0).norm() - radius - kBody);
+            const Eigen::Vector3d rel = rel0 + dv0 * kLag;
+            const Eigen::Vector3d dv = vo - v;  // obstacle relative to us
+            const double t = dv.squaredNorm() > 1e-12 ? std::clamp(-rel.dot(dv) / dv.squaredNorm(), 0.0, kHorizon) : 0.0;
+            clearance = std::min(clearance, (rel + dv * t).norm() - radius - kBody);
+          }
+          // The bounds, at the end of the horizon.
+          const Eigen::Vector3d end = s.p + s.v * kLag + v * kHorizon;
+          const double y_min = s.p.y() + box[2], y_max = s.p.y() + box[3];
+          const double z_min = s.p.z() + box[4], z_max = s.p.z() + box[5];
+          const double bound_gap = std::min({end.y() - y_min, y_max - end.y(), end.z() - z_min - 0.3, z_max - end.z()}) - 0.5;
+          clearance = std::min(clearance, bound_gap);
+          const double score = v.x() - 0.25 * (v - s.v).norm() - 0.3 * std::abs(end.z() - cruise_z) -
+                               0.1 * std::abs(end.y());
+          if (clearance >= kMargin) {
+            if (score > best_score) {
+              best_score = score;
+              best = v;
+            }
+          } else if (clearance > best_unsafe) {
+            best_unsafe = clearance;
+            best_fallback = v;
+          }
+        }
       }
-      if (dist < 0.6) avoid += 14.0 * (0.6 - dist) / 0.6 * (c.norm() > 1e-6 ? Eigen::Vector3d(-c.normalized()) : Eigen::Vector3d::UnitZ());
     }
-    // Keep off the floor, the ceiling and the side walls.
-    Eigen::Vector3d walls = Eigen::Vector3d::Zero();
-    for (int axis = 1; axis < 3; ++axis) {
-      const double below = -box[2 * axis];    // distance above the min face
-      const double above = box[2 * axis + 1];  // distance below the max face
-      if (below < 1.5) walls(axis) += 10.0 * (1.5 - below) - (axis == 2 ? 2.0 * std::min(0.0, s.v.z()) : 0.0);
-      if (above < 1.5) walls(axis) -= 10.0 * (1.5 - above);
-    }
-    // Near the floor or the ceiling, escapes go sideways or away from the surface only.
-    const double height = -box[4], headroom = box[5];
-    if (height < 2.0 && avoid.z() < 0) avoid.z() *= std::max(0.0, (height - 1.0));
-    if (headroom < 2.0 && avoid.z() > 0) avoid.z() *= std::max(0.0, (headroom - 1.0));
-    const double cruise = speed_ * std::clamp((nearest - 0.3) / 2.5, 0.35, 1.0);
-    const Eigen::Vector3d v_goal(cruise, -0.15 * s.p.y(), 0.6 * (2.5 - s.p.z()));
-    Eigen::Vector3d acc = 2.5 * (v_goal - s.v) + avoid + walls;
-    return TrackAcceleration(vehicle_, s, acc, 0.0);
+    const Eigen::Vector3d v_des = best_score > -1e17 ? best : best_fallback;
+    return TrackAcceleration(vehicle_, s, 3.0 * (v_des - s.v), 0.0);
   }
 
  private:
