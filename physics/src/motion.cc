@@ -1,6 +1,9 @@
 #include "dodge/physics/motion.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
+#include <cstdint>
 #include <cmath>
 
 #include "dodge/physics/check.h"
@@ -187,10 +190,21 @@ class BallisticMotion final : public Motion {
   bool sliding_ = false;
 };
 
+// One episode step asks each moving obstacle for its state at the same instants several times
+// (swept contact, clearance, observation): a small per-thread cache of the last answers, keyed
+// by a unique motion id (never reused, unlike addresses) and the exact time, saves the repeats.
+// A pure function's memo: results are bit-identical with or without it.
+struct SampleCacheEntry {
+  uint64_t id = 0;
+  double t = 0.0;
+  ObstacleState state;
+};
+std::atomic<uint64_t> next_sampled_motion_id{1};
+
 class SampledMotion final : public Motion {
  public:
   SampledMotion(std::vector<PoseSample> samples, SampleEnds ends)
-      : rows_(std::move(samples)), ends_(ends) {
+      : id_(next_sampled_motion_id.fetch_add(1)), rows_(std::move(samples)), ends_(ends) {
     for (auto& r : rows_) r.q_WO.normalize();
     segment_speed_.resize(rows_.size() - 1, 0.0);
     segment_rate_.resize(rows_.size() - 1, 0.0);
@@ -229,6 +243,17 @@ class SampledMotion final : public Motion {
   }
 
   ObstacleState At(double t) const override {
+    thread_local std::array<SampleCacheEntry, 512> cache;
+    SampleCacheEntry& entry = cache[id_ % cache.size()];
+    if (entry.id == id_ && entry.t == t) return entry.state;
+    entry.id = id_;
+    entry.t = t;
+    entry.state = Compute(t);
+    return entry.state;
+  }
+
+ private:
+  ObstacleState Compute(double t) const {
     double direction = 1.0;
     const double s = SampleTime(t, &direction);
     const size_t k = SegmentAt(s);
@@ -256,6 +281,7 @@ class SampledMotion final : public Motion {
     return out;
   }
 
+ public:
   double MaxSpeed(double t0, double t1) const override {
     return BoundOver(t0, t1, segment_speed_, max_speed_);
   }
@@ -350,6 +376,7 @@ class SampledMotion final : public Motion {
     return global;
   }
 
+  uint64_t id_;
   std::vector<PoseSample> rows_;
   SampleEnds ends_;
   bool has_presence_changes_ = false;
