@@ -386,8 +386,13 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
 
 std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
   std::ostringstream out;
-  char line[512];
-  std::snprintf(line, sizeof line, "%-28s %-20s %5s %-22s %9s %9s %9s %9s %12s  %s\n", "policy", "suite", "n",
+  char line[1024];
+  int pw = 6, sw = 5;  // column widths fitted to the longest policy and suite names
+  for (const SummaryRow& s : rows) {
+    pw = std::max(pw, static_cast<int>(s.policy.size()));
+    sw = std::max(sw, static_cast<int>(s.suite.size()));
+  }
+  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s  %s\n", pw, "policy", sw, "suite", "n",
                 "success [95% CI]", "time_s", "avg_mps", "max_mps", "clear_m", "latency_us", "ends");
   out << line;
   for (const SummaryRow& s : rows) {
@@ -401,8 +406,8 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
     for (const auto& [k, v] : s.ends) ends += (ends.empty() ? "" : " ") + k + ":" + std::to_string(v);
     char latency[48];
     std::snprintf(latency, sizeof latency, "%.1f/%.1f", s.latency_mean_us, s.latency_p99_us);
-    std::snprintf(line, sizeof line, "%-28s %-20s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", s.policy.c_str(),
-                  s.suite.c_str(), s.episodes, success, time, s.average_speed_mean, s.max_speed_mean,
+    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", pw, s.policy.c_str(),
+                  sw, s.suite.c_str(), s.episodes, success, time, s.average_speed_mean, s.max_speed_mean,
                   s.min_clearance_median, latency, ends.c_str());
     out << line;
   }

@@ -67,11 +67,13 @@ struct AnchorState final : PolicyState {
   Eigen::Vector3d p0 = Eigen::Vector3d::Zero();
 };
 
-class Hover final : public Policy {
+// A policy that remembers where its episode started and commands an acceleration from that
+// anchor and the current state.
+class Anchored : public Policy {
  public:
-  explicit Hover(const VehicleParams& vehicle) : vehicle_(vehicle) {
-    spec_.name = "hover";
-    spec_.source = "builtin:hover";
+  Anchored(const VehicleParams& vehicle, std::string name, std::string source) : vehicle_(vehicle) {
+    spec_.name = std::move(name);
+    spec_.source = std::move(source);
     spec_.observation.name = "builtin-state";
     spec_.observation.components = StateComponents();
   }
@@ -84,42 +86,41 @@ class Hover final : public Policy {
       a->p0 = s.p;
       a->have = true;
     }
-    return TrackAcceleration(vehicle_, s, 4.0 * (a->p0 - s.p) - 3.0 * s.v, 0.0);
+    return TrackAcceleration(vehicle_, s, Acceleration(s, a->p0), 0.0);
   }
+
+ protected:
+  virtual Eigen::Vector3d Acceleration(const StateView& s, const Eigen::Vector3d& p0) const = 0;
 
  private:
   VehicleParams vehicle_;
   PolicySpec spec_;
 };
 
-class Straight final : public Policy {
+class Hover final : public Anchored {
  public:
-  Straight(const VehicleParams& vehicle, double speed) : vehicle_(vehicle), speed_(speed) {
-    spec_.name = "straight (" + FormatDouble(speed) + " m/s)";
-    spec_.source = "builtin:straight";
-    spec_.observation.name = "builtin-state";
-    spec_.observation.components = StateComponents();
+  explicit Hover(const VehicleParams& vehicle) : Anchored(vehicle, "hover", "builtin:hover") {}
+
+ protected:
+  Eigen::Vector3d Acceleration(const StateView& s, const Eigen::Vector3d& p0) const override {
+    return 4.0 * (p0 - s.p) - 3.0 * s.v;
   }
-  const PolicySpec& spec() const override { return spec_; }
-  std::unique_ptr<PolicyState> NewEpisode() const override { return std::make_unique<AnchorState>(); }
-  Command<double> Act(const double* o, PolicyState* state) const override {
-    auto* a = static_cast<AnchorState*>(state);
-    const StateView s(o);
-    if (!a->have) {
-      a->p0 = s.p;
-      a->have = true;
-    }
-    // Forward at the set speed along x, holding the start's y and height.
-    Eigen::Vector3d acc(2.0 * (speed_ - s.v.x()), 3.0 * (a->p0.y() - s.p.y()) - 2.5 * s.v.y(),
-                        4.0 * (a->p0.z() - s.p.z()) - 3.0 * s.v.z());
-    acc.x() = std::clamp(acc.x(), -6.0, 6.0);
-    return TrackAcceleration(vehicle_, s, acc, 0.0);
+};
+
+class Straight final : public Anchored {
+ public:
+  Straight(const VehicleParams& vehicle, double speed)
+      : Anchored(vehicle, "straight (" + FormatDouble(speed) + " m/s)", "builtin:straight"), speed_(speed) {}
+
+ protected:
+  // Forward at the set speed along x, holding the start's y and height.
+  Eigen::Vector3d Acceleration(const StateView& s, const Eigen::Vector3d& p0) const override {
+    return Eigen::Vector3d(std::clamp(2.0 * (speed_ - s.v.x()), -6.0, 6.0), 3.0 * (p0.y() - s.p.y()) - 2.5 * s.v.y(),
+                           4.0 * (p0.z() - s.p.z()) - 3.0 * s.v.z());
   }
 
  private:
-  VehicleParams vehicle_;
   double speed_;
-  PolicySpec spec_;
 };
 
 constexpr int kReactiveSlots = 16;
