@@ -34,7 +34,7 @@ std::pair<double, double> WilsonInterval(int k, int n, double z) {
 namespace {
 
 const char* kEpisodeColumns =
-    "policy,suite,scenario_index,scenario,episode,seed,collision_mode,success,end_reason,"
+    "policy,suite,scenario_index,scenario,level,environment,episode,seed,collision_mode,success,end_reason,"
     "time_to_finish_s,segment_10m_s,segment_20m_s,segment_30m_s,segment_40m_s,segment_50m_s,"
     "segment_60m_s,duration_s,max_speed_mps,avg_speed_mps,path_length_m,min_clearance_m,"
     "min_clearance_object,near_misses,crashes,contact_time_s,contact_object,contact_x_m,"
@@ -118,6 +118,18 @@ std::vector<std::string> ReadRows(const std::string& file, const std::string& he
   return rows;
 }
 
+// The level and environment a scenario belongs to, for per-level summaries.
+std::string LevelOf(const Scenario& s) {
+  const auto it = s.provenance.find("level");
+  if (it == s.provenance.end()) return "-";
+  return it->second.substr(0, it->second.find(' '));
+}
+
+std::string EnvironmentOf(const Scenario& s) {
+  if (!s.environment) return "none";
+  return s.environment->name.empty() ? fs::path(s.environment->file).stem().string() : s.environment->name;
+}
+
 }  // namespace
 
 std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<NamedPolicy>& policies,
@@ -152,7 +164,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
     k.policy = static_cast<size_t>(p - policies.begin());
     k.suite = static_cast<size_t>(s - config.suites.begin());
     k.scenario = std::stoul(cells[2]);
-    k.episode = std::stoi(cells[latency ? 3 : 4]);
+    k.episode = std::stoi(cells[latency ? 3 : 6]);
     return k;
   };
   if (config.resume) {
@@ -232,7 +244,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
             const EpisodeResult r = RunEpisode(item.scenario, world, vehicle, *policies[p].policy, ec, seed);
             std::ostringstream row;
             row << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ',' << Csv(item.scenario.name)
-                << ',' << e << ',' << seed << ',' << ToString(config.episode.mode) << ',' << (r.success ? 1 : 0) << ','
+                << ',' << Csv(LevelOf(item.scenario)) << ',' << Csv(EnvironmentOf(item.scenario)) << ',' << e << ',' << seed << ',' << ToString(config.episode.mode) << ',' << (r.success ? 1 : 0) << ','
                 << ToString(r.end) << ',' << Opt(r.time_to_finish);
             for (const auto& seg : r.segment_times) row << ',' << Opt(seg);
             row << ',' << FormatDouble(r.duration) << ',' << FormatDouble(r.max_speed) << ','
@@ -309,17 +321,30 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
   auto col = [&](const char* name) {
     return static_cast<size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
   };
+  // Groups: policy x suite x (level, environment), in the order scenarios first show them.
+  std::map<Key, std::pair<std::string, std::string>> group_of;
+  for (const auto& [k, row] : rows) {
+    const auto c = SplitCsv(row);
+    group_of[k] = {c[col("level")], c[col("environment")]};
+  }
   std::vector<SummaryRow> summary;
   for (size_t p = 0; p < policies.size(); ++p) {
     for (size_t si = 0; si < config.suites.size(); ++si) {
+     std::vector<std::pair<std::string, std::string>> groups;
+     for (const auto& [k, g] : group_of) {
+       if (k.policy == p && k.suite == si && std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+     }
+     for (const auto& group : groups) {
       SummaryRow s;
       s.policy = policies[p].label;
       s.suite = config.suites[si].name;
+      s.level = group.first;
+      s.environment = group.second;
       std::vector<double> times, clearances, latencies, p99s;
       double avg = 0, maxs = 0;
       std::map<std::string, int> ends;
       for (const auto& [k, row] : rows) {
-        if (k.policy != p || k.suite != si) continue;
+        if (k.policy != p || k.suite != si || group_of[k] != group) continue;
         const auto c = SplitCsv(row);
         ++s.episodes;
         const bool ok = c[col("success")] == "1";
@@ -331,7 +356,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
         clearances.push_back(std::stod(c[col("min_clearance_m")]));
       }
       for (const auto& [k, row] : latency_rows) {
-        if (k.policy != p || k.suite != si) continue;
+        if (k.policy != p || k.suite != si || !group_of.count(k) || group_of[k] != group) continue;
         const auto c = SplitCsv(row);
         latencies.push_back(std::stod(c[5]));
         p99s.push_back(std::stod(c[6]));
@@ -357,11 +382,12 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
       }
       for (const auto& kv : ends) s.ends.push_back(kv);
       summary.push_back(s);
+     }
     }
   }
   AtomicFileWriter w((fs::path(config.out_dir) / "summary.csv").string());
   w.stream() << h.str()
-             << "policy,suite,episodes,successes,success_rate,success_ci95_low,success_ci95_high,"
+             << "policy,suite,level,environment,episodes,successes,success_rate,success_ci95_low,success_ci95_high,"
                 "time_to_finish_mean_s,time_to_finish_median_s,avg_speed_mean_mps,max_speed_mean_mps,"
                 "min_clearance_median_m,ends_goal,ends_contact,ends_out_of_bounds,ends_timeout,"
                 "ends_policy_error,ends_diverged\n";
@@ -371,7 +397,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
         if (k == e) return v;
       return 0;
     };
-    w.stream() << Csv(s.policy) << ',' << Csv(s.suite) << ',' << s.episodes << ',' << s.successes << ','
+    w.stream() << Csv(s.policy) << ',' << Csv(s.suite) << ',' << Csv(s.level) << ',' << Csv(s.environment) << ','
+               << s.episodes << ',' << s.successes << ','
                << FormatDouble(s.success_rate) << ',' << FormatDouble(s.ci_low) << ',' << FormatDouble(s.ci_high) << ','
                << (s.successes ? FormatDouble(s.time_to_finish_mean) : "") << ','
                << (s.successes ? FormatDouble(s.time_to_finish_median) : "") << ','
@@ -387,15 +414,24 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
 std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
   std::ostringstream out;
   char line[1024];
-  int pw = 6, sw = 5;  // column widths fitted to the longest policy and suite names
+  // A suite holding several levels or environments gets one line per group, named suite:level/env.
+  std::vector<std::string> names;
   for (const SummaryRow& s : rows) {
-    pw = std::max(pw, static_cast<int>(s.policy.size()));
-    sw = std::max(sw, static_cast<int>(s.suite.size()));
+    const auto same = std::count_if(rows.begin(), rows.end(), [&](const SummaryRow& o) {
+      return o.policy == s.policy && o.suite == s.suite;
+    });
+    names.push_back(same > 1 ? s.suite + ":" + s.level + "/" + s.environment : s.suite);
+  }
+  int pw = 6, sw = 5;  // column widths fitted to the longest policy and suite names
+  for (size_t i = 0; i < rows.size(); ++i) {
+    pw = std::max(pw, static_cast<int>(rows[i].policy.size()));
+    sw = std::max(sw, static_cast<int>(names[i].size()));
   }
   std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s  %s\n", pw, "policy", sw, "suite", "n",
                 "success [95% CI]", "time_s", "avg_mps", "max_mps", "clear_m", "latency_us", "ends");
   out << line;
-  for (const SummaryRow& s : rows) {
+  for (size_t i = 0; i < rows.size(); ++i) {
+    const SummaryRow& s = rows[i];
     char success[64], time[32];
     std::snprintf(success, sizeof success, "%5.1f%% [%4.1f, %5.1f]", 100 * s.success_rate, 100 * s.ci_low, 100 * s.ci_high);
     if (s.successes)
@@ -407,7 +443,7 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
     char latency[48];
     std::snprintf(latency, sizeof latency, "%.1f/%.1f", s.latency_mean_us, s.latency_p99_us);
     std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", pw, s.policy.c_str(),
-                  sw, s.suite.c_str(), s.episodes, success, time, s.average_speed_mean, s.max_speed_mean,
+                  sw, names[i].c_str(), s.episodes, success, time, s.average_speed_mean, s.max_speed_mean,
                   s.min_clearance_median, latency, ends.c_str());
     out << line;
   }

@@ -392,8 +392,9 @@ TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
   EXPECT_THAT(r.output, HasSubstr("builtin:reactive"));
   const std::string episodes = ReadFile(dir.File("out/episodes.csv"));
   EXPECT_THAT(episodes, HasSubstr("# collision mode: swept"));
-  EXPECT_THAT(episodes, HasSubstr("policy,suite,scenario_index,scenario,episode,seed"));
-  EXPECT_THAT(episodes, HasSubstr("builtin:straight,scenarios,0,gate_and_ball,0,"));
+  EXPECT_THAT(episodes, HasSubstr("policy,suite,scenario_index,scenario,level,environment,episode,seed"));
+  EXPECT_THAT(episodes, HasSubstr("builtin:straight,scenarios,0,gate_and_ball,-,none,0,"));
+  EXPECT_THAT(episodes, HasSubstr("builtin:reactive,tiny,1,easy-seed4,easy,none,0,"));
   EXPECT_THAT(ReadFile(dir.File("out/summary.csv")), HasSubstr("success_ci95_low"));
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/recordings/builtin_straight/tiny/1_0.csv")));
   // Resuming a finished run changes nothing; a second run into the same folder is refused.

@@ -3,7 +3,7 @@
 // a canonical order so that the files do not depend on the thread count or on interruptions.
 //
 // OUT/episodes.csv   one row per episode (deterministic)
-// OUT/summary.csv    per policy x suite: success rate with a Wilson 95 % interval, times, speeds,
+// OUT/summary.csv    per policy x suite x level x environment: success rate with a Wilson 95 % interval, times, speeds,
 //                    clearance, failure-reason counts (deterministic)
 // OUT/latency.csv    wall time of the policy calls per episode (measured: not deterministic)
 // OUT/recordings/    with `record`: one CSV per episode, one row per control step
@@ -39,6 +39,7 @@ struct RunConfig {
 
 struct SummaryRow {
   std::string policy, suite;
+  std::string level, environment;  // the group inside the suite ("-" when a file says none)
   int episodes = 0, successes = 0;
   double success_rate = 0, ci_low = 0, ci_high = 0;
   double time_to_finish_mean = 0, time_to_finish_median = 0;  // successful episodes
