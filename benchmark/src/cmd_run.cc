@@ -2,6 +2,9 @@
 // results with a provenance header, resumable; ends with the comparison table.
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -38,6 +41,7 @@ struct RunArgs {
   bool compat = false;
   std::string vehicle = "dodgedrone";
   int action_delay = -1;
+  std::string latency_delay = "none";
   uint64_t seed = 0;
   bool quiet = false;
 };
@@ -115,6 +119,46 @@ void RunRun(RunArgs args) {
                    *ps.vehicle_mass, vehicle.name().c_str(), vehicle.dynamics().mass);
     policies.push_back(p);
   }
+  if (args.latency_delay != "none") {
+    // The compute time as a delay: measured once per policy (median of 200 calls on the first
+    // scenario's start observation) or given in microseconds; written into the results header.
+    for (NamedPolicy& p : policies) {
+      double us = 0.0;
+      if (args.latency_delay == "measure") {
+        const Scenario scenario = SuiteScenario(config.suites.front(), 0).scenario;
+        const CollisionWorld world(WorldObjects(scenario), vehicle);
+        ObservationBuilder builder(p.policy->spec().observation, scenario, world);
+        QuadState<double> state;
+        state.p_WB = SampleStart(scenario.start, 0).p_WB;
+        std::vector<double> obs(builder.size());
+        builder.Build(state, 0.0, obs.data());
+        auto episode = p.policy->NewEpisode();
+        std::vector<double> times;
+        for (int k = 0; k < 220; ++k) {
+          const auto begin = std::chrono::steady_clock::now();
+          p.policy->Act(obs.data(), episode.get());
+          if (k >= 20) times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
+        }
+        std::nth_element(times.begin(), times.begin() + 100, times.end());
+        us = times[100];
+        std::fprintf(stderr, "%s: measured compute latency %.1f us (use --latency-delay %.1f to repeat this run)\n",
+                     p.label.c_str(), us, us);
+      } else {
+        try {
+          size_t used = 0;
+          us = std::stod(args.latency_delay, &used);
+          if (used != args.latency_delay.size() || !(us >= 0)) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+          throw InputError("--latency-delay: expected none, measure or microseconds, found '" + args.latency_delay + "'");
+        }
+      }
+      const double dt = 1.0 / p.policy->spec().control_hz;
+      const double seconds = us * 1e-6;
+      const int whole = static_cast<int>(std::floor(seconds / dt));
+      p.action_delay_steps = (args.action_delay >= 0 ? args.action_delay : 0) + whole;
+      p.latency = seconds - whole * dt;
+    }
+  }
   if (default_out && !args.resume && fs::exists(args.out)) fs::remove_all(args.out);
   std::ostringstream h;
   h << "# dodgebench " << DODGE_VERSION << " (commit " << DODGE_GIT_COMMIT << ")\n";
@@ -172,6 +216,10 @@ void AddRun(CLI::App* app) {
   sub->add_option("--action-delay", args->action_delay,
                   "Control steps between computing and applying a command (default: the policy's "
                   "action_delay_steps, else 1)");
+  sub->add_option("--latency-delay", args->latency_delay,
+                  "none; measure (each policy's median compute time); or microseconds: applied as a delay "
+                  "on top of --action-delay (default 0 then), the fraction of a step within the step")
+      ->capture_default_str();
   sub->add_option("--seed", args->seed, "Run seed (start states)")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress line");
   sub->callback([args] { RunRun(*args); });

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dodge/evaluation/observation.h"
+#include "dodge/physics/check.h"
 #include "dodge/physics/simulation.h"
 
 namespace dodge {
@@ -51,6 +52,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
   std::unique_ptr<PolicyState> policy_state = policy.NewEpisode();
   CommandDelay delay(config.action_delay_steps, Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero()));
   std::vector<DroneKeyframe> keyframes;
+  Command<double> previous_applied = Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero());
+  DODGE_CHECK(config.latency >= 0.0 && config.latency < sim.dt, "latency must be shorter than one step");
   const int max_steps = static_cast<int>(std::ceil(scenario.time_limit * spec.control_hz - 1e-9));
   bool in_near_miss = false, in_contact = false;
   Eigen::Vector3d prev_accel = Eigen::Vector3d::Zero();
@@ -90,7 +93,19 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
     }
     const Command<double> applied = delay.Push(cmd);
     const Eigen::Vector3d v0 = s.v_WB;
-    StepWithKeyframes(vehicle, applied, t, sim, &s, &keyframes);
+    if (config.latency > 0.0) {
+      // The previous command for the latency, then this one: two integrations, one path.
+      SimulationOptions first = sim, rest = sim;
+      first.dt = config.latency;
+      rest.dt = sim.dt - config.latency;
+      StepWithKeyframes(vehicle, previous_applied, t, first, &s, &keyframes);
+      std::vector<DroneKeyframe> tail;
+      StepWithKeyframes(vehicle, applied, t + config.latency, rest, &s, &tail);
+      keyframes.insert(keyframes.end(), tail.begin() + 1, tail.end());
+    } else {
+      StepWithKeyframes(vehicle, applied, t, sim, &s, &keyframes);
+    }
+    previous_applied = applied;
     const double t1 = t + sim.dt;
     if (!Finite(s)) {
       r.end = EpisodeEnd::kDiverged;

@@ -149,7 +149,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
   for (const NamedPolicy& p : policies) {
     h << "# policy " << p.label << ": " << p.policy->spec().name << ", observation " << p.policy->spec().observation.name
       << " (" << p.policy->spec().observation.Size() << " values), " << FormatDouble(p.policy->spec().control_hz)
-      << " Hz, action delay " << p.action_delay_steps << " steps\n";
+      << " Hz, action delay " << p.action_delay_steps << " steps"
+      << (p.latency > 0 ? " + " + FormatDouble(p.latency * 1e6) + " us" : std::string()) << "\n";
   }
   for (const Suite& s : config.suites) h << "# suite " << s.name << " version " << s.version << ": " << s.size() << " scenarios\n";
   const std::string episodes_header = h.str() + kEpisodeColumns + "\n";
@@ -241,6 +242,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
                                              static_cast<uint64_t>(e));
             EpisodeConfig ec = config.episode;
             ec.action_delay_steps = policies[p].action_delay_steps;
+            ec.latency = policies[p].latency;
             const EpisodeResult r = RunEpisode(item.scenario, world, vehicle, *policies[p].policy, ec, seed);
             std::ostringstream row;
             row << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ',' << Csv(item.scenario.name)

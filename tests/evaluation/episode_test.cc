@@ -163,6 +163,25 @@ TEST(Episode, EveryEndIsReachable) {
   EXPECT_NE(compat.end, EpisodeEnd::kContact);
 }
 
+TEST(Episode, ALatencyWithinTheStepLiesBetweenNoDelayAndOneStep) {
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const Scenario s = Course({});
+  const CollisionWorld world(WorldObjects(s), vehicle);
+  EpisodeConfig config;
+  auto finish = [&](int steps, double latency) {
+    config.action_delay_steps = steps;
+    config.latency = latency;
+    const EpisodeResult r = RunEpisode(s, world, vehicle, Forward(8.0), config, 0);
+    EXPECT_TRUE(r.success);
+    return *r.segment_times[0];
+  };
+  const double none = finish(0, 0.0), half = finish(0, 0.01), one = finish(1, 0.0);
+  EXPECT_LT(none, half);
+  EXPECT_LT(half, one);
+  // Ten microseconds change almost nothing.
+  EXPECT_NEAR(finish(0, 1e-5), none, 1e-3);
+}
+
 TEST(Run, WilsonInterval) {
   // Reference values of the Wilson score interval (95 %).
   auto [lo, hi] = WilsonInterval(25, 100);

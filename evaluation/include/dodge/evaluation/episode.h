@@ -26,6 +26,9 @@ struct EpisodeConfig {
   // The command applied during a step was computed this many steps earlier (DodgeDrone's
   // training environment: 1). The first ones are zero-thrust commands with the motors' start.
   int action_delay_steps = 1;
+  // An extra delay shorter than one step (s), e.g. the policy's measured compute time: during
+  // the first `latency` seconds of a step the previous command still acts, then the new one.
+  double latency = 0.0;
   // DodgeDrone's evaluation: contacts do not end the episode; each control step that ends in
   // contact counts one crash; success = goal reached with zero crashes.
   bool dodgedrone_compat = false;

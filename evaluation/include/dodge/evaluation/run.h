@@ -23,6 +23,7 @@ struct NamedPolicy {
   std::string label;  // as given on the command line ("builtin:straight", a file)
   std::shared_ptr<const Policy> policy;
   int action_delay_steps = 1;
+  double latency = 0.0;  // s, below one step (EpisodeConfig::latency)
 };
 
 struct RunConfig {
