@@ -1,6 +1,5 @@
 // The LibTorch runtime the policies layer is built against: version and thread settings, for
-// `dodgebench version` and results headers. (The TorchScript policy loader, the plugin loader
-// and training come in later issues; see README "Not done yet".)
+// `dodgebench version` and results headers (the loaders are in load.h).
 #pragma once
 
 #include <string>
