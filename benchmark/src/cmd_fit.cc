@@ -10,6 +10,7 @@
 #include <ctime>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -34,7 +35,22 @@ struct FitArgs {
   std::string report;
   std::string terms = "full";
   std::string date;  // default: today (UTC)
+  std::string command_delay = "0";  // steps, or "auto"
+  int max_delay = 4;
 };
+
+// The log as the model must see it when commands act `delay` rows after they were logged:
+// row k keeps its state and gets the command of row k - delay (the first rows are dropped).
+std::vector<LogSample> DelayCommands(const std::vector<LogSample>& log, int delay) {
+  if (delay == 0) return log;
+  std::vector<LogSample> out;
+  for (size_t k = static_cast<size_t>(delay); k < log.size(); ++k) {
+    LogSample s = log[k];
+    s.command = log[k - static_cast<size_t>(delay)].command;
+    out.push_back(s);
+  }
+  return out;
+}
 
 std::string Today() {
   const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -113,7 +129,57 @@ void RunLogFit(const FitArgs& args) {
   SysIdOptions options;
   options.window_steps = args.window;
   const auto started = std::chrono::steady_clock::now();
-  const SysIdResult r = FitFlightLogs(fit_part, initial, free, options);
+  // The command delay: given, or the one whose fit explains the logs best (weighted residuals).
+  std::vector<int> delays;
+  if (args.command_delay == "auto") {
+    if (args.max_delay < 0 || args.max_delay > 50) throw InputError("--max-delay: expected 0 to 50 steps");
+    for (int d = 0; d <= args.max_delay; ++d) delays.push_back(d);
+  } else {
+    try {
+      size_t used = 0;
+      const int d = std::stoi(args.command_delay, &used);
+      if (used != args.command_delay.size() || d < 0) throw std::invalid_argument("");
+      delays.push_back(d);
+    } catch (const std::exception&) {
+      throw InputError("--command-delay: expected a number of steps >= 0 or 'auto', found '" + args.command_delay + "'");
+    }
+  }
+  auto shifted = [](const std::vector<std::vector<LogSample>>& logs, int d) {
+    std::vector<std::vector<LogSample>> out;
+    for (const auto& l : logs) out.push_back(DelayCommands(l, d));
+    return out;
+  };
+  std::optional<SysIdResult> best;
+  int delay = delays.front();
+  double best_cost = 1e300;
+  std::string delay_table;
+  for (int d : delays) {
+    double cost = 1e300;
+    std::optional<SysIdResult> fit;
+    std::string note;
+    try {
+      fit = FitFlightLogs(shifted(fit_part, d), initial, free, options);
+      const auto sq = [](double x) { return x * x; };
+      cost = sq(fit->rms_position / options.position_sigma) + sq(fit->rms_velocity / options.velocity_sigma) +
+             sq(fit->rms_body_rate / options.body_rate_sigma) + sq(fit->rms_motor_speed / options.motor_speed_sigma);
+    } catch (const InputError& e) {
+      if (delays.size() == 1) throw;
+      note = std::string(" (no fit: ") + e.what() + ")";
+    }
+    if (delays.size() > 1) {
+      delay_table += "| " + std::to_string(d) + " | " + (fit ? Sci(cost) : std::string("-")) + note + " |\n";
+      std::fprintf(stderr, "command delay %d steps: weighted residual %s\n", d, fit ? Sci(cost).c_str() : "-");
+    }
+    if (fit && cost < best_cost) {
+      best_cost = cost;
+      best = fit;
+      delay = d;
+    }
+  }
+  if (!best) throw InputError("--command-delay auto: no delay from 0 to " + std::to_string(args.max_delay) + " gives a fit");
+  const SysIdResult r = *best;
+  fit_part = shifted(fit_part, delay);
+  check_part = shifted(check_part, delay);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
@@ -143,8 +209,14 @@ void RunLogFit(const FitArgs& args) {
   report << "# Flight-log fit\n\n- logs: `" << inputs << "` (" << rows << " rows; the last "
          << 100 * args.holdout << " % of each held out)\n- initial vehicle: `" << initial.source()
          << "`\n- " << r.windows << " windows of " << args.window << " rows, " << r.iterations
-         << " iterations, " << Sci(seconds) << " s\n\n"
-         << "| parameter | initial | fitted | standard error |\n|---|---|---|---|\n";
+         << " iterations, " << Sci(seconds) << " s\n- command delay: " << delay << " steps ("
+         << (delays.size() > 1 ? "the best of 0 to " + std::to_string(args.max_delay) + "; run with --action-delay " +
+                                     std::to_string(delay)
+                               : std::string("given"))
+         << ")\n\n";
+  if (delays.size() > 1)
+    report << "| command delay (steps) | weighted residual |\n|---|---|\n" << delay_table << "\n";
+  report << "| parameter | initial | fitted | standard error |\n|---|---|---|---|\n";
   for (const SysIdEstimate& e : r.estimates) {
     report << "| " << ToString(e.parameter) << " | " << Sci(e.initial) << " | "
            << Sci(e.fitted.value) << " | " << Sci(e.fitted.standard_error) << " |\n";
@@ -255,6 +327,11 @@ void AddFit(CLI::App* app) {
   sub->add_option("--thrust-terms", args->terms, "full (c0 w^2 + c1 w + c2) or quadratic (c0 w^2)")
       ->capture_default_str();
   sub->add_option("--date", args->date, "Date written into the provenance (default: today, UTC)");
+  sub->add_option("--command-delay", args->command_delay,
+                  "Steps between a logged command and its effect, or 'auto' (the best of 0 .. --max-delay)")
+      ->capture_default_str();
+  sub->add_option("--max-delay", args->max_delay, "Largest delay tried by --command-delay auto")
+      ->capture_default_str();
   sub->callback([args] { RunFit(*args); });
 }
 

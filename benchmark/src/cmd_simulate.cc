@@ -191,8 +191,10 @@ void RunSimulate(const SimulateArgs& args) {
   }
   WriteTrajectory(args.out, states, args.dt, vehicle);
   if (!args.log_out.empty()) {
+    // A log records the commands as sent: with --delay-steps they act later, as on a real drone
+    // (dodgebench fit --command-delay identifies that delay).
     WriteFlightLog(
-        args.log_out, states, applied, args.dt,
+        args.log_out, states, commands, args.dt,
         LogNoise{args.log_noise[0], args.log_noise[1], args.log_noise[2], args.log_noise[3]},
         args.seed);
   }
@@ -281,7 +283,7 @@ void AddSimulate(CLI::App* app) {
   sub->add_option("--summary", args->summary,
                   "JSON file for the flight's verdict (contact, clearance); needs --scenario");
   sub->add_option("--log-out", args->log_out,
-                  "Also write a flight log (state + applied command per row) for dodgebench fit");
+                  "Also write a flight log (state + the command sent at each row) for dodgebench fit");
   sub->add_option("--log-noise", args->log_noise,
                   "Sensor noise std devs in the log: position,velocity,body_rates,motor_speeds")
       ->delimiter(',')

@@ -274,6 +274,36 @@ TEST(Cli, FitLogRecoversTheTableFromASimulatedNoisyLog) {
       HasSubstr("missing columns: py, pz"));
 }
 
+TEST(Cli, FitFindsTheCommandDelayOfALog) {
+  testing::TempDir dir;
+  std::ostringstream cmds;
+  cmds << "thrust,wx,wy,wz\n";
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.02 * k;
+    cmds << 9.8066 * (1.06 + 0.25 * std::sin(2.3 * t) + 0.15 * std::sin(7.1 * t + 1)) << ","
+         << 2.5 * std::sin(6.3 * t) + 1.5 * std::sin(15.7 * t + 0.5) << ","
+         << 2.5 * std::sin(5.1 * t + 2) + 1.5 * std::sin(13.3 * t) << ","
+         << 1.2 * std::sin(3.7 * t + 1) + 0.8 * std::sin(11.9 * t + 2) << "\n";
+  }
+  const std::string commands = dir.Write("excite.csv", cmds.str());
+  // The log holds the commands as sent; the simulated drone applies them 2 steps (40 ms) later.
+  const Result sim = Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples + "/hover_start.yaml --commands " +
+                                commands + " --delay-steps 2 --out " + dir.File("t.csv") + " --log-out " +
+                                dir.File("log.csv") + " --log-noise 0.002,0.01,0.01,2 --seed 4");
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  const Result fit = Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
+                                "/dodgedrone_guess.yaml --fix drag_linear_x,drag_linear_y,drag_linear_z,"
+                                "rate_gain_x,rate_gain_y,rate_gain_z --command-delay auto --max-delay 3 --out " +
+                                dir.File("fit.yaml") + " --report " + dir.File("report.md"));
+  ASSERT_EQ(fit.exit_code, 0) << fit.output;
+  EXPECT_THAT(ReadFile(dir.File("report.md")), HasSubstr("command delay: 2 steps (the best of 0 to 3"));
+  EXPECT_NEAR(VehicleParams::FromFile(dir.File("fit.yaml")).dynamics().motor_time_constant, 0.033, 0.01 * 0.033);
+  const Result bad = Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
+                                "/dodgedrone_guess.yaml --command-delay soon --out " + dir.File("x.yaml"));
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_THAT(bad.output, HasSubstr("--command-delay: expected a number of steps >= 0 or 'auto'"));
+}
+
 TEST(Cli, SimulateRequiresItsArguments) {
   const Result r = Dodgebench("simulate --out x.csv");
   EXPECT_NE(r.exit_code, 0);
