@@ -220,19 +220,24 @@ TEST(Cli, FitRejectsBadTablesAndUnusableFits) {
   EXPECT_FALSE(std::filesystem::exists(dir.File("o.yaml")));
 }
 
-TEST(Cli, FitLogRecoversTheTableFromASimulatedNoisyLog) {
-  testing::TempDir dir;
-  // 12 s of sum-of-sines excitation at 50 Hz, as assets/examples/make_excitation.awk makes it.
+// Sum-of-sines excitation at 50 Hz (CTBR), as assets/examples/make_excitation.awk makes it.
+std::string Excitation(int rows) {
   std::ostringstream cmds;
   cmds << "thrust,wx,wy,wz\n";
-  for (int k = 0; k < 600; ++k) {
+  for (int k = 0; k < rows; ++k) {
     const double t = 0.02 * k;
     cmds << 9.8066 * (1.06 + 0.25 * std::sin(2.3 * t) + 0.15 * std::sin(7.1 * t + 1)) << ","
          << 2.5 * std::sin(6.3 * t) + 1.5 * std::sin(15.7 * t + 0.5) << ","
          << 2.5 * std::sin(5.1 * t + 2) + 1.5 * std::sin(13.3 * t) << ","
          << 1.2 * std::sin(3.7 * t + 1) + 0.8 * std::sin(11.9 * t + 2) << "\n";
   }
-  const std::string commands = dir.Write("excite.csv", cmds.str());
+  return cmds.str();
+}
+
+TEST(Cli, FitLogRecoversTheTableFromASimulatedNoisyLog) {
+  testing::TempDir dir;
+  // 12 s of excitation.
+  const std::string commands = dir.Write("excite.csv", Excitation(600));
   const Result sim =
       Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples +
                  "/hover_start.yaml --commands " + commands + " --out " + dir.File("t.csv") +
@@ -276,16 +281,7 @@ TEST(Cli, FitLogRecoversTheTableFromASimulatedNoisyLog) {
 
 TEST(Cli, FitFindsTheCommandDelayOfALog) {
   testing::TempDir dir;
-  std::ostringstream cmds;
-  cmds << "thrust,wx,wy,wz\n";
-  for (int k = 0; k < 400; ++k) {
-    const double t = 0.02 * k;
-    cmds << 9.8066 * (1.06 + 0.25 * std::sin(2.3 * t) + 0.15 * std::sin(7.1 * t + 1)) << ","
-         << 2.5 * std::sin(6.3 * t) + 1.5 * std::sin(15.7 * t + 0.5) << ","
-         << 2.5 * std::sin(5.1 * t + 2) + 1.5 * std::sin(13.3 * t) << ","
-         << 1.2 * std::sin(3.7 * t + 1) + 0.8 * std::sin(11.9 * t + 2) << "\n";
-  }
-  const std::string commands = dir.Write("excite.csv", cmds.str());
+  const std::string commands = dir.Write("excite.csv", Excitation(400));
   // The log holds the commands as sent; the simulated drone applies them 2 steps (40 ms) later.
   const Result sim = Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples + "/hover_start.yaml --commands " +
                                 commands + " --delay-steps 2 --out " + dir.File("t.csv") + " --log-out " +
