@@ -45,7 +45,8 @@ void Episodes(benchmark::State& state, const std::string& policy_spec) {
   for (auto _ : state) {
     const World& w = worlds[i++ % worlds.size()];
     const auto begin = std::chrono::steady_clock::now();
-    const dodge::EpisodeResult r = dodge::RunEpisode(w.scenario, *w.world, vehicle, *policy, config, i);
+    const dodge::EpisodeResult r =
+        dodge::RunEpisode(w.scenario, *w.world, vehicle, *policy, config, i);
     wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     simulated += r.duration;
     steps += r.policy_calls;
@@ -57,7 +58,8 @@ void Episodes(benchmark::State& state, const std::string& policy_spec) {
 void BM_EpisodeStraightHard(benchmark::State& state) { Episodes(state, "builtin:straight"); }
 void BM_EpisodeReactiveHard(benchmark::State& state) { Episodes(state, "builtin:reactive"); }
 void BM_EpisodeTorchScriptMlpHard(benchmark::State& state) {
-  Episodes(state, std::string(DODGE_SOURCE_DIR) + "/tests/data/policies/dodgedrone_ppo_iter00800.pt");
+  Episodes(state,
+           std::string(DODGE_SOURCE_DIR) + "/tests/data/policies/dodgedrone_ppo_iter00800.pt");
 }
 BENCHMARK(BM_EpisodeStraightHard)->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK(BM_EpisodeReactiveHard)->Unit(benchmark::kMillisecond)->Iterations(40);

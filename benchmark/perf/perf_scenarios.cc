@@ -10,7 +10,8 @@
 namespace {
 
 void BM_ImportDodgeDroneHardScene(benchmark::State& state) {
-  const std::string dir = std::string(DODGE_SOURCE_DIR) + "/tests/data/dodgedrone/fm-hard-prerelease/environment_0";
+  const std::string dir =
+      std::string(DODGE_SOURCE_DIR) + "/tests/data/dodgedrone/fm-hard-prerelease/environment_0";
   for (auto _ : state) benchmark::DoNotOptimize(dodge::ImportDodgeDrone(dir));
 }
 BENCHMARK(BM_ImportDodgeDroneHardScene)->Unit(benchmark::kMillisecond);

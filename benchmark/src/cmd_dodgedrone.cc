@@ -39,13 +39,14 @@ void RunImport(const ImportArgs& args) {
   const auto begin = std::chrono::steady_clock::now();
   if (IsDodgeDroneScene(args.dir)) {
     if (fs::path(args.out).extension() != ".yaml")
-      throw InputError("--out: a single scene is written to a .yaml file, found '" + args.out + "'");
+      throw InputError("--out: a single scene is written to a .yaml file, found '" + args.out +
+                       "'");
     const Scenario s = ImportDodgeDrone(args.dir, options);
     SaveScenario(s, args.out);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    std::printf("imported %s: %zu obstacles -> %s (%.3f s)\n", args.dir.c_str(),
-                s.obstacles.size(), args.out.c_str(), seconds);
+    std::printf("imported %s: %zu obstacles -> %s (%.3f s)\n", args.dir.c_str(), s.obstacles.size(),
+                args.out.c_str(), seconds);
     return;
   }
   // A suite folder: read every scene first, so that a bad file stops the import before any
@@ -90,9 +91,10 @@ void RunExport(const ExportArgs& args) {
   std::printf("exported %s: %zu static + %zu dynamic spheres -> %s\n", args.scenario.c_str(),
               report.static_obstacles, report.dynamic_obstacles, args.out.c_str());
   if (!report.resampled.empty()) {
-    std::printf("note: %zu motions are not DodgeDrone recordings and were sampled every 0.02 s "
-                "over the %.6g s time limit:",
-                report.resampled.size(), s.time_limit);
+    std::printf(
+        "note: %zu motions are not DodgeDrone recordings and were sampled every 0.02 s "
+        "over the %.6g s time limit:",
+        report.resampled.size(), s.time_limit);
     for (const auto& id : report.resampled) std::printf(" %s", id.c_str());
     std::printf("\n");
   }

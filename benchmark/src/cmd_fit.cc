@@ -34,7 +34,7 @@ struct FitArgs {
   std::string out;
   std::string report;
   std::string terms = "full";
-  std::string date;  // default: today (UTC)
+  std::string date;                 // default: today (UTC)
   std::string command_delay = "0";  // steps, or "auto"
   int max_delay = 4;
 };
@@ -132,7 +132,8 @@ void RunLogFit(const FitArgs& args) {
   // The command delay: given, or the one whose fit explains the logs best (weighted residuals).
   std::vector<int> delays;
   if (args.command_delay == "auto") {
-    if (args.max_delay < 0 || args.max_delay > 50) throw InputError("--max-delay: expected 0 to 50 steps");
+    if (args.max_delay < 0 || args.max_delay > 50)
+      throw InputError("--max-delay: expected 0 to 50 steps");
     for (int d = 0; d <= args.max_delay; ++d) delays.push_back(d);
   } else {
     try {
@@ -141,7 +142,8 @@ void RunLogFit(const FitArgs& args) {
       if (used != args.command_delay.size() || d < 0) throw std::invalid_argument("");
       delays.push_back(d);
     } catch (const std::exception&) {
-      throw InputError("--command-delay: expected a number of steps >= 0 or 'auto', found '" + args.command_delay + "'");
+      throw InputError("--command-delay: expected a number of steps >= 0 or 'auto', found '" +
+                       args.command_delay + "'");
     }
   }
   auto shifted = [](const std::vector<std::vector<LogSample>>& logs, int d) {
@@ -160,15 +162,19 @@ void RunLogFit(const FitArgs& args) {
     try {
       fit = FitFlightLogs(shifted(fit_part, d), initial, free, options);
       const auto sq = [](double x) { return x * x; };
-      cost = sq(fit->rms_position / options.position_sigma) + sq(fit->rms_velocity / options.velocity_sigma) +
-             sq(fit->rms_body_rate / options.body_rate_sigma) + sq(fit->rms_motor_speed / options.motor_speed_sigma);
+      cost = sq(fit->rms_position / options.position_sigma) +
+             sq(fit->rms_velocity / options.velocity_sigma) +
+             sq(fit->rms_body_rate / options.body_rate_sigma) +
+             sq(fit->rms_motor_speed / options.motor_speed_sigma);
     } catch (const InputError& e) {
       if (delays.size() == 1) throw;
       note = std::string(" (no fit: ") + e.what() + ")";
     }
     if (delays.size() > 1) {
-      delay_table += "| " + std::to_string(d) + " | " + (fit ? Sci(cost) : std::string("-")) + note + " |\n";
-      std::fprintf(stderr, "command delay %d steps: weighted residual %s\n", d, fit ? Sci(cost).c_str() : "-");
+      delay_table +=
+          "| " + std::to_string(d) + " | " + (fit ? Sci(cost) : std::string("-")) + note + " |\n";
+      std::fprintf(stderr, "command delay %d steps: weighted residual %s\n", d,
+                   fit ? Sci(cost).c_str() : "-");
     }
     if (fit && cost < best_cost) {
       best_cost = cost;
@@ -176,7 +182,9 @@ void RunLogFit(const FitArgs& args) {
       delay = d;
     }
   }
-  if (!best) throw InputError("--command-delay auto: no delay from 0 to " + std::to_string(args.max_delay) + " gives a fit");
+  if (!best)
+    throw InputError("--command-delay auto: no delay from 0 to " + std::to_string(args.max_delay) +
+                     " gives a fit");
   const SysIdResult r = *best;
   fit_part = shifted(fit_part, delay);
   check_part = shifted(check_part, delay);
@@ -210,8 +218,8 @@ void RunLogFit(const FitArgs& args) {
          << 100 * args.holdout << " % of each held out)\n- initial vehicle: `" << initial.source()
          << "`\n- " << r.windows << " windows of " << args.window << " rows, " << r.iterations
          << " iterations, " << Sci(seconds) << " s\n- command delay: " << delay << " steps ("
-         << (delays.size() > 1 ? "the best of 0 to " + std::to_string(args.max_delay) + "; run with --action-delay " +
-                                     std::to_string(delay)
+         << (delays.size() > 1 ? "the best of 0 to " + std::to_string(args.max_delay) +
+                                     "; run with --action-delay " + std::to_string(delay)
                                : std::string("given"))
          << ")\n\n";
   if (delays.size() > 1)
@@ -327,8 +335,9 @@ void AddFit(CLI::App* app) {
   sub->add_option("--thrust-terms", args->terms, "full (c0 w^2 + c1 w + c2) or quadratic (c0 w^2)")
       ->capture_default_str();
   sub->add_option("--date", args->date, "Date written into the provenance (default: today, UTC)");
-  sub->add_option("--command-delay", args->command_delay,
-                  "Steps between a logged command and its effect, or 'auto' (the best of 0 .. --max-delay)")
+  sub->add_option(
+         "--command-delay", args->command_delay,
+         "Steps between a logged command and its effect, or 'auto' (the best of 0 .. --max-delay)")
       ->capture_default_str();
   sub->add_option("--max-delay", args->max_delay, "Largest delay tried by --command-delay auto")
       ->capture_default_str();

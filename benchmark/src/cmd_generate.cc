@@ -31,12 +31,13 @@ void RunGenerate(const GenerateArgs& args) {
   else if (args.placement == "resample")
     level.placement = Placement::kResample;
   else if (!args.placement.empty())
-    throw InputError("--placement: expected 'resample' or 'dodgedrone', found '" + args.placement + "'");
+    throw InputError("--placement: expected 'resample' or 'dodgedrone', found '" + args.placement +
+                     "'");
   if (args.count < 1) throw InputError("--count: expected at least 1");
   const bool one_file = fs::path(args.out).extension() == ".yaml";
   if (one_file && args.count != 1)
-    throw InputError("--out: " + std::to_string(args.count) + " scenarios go to a folder, not to '" +
-                     args.out + "'");
+    throw InputError("--out: " + std::to_string(args.count) +
+                     " scenarios go to a folder, not to '" + args.out + "'");
   if (!one_file) fs::create_directories(args.out);
   const auto begin = std::chrono::steady_clock::now();
   for (int i = 0; i < args.count; ++i) {
@@ -44,14 +45,17 @@ void RunGenerate(const GenerateArgs& args) {
     options.seed = args.seed + static_cast<uint64_t>(i);
     options.environment = args.environment;
     const Scenario s = GenerateScenario(level, options);
-    const std::string file = one_file ? args.out : (fs::path(args.out) / (s.name + ".yaml")).string();
+    const std::string file =
+        one_file ? args.out : (fs::path(args.out) / (s.name + ".yaml")).string();
     SaveScenario(s, file);
-    std::printf("[%d/%d] %s: %s\n", i + 1, args.count, file.c_str(), s.provenance.at("difficulty").c_str());
+    std::printf("[%d/%d] %s: %s\n", i + 1, args.count, file.c_str(),
+                s.provenance.at("difficulty").c_str());
     std::fflush(stdout);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-  std::printf("generated %d scenario%s in %.2f s\n", args.count, args.count == 1 ? "" : "s", seconds);
+  std::printf("generated %d scenario%s in %.2f s\n", args.count, args.count == 1 ? "" : "s",
+              seconds);
 }
 
 }  // namespace
@@ -59,8 +63,9 @@ void RunGenerate(const GenerateArgs& args) {
 void AddGenerate(CLI::App* app) {
   auto args = std::make_shared<GenerateArgs>();
   CLI::App* sub = app->add_subcommand("generate", "Generate scenarios from a level, one per seed");
-  sub->add_option("--level", args->level,
-                  "easy, medium, hard, a dodgebench-level/1 file or a DodgeDrone obstacle_config.yaml")
+  sub->add_option(
+         "--level", args->level,
+         "easy, medium, hard, a dodgebench-level/1 file or a DodgeDrone obstacle_config.yaml")
       ->capture_default_str();
   sub->add_option("--environment", args->environment,
                   "none, warehouse, street, forest, wasteland, or a mesh file")
@@ -69,8 +74,9 @@ void AddGenerate(CLI::App* app) {
   sub->add_option("--count", args->count, "Number of scenarios (seeds seed .. seed + count - 1)")
       ->capture_default_str();
   sub->add_option("--out", args->out, "Scenario .yaml (count 1) or output folder")->required();
-  sub->add_option("--placement", args->placement,
-                  "Override the level's placement: resample (ours) or dodgedrone (centre test, drop)");
+  sub->add_option(
+      "--placement", args->placement,
+      "Override the level's placement: resample (ours) or dodgedrone (centre test, drop)");
   sub->callback([args] { RunGenerate(*args); });
 }
 

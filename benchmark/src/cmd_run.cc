@@ -85,7 +85,8 @@ Suite FilesSuite(const std::vector<std::string>& paths) {
 
 void RunRun(RunArgs args) {
   const bool default_out = args.out.empty();
-  if (args.policies.empty()) args.policies = {"builtin:hover", "builtin:straight", "builtin:reactive"};
+  if (args.policies.empty())
+    args.policies = {"builtin:hover", "builtin:straight", "builtin:reactive"};
   if (args.suites.empty() && args.scenarios.empty()) args.suites = {"dodgedrone-medium"};
   if (default_out) args.out = "runs/latest";
   const VehicleParams vehicle = VehicleParams::Load(args.vehicle);
@@ -94,7 +95,9 @@ void RunRun(RunArgs args) {
   for (const std::string& s : args.suites) config.suites.push_back(LoadSuiteByName(s));
   if (!args.scenarios.empty()) config.suites.push_back(FilesSuite(args.scenarios));
   config.episodes_per_scenario = args.episodes;
-  config.threads = args.threads > 0 ? args.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  config.threads = args.threads > 0
+                       ? args.threads
+                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.seed = args.seed;
   config.episode.mode = ParseCollisionMode(args.collision);
   config.episode.dodgedrone_compat = args.compat;
@@ -109,14 +112,16 @@ void RunRun(RunArgs args) {
     if (args.action_delay >= 0) {
       p.action_delay_steps = args.action_delay;
       if (ps.action_delay_steps && *ps.action_delay_steps != args.action_delay)
-        std::fprintf(stderr, "warning: %s was trained with an action delay of %d steps; running with %d\n",
+        std::fprintf(stderr,
+                     "warning: %s was trained with an action delay of %d steps; running with %d\n",
                      spec.c_str(), *ps.action_delay_steps, args.action_delay);
     } else if (ps.action_delay_steps) {
       p.action_delay_steps = *ps.action_delay_steps;
     }
-    if (ps.vehicle_mass && std::abs(*ps.vehicle_mass - vehicle.dynamics().mass) > 1e-3 * vehicle.dynamics().mass)
-      std::fprintf(stderr, "warning: %s assumes a %.4g kg vehicle; running on '%s' (%.4g kg)\n", spec.c_str(),
-                   *ps.vehicle_mass, vehicle.name().c_str(), vehicle.dynamics().mass);
+    if (ps.vehicle_mass &&
+        std::abs(*ps.vehicle_mass - vehicle.dynamics().mass) > 1e-3 * vehicle.dynamics().mass)
+      std::fprintf(stderr, "warning: %s assumes a %.4g kg vehicle; running on '%s' (%.4g kg)\n",
+                   spec.c_str(), *ps.vehicle_mass, vehicle.name().c_str(), vehicle.dynamics().mass);
     policies.push_back(p);
   }
   if (args.latency_delay != "none") {
@@ -137,19 +142,25 @@ void RunRun(RunArgs args) {
         for (int k = 0; k < 220; ++k) {
           const auto begin = std::chrono::steady_clock::now();
           p.policy->Act(obs.data(), episode.get());
-          if (k >= 20) times.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin).count());
+          if (k >= 20)
+            times.push_back(
+                std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - begin)
+                    .count());
         }
         std::nth_element(times.begin(), times.begin() + 100, times.end());
         us = times[100];
-        std::fprintf(stderr, "%s: measured compute latency %.1f us (use --latency-delay %.1f to repeat this run)\n",
-                     p.label.c_str(), us, us);
+        std::fprintf(
+            stderr,
+            "%s: measured compute latency %.1f us (use --latency-delay %.1f to repeat this run)\n",
+            p.label.c_str(), us, us);
       } else {
         try {
           size_t used = 0;
           us = std::stod(args.latency_delay, &used);
           if (used != args.latency_delay.size() || !(us >= 0)) throw std::invalid_argument("");
         } catch (const std::exception&) {
-          throw InputError("--latency-delay: expected none, measure or microseconds, found '" + args.latency_delay + "'");
+          throw InputError("--latency-delay: expected none, measure or microseconds, found '" +
+                           args.latency_delay + "'");
         }
       }
       const double dt = 1.0 / p.policy->spec().control_hz;
@@ -165,7 +176,8 @@ void RunRun(RunArgs args) {
   h << "# vehicle: " << vehicle.name() << " (" << vehicle.source() << ")\n";
   h << "# collision backends: " << CollisionBackendDescription() << "\n";
   h << "# libraries:";
-  for (const auto& [name, version] : PhysicsLibraryVersions()) h << " " << name << " " << version << ";";
+  for (const auto& [name, version] : PhysicsLibraryVersions())
+    h << " " << name << " " << version << ";";
   h << " LibTorch " << GetTorchRuntime().version << "\n";
   h << "# machine: " << Machine() << "\n";
   config.header_comment = h.str();
@@ -179,46 +191,54 @@ void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
   const bool preset = what.find(':') == std::string::npos && !fs::exists(what);
   if (preset) {
     const ObservationLayout l = ObservationPreset(what);
-    std::printf("observation preset %s: %zu values%s\n\n| index | value |\n|---|---|\n%s", what.c_str(), l.Size(),
-                l.Privileged() ? " (privileged: obstacle velocities)" : "", l.Describe().c_str());
+    std::printf("observation preset %s: %zu values%s\n\n| index | value |\n|---|---|\n%s",
+                what.c_str(), l.Size(), l.Privileged() ? " (privileged: obstacle velocities)" : "",
+                l.Describe().c_str());
     return;
   }
   const VehicleParams vehicle = VehicleParams::Load(vehicle_name);
   const auto policy = LoadPolicy(what, vehicle);
   const PolicySpec& s = policy->spec();
-  std::printf("policy %s\n  name: %s\n  control: %.6g Hz, %s\n", what.c_str(), s.name.c_str(), s.control_hz,
-              s.recurrent ? "recurrent" : "feed-forward");
-  if (s.action_delay_steps) std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
+  std::printf("policy %s\n  name: %s\n  control: %.6g Hz, %s\n", what.c_str(), s.name.c_str(),
+              s.control_hz, s.recurrent ? "recurrent" : "feed-forward");
+  if (s.action_delay_steps)
+    std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
   if (s.vehicle_mass) std::printf("  assumes a %.6g kg vehicle\n", *s.vehicle_mass);
-  std::printf("  observation: %s, %zu values%s\n\n| index | value |\n|---|---|\n%s", s.observation.name.c_str(),
-              s.observation.Size(), s.observation.Privileged() ? " (privileged)" : "", s.observation.Describe().c_str());
+  std::printf("  observation: %s, %zu values%s\n\n| index | value |\n|---|---|\n%s",
+              s.observation.name.c_str(), s.observation.Size(),
+              s.observation.Privileged() ? " (privileged)" : "", s.observation.Describe().c_str());
 }
 
 }  // namespace
 
 void AddRun(CLI::App* app) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* sub = app->add_subcommand("run", "Evaluate policies on suites (defaults: the built-ins on dodgedrone-medium)");
-  sub->add_option("--policy", args->policies,
-                  "builtin:hover|straight[:speed=S]|reactive[:speed=S], replay:CMDS.csv, plugin:LIB.so or a "
-                  "TorchScript .pt (repeatable)");
+  CLI::App* sub = app->add_subcommand(
+      "run", "Evaluate policies on suites (defaults: the built-ins on dodgedrone-medium)");
+  sub->add_option(
+      "--policy", args->policies,
+      "builtin:hover|straight[:speed=S]|reactive[:speed=S], replay:CMDS.csv, plugin:LIB.so or a "
+      "TorchScript .pt (repeatable)");
   sub->add_option("--suite", args->suites, "Built-in suite name or suite file (repeatable)");
   sub->add_option("--scenarios", args->scenarios, "Scenario files or folders of them (repeatable)");
-  sub->add_option("--episodes-per-scenario", args->episodes, "Episodes per scenario and policy")->capture_default_str();
+  sub->add_option("--episodes-per-scenario", args->episodes, "Episodes per scenario and policy")
+      ->capture_default_str();
   sub->add_option("--threads", args->threads, "Worker threads (default: all cores)");
   sub->add_option("--collision", args->collision, "swept, body or point")->capture_default_str();
   sub->add_option("--out", args->out, "Results folder (default runs/latest, replaced)");
   sub->add_flag("--resume", args->resume, "Continue an interrupted run in --out");
   sub->add_flag("--record", args->record, "Write one trajectory CSV per episode");
-  sub->add_flag("--dodgedrone-compat", args->compat,
-                "DodgeDrone's counting: contacts do not end episodes, each step in contact is a crash");
+  sub->add_flag(
+      "--dodgedrone-compat", args->compat,
+      "DodgeDrone's counting: contacts do not end episodes, each step in contact is a crash");
   sub->add_option("--vehicle", args->vehicle, "Vehicle preset or file")->capture_default_str();
   sub->add_option("--action-delay", args->action_delay,
                   "Control steps between computing and applying a command (default: the policy's "
                   "action_delay_steps, else 1)");
-  sub->add_option("--latency-delay", args->latency_delay,
-                  "none; measure (each policy's median compute time); or microseconds: applied as a delay "
-                  "on top of --action-delay (default 0 then), the fraction of a step within the step")
+  sub->add_option(
+         "--latency-delay", args->latency_delay,
+         "none; measure (each policy's median compute time); or microseconds: applied as a delay "
+         "on top of --action-delay (default 0 then), the fraction of a step within the step")
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "Run seed (start states)")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress line");
@@ -226,8 +246,11 @@ void AddRun(CLI::App* app) {
 
   auto what = std::make_shared<std::string>();
   auto vehicle = std::make_shared<std::string>("dodgedrone");
-  CLI::App* info = app->add_subcommand("policy-info", "What a policy or an observation preset expects, index by index");
-  info->add_option("policy", *what, "A policy (as for run --policy) or a preset: dodgedrone-v1, teacher-v1, student-v1")
+  CLI::App* info = app->add_subcommand(
+      "policy-info", "What a policy or an observation preset expects, index by index");
+  info->add_option(
+          "policy", *what,
+          "A policy (as for run --policy) or a preset: dodgedrone-v1, teacher-v1, student-v1")
       ->required();
   info->add_option("--vehicle", *vehicle, "Vehicle preset or file")->capture_default_str();
   info->callback([what, vehicle] { RunPolicyInfo(*what, *vehicle); });

@@ -39,7 +39,8 @@ Source Open(const std::string& arg) {
   return src;
 }
 
-std::string Histogram(std::vector<double> values, double lo, double hi, int bins, const char* unit) {
+std::string Histogram(std::vector<double> values, double lo, double hi, int bins,
+                      const char* unit) {
   std::string out;
   if (values.empty()) return "  (none)\n";
   std::vector<int> count(static_cast<size_t>(bins), 0);
@@ -50,7 +51,8 @@ std::string Histogram(std::vector<double> values, double lo, double hi, int bins
   const int most = *std::max_element(count.begin(), count.end());
   for (int b = 0; b < bins; ++b) {
     char line[160];
-    const int bar = most == 0 ? 0 : static_cast<int>(40.0 * count[static_cast<size_t>(b)] / most + 0.5);
+    const int bar =
+        most == 0 ? 0 : static_cast<int>(40.0 * count[static_cast<size_t>(b)] / most + 0.5);
     std::snprintf(line, sizeof line, "  %6.2f-%6.2f %s %5d %s\n", lo + (hi - lo) * b / bins,
                   lo + (hi - lo) * (b + 1) / bins, unit, count[static_cast<size_t>(b)],
                   std::string(static_cast<size_t>(bar), '#').c_str());
@@ -66,7 +68,7 @@ void PrintOne(const SuiteItem& item) {
   for (const auto& [k, v] : s.provenance) {
     if (k != "difficulty") std::printf("  %s: %s\n", k.c_str(), v.c_str());
   }
-  std::printf("  environment: %s\n", !s.environment ? "none"
+  std::printf("  environment: %s\n", !s.environment                ? "none"
                                      : s.environment->name.empty() ? s.environment->file.c_str()
                                                                    : s.environment->name.c_str());
   std::printf("  %s\n", d.OneLine().c_str());
@@ -75,10 +77,13 @@ void PrintOne(const SuiteItem& item) {
     radii.push_back(o.shape.bounding_radius());
     if (!o.motion->IsStatic()) speeds.push_back(o.motion->MaxSpeed(0.0, s.time_limit));
   }
-  const double rmax = std::max(0.5, radii.empty() ? 0.5 : *std::max_element(radii.begin(), radii.end()));
+  const double rmax =
+      std::max(0.5, radii.empty() ? 0.5 : *std::max_element(radii.begin(), radii.end()));
   std::printf("  bounding radius:\n%s", Histogram(radii, 0.0, rmax, 6, "m  ").c_str());
-  const double vmax = std::max(1.0, speeds.empty() ? 1.0 : *std::max_element(speeds.begin(), speeds.end()));
-  std::printf("  peak speed of the moving obstacles:\n%s", Histogram(speeds, 0.0, vmax, 6, "m/s").c_str());
+  const double vmax =
+      std::max(1.0, speeds.empty() ? 1.0 : *std::max_element(speeds.begin(), speeds.end()));
+  std::printf("  peak speed of the moving obstacles:\n%s",
+              Histogram(speeds, 0.0, vmax, 6, "m/s").c_str());
 }
 
 struct StatsArgs {
@@ -101,28 +106,30 @@ void RunStats(const StatsArgs& args) {
       PrintOne(item);
       if (csv) {
         const DifficultySummary d = Summarize(item.scenario);
-        csv->stream() << item.label << ',' << item.scenario.name << ",," << d.static_obstacles << ','
-                      << d.moving_obstacles << ',' << d.environment_objects << ',' << FormatDouble(d.density)
-                      << ',' << FormatDouble(d.radius_min) << ',' << FormatDouble(d.radius_median) << ','
-                      << FormatDouble(d.radius_max) << ',' << FormatDouble(d.speed_median) << ','
-                      << FormatDouble(d.speed_p90) << ',' << FormatDouble(d.speed_max) << ','
-                      << FormatDouble(d.static_gap) << '\n';
+        csv->stream() << item.label << ',' << item.scenario.name << ",," << d.static_obstacles
+                      << ',' << d.moving_obstacles << ',' << d.environment_objects << ','
+                      << FormatDouble(d.density) << ',' << FormatDouble(d.radius_min) << ','
+                      << FormatDouble(d.radius_median) << ',' << FormatDouble(d.radius_max) << ','
+                      << FormatDouble(d.speed_median) << ',' << FormatDouble(d.speed_p90) << ','
+                      << FormatDouble(d.speed_max) << ',' << FormatDouble(d.static_gap) << '\n';
       }
       continue;
     }
     std::printf("suite %s (version %d, %s split, %zu scenarios): %s\n", src.s.name.c_str(),
                 src.s.version,
-                src.s.split == SuiteSplit::kTest ? "test" : src.s.split == SuiteSplit::kTrain ? "train" : "any",
+                src.s.split == SuiteSplit::kTest    ? "test"
+                : src.s.split == SuiteSplit::kTrain ? "train"
+                                                    : "any",
                 src.size(), src.s.description.c_str());
-    std::printf("  %-26s %8s %6s %6s %8s %8s %8s\n", "scenario", "seed", "static", "moving", "gap_m",
-                "v_p90", "v_max");
+    std::printf("  %-26s %8s %6s %6s %8s %8s %8s\n", "scenario", "seed", "static", "moving",
+                "gap_m", "v_p90", "v_max");
     std::vector<double> gaps, statics, movings, vmax;
     for (size_t i = 0; i < src.size(); ++i) {
       const SuiteItem item = src.Get(i, false);
       const DifficultySummary d = Summarize(item.scenario);
       std::printf("  %-26s %8llu %6zu %6zu %8.2f %8.2f %8.2f\n", item.label.c_str(),
-                  static_cast<unsigned long long>(item.seed), d.static_obstacles, d.moving_obstacles,
-                  d.static_gap, d.speed_p90, d.speed_max);
+                  static_cast<unsigned long long>(item.seed), d.static_obstacles,
+                  d.moving_obstacles, d.static_gap, d.speed_p90, d.speed_max);
       std::fflush(stdout);
       gaps.push_back(d.static_gap);
       statics.push_back(static_cast<double>(d.static_obstacles));
@@ -130,22 +137,23 @@ void RunStats(const StatsArgs& args) {
       vmax.push_back(d.speed_max);
       if (csv) {
         csv->stream() << item.label << ',' << item.scenario.name << ',' << item.seed << ','
-                      << d.static_obstacles << ',' << d.moving_obstacles << ',' << d.environment_objects
-                      << ',' << FormatDouble(d.density) << ',' << FormatDouble(d.radius_min) << ','
-                      << FormatDouble(d.radius_median) << ',' << FormatDouble(d.radius_max) << ','
-                      << FormatDouble(d.speed_median) << ',' << FormatDouble(d.speed_p90) << ','
-                      << FormatDouble(d.speed_max) << ',' << FormatDouble(d.static_gap) << '\n';
+                      << d.static_obstacles << ',' << d.moving_obstacles << ','
+                      << d.environment_objects << ',' << FormatDouble(d.density) << ','
+                      << FormatDouble(d.radius_min) << ',' << FormatDouble(d.radius_median) << ','
+                      << FormatDouble(d.radius_max) << ',' << FormatDouble(d.speed_median) << ','
+                      << FormatDouble(d.speed_p90) << ',' << FormatDouble(d.speed_max) << ','
+                      << FormatDouble(d.static_gap) << '\n';
       }
     }
     auto median = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());
       return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
     };
-    std::printf("  median: %.0f static, %.0f moving, static gap %.2f m (min %.2f, max %.2f), peak "
-                "speed %.2f m/s\n",
-                median(statics), median(movings), median(gaps),
-                *std::min_element(gaps.begin(), gaps.end()), *std::max_element(gaps.begin(), gaps.end()),
-                median(vmax));
+    std::printf(
+        "  median: %.0f static, %.0f moving, static gap %.2f m (min %.2f, max %.2f), peak "
+        "speed %.2f m/s\n",
+        median(statics), median(movings), median(gaps), *std::min_element(gaps.begin(), gaps.end()),
+        *std::max_element(gaps.begin(), gaps.end()), median(vmax));
   }
   if (csv) csv->Commit();
 }
@@ -182,8 +190,9 @@ void RunValidate(const ValidateArgs& args) {
                                   (c & 4 ? s.start.position_max : s.start.position_min).z());
           for (const ObjectDistance& d : world.Nearest(p, Eigen::Quaterniond::Identity(), 0.0, 1)) {
             if (d.distance <= 0.0) {
-              problem = "the drone starts in contact with '" + world.object(d.object).id + "' at (" +
-                        FormatDouble(p.x()) + ", " + FormatDouble(p.y()) + ", " + FormatDouble(p.z()) + ")";
+              problem = "the drone starts in contact with '" + world.object(d.object).id +
+                        "' at (" + FormatDouble(p.x()) + ", " + FormatDouble(p.y()) + ", " +
+                        FormatDouble(p.z()) + ")";
             }
           }
         }
@@ -209,7 +218,9 @@ void RunSuites() {
   for (const std::string& name : BuiltinSuites()) {
     const Suite s = LoadSuiteByName(name);
     std::printf("%-26s %7d %6s %9zu  %s\n", s.name.c_str(), s.version,
-                s.split == SuiteSplit::kTest ? "test" : s.split == SuiteSplit::kTrain ? "train" : "any",
+                s.split == SuiteSplit::kTest    ? "test"
+                : s.split == SuiteSplit::kTrain ? "train"
+                                                : "any",
                 s.size(), s.description.c_str());
   }
 }
@@ -234,16 +245,20 @@ void AddScenario(CLI::App* app) {
   sub->require_subcommand(1);
   auto stats = std::make_shared<StatsArgs>();
   CLI::App* st = sub->add_subcommand("stats", "Counts, sizes, speeds and the difficulty summary");
-  st->add_option("inputs", stats->inputs, "Scenario files or suites (built-in names or files)")->required();
+  st->add_option("inputs", stats->inputs, "Scenario files or suites (built-in names or files)")
+      ->required();
   st->add_option("--csv", stats->csv, "Also write one row per scenario to this CSV file");
   st->callback([stats] { RunStats(*stats); });
   auto validate = std::make_shared<ValidateArgs>();
-  CLI::App* va = sub->add_subcommand("validate", "Check scenario files or suites without running anything");
+  CLI::App* va =
+      sub->add_subcommand("validate", "Check scenario files or suites without running anything");
   va->add_option("inputs", validate->inputs, "Scenario files or suites")->required();
-  va->add_option("--vehicle", validate->vehicle, "Vehicle whose body must start clear")->capture_default_str();
+  va->add_option("--vehicle", validate->vehicle, "Vehicle whose body must start clear")
+      ->capture_default_str();
   va->callback([validate] { RunValidate(*validate); });
   auto prints = std::make_shared<std::vector<std::string>>();
-  CLI::App* fp = sub->add_subcommand("fingerprints", "Print each scenario's fingerprint (for freezing suites)");
+  CLI::App* fp = sub->add_subcommand("fingerprints",
+                                     "Print each scenario's fingerprint (for freezing suites)");
   fp->add_option("suites", *prints, "Suites")->required();
   fp->callback([prints] { RunFingerprints(*prints); });
   CLI::App* su = sub->add_subcommand("suites", "List the built-in suites");

@@ -282,8 +282,9 @@ void AddSimulate(CLI::App* app) {
       ->capture_default_str();
   sub->add_option("--summary", args->summary,
                   "JSON file for the flight's verdict (contact, clearance); needs --scenario");
-  sub->add_option("--log-out", args->log_out,
-                  "Also write a flight log (state + the command sent at each row) for dodgebench fit");
+  sub->add_option(
+      "--log-out", args->log_out,
+      "Also write a flight log (state + the command sent at each row) for dodgebench fit");
   sub->add_option("--log-noise", args->log_noise,
                   "Sensor noise std devs in the log: position,velocity,body_rates,motor_speeds")
       ->delimiter(',')

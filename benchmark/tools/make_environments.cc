@@ -6,8 +6,8 @@
 // Every environment holds DodgeDrone's course (x from -5 to 65 m, y from -10 to 10 m, z from 0
 // to 10 m) with a clear start area around (0, 0, 1) and a clear goal area around x = 60. The
 // parts of one node never overlap each other, so that "inside" is well defined by ray parity.
-#include <btBulletCollisionCommon.h>
 #include <LinearMath/btConvexHullComputer.h>
+#include <btBulletCollisionCommon.h>
 #include <zlib.h>
 
 #include <Eigen/Geometry>
@@ -52,7 +52,9 @@ class Builder {
     categories_.push_back(category);
     return const_cast<TriangleMesh*>(nodes_.back().mesh.get());
   }
-  void Line(const Vector3d& a, const Vector3d& b, int category) { lines_.push_back({a, b, category}); }
+  void Line(const Vector3d& a, const Vector3d& b, int category) {
+    lines_.push_back({a, b, category});
+  }
   const std::vector<MeshNode>& nodes() const { return nodes_; }
   const std::vector<int>& categories() const { return categories_; }
   struct ThinLine {
@@ -92,7 +94,8 @@ void Box(TriangleMesh* m, const Vector3d& centre, const Vector3d& size,
 Eigen::Matrix3d Yaw(double a) { return Eigen::AngleAxisd(a, Vector3d::UnitZ()).toRotationMatrix(); }
 
 // A closed frustum from `a` (radius ra) to `b` (radius rb); rb = 0 makes a cone.
-void Frustum(TriangleMesh* m, const Vector3d& a, const Vector3d& b, double ra, double rb, int segments) {
+void Frustum(TriangleMesh* m, const Vector3d& a, const Vector3d& b, double ra, double rb,
+             int segments) {
   const Vector3d axis = (b - a).normalized();
   Vector3d u = axis.unitOrthogonal();
   Vector3d v = axis.cross(u);
@@ -126,8 +129,9 @@ void Ellipsoid(TriangleMesh* m, const Vector3d& c, const Vector3d& radii, int ri
     const double phi = kPi * i / rings;
     for (int j = 0; j < segments; ++j) {
       const double th = 2.0 * kPi * j / segments;
-      AddVertex(m, c + Vector3d(radii.x() * std::sin(phi) * std::cos(th),
-                                radii.y() * std::sin(phi) * std::sin(th), radii.z() * std::cos(phi)));
+      AddVertex(m,
+                c + Vector3d(radii.x() * std::sin(phi) * std::cos(th),
+                             radii.y() * std::sin(phi) * std::sin(th), radii.z() * std::cos(phi)));
     }
   }
   const int bottom = AddVertex(m, c - Vector3d(0, 0, radii.z()));
@@ -147,7 +151,8 @@ void Hull(TriangleMesh* m, const std::vector<Vector3d>& points) {
   std::vector<double> coords;
   for (const auto& p : points) coords.insert(coords.end(), {p.x(), p.y(), p.z()});
   btConvexHullComputer hull;
-  hull.compute(coords.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(points.size()), 0, 0);
+  hull.compute(coords.data(), 3 * static_cast<int>(sizeof(double)), static_cast<int>(points.size()),
+               0, 0);
   const int base = static_cast<int>(m->vertices.size());
   for (int i = 0; i < hull.vertices.size(); ++i) {
     const btVector3& v = hull.vertices[i];
@@ -161,14 +166,16 @@ void Hull(TriangleMesh* m, const std::vector<Vector3d>& points) {
       loop.push_back(base + e->getSourceVertex());
       e = e->getNextEdgeOfFace();
     } while (e != start);
-    for (size_t k = 1; k + 1 < loop.size(); ++k) m->triangles.push_back({loop[0], loop[k], loop[k + 1]});
+    for (size_t k = 1; k + 1 < loop.size(); ++k)
+      m->triangles.push_back({loop[0], loop[k], loop[k + 1]});
   }
 }
 
 // A closed slab: the surface z = height(x, y) on a grid, vertical sides, a flat bottom.
-void HeightSlab(TriangleMesh* m, double x0, double x1, double y0, double y1, double step, double bottom,
-                const std::function<double(double, double)>& height) {
-  const int nx = static_cast<int>(std::round((x1 - x0) / step)), ny = static_cast<int>(std::round((y1 - y0) / step));
+void HeightSlab(TriangleMesh* m, double x0, double x1, double y0, double y1, double step,
+                double bottom, const std::function<double(double, double)>& height) {
+  const int nx = static_cast<int>(std::round((x1 - x0) / step)),
+            ny = static_cast<int>(std::round((y1 - y0) / step));
   const int base = static_cast<int>(m->vertices.size());
   for (int j = 0; j <= ny; ++j)
     for (int i = 0; i <= nx; ++i) {
@@ -202,7 +209,9 @@ void HeightSlab(TriangleMesh* m, double x0, double x1, double y0, double y1, dou
   }
 }
 
-std::string Name(const char* prefix, int k) { return std::string(prefix) + "_" + std::to_string(k); }
+std::string Name(const char* prefix, int k) {
+  return std::string(prefix) + "_" + std::to_string(k);
+}
 
 // ---------------------------------------------------------------------------------------------
 
@@ -221,7 +230,8 @@ void Warehouse(Builder* b) {
   Box(b->Node("ceiling", kWall), Vector3d(30, 0, 12.15), Vector3d(76.6, 24.6, 0.3));
   int k = 0;
   for (double x = 8; x <= 56; x += 12)
-    for (double y : {-5.0, 5.0}) Box(b->Node(Name("column", ++k), kColumn), Vector3d(x, y, 6), Vector3d(0.5, 0.5, 12));
+    for (double y : {-5.0, 5.0})
+      Box(b->Node(Name("column", ++k), kColumn), Vector3d(x, y, 6), Vector3d(0.5, 0.5, 12));
   // Shelf racks across the course with aisles between them, and long racks along the walls.
   struct Rack {
     double x, y0, y1, height;
@@ -261,9 +271,11 @@ void Warehouse(Builder* b) {
   for (int n = 0; n < 26; ++n) {
     const double x = rng.Uniform(3, 58), y = rng.Uniform(-9, 9);
     bool near_rack = false;
-    for (const Rack& r : racks) near_rack = near_rack || (std::abs(x - r.x) < 1.6 && y > r.y0 - 1.0 && y < r.y1 + 1.0);
+    for (const Rack& r : racks)
+      near_rack = near_rack || (std::abs(x - r.x) < 1.6 && y > r.y0 - 1.0 && y < r.y1 + 1.0);
     for (double cx = 8; cx <= 56; cx += 12)
-      for (double cy : {-5.0, 5.0}) near_rack = near_rack || (std::abs(x - cx) < 1.2 && std::abs(y - cy) < 1.2);
+      for (double cy : {-5.0, 5.0})
+        near_rack = near_rack || (std::abs(x - cx) < 1.2 && std::abs(y - cy) < 1.2);
     if (near_rack || InClearArea(x, y, 1.0)) continue;
     TriangleMesh* m = b->Node(Name("pallet", ++k), kPallet);
     const double yaw = rng.Uniform(0, kPi);
@@ -272,7 +284,8 @@ void Warehouse(Builder* b) {
     const int stack = static_cast<int>(rng.Below(4));
     for (int s = 0; s < stack; ++s) {
       const double side = rng.Uniform(0.4, 0.8);
-      Box(m, Vector3d(x, y, z + side / 2), Vector3d(std::min(1.1, side * 1.4), std::min(0.9, side), side), Yaw(yaw));
+      Box(m, Vector3d(x, y, z + side / 2),
+          Vector3d(std::min(1.1, side * 1.4), std::min(0.9, side), side), Yaw(yaw));
       z += side;
     }
   }
@@ -292,9 +305,9 @@ void Warehouse(Builder* b) {
 // ---------------------------------------------------------------------------------------------
 
 enum StreetCat { kRoad, kBuilding, kPost, kSign, kCar, kTree, kCable };
-const std::vector<Category> kStreetCats = {{"road", {90, 90, 95}},     {"building", {185, 160, 140}},
-                                           {"post", {60, 60, 70}},     {"sign", {30, 110, 200}},
-                                           {"car", {200, 40, 40}},     {"tree", {50, 140, 60}},
+const std::vector<Category> kStreetCats = {{"road", {90, 90, 95}}, {"building", {185, 160, 140}},
+                                           {"post", {60, 60, 70}}, {"sign", {30, 110, 200}},
+                                           {"car", {200, 40, 40}}, {"tree", {50, 140, 60}},
                                            {"cable", {20, 20, 20}}};
 
 void Street(Builder* b) {
@@ -315,11 +328,14 @@ void Street(Builder* b) {
         continue;
       }
       const double w = std::min(width, 68 - x);
-      Box(b->Node(Name("building", ++k), kBuilding), Vector3d(x + w / 2, side * 16, height / 2), Vector3d(w - 0.3, 11, height));
+      Box(b->Node(Name("building", ++k), kBuilding), Vector3d(x + w / 2, side * 16, height / 2),
+          Vector3d(w - 0.3, 11, height));
       for (double z = 3.5; z < std::min(height - 1, 10.0); z += 3.2) {
         if (rng.Uniform01() < 0.45) {
-          const double bw = rng.Uniform(1.5, 3.0), bx = x + rng.Uniform(bw / 2 + 0.3, std::max(bw / 2 + 0.4, w - bw / 2 - 0.3));
-          Box(b->Node(Name("balcony", ++balcony), kBuilding), Vector3d(bx, side * 9.95, z), Vector3d(bw, 1.1, 0.25));
+          const double bw = rng.Uniform(1.5, 3.0),
+                       bx = x + rng.Uniform(bw / 2 + 0.3, std::max(bw / 2 + 0.4, w - bw / 2 - 0.3));
+          Box(b->Node(Name("balcony", ++balcony), kBuilding), Vector3d(bx, side * 9.95, z),
+              Vector3d(bw, 1.1, 0.25));
         }
       }
       x += width;
@@ -367,14 +383,16 @@ void Street(Builder* b) {
       const double px = x + side * 2 + rng.Uniform(-1, 1);
       TriangleMesh* m = b->Node(Name("tree", ++k), kTree);
       const double trunk = rng.Uniform(2.8, 3.6), r = rng.Uniform(1.4, 2.2);
-      Cylinder(m, Vector3d(px, side * 8.6, 0), Vector3d(px, side * 8.6, trunk), rng.Uniform(0.12, 0.2), 10);
+      Cylinder(m, Vector3d(px, side * 8.6, 0), Vector3d(px, side * 8.6, trunk),
+               rng.Uniform(0.12, 0.2), 10);
       Ellipsoid(m, Vector3d(px, side * 8.6, trunk + r * 0.9), Vector3d(r, r, r * 0.9), 8, 14);
     }
   // Overhead cables across the street, sagging, in short straight pieces.
   k = 0;
   for (double x = 7; x <= 56; x += rng.Uniform(6, 11)) {
     TriangleMesh* m = b->Node(Name("cable", ++k), kCable);
-    const double z_end = rng.Uniform(7.0, 8.5), sag = rng.Uniform(0.6, 1.4), skew = rng.Uniform(-2, 2);
+    const double z_end = rng.Uniform(7.0, 8.5), sag = rng.Uniform(0.6, 1.4),
+                 skew = rng.Uniform(-2, 2);
     const int pieces = 10;
     Vector3d prev = Vector3d::Zero();
     for (int p = 0; p <= pieces; ++p) {
@@ -395,13 +413,17 @@ void Street(Builder* b) {
 // ---------------------------------------------------------------------------------------------
 
 enum ForestCat { kGround, kTrunk, kCrown, kLog };
-const std::vector<Category> kForestCats = {{"ground", {120, 100, 60}}, {"trunk", {90, 60, 30}},
-                                           {"crown", {40, 120, 50}},   {"log", {140, 90, 50}}};
+const std::vector<Category> kForestCats = {{"ground", {120, 100, 60}},
+                                           {"trunk", {90, 60, 30}},
+                                           {"crown", {40, 120, 50}},
+                                           {"log", {140, 90, 50}}};
 
 double ForestHeight(double x, double y) {
   const double h = 0.35 * (1 + std::sin(0.21 * x + 0.4) * std::cos(0.33 * y)) +
-                   0.25 * (1 + std::sin(0.57 * x + 1.3 * std::cos(0.2 * y))) + 0.1 * std::sin(1.7 * x + 2.1 * y);
-  const double flat = std::clamp((std::min(std::hypot(x, y), std::hypot(x - 60, y)) - 3.0) / 5.0, 0.0, 1.0);
+                   0.25 * (1 + std::sin(0.57 * x + 1.3 * std::cos(0.2 * y))) +
+                   0.1 * std::sin(1.7 * x + 2.1 * y);
+  const double flat =
+      std::clamp((std::min(std::hypot(x, y), std::hypot(x - 60, y)) - 3.0) / 5.0, 0.0, 1.0);
   return std::max(0.0, h * flat);
 }
 
@@ -434,7 +456,8 @@ void Forest(Builder* b) {
       Frustum(m, Vector3d(t.x, t.y, crown_base), Vector3d(t.x, t.y, height), crown_r, 0.0, 14);
     } else {
       const double rz = std::max(1.5, (height - crown_base) / 2);
-      Ellipsoid(m, Vector3d(t.x, t.y, crown_base + rz), Vector3d(crown_r, crown_r * rng.Uniform(0.8, 1.1), rz), 8, 14);
+      Ellipsoid(m, Vector3d(t.x, t.y, crown_base + rz),
+                Vector3d(crown_r, crown_r * rng.Uniform(0.8, 1.1), rz), 8, 14);
     }
   }
   // Fallen logs lying on the ground.
@@ -444,7 +467,8 @@ void Forest(Builder* b) {
     const double len = rng.Uniform(3, 7), r = rng.Uniform(0.2, 0.45);
     const Vector3d d(std::cos(yaw) * len / 2, std::sin(yaw) * len / 2, 0);
     const Vector3d a = Vector3d(x, y, 0) - d, c = Vector3d(x, y, 0) + d;
-    if (InClearArea(a.x(), a.y(), 1.0) || InClearArea(c.x(), c.y(), 1.0) || InClearArea(x, y, 1.0)) continue;
+    if (InClearArea(a.x(), a.y(), 1.0) || InClearArea(c.x(), c.y(), 1.0) || InClearArea(x, y, 1.0))
+      continue;
     bool clear = true;
     for (const Tree& t : trees) {
       const Vector3d p(t.x, t.y, 0);
@@ -452,21 +476,27 @@ void Forest(Builder* b) {
       clear = clear && (a + u * (c - a) - p).norm() > r + t.r + 0.3;
     }
     if (!clear) continue;
-    const double za = ForestHeight(a.x(), a.y()) + r * 0.7, zc = ForestHeight(c.x(), c.y()) + r * 0.7;
-    Cylinder(b->Node(Name("log", ++k), kLog), Vector3d(a.x(), a.y(), za), Vector3d(c.x(), c.y(), zc), r, 12);
+    const double za = ForestHeight(a.x(), a.y()) + r * 0.7,
+                 zc = ForestHeight(c.x(), c.y()) + r * 0.7;
+    Cylinder(b->Node(Name("log", ++k), kLog), Vector3d(a.x(), a.y(), za),
+             Vector3d(c.x(), c.y(), zc), r, 12);
   }
 }
 
 // ---------------------------------------------------------------------------------------------
 
 enum WasteCat { kTerrain, kRock, kRuin, kDebris };
-const std::vector<Category> kWasteCats = {{"terrain", {176, 150, 110}}, {"rock", {110, 105, 100}},
-                                          {"ruin", {160, 80, 60}},      {"debris", {70, 70, 60}}};
+const std::vector<Category> kWasteCats = {{"terrain", {176, 150, 110}},
+                                          {"rock", {110, 105, 100}},
+                                          {"ruin", {160, 80, 60}},
+                                          {"debris", {70, 70, 60}}};
 
 double WasteHeight(double x, double y) {
   const double h = 0.9 * (1 + std::sin(0.13 * x + 0.7) * std::cos(0.27 * y + 0.3)) +
-                   0.45 * (1 + std::sin(0.41 * x - 0.9 * y)) + 0.2 * std::sin(1.3 * x) * std::cos(1.1 * y);
-  const double flat = std::clamp((std::min(std::hypot(x, y), std::hypot(x - 60, y)) - 3.0) / 6.0, 0.0, 1.0);
+                   0.45 * (1 + std::sin(0.41 * x - 0.9 * y)) +
+                   0.2 * std::sin(1.3 * x) * std::cos(1.1 * y);
+  const double flat =
+      std::clamp((std::min(std::hypot(x, y), std::hypot(x - 60, y)) - 3.0) / 6.0, 0.0, 1.0);
   return std::max(0.0, h * flat);
 }
 
@@ -499,10 +529,13 @@ void Wasteland(Builder* b) {
       const Vector3d c = Vector3d(x, y, 0) + s * along;
       const bool window = (p % 3 == 1) && top - base > window_lo + 1.6;
       if (window) {
-        Box(m, Vector3d(c.x(), c.y(), (base + window_lo + base) / 2), Vector3d(len / pieces - 0.02, 0.45, window_lo), R);
-        Box(m, Vector3d(c.x(), c.y(), (window_lo + 1.2 + base + top) / 2), Vector3d(len / pieces - 0.02, 0.45, top - base - window_lo - 1.2), R);
+        Box(m, Vector3d(c.x(), c.y(), (base + window_lo + base) / 2),
+            Vector3d(len / pieces - 0.02, 0.45, window_lo), R);
+        Box(m, Vector3d(c.x(), c.y(), (window_lo + 1.2 + base + top) / 2),
+            Vector3d(len / pieces - 0.02, 0.45, top - base - window_lo - 1.2), R);
       } else {
-        Box(m, Vector3d(c.x(), c.y(), (base + top) / 2), Vector3d(len / pieces - 0.02, 0.45, top - base), R);
+        Box(m, Vector3d(c.x(), c.y(), (base + top) / 2),
+            Vector3d(len / pieces - 0.02, 0.45, top - base), R);
       }
     }
   }
@@ -516,9 +549,13 @@ void Wasteland(Builder* b) {
     const Vector3d radii(size, size * rng.Uniform(0.6, 1.0), size * rng.Uniform(0.5, 0.9));
     for (int n = 0; n < 24; ++n) {
       Vector3d d(rng.Uniform(-1, 1), rng.Uniform(-1, 1), rng.Uniform(-1, 1));
-      if (d.norm() > 1 || d.norm() < 1e-3) { --n; continue; }
+      if (d.norm() > 1 || d.norm() < 1e-3) {
+        --n;
+        continue;
+      }
       d = d.normalized() * rng.Uniform(0.7, 1.0);
-      pts.push_back(Vector3d(x, y, WasteHeight(x, y) - 0.2 * radii.z()) + Yaw(rng.Uniform(0, kPi)) * d.cwiseProduct(radii));
+      pts.push_back(Vector3d(x, y, WasteHeight(x, y) - 0.2 * radii.z()) +
+                    Yaw(rng.Uniform(0, kPi)) * d.cwiseProduct(radii));
     }
     Hull(b->Node(Name("rock", ++r_k), kRock), pts);
   }
@@ -530,9 +567,13 @@ void Wasteland(Builder* b) {
     const double size = beam ? rng.Uniform(3, 6) : rng.Uniform(0.3, 1.2);
     if (!free_at(x, y, beam ? 0.6 : size / 2)) continue;
     placed.emplace_back(x, y, beam ? 0.6 : size / 2);
-    const Eigen::Matrix3d R = Yaw(rng.Uniform(0, 2 * kPi)) *
-                              Eigen::AngleAxisd(beam ? rng.Uniform(0.35, 0.9) : rng.Uniform(-0.3, 0.3), Vector3d::UnitY()).toRotationMatrix();
-    const Vector3d extent = beam ? Vector3d(size, 0.25, 0.25) : Vector3d(size, size * rng.Uniform(0.5, 1), size * rng.Uniform(0.2, 0.8));
+    const Eigen::Matrix3d R =
+        Yaw(rng.Uniform(0, 2 * kPi)) *
+        Eigen::AngleAxisd(beam ? rng.Uniform(0.35, 0.9) : rng.Uniform(-0.3, 0.3), Vector3d::UnitY())
+            .toRotationMatrix();
+    const Vector3d extent =
+        beam ? Vector3d(size, 0.25, 0.25)
+             : Vector3d(size, size * rng.Uniform(0.5, 1), size * rng.Uniform(0.2, 0.8));
     const Vector3d half_axis = R * Vector3d(extent.x() / 2, 0, 0);
     // A beam leans with its lower end in the ground.
     const double z = WasteHeight(x, y) + (beam ? std::abs(half_axis.z()) - 0.1 : extent.z() * 0.2);
@@ -596,9 +637,11 @@ void TopView(const Builder& b, const std::vector<Category>& cats, const std::str
       const double area = (B.x() - A.x()) * (C.y() - A.y()) - (B.y() - A.y()) * (C.x() - A.x());
       if (std::abs(area) < 1e-12) continue;
       const int ia = std::max(0, static_cast<int>((std::min({A.x(), B.x(), C.x()}) - x0) / px));
-      const int ib = std::min(w - 1, static_cast<int>((std::max({A.x(), B.x(), C.x()}) - x0) / px) + 1);
+      const int ib =
+          std::min(w - 1, static_cast<int>((std::max({A.x(), B.x(), C.x()}) - x0) / px) + 1);
       const int ja = std::max(0, static_cast<int>((y1 - std::max({A.y(), B.y(), C.y()})) / px));
-      const int jb = std::min(h - 1, static_cast<int>((y1 - std::min({A.y(), B.y(), C.y()})) / px) + 1);
+      const int jb =
+          std::min(h - 1, static_cast<int>((y1 - std::min({A.y(), B.y(), C.y()})) / px) + 1);
       for (int j = ja; j <= jb; ++j)
         for (int i = ia; i <= ib; ++i) {
           const double x = x0 + (i + 0.5) * px, y = y1 - (j + 0.5) * px;
@@ -619,7 +662,9 @@ void TopView(const Builder& b, const std::vector<Category>& cats, const std::str
   for (size_t k = 0; k < top.size(); ++k) {
     if (cat[k] < 0) continue;
     const double shade = 0.55 + 0.45 * std::clamp(top[k] / 12.0, 0.0, 1.0);
-    for (int c = 0; c < 3; ++c) rgb[3 * k + static_cast<size_t>(c)] = static_cast<unsigned char>(cats[static_cast<size_t>(cat[k])].rgb[c] * shade);
+    for (int c = 0; c < 3; ++c)
+      rgb[3 * k + static_cast<size_t>(c)] =
+          static_cast<unsigned char>(cats[static_cast<size_t>(cat[k])].rgb[c] * shade);
   }
   auto plot = [&](double x, double y, const unsigned char* colour) {
     const int i = static_cast<int>((x - x0) / px), j = static_cast<int>((y1 - y) / px);
@@ -628,9 +673,11 @@ void TopView(const Builder& b, const std::vector<Category>& cats, const std::str
   };
   auto line = [&](double xa, double ya, double xb, double yb, const unsigned char* colour) {
     const int steps = static_cast<int>(std::hypot(xb - xa, yb - ya) / (px / 2)) + 1;
-    for (int s = 0; s <= steps; ++s) plot(xa + (xb - xa) * s / steps, ya + (yb - ya) * s / steps, colour);
+    for (int s = 0; s <= steps; ++s)
+      plot(xa + (xb - xa) * s / steps, ya + (yb - ya) * s / steps, colour);
   };
-  for (const auto& l : b.lines()) line(l.a.x(), l.a.y(), l.b.x(), l.b.y(), cats[static_cast<size_t>(l.category)].rgb);
+  for (const auto& l : b.lines())
+    line(l.a.x(), l.a.y(), l.b.x(), l.b.y(), cats[static_cast<size_t>(l.category)].rgb);
   const unsigned char course[3] = {230, 0, 120}, start[3] = {0, 160, 0}, goal[3] = {0, 0, 220};
   line(-5, -10, 65, -10, course);
   line(65, -10, 65, 10, course);

@@ -101,8 +101,7 @@ NumericTable ReadNumericCsv(const std::string& file,
 
 std::string FormatDouble(double x) {
   char buffer[32];
-  const auto [end, ec] =
-      std::to_chars(buffer, buffer + sizeof(buffer), x);
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof(buffer), x);
   if (ec != std::errc()) return "nan";
   return std::string(buffer, end);
 }

@@ -55,7 +55,8 @@ std::vector<std::string_view> Fields(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    out.push_back(Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
+    out.push_back(
+        Trim(line.substr(start, comma == std::string_view::npos ? line.npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -92,7 +93,8 @@ bool IsRemoved(const Eigen::Vector3d& p) {
 }
 
 std::vector<ObstacleSpec> ReadStatic(const std::string& file) {
-  static const char* kColumns[] = {"prefab", "x", "y", "z", "qw", "qx", "qy", "qz", "sx", "sy", "sz"};
+  static const char* kColumns[] = {"prefab", "x",  "y",  "z",  "qw", "qx",
+                                   "qy",     "qz", "sx", "sy", "sz"};
   std::vector<ObstacleSpec> out;
   const std::string text = ReadWholeFile(file);
   const auto lines = Lines(text);
@@ -108,18 +110,22 @@ std::vector<ObstacleSpec> ReadStatic(const std::string& file) {
     }
     const auto f = Fields(lines[i]);
     if (f.size() != 11) {
-      throw InputError(where + ": expected 11 fields (prefab, x, y, z, qw, qx, qy, qz, sx, sy, "
-                               "sz), found " + std::to_string(f.size()));
+      throw InputError(where +
+                       ": expected 11 fields (prefab, x, y, z, qw, qx, qy, qz, sx, sy, "
+                       "sz), found " +
+                       std::to_string(f.size()));
     }
     double v[11];
     for (int c = 1; c < 11; ++c) v[c] = ParseNumber(f[static_cast<size_t>(c)], where, kColumns[c]);
     const Eigen::Vector3d p(v[1], v[2], v[3]);
     if (IsRemoved(p)) continue;
     if (!(v[8] > 0.0)) {
-      throw InputError(where + ": column 'sx': expected a positive scale (the diameter, m), found " +
+      throw InputError(where +
+                       ": column 'sx': expected a positive scale (the diameter, m), found " +
                        std::string(f[8]));
     }
-    ObstacleSpec o{"static_" + std::to_string(out.size() + 1), Shape::Sphere(v[8] / 2.0), "", {}, {}, nullptr};
+    ObstacleSpec o{
+        "static_" + std::to_string(out.size() + 1), Shape::Sphere(v[8] / 2.0), "", {}, {}, nullptr};
     o.motion_spec.type = MotionSpec::Type::kStatic;
     o.motion_spec.position = p;
     o.motion_spec.orientation = UnitQuaternion(Eigen::Vector4d(v[4], v[5], v[6], v[7]), where);
@@ -166,7 +172,8 @@ std::vector<PoseSample> ReadTrajectory(const std::string& file, double row_step)
   return rows;
 }
 
-std::vector<ObstacleSpec> ReadDynamic(const std::string& dir, const DodgeDroneImportOptions& options) {
+std::vector<ObstacleSpec> ReadDynamic(const std::string& dir,
+                                      const DodgeDroneImportOptions& options) {
   const std::string file = (fs::path(dir) / "dynamic_obstacles.yaml").string();
   YamlFields f(YamlFields::LoadFile(file), file);
   const double n_value = f.Number("N");
@@ -174,21 +181,26 @@ std::vector<ObstacleSpec> ReadDynamic(const std::string& dir, const DodgeDroneIm
     f.Fail("N", "a whole number of dynamic obstacles", FormatDouble(n_value));
   }
   const long n = static_cast<long>(n_value);
-  const double step = options.playback == DodgeDronePlayback::kRos ? kRecordedStep / 2.0 : kRecordedStep;
+  const double step =
+      options.playback == DodgeDronePlayback::kRos ? kRecordedStep / 2.0 : kRecordedStep;
   std::vector<ObstacleSpec> out;
   for (long k = 1; k <= n; ++k) {
     const std::string key = "Object" + std::to_string(k);
-    if (!f.Has(key)) f.Fail(key, "Object1 .. Object" + std::to_string(n) + " (N: " + std::to_string(n) + ")", "no " + key);
+    if (!f.Has(key))
+      f.Fail(key, "Object1 .. Object" + std::to_string(n) + " (N: " + std::to_string(n) + ")",
+             "no " + key);
     YamlFields o = f.Map(key);
     const Eigen::Vector3d scale = o.Vector<3>("scale");
-    if (!(scale(0) > 0.0)) o.Fail("scale", "a positive scale (the diameter, m)", FormatDouble(scale(0)));
+    if (!(scale(0) > 0.0))
+      o.Fail("scale", "a positive scale (the diameter, m)", FormatDouble(scale(0)));
     o.Vector<3>("position");
     o.Vector<4>("rotation");
     o.String("prefab", "");
     o.Raw("loop");  // never read by DodgeDrone either
     const std::string stem = o.String("csvtraj");
     const std::string traj = (fs::path(dir) / "csvtrajs" / (stem + ".csv")).string();
-    if (!fs::exists(traj)) o.Fail("csvtraj", "a trajectory file csvtrajs/" + stem + ".csv", "no such file");
+    if (!fs::exists(traj))
+      o.Fail("csvtraj", "a trajectory file csvtrajs/" + stem + ".csv", "no such file");
     ObstacleSpec spec{key, Shape::Sphere(scale(0) / 2.0), "", {}, {}, nullptr};
     MotionSpec& m = spec.motion_spec;
     m.type = MotionSpec::Type::kSamples;
@@ -212,14 +224,16 @@ bool IsDodgeDroneScene(const std::string& dir) {
 Scenario ImportDodgeDrone(const std::string& dir, const DodgeDroneImportOptions& options) {
   if (!fs::is_directory(dir)) throw InputError(dir + ": not a folder");
   if (!IsDodgeDroneScene(dir)) {
-    throw InputError(dir + ": not a DodgeDrone scene (no static_obstacles.csv; a suite folder "
-                           "has <level>/environment_<N>/ folders)");
+    throw InputError(dir +
+                     ": not a DodgeDrone scene (no static_obstacles.csv; a suite folder "
+                     "has <level>/environment_<N>/ folders)");
   }
   if (options.start_step < 0) throw InputError("start step: expected a number >= 0");
   Scenario s;
   const fs::path path = fs::absolute(dir).lexically_normal();
   const std::string leaf = (path.has_filename() ? path : path.parent_path()).filename().string();
-  const std::string parent = (path.has_filename() ? path : path.parent_path()).parent_path().filename().string();
+  const std::string parent =
+      (path.has_filename() ? path : path.parent_path()).parent_path().filename().string();
   s.name = parent.empty() ? leaf : parent + "/" + leaf;
   s.source = dir;
   s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
@@ -266,7 +280,8 @@ std::vector<DodgeDroneSceneDir> FindDodgeDroneScenes(const std::string& root) {
 namespace {
 
 bool ExactRecording(const MotionSpec& m) {
-  if (m.type != MotionSpec::Type::kSamples || m.ends != SampleEnds::kPingPong || m.time_offset != 0.0)
+  if (m.type != MotionSpec::Type::kSamples || m.ends != SampleEnds::kPingPong ||
+      m.time_offset != 0.0)
     return false;
   for (size_t k = 0; k < m.rows.size(); ++k) {
     if (m.rows[k].t != static_cast<double>(k) * kRecordedStep) return false;
@@ -283,7 +298,8 @@ std::string Q(const Eigen::Quaterniond& q) {
 
 DodgeDroneExportReport ExportDodgeDrone(const Scenario& s, const std::string& dir) {
   if (s.environment) {
-    throw InputError("scenario '" + s.name + "': DodgeDrone scenes are open field; the environment '" +
+    throw InputError("scenario '" + s.name +
+                     "': DodgeDrone scenes are open field; the environment '" +
                      (s.environment->name.empty() ? s.environment->file : s.environment->name) +
                      "' cannot be exported");
   }

@@ -37,7 +37,8 @@ EnvironmentClearance::EnvironmentClearance(const std::vector<MeshNode>& nodes) {
   for (size_t n = 0; n < nodes.size(); ++n) {
     const TriangleMesh& m = *nodes[n].mesh;
     for (const auto& t : m.triangles) {
-      triangles_.push_back({m.vertices[static_cast<size_t>(t[0])], m.vertices[static_cast<size_t>(t[1])],
+      triangles_.push_back({m.vertices[static_cast<size_t>(t[0])],
+                            m.vertices[static_cast<size_t>(t[1])],
                             m.vertices[static_cast<size_t>(t[2])], static_cast<int>(n)});
       for (const auto* v : {&triangles_.back().a, &triangles_.back().b, &triangles_.back().c}) {
         lo = lo.cwiseMin(*v);

@@ -11,12 +11,18 @@ namespace dodge {
 
 const char* ToString(EpisodeEnd end) {
   switch (end) {
-    case EpisodeEnd::kGoal: return "goal";
-    case EpisodeEnd::kContact: return "contact";
-    case EpisodeEnd::kOutOfBounds: return "out_of_bounds";
-    case EpisodeEnd::kTimeout: return "timeout";
-    case EpisodeEnd::kPolicyError: return "policy_error";
-    case EpisodeEnd::kDiverged: return "diverged";
+    case EpisodeEnd::kGoal:
+      return "goal";
+    case EpisodeEnd::kContact:
+      return "contact";
+    case EpisodeEnd::kOutOfBounds:
+      return "out_of_bounds";
+    case EpisodeEnd::kTimeout:
+      return "timeout";
+    case EpisodeEnd::kPolicyError:
+      return "policy_error";
+    case EpisodeEnd::kDiverged:
+      return "diverged";
   }
   return "?";
 }
@@ -50,10 +56,12 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
   ObservationBuilder builder(spec.observation, scenario, world);
   std::vector<double> obs(builder.size());
   std::unique_ptr<PolicyState> policy_state = policy.NewEpisode();
-  CommandDelay delay(config.action_delay_steps, Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero()));
+  CommandDelay delay(config.action_delay_steps,
+                     Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero()));
   std::vector<DroneKeyframe> keyframes;
   Command<double> previous_applied = Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero());
-  DODGE_CHECK(config.latency >= 0.0 && config.latency < sim.dt, "latency must be shorter than one step");
+  DODGE_CHECK(config.latency >= 0.0 && config.latency < sim.dt,
+              "latency must be shorter than one step");
   const int max_steps = static_cast<int>(std::ceil(scenario.time_limit * spec.control_hz - 1e-9));
   bool in_near_miss = false, in_contact = false;
   Eigen::Vector3d prev_accel = Eigen::Vector3d::Zero();
@@ -84,7 +92,9 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
       r.error = std::string("policy threw: ") + e.what();
       break;
     }
-    r.latencies_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - before).count());
+    r.latencies_us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - before)
+            .count());
     ++r.policy_calls;
     if (!std::isfinite(cmd.collective_thrust) || !cmd.w_cmd_B.allFinite()) {
       r.end = EpisodeEnd::kPolicyError;
@@ -125,7 +135,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
         }
       }
       if (!r.time_to_finish && a.p_WB.x() < scenario.goal_x && b.p_WB.x() >= scenario.goal_x) {
-        r.time_to_finish = a.t + (b.t - a.t) * (scenario.goal_x - a.p_WB.x()) / (b.p_WB.x() - a.p_WB.x());
+        r.time_to_finish =
+            a.t + (b.t - a.t) * (scenario.goal_x - a.p_WB.x()) / (b.p_WB.x() - a.p_WB.x());
       }
     }
     const Eigen::Vector3d accel = (s.v_WB - v0) / sim.dt;
@@ -141,7 +152,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
     if (contact) clearance = std::min(clearance, contact->distance);
     if (clearance < r.min_clearance) {
       r.min_clearance = clearance;
-      r.min_clearance_object = world.object(contact && contact->distance <= d ? contact->object : nearest).id;
+      r.min_clearance_object =
+          world.object(contact && contact->distance <= d ? contact->object : nearest).id;
     }
     const bool near = !contact && d < config.near_miss_distance;
     if (near && !in_near_miss) ++r.near_misses;

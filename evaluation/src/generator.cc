@@ -25,7 +25,8 @@ Box6 ReadBox6(YamlFields* f, const std::string& key, const Box6& fallback, bool 
   std::copy(v.begin(), v.end(), b.begin());
   for (int i = 0; i < 3; ++i) {
     const double lo = b[static_cast<size_t>(2 * i)], hi = b[static_cast<size_t>(2 * i + 1)];
-    if (!(lo <= hi)) f->Fail(key, "[min_x, max_x, min_y, max_y, min_z, max_z] with min <= max", "min > max");
+    if (!(lo <= hi))
+      f->Fail(key, "[min_x, max_x, min_y, max_y, min_z, max_z] with min <= max", "min > max");
     if (positive_extent && i < 2 && !(hi > lo))
       f->Fail(key, "a box with a positive x-y area", "a flat box");
   }
@@ -44,7 +45,8 @@ std::array<double, 2> ReadRange(YamlFields* f, const std::string& key,
 // The group keys DodgeDrone's generator understands, with its global values as defaults.
 void ReadDodgeDroneGroupKeys(YamlFields* g, const ObstacleGroup& defaults, ObstacleGroup* out) {
   out->density = g->Has("density") ? g->Number("density") : defaults.density;
-  if (!(out->density >= 0.0)) g->Fail("density", "a density >= 0 (objects per m^2)", FormatDouble(out->density));
+  if (!(out->density >= 0.0))
+    g->Fail("density", "a density >= 0 (objects per m^2)", FormatDouble(out->density));
   out->scale = ReadRange(g, "scale", defaults.scale, true);
   out->pos_bb = ReadBox6(g, "pos_bb", defaults.pos_bb, true);
   out->vel_bb = ReadBox6(g, "vel_bb", defaults.vel_bb, false);
@@ -59,10 +61,14 @@ std::string ReadTrajType(YamlFields* g) {
   const std::string code = g->String("traj_type");
   bool ok = code.size() == 6;
   for (char c : code) ok = ok && (c == '0' || c == 'c' || c == 'r');
-  if (!ok) g->Fail("traj_type", "6 characters from '0', 'c', 'r' (position, attitude, velocity, "
-                                "angular rate, acceleration, angular acceleration)", "'" + code + "'");
+  if (!ok)
+    g->Fail("traj_type",
+            "6 characters from '0', 'c', 'r' (position, attitude, velocity, "
+            "angular rate, acceleration, angular acceleration)",
+            "'" + code + "'");
   if (code[0] == '0' || code[0] == 'r')
-    g->Fail("traj_type", "'c' for the position (a start point held, then integrated)", "'" + code + "'");
+    g->Fail("traj_type", "'c' for the position (a start point held, then integrated)",
+            "'" + code + "'");
   return code;
 }
 
@@ -84,7 +90,8 @@ LevelConfig LoadLevel(const std::string& file) {
   level.dt = f.Number("dt", 0.02);
   level.max_time = f.Number("max_time", 30.0);
   if (!(level.dt > 0.0)) f.Fail("dt", "a positive step (s)", FormatDouble(level.dt));
-  if (!(level.max_time >= level.dt)) f.Fail("max_time", "a time >= dt (s)", FormatDouble(level.max_time));
+  if (!(level.max_time >= level.dt))
+    f.Fail("max_time", "a time >= dt (s)", FormatDouble(level.max_time));
   ObstacleGroup defaults;
   defaults.pos_bb = {0, 60, -10, 10, 0, 10};
   ReadDodgeDroneGroupKeys(&f, ObstacleGroup(defaults), &defaults);
@@ -121,9 +128,11 @@ LevelConfig LoadLevel(const std::string& file) {
         const double count = g.Number("count");
         if (!(count >= 0 && count == std::floor(count)))
           g.Fail("count", "a whole number >= 0", FormatDouble(count));
-        const double area = (group.pos_bb[1] - group.pos_bb[0]) * (group.pos_bb[3] - group.pos_bb[2]);
+        const double area =
+            (group.pos_bb[1] - group.pos_bb[0]) * (group.pos_bb[3] - group.pos_bb[2]);
         group.density = count / area;
-        while (group.Count() > static_cast<size_t>(count)) group.density = std::nextafter(group.density, 0.0);
+        while (group.Count() > static_cast<size_t>(count))
+          group.density = std::nextafter(group.density, 0.0);
       }
       const std::string kind = g.String("motion", "dodgedrone");
       if (kind == "dodgedrone") {
@@ -131,7 +140,8 @@ LevelConfig LoadLevel(const std::string& file) {
       } else if (kind == "ballistic") {
         group.kind = ObstacleGroup::Kind::kBallistic;
         group.launch_time = ReadRange(&g, "launch_time", {0.0, 0.0}, false);
-        if (group.launch_time[0] < 0) g.Fail("launch_time", "times >= 0 (s)", FormatDouble(group.launch_time[0]));
+        if (group.launch_time[0] < 0)
+          g.Fail("launch_time", "times >= 0 (s)", FormatDouble(group.launch_time[0]));
       } else if (kind == "periodic") {
         group.kind = ObstacleGroup::Kind::kPeriodic;
         group.amplitude = ReadRange(&g, "amplitude", {0.0, 0.0}, true);
@@ -165,7 +175,8 @@ LevelConfig LoadLevelByName(const std::string& name_or_file) {
   if (name_or_file.find('/') == std::string::npos && name_or_file.find('.') == std::string::npos) {
     const std::string file = AssetDir() + "/levels/" + name_or_file + ".yaml";
     if (!std::filesystem::exists(file)) {
-      throw InputError("level '" + name_or_file + "': expected easy, medium, hard or a level file (no " + file + ")");
+      throw InputError("level '" + name_or_file +
+                       "': expected easy, medium, hard or a level file (no " + file + ")");
     }
     return LoadLevel(file);
   }
@@ -308,7 +319,8 @@ Candidate DrawPeriodic(const ObstacleGroup& g, Rng* rng) {
 // step, distance >= r + L / 2 at every sample covers the segments in between.
 bool Clear(const Candidate& c, const LevelConfig& level, const EnvironmentClearance& env) {
   double step = 0.0;
-  for (size_t k = 1; k < c.path.size(); ++k) step = std::max(step, (c.path[k] - c.path[k - 1]).norm());
+  for (size_t k = 1; k < c.path.size(); ++k)
+    step = std::max(step, (c.path[k] - c.path[k - 1]).norm());
   const double need = c.radius + step / 2.0;
   for (const Eigen::Vector3d& p : c.path) {
     for (const Box6& zone : level.exclusion_zones) {
@@ -329,7 +341,8 @@ std::vector<MeshNode> EnvironmentNodes(const std::optional<EnvironmentSpec>& env
 Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& options) {
   Scenario s;
   const std::string env_name = options.environment;
-  s.name = level.name + (env_name == "none" ? "" : "-" + std::filesystem::path(env_name).stem().string()) +
+  s.name = level.name +
+           (env_name == "none" ? "" : "-" + std::filesystem::path(env_name).stem().string()) +
            "-seed" + std::to_string(options.seed);
   s.source = "generated";
   s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
@@ -339,15 +352,18 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
   const auto& builtin = BuiltinEnvironments();
   if (std::find(builtin.begin(), builtin.end(), env_name) != builtin.end()) {
     const std::string file = AssetDir() + "/environments/" + env_name + ".glb";
-    if (!std::filesystem::exists(file)) throw InputError("environment '" + env_name + "': no file " + file);
+    if (!std::filesystem::exists(file))
+      throw InputError("environment '" + env_name + "': no file " + file);
     s.environment = EnvironmentSpec{env_name, file, {}};
   } else if (env_name != "none") {
-    if (!std::filesystem::exists(env_name)) throw InputError("environment: no file '" + env_name + "'");
+    if (!std::filesystem::exists(env_name))
+      throw InputError("environment: no file '" + env_name + "'");
     s.environment = EnvironmentSpec{"", env_name, {}};
   }
   const EnvironmentClearance env(EnvironmentNodes(s.environment));
   s.provenance["generator"] = "dodgebench generate";
-  s.provenance["level"] = level.name + " (" + std::filesystem::path(level.source).filename().string() + ")";
+  s.provenance["level"] =
+      level.name + " (" + std::filesystem::path(level.source).filename().string() + ")";
   s.provenance["seed"] = std::to_string(options.seed);
   s.provenance["placement"] = level.placement == Placement::kResample ? "resample" : "dodgedrone";
 
@@ -385,11 +401,13 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
       }
       if (!placed) {
         if (level.placement == Placement::kDodgeDrone) continue;
-        throw InputError(level.source + ": group '" + g.name + "': object " + std::to_string(i + 1) +
-                         " could not be placed clear of the exclusion zones and the environment in " +
-                         std::to_string(options.max_attempts) + " draws (too dense for this world?)");
+        throw InputError(
+            level.source + ": group '" + g.name + "': object " + std::to_string(i + 1) +
+            " could not be placed clear of the exclusion zones and the environment in " +
+            std::to_string(options.max_attempts) + " draws (too dense for this world?)");
       }
-      ObstacleSpec o{g.name + "/" + std::to_string(i + 1), Shape::Sphere(c.radius), "", {}, c.motion, nullptr};
+      ObstacleSpec o{
+          g.name + "/" + std::to_string(i + 1), Shape::Sphere(c.radius), "", {}, c.motion, nullptr};
       o.motion = MakeMotion(o.motion_spec, o.id);
       s.obstacles.push_back(std::move(o));
     }
@@ -454,7 +472,9 @@ DifficultySummary Summarize(const Scenario& s) {
   // its centre lines).
   const Eigen::Vector3i n = ((hi - lo) / h).array().ceil().cast<int>().max(1) + 1;
   const size_t cells = static_cast<size_t>(n.prod());
-  auto index = [&](int x, int y, int z) { return static_cast<size_t>((z * n.y() + y) * n.x() + x); };
+  auto index = [&](int x, int y, int z) {
+    return static_cast<size_t>((z * n.y() + y) * n.x() + x);
+  };
   auto centre = [&](int x, int y, int z) {
     return Eigen::Vector3d(std::min(hi.x(), lo.x() + x * h), std::min(hi.y(), lo.y() + y * h),
                            std::min(hi.z(), lo.z() + z * h));
@@ -530,12 +550,13 @@ DifficultySummary Summarize(const Scenario& s) {
 
 std::string DifficultySummary::OneLine() const {
   char buffer[400];
-  std::snprintf(buffer, sizeof(buffer),
-                "%zu static + %zu moving obstacles (%.3f per m^2), %zu environment objects; radius "
-                "%.2f/%.2f/%.2f m (min/median/max); peak speed %.2f/%.2f/%.2f m/s (median/p90/max); "
-                "static gap %.2f m",
-                static_obstacles, moving_obstacles, density, environment_objects, radius_min,
-                radius_median, radius_max, speed_median, speed_p90, speed_max, static_gap);
+  std::snprintf(
+      buffer, sizeof(buffer),
+      "%zu static + %zu moving obstacles (%.3f per m^2), %zu environment objects; radius "
+      "%.2f/%.2f/%.2f m (min/median/max); peak speed %.2f/%.2f/%.2f m/s (median/p90/max); "
+      "static gap %.2f m",
+      static_obstacles, moving_obstacles, density, environment_objects, radius_min, radius_median,
+      radius_max, speed_median, speed_p90, speed_max, static_gap);
   return buffer;
 }
 

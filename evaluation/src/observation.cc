@@ -27,16 +27,26 @@ size_t FieldSize(ObstacleField f) {
 
 const char* FieldName(ObstacleField f) {
   switch (f) {
-    case ObstacleField::kRelativePositionWorld: return "relative_position_world";
-    case ObstacleField::kRelativePositionBody: return "relative_position_body";
-    case ObstacleField::kClosestPointWorld: return "closest_point_world";
-    case ObstacleField::kClosestPointBody: return "closest_point_body";
-    case ObstacleField::kSurfaceDistance: return "surface_distance";
-    case ObstacleField::kRadius: return "radius";
-    case ObstacleField::kDiameter: return "diameter";
-    case ObstacleField::kVelocityWorld: return "velocity_world";
-    case ObstacleField::kRelativeVelocityBody: return "relative_velocity_body";
-    case ObstacleField::kVelocityDirection: return "velocity_direction";
+    case ObstacleField::kRelativePositionWorld:
+      return "relative_position_world";
+    case ObstacleField::kRelativePositionBody:
+      return "relative_position_body";
+    case ObstacleField::kClosestPointWorld:
+      return "closest_point_world";
+    case ObstacleField::kClosestPointBody:
+      return "closest_point_body";
+    case ObstacleField::kSurfaceDistance:
+      return "surface_distance";
+    case ObstacleField::kRadius:
+      return "radius";
+    case ObstacleField::kDiameter:
+      return "diameter";
+    case ObstacleField::kVelocityWorld:
+      return "velocity_world";
+    case ObstacleField::kRelativeVelocityBody:
+      return "relative_velocity_body";
+    case ObstacleField::kVelocityDirection:
+      return "velocity_direction";
   }
   return "?";
 }
@@ -121,8 +131,8 @@ std::string ObservationLayout::Describe() const {
                     FormatDouble(c.value.y()) + ", " + FormatDouble(c.value.z()) + ") m/s");
         break;
       case Kind::kRotationMatrix:
-        line(9, std::string("R_WB, ") + (c.column_major ? "column-major (body x, y, z axes in W)"
-                                                         : "row-major"));
+        line(9, std::string("R_WB, ") +
+                    (c.column_major ? "column-major (body x, y, z axes in W)" : "row-major"));
         break;
       case Kind::kPosition:
         line(3, "position p_WB (m)");
@@ -142,18 +152,21 @@ std::string ObservationLayout::Describe() const {
       case Kind::kObstacles: {
         std::string f;
         for (ObstacleField field : c.fields)
-          f += std::string(f.empty() ? "" : ", ") + FieldName(field) + " (" + std::to_string(FieldSize(field)) + ")";
-        if (c.clamp_velocity_direction) f += " [velocity_direction: negative components clamped to 0]";
+          f += std::string(f.empty() ? "" : ", ") + FieldName(field) + " (" +
+               std::to_string(FieldSize(field)) + ")";
+        if (c.clamp_velocity_direction)
+          f += " [velocity_direction: negative components clamped to 0]";
         std::string sort = c.sort == ObservationComponent::Sort::kSurfaceDistance
                                ? "nearest by signed surface distance"
-                               : "nearest by centre distance clipped at " + FormatDouble(c.clip_range) +
-                                     " m (stable sort)";
-        std::string beyond = c.pad_beyond_range ? "slots beyond " + FormatDouble(c.clip_range) + " m padded"
-                                                : "slots beyond the range keep true values";
+                               : "nearest by centre distance clipped at " +
+                                     FormatDouble(c.clip_range) + " m (stable sort)";
+        std::string beyond = c.pad_beyond_range
+                                 ? "slots beyond " + FormatDouble(c.clip_range) + " m padded"
+                                 : "slots beyond the range keep true values";
         std::string pad;
         for (double v : c.padding) pad += (pad.empty() ? "" : ", ") + FormatDouble(v);
-        line(c.Size(), std::to_string(c.count) + " obstacle slots, " + sort + ", each: " + f + "; " + beyond +
-                           "; empty slots (" + pad + ")");
+        line(c.Size(), std::to_string(c.count) + " obstacle slots, " + sort + ", each: " + f +
+                           "; " + beyond + "; empty slots (" + pad + ")");
         break;
       }
     }
@@ -161,7 +174,9 @@ std::string ObservationLayout::Describe() const {
   return out.str();
 }
 
-std::vector<std::string> ObservationPresetNames() { return {"dodgedrone-v1", "teacher-v1", "student-v1"}; }
+std::vector<std::string> ObservationPresetNames() {
+  return {"dodgedrone-v1", "teacher-v1", "student-v1"};
+}
 
 ObservationLayout ObservationPreset(const std::string& name) {
   using F = ObstacleField;
@@ -244,14 +259,16 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
     } else if (kind == "rotation_matrix") {
       c.kind = Kind::kRotationMatrix;
       const std::string order = Text(n, "order", "column_major", at);
-      if (order != "column_major" && order != "row_major") Bad(at + ".order", "expected column_major or row_major, found '" + order + "'");
+      if (order != "column_major" && order != "row_major")
+        Bad(at + ".order", "expected column_major or row_major, found '" + order + "'");
       c.column_major = order == "column_major";
     } else if (kind == "position") {
       c.kind = Kind::kPosition;
     } else if (kind == "velocity") {
       c.kind = Kind::kVelocity;
       const std::string frame = Text(n, "frame", "world", at);
-      if (frame != "world" && frame != "body") Bad(at + ".frame", "expected world or body, found '" + frame + "'");
+      if (frame != "world" && frame != "body")
+        Bad(at + ".frame", "expected world or body, found '" + frame + "'");
       c.body_frame = frame == "body";
     } else if (kind == "body_rates") {
       c.kind = Kind::kBodyRates;
@@ -259,8 +276,11 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       c.kind = Kind::kWorldBoxDistance;
       if (!n["faces"] || !n["faces"].IsSequence()) Bad(at + ".faces", "expected a list of faces");
       for (const auto& f : n["faces"]) {
-        const auto* it = std::find_if(std::begin(kFaces), std::end(kFaces), [&](const char* s) { return f.Scalar() == s; });
-        if (it == std::end(kFaces)) Bad(at + ".faces", "expected x_min, x_max, y_min, y_max, z_min or z_max, found '" + f.Scalar() + "'");
+        const auto* it = std::find_if(std::begin(kFaces), std::end(kFaces),
+                                      [&](const char* s) { return f.Scalar() == s; });
+        if (it == std::end(kFaces))
+          Bad(at + ".faces",
+              "expected x_min, x_max, y_min, y_max, z_min or z_max, found '" + f.Scalar() + "'");
         c.faces.push_back(static_cast<int>(it - std::begin(kFaces)));
       }
     } else if (kind == "obstacles") {
@@ -271,14 +291,17 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       } catch (const YAML::Exception&) {
         Bad(at + ".count", "expected a number of slots");
       }
-      if (!(count >= 1 && count <= 1000 && count == std::floor(count))) Bad(at + ".count", "expected a whole number of slots (1 to 1000)");
+      if (!(count >= 1 && count <= 1000 && count == std::floor(count)))
+        Bad(at + ".count", "expected a whole number of slots (1 to 1000)");
       c.count = static_cast<int>(count);
-      if (!n["fields"] || !n["fields"].IsSequence()) Bad(at + ".fields", "expected a list of fields");
+      if (!n["fields"] || !n["fields"].IsSequence())
+        Bad(at + ".fields", "expected a list of fields");
       for (const auto& f : n["fields"]) {
         std::string name = f.IsScalar() ? f.Scalar() : "";
         if (f.IsMap() && f.size() == 1) {
           name = f.begin()->first.Scalar();
-          if (name == "velocity_direction" && f.begin()->second.IsMap() && f.begin()->second["clamp"])
+          if (name == "velocity_direction" && f.begin()->second.IsMap() &&
+              f.begin()->second["clamp"])
             c.clamp_velocity_direction = f.begin()->second["clamp"].as<bool>();
         }
         bool found = false;
@@ -294,7 +317,8 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       if (sort == "clipped_centre_distance")
         c.sort = ObservationComponent::Sort::kClippedCentreDistance;
       else if (sort != "surface_distance")
-        Bad(at + ".sort", "expected clipped_centre_distance or surface_distance, found '" + sort + "'");
+        Bad(at + ".sort",
+            "expected clipped_centre_distance or surface_distance, found '" + sort + "'");
       if (n["clip_range"]) c.clip_range = n["clip_range"].as<double>();
       if (!(c.clip_range > 0)) Bad(at + ".clip_range", "expected a positive range (m)");
       const std::string tie = Text(n, "tie_order", "dynamic_first", at);
@@ -303,18 +327,25 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       else if (tie != "dynamic_first")
         Bad(at + ".tie_order", "expected dynamic_first or scene_list, found '" + tie + "'");
       const std::string beyond = Text(n, "beyond_range", "pad", at);
-      if (beyond != "pad" && beyond != "true_value") Bad(at + ".beyond_range", "expected pad or true_value, found '" + beyond + "'");
+      if (beyond != "pad" && beyond != "true_value")
+        Bad(at + ".beyond_range", "expected pad or true_value, found '" + beyond + "'");
       c.pad_beyond_range = beyond == "pad";
-      c.padding = n["padding"] ? Doubles(n["padding"], at + ".padding") : std::vector<double>(c.SlotSize(), 0.0);
+      c.padding = n["padding"] ? Doubles(n["padding"], at + ".padding")
+                               : std::vector<double>(c.SlotSize(), 0.0);
       if (c.padding.size() != c.SlotSize())
-        Bad(at + ".padding", "expected " + std::to_string(c.SlotSize()) + " values (one slot), found " + std::to_string(c.padding.size()));
+        Bad(at + ".padding", "expected " + std::to_string(c.SlotSize()) +
+                                 " values (one slot), found " + std::to_string(c.padding.size()));
     } else {
-      Bad(at + ".component", "unknown component '" + kind + "' (goal_velocity, rotation_matrix, position, velocity, body_rates, world_box_distance, obstacles)");
+      Bad(at + ".component", "unknown component '" + kind +
+                                 "' (goal_velocity, rotation_matrix, position, velocity, "
+                                 "body_rates, world_box_distance, obstacles)");
     }
     if (n["size"]) {
       const double size = n["size"].as<double>();
       if (size != static_cast<double>(c.Size()))
-        Bad(at + ".size", "the component declares " + FormatDouble(size) + " values; the benchmark computes " + std::to_string(c.Size()) + " for it");
+        Bad(at + ".size", "the component declares " + FormatDouble(size) +
+                              " values; the benchmark computes " + std::to_string(c.Size()) +
+                              " for it");
     }
     l.components.push_back(c);
   }
@@ -356,7 +387,8 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
       case Kind::kWorldBoxDistance:
         for (int face : c.faces) {
           const int axis = face / 2;
-          const double bound = face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis);
+          const double bound =
+              face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis);
           *out++ = bound - s.p_WB(axis);
         }
         break;
@@ -376,7 +408,8 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
   std::vector<ObjectDistance> nearest;
   if (c.sort == ObservationComponent::Sort::kSurfaceDistance) {
     nearest = world_.Nearest(s.p_WB, s.q_WB, t, slots);
-    for (size_t k = 0; k < nearest.size(); ++k) scratch_.push_back({nearest[k].distance, k, nearest[k].object});
+    for (size_t k = 0; k < nearest.size(); ++k)
+      scratch_.push_back({nearest[k].distance, k, nearest[k].object});
   } else {
     const std::vector<size_t>* order = nullptr;
     std::vector<size_t> scene;
@@ -417,7 +450,8 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
     const ObstacleState st = o.motion->At(t);
     const Eigen::Vector3d centre = st.p_WO + st.q_WO * o.shape.bounding_centre();
     std::optional<ObjectDistance> surface;
-    if (c.sort == ObservationComponent::Sort::kSurfaceDistance) surface = nearest[scratch_[slot].order];
+    if (c.sort == ObservationComponent::Sort::kSurfaceDistance)
+      surface = nearest[scratch_[slot].order];
     auto need_surface = [&]() -> const ObjectDistance& {
       if (!surface) surface = world_.Distance(i, s.p_WB, s.q_WB, t);
       return *surface;
@@ -456,7 +490,8 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
           break;
         case ObstacleField::kVelocityDirection: {
           const double speed = st.v_WO.norm();
-          Eigen::Vector3d d = speed > 1e-9 ? Eigen::Vector3d(st.v_WO / speed) : Eigen::Vector3d::Zero();
+          Eigen::Vector3d d =
+              speed > 1e-9 ? Eigen::Vector3d(st.v_WO / speed) : Eigen::Vector3d::Zero();
           if (c.clamp_velocity_direction) d = d.cwiseMax(0.0);
           put3(d);
           break;

@@ -1,5 +1,7 @@
 #include "dodge/evaluation/run.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,8 +14,6 @@
 #include <set>
 #include <sstream>
 #include <thread>
-
-#include <unistd.h>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/random.h"
@@ -34,12 +34,15 @@ std::pair<double, double> WilsonInterval(int k, int n, double z) {
 namespace {
 
 const char* kEpisodeColumns =
-    "policy,suite,scenario_index,scenario,level,environment,episode,seed,collision_mode,success,end_reason,"
+    "policy,suite,scenario_index,scenario,level,environment,episode,seed,collision_mode,success,"
+    "end_reason,"
     "time_to_finish_s,segment_10m_s,segment_20m_s,segment_30m_s,segment_40m_s,segment_50m_s,"
     "segment_60m_s,duration_s,max_speed_mps,avg_speed_mps,path_length_m,min_clearance_m,"
     "min_clearance_object,near_misses,crashes,contact_time_s,contact_object,contact_x_m,"
     "contact_y_m,contact_z_m,mean_jerk_mps3,policy_calls,error";
-const char* kLatencyColumns = "policy,suite,scenario_index,episode,policy_calls,latency_mean_us,latency_p99_us,latency_max_us";
+const char* kLatencyColumns =
+    "policy,suite,scenario_index,episode,policy_calls,latency_mean_us,latency_p99_us,latency_max_"
+    "us";
 
 std::string Csv(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -86,14 +89,16 @@ struct Key {
 
 std::string SafeName(const std::string& s) {
   std::string out;
-  for (char c : s) out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
+  for (char c : s)
+    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
   return out;
 }
 
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
-  const size_t i = std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
+  const size_t i =
+      std::min(v.size() - 1, static_cast<size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
   return v[i];
 }
 
@@ -105,8 +110,9 @@ std::vector<std::string> ReadRows(const std::string& file, const std::string& he
   if (!in) return rows;
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (text.compare(0, header.size(), header) != 0) {
-    throw InputError(file + ": --resume needs the same run (header, policies, suites, options); this file "
-                            "was written by a different one");
+    throw InputError(file +
+                     ": --resume needs the same run (header, policies, suites, options); this file "
+                     "was written by a different one");
   }
   size_t start = header.size();
   while (start < text.size()) {
@@ -127,16 +133,19 @@ std::string LevelOf(const Scenario& s) {
 
 std::string EnvironmentOf(const Scenario& s) {
   if (!s.environment) return "none";
-  return s.environment->name.empty() ? fs::path(s.environment->file).stem().string() : s.environment->name;
+  return s.environment->name.empty() ? fs::path(s.environment->file).stem().string()
+                                     : s.environment->name;
 }
 
 }  // namespace
 
-std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<NamedPolicy>& policies,
+std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
+                                     const std::vector<NamedPolicy>& policies,
                                      const VehicleParams& vehicle) {
   if (policies.empty()) throw InputError("no policy to run");
   if (config.suites.empty()) throw InputError("no suite to run");
-  if (config.episodes_per_scenario < 1) throw InputError("--episodes-per-scenario: expected at least 1");
+  if (config.episodes_per_scenario < 1)
+    throw InputError("--episodes-per-scenario: expected at least 1");
   fs::create_directories(config.out_dir);
   const std::string episodes_file = (fs::path(config.out_dir) / "episodes.csv").string();
   const std::string latency_file = (fs::path(config.out_dir) / "latency.csv").string();
@@ -144,23 +153,30 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
   std::ostringstream h;
   h << config.header_comment;
   h << "# collision mode: " << ToString(config.episode.mode)
-    << (config.episode.dodgedrone_compat ? " (DodgeDrone compatibility: contacts counted, not ending episodes)" : "")
-    << "\n# episodes per scenario: " << config.episodes_per_scenario << ", seed: " << config.seed << "\n";
+    << (config.episode.dodgedrone_compat
+            ? " (DodgeDrone compatibility: contacts counted, not ending episodes)"
+            : "")
+    << "\n# episodes per scenario: " << config.episodes_per_scenario << ", seed: " << config.seed
+    << "\n";
   for (const NamedPolicy& p : policies) {
-    h << "# policy " << p.label << ": " << p.policy->spec().name << ", observation " << p.policy->spec().observation.name
-      << " (" << p.policy->spec().observation.Size() << " values), " << FormatDouble(p.policy->spec().control_hz)
-      << " Hz, action delay " << p.action_delay_steps << " steps"
+    h << "# policy " << p.label << ": " << p.policy->spec().name << ", observation "
+      << p.policy->spec().observation.name << " (" << p.policy->spec().observation.Size()
+      << " values), " << FormatDouble(p.policy->spec().control_hz) << " Hz, action delay "
+      << p.action_delay_steps << " steps"
       << (p.latency > 0 ? " + " + FormatDouble(p.latency * 1e6) + " us" : std::string()) << "\n";
   }
-  for (const Suite& s : config.suites) h << "# suite " << s.name << " version " << s.version << ": " << s.size() << " scenarios\n";
+  for (const Suite& s : config.suites)
+    h << "# suite " << s.name << " version " << s.version << ": " << s.size() << " scenarios\n";
   const std::string episodes_header = h.str() + kEpisodeColumns + "\n";
   const std::string latency_header = h.str() + kLatencyColumns + "\n";
 
   std::map<Key, std::string> done, done_latency;
   auto key_of = [&](const std::vector<std::string>& cells, bool latency) -> std::optional<Key> {
     Key k{};
-    const auto p = std::find_if(policies.begin(), policies.end(), [&](const auto& x) { return x.label == cells[0]; });
-    const auto s = std::find_if(config.suites.begin(), config.suites.end(), [&](const auto& x) { return x.name == cells[1]; });
+    const auto p = std::find_if(policies.begin(), policies.end(),
+                                [&](const auto& x) { return x.label == cells[0]; });
+    const auto s = std::find_if(config.suites.begin(), config.suites.end(),
+                                [&](const auto& x) { return x.name == cells[1]; });
     if (p == policies.end() || s == config.suites.end()) return std::nullopt;
     k.policy = static_cast<size_t>(p - policies.begin());
     k.suite = static_cast<size_t>(s - config.suites.begin());
@@ -176,10 +192,12 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
       if (auto k = key_of(SplitCsv(row), true)) done_latency[*k] = row;
     }
   } else if (fs::exists(episodes_file)) {
-    throw InputError(episodes_file + " exists: use --resume to continue that run, or another --out");
+    throw InputError(episodes_file +
+                     " exists: use --resume to continue that run, or another --out");
   }
   // Rewrite what was kept (a cut last line is gone), then append.
-  auto rewrite = [](const std::string& file, const std::string& header, const std::map<Key, std::string>& rows) {
+  auto rewrite = [](const std::string& file, const std::string& header,
+                    const std::map<Key, std::string>& rows) {
     AtomicFileWriter w(file);
     w.stream() << header;
     for (const auto& [k, row] : rows) w.stream() << row << '\n';
@@ -210,15 +228,16 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
   double last_report = -1e9;
   auto report = [&](bool final_line) {
     if (!config.progress) return;
-    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     // At most twice a second on a terminal (overwriting), every 10 s into a log.
     if (!final_line && elapsed - last_report < (tty ? 0.5 : 10.0)) return;
     last_report = elapsed;
     const size_t n = finished.load();
     const double rate = elapsed > 0 ? static_cast<double>(n - already) / elapsed : 0.0;
     const double eta = rate > 0 ? static_cast<double>(total - n) / rate : 0.0;
-    std::fprintf(stderr, "%s[run] %zu/%zu episodes, %.1f episodes/s, ETA %.0f s%s", tty ? "\r" : "", n, total,
-                 rate, eta, tty && !final_line ? "   " : "\n");
+    std::fprintf(stderr, "%s[run] %zu/%zu episodes, %.1f episodes/s, ETA %.0f s%s", tty ? "\r" : "",
+                 n, total, rate, eta, tty && !final_line ? "   " : "\n");
   };
   auto worker = [&]() {
     try {
@@ -238,47 +257,60 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
           for (int e = 0; e < config.episodes_per_scenario; ++e) {
             const Key key{p, job.suite, job.scenario, e};
             if (done.count(key)) continue;
-            const uint64_t seed = DeriveSeed(DeriveSeed(DeriveSeed(config.seed, Fingerprint(item.scenario)), job.scenario),
-                                             static_cast<uint64_t>(e));
+            const uint64_t seed = DeriveSeed(
+                DeriveSeed(DeriveSeed(config.seed, Fingerprint(item.scenario)), job.scenario),
+                static_cast<uint64_t>(e));
             EpisodeConfig ec = config.episode;
             ec.action_delay_steps = policies[p].action_delay_steps;
             ec.latency = policies[p].latency;
-            const EpisodeResult r = RunEpisode(item.scenario, world, vehicle, *policies[p].policy, ec, seed);
+            const EpisodeResult r =
+                RunEpisode(item.scenario, world, vehicle, *policies[p].policy, ec, seed);
             std::ostringstream row;
-            row << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ',' << Csv(item.scenario.name)
-                << ',' << Csv(LevelOf(item.scenario)) << ',' << Csv(EnvironmentOf(item.scenario)) << ',' << e << ',' << seed << ',' << ToString(config.episode.mode) << ',' << (r.success ? 1 : 0) << ','
+            row << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ','
+                << Csv(item.scenario.name) << ',' << Csv(LevelOf(item.scenario)) << ','
+                << Csv(EnvironmentOf(item.scenario)) << ',' << e << ',' << seed << ','
+                << ToString(config.episode.mode) << ',' << (r.success ? 1 : 0) << ','
                 << ToString(r.end) << ',' << Opt(r.time_to_finish);
             for (const auto& seg : r.segment_times) row << ',' << Opt(seg);
             row << ',' << FormatDouble(r.duration) << ',' << FormatDouble(r.max_speed) << ','
                 << FormatDouble(r.average_speed) << ',' << FormatDouble(r.path_length) << ','
-                << FormatDouble(r.min_clearance) << ',' << Csv(r.min_clearance_object) << ',' << r.near_misses << ','
-                << r.crashes << ',' << Opt(r.contact_time) << ',' << Csv(r.contact_object) << ',';
+                << FormatDouble(r.min_clearance) << ',' << Csv(r.min_clearance_object) << ','
+                << r.near_misses << ',' << r.crashes << ',' << Opt(r.contact_time) << ','
+                << Csv(r.contact_object) << ',';
             if (r.contact_time)
-              row << FormatDouble(r.contact_point.x()) << ',' << FormatDouble(r.contact_point.y()) << ','
-                  << FormatDouble(r.contact_point.z());
+              row << FormatDouble(r.contact_point.x()) << ',' << FormatDouble(r.contact_point.y())
+                  << ',' << FormatDouble(r.contact_point.z());
             else
               row << ",,";
             row << ',' << FormatDouble(r.mean_jerk) << ',' << r.policy_calls << ',' << Csv(r.error);
             double mean = 0;
             for (double l : r.latencies_us) mean += l;
             mean = r.latencies_us.empty() ? 0 : mean / static_cast<double>(r.latencies_us.size());
-            const double maximum = r.latencies_us.empty() ? 0 : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
+            const double maximum =
+                r.latencies_us.empty()
+                    ? 0
+                    : *std::max_element(r.latencies_us.begin(), r.latencies_us.end());
             std::ostringstream lat;
-            lat << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ',' << e << ','
-                << r.policy_calls << ',' << FormatDouble(mean) << ',' << FormatDouble(Percentile(r.latencies_us, 0.99))
-                << ',' << FormatDouble(maximum);
+            lat << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ','
+                << e << ',' << r.policy_calls << ',' << FormatDouble(mean) << ','
+                << FormatDouble(Percentile(r.latencies_us, 0.99)) << ',' << FormatDouble(maximum);
             if (ec.record) {
-              const fs::path dir = fs::path(config.out_dir) / "recordings" / SafeName(policies[p].label) / SafeName(suite.name);
+              const fs::path dir = fs::path(config.out_dir) / "recordings" /
+                                   SafeName(policies[p].label) / SafeName(suite.name);
               fs::create_directories(dir);
-              AtomicFileWriter w((dir / (std::to_string(job.scenario) + "_" + std::to_string(e) + ".csv")).string());
-              w.stream() << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,thrust_cmd,wx_cmd,wy_cmd,wz_cmd,clearance_m\n";
+              AtomicFileWriter w(
+                  (dir / (std::to_string(job.scenario) + "_" + std::to_string(e) + ".csv"))
+                      .string());
+              w.stream() << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,thrust_cmd,wx_cmd,wy_cmd,wz_"
+                            "cmd,clearance_m\n";
               for (const EpisodeStep& st : r.steps) {
                 const auto& s = st.state;
                 w.stream() << FormatDouble(st.t);
-                for (double v : {s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z(),
-                                 s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.w_WB_B.x(), s.w_WB_B.y(), s.w_WB_B.z(),
-                                 st.command.collective_thrust, st.command.w_cmd_B.x(), st.command.w_cmd_B.y(),
-                                 st.command.w_cmd_B.z(), st.clearance})
+                for (double v :
+                     {s.p_WB.x(), s.p_WB.y(), s.p_WB.z(), s.q_WB.w(), s.q_WB.x(), s.q_WB.y(),
+                      s.q_WB.z(), s.v_WB.x(), s.v_WB.y(), s.v_WB.z(), s.w_WB_B.x(), s.w_WB_B.y(),
+                      s.w_WB_B.z(), st.command.collective_thrust, st.command.w_cmd_B.x(),
+                      st.command.w_cmd_B.y(), st.command.w_cmd_B.z(), st.clearance})
                   w.stream() << ',' << FormatDouble(v);
                 w.stream() << '\n';
               }
@@ -332,82 +364,88 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<
   std::vector<SummaryRow> summary;
   for (size_t p = 0; p < policies.size(); ++p) {
     for (size_t si = 0; si < config.suites.size(); ++si) {
-     std::vector<std::pair<std::string, std::string>> groups;
-     for (const auto& [k, g] : group_of) {
-       if (k.policy == p && k.suite == si && std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
-     }
-     for (const auto& group : groups) {
-      SummaryRow s;
-      s.policy = policies[p].label;
-      s.suite = config.suites[si].name;
-      s.level = group.first;
-      s.environment = group.second;
-      std::vector<double> times, clearances, latencies, p99s;
-      double avg = 0, maxs = 0;
-      std::map<std::string, int> ends;
-      for (const auto& [k, row] : rows) {
-        if (k.policy != p || k.suite != si || group_of[k] != group) continue;
-        const auto c = SplitCsv(row);
-        ++s.episodes;
-        const bool ok = c[col("success")] == "1";
-        s.successes += ok;
-        if (ok) times.push_back(std::stod(c[col("time_to_finish_s")]));
-        ++ends[c[col("end_reason")]];
-        avg += std::stod(c[col("avg_speed_mps")]);
-        maxs += std::stod(c[col("max_speed_mps")]);
-        clearances.push_back(std::stod(c[col("min_clearance_m")]));
+      std::vector<std::pair<std::string, std::string>> groups;
+      for (const auto& [k, g] : group_of) {
+        if (k.policy == p && k.suite == si &&
+            std::find(groups.begin(), groups.end(), g) == groups.end())
+          groups.push_back(g);
       }
-      for (const auto& [k, row] : latency_rows) {
-        if (k.policy != p || k.suite != si || !group_of.count(k) || group_of[k] != group) continue;
-        const auto c = SplitCsv(row);
-        latencies.push_back(std::stod(c[5]));
-        p99s.push_back(std::stod(c[6]));
+      for (const auto& group : groups) {
+        SummaryRow s;
+        s.policy = policies[p].label;
+        s.suite = config.suites[si].name;
+        s.level = group.first;
+        s.environment = group.second;
+        std::vector<double> times, clearances, latencies, p99s;
+        double avg = 0, maxs = 0;
+        std::map<std::string, int> ends;
+        for (const auto& [k, row] : rows) {
+          if (k.policy != p || k.suite != si || group_of[k] != group) continue;
+          const auto c = SplitCsv(row);
+          ++s.episodes;
+          const bool ok = c[col("success")] == "1";
+          s.successes += ok;
+          if (ok) times.push_back(std::stod(c[col("time_to_finish_s")]));
+          ++ends[c[col("end_reason")]];
+          avg += std::stod(c[col("avg_speed_mps")]);
+          maxs += std::stod(c[col("max_speed_mps")]);
+          clearances.push_back(std::stod(c[col("min_clearance_m")]));
+        }
+        for (const auto& [k, row] : latency_rows) {
+          if (k.policy != p || k.suite != si || !group_of.count(k) || group_of[k] != group)
+            continue;
+          const auto c = SplitCsv(row);
+          latencies.push_back(std::stod(c[5]));
+          p99s.push_back(std::stod(c[6]));
+        }
+        if (s.episodes > 0) {
+          s.success_rate = static_cast<double>(s.successes) / s.episodes;
+          std::tie(s.ci_low, s.ci_high) = WilsonInterval(s.successes, s.episodes);
+          s.average_speed_mean = avg / s.episodes;
+          s.max_speed_mean = maxs / s.episodes;
+          s.min_clearance_median = Percentile(clearances, 0.5);
+        }
+        if (!times.empty()) {
+          double sum = 0;
+          for (double t : times) sum += t;
+          s.time_to_finish_mean = sum / static_cast<double>(times.size());
+          s.time_to_finish_median = Percentile(times, 0.5);
+        }
+        if (!latencies.empty()) {
+          double sum = 0;
+          for (double l : latencies) sum += l;
+          s.latency_mean_us = sum / static_cast<double>(latencies.size());
+          s.latency_p99_us = Percentile(p99s, 0.99);
+        }
+        for (const auto& kv : ends) s.ends.push_back(kv);
+        summary.push_back(s);
       }
-      if (s.episodes > 0) {
-        s.success_rate = static_cast<double>(s.successes) / s.episodes;
-        std::tie(s.ci_low, s.ci_high) = WilsonInterval(s.successes, s.episodes);
-        s.average_speed_mean = avg / s.episodes;
-        s.max_speed_mean = maxs / s.episodes;
-        s.min_clearance_median = Percentile(clearances, 0.5);
-      }
-      if (!times.empty()) {
-        double sum = 0;
-        for (double t : times) sum += t;
-        s.time_to_finish_mean = sum / static_cast<double>(times.size());
-        s.time_to_finish_median = Percentile(times, 0.5);
-      }
-      if (!latencies.empty()) {
-        double sum = 0;
-        for (double l : latencies) sum += l;
-        s.latency_mean_us = sum / static_cast<double>(latencies.size());
-        s.latency_p99_us = Percentile(p99s, 0.99);
-      }
-      for (const auto& kv : ends) s.ends.push_back(kv);
-      summary.push_back(s);
-     }
     }
   }
   AtomicFileWriter w((fs::path(config.out_dir) / "summary.csv").string());
-  w.stream() << h.str()
-             << "policy,suite,level,environment,episodes,successes,success_rate,success_ci95_low,success_ci95_high,"
-                "time_to_finish_mean_s,time_to_finish_median_s,avg_speed_mean_mps,max_speed_mean_mps,"
-                "min_clearance_median_m,ends_goal,ends_contact,ends_out_of_bounds,ends_timeout,"
-                "ends_policy_error,ends_diverged\n";
+  w.stream()
+      << h.str()
+      << "policy,suite,level,environment,episodes,successes,success_rate,success_ci95_low,success_"
+         "ci95_high,"
+         "time_to_finish_mean_s,time_to_finish_median_s,avg_speed_mean_mps,max_speed_mean_mps,"
+         "min_clearance_median_m,ends_goal,ends_contact,ends_out_of_bounds,ends_timeout,"
+         "ends_policy_error,ends_diverged\n";
   for (const SummaryRow& s : summary) {
     auto count = [&](const char* e) {
       for (const auto& [k, v] : s.ends)
         if (k == e) return v;
       return 0;
     };
-    w.stream() << Csv(s.policy) << ',' << Csv(s.suite) << ',' << Csv(s.level) << ',' << Csv(s.environment) << ','
-               << s.episodes << ',' << s.successes << ','
-               << FormatDouble(s.success_rate) << ',' << FormatDouble(s.ci_low) << ',' << FormatDouble(s.ci_high) << ','
+    w.stream() << Csv(s.policy) << ',' << Csv(s.suite) << ',' << Csv(s.level) << ','
+               << Csv(s.environment) << ',' << s.episodes << ',' << s.successes << ','
+               << FormatDouble(s.success_rate) << ',' << FormatDouble(s.ci_low) << ','
+               << FormatDouble(s.ci_high) << ','
                << (s.successes ? FormatDouble(s.time_to_finish_mean) : "") << ','
                << (s.successes ? FormatDouble(s.time_to_finish_median) : "") << ','
                << FormatDouble(s.average_speed_mean) << ',' << FormatDouble(s.max_speed_mean) << ','
-               << FormatDouble(s.min_clearance_median) << ',' << count("goal") << ',' << count("contact") << ','
-               << count("out_of_bounds") << ',' << count("timeout") << ',' << count("policy_error") << ','
-               << count("diverged") << '\n';
+               << FormatDouble(s.min_clearance_median) << ',' << count("goal") << ','
+               << count("contact") << ',' << count("out_of_bounds") << ',' << count("timeout")
+               << ',' << count("policy_error") << ',' << count("diverged") << '\n';
   }
   w.Commit();
   return summary;
@@ -429,28 +467,34 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
     pw = std::max(pw, static_cast<int>(rows[i].policy.size()));
     sw = std::max(sw, static_cast<int>(names[i].size()));
   }
-  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s  %s\n", pw, "policy", sw, "suite", "n",
-                "success [95% CI]", "time_s", "avg_mps", "max_mps", "clear_m", "latency_us", "ends");
+  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s  %s\n", pw, "policy",
+                sw, "suite", "n", "success [95% CI]", "time_s", "avg_mps", "max_mps", "clear_m",
+                "latency_us", "ends");
   out << line;
   for (size_t i = 0; i < rows.size(); ++i) {
     const SummaryRow& s = rows[i];
     char success[64], time[32];
-    std::snprintf(success, sizeof success, "%5.1f%% [%4.1f, %5.1f]", 100 * s.success_rate, 100 * s.ci_low, 100 * s.ci_high);
+    std::snprintf(success, sizeof success, "%5.1f%% [%4.1f, %5.1f]", 100 * s.success_rate,
+                  100 * s.ci_low, 100 * s.ci_high);
     if (s.successes)
       std::snprintf(time, sizeof time, "%.2f", s.time_to_finish_mean);
     else
       std::snprintf(time, sizeof time, "-");
     std::string ends;
-    for (const auto& [k, v] : s.ends) ends += (ends.empty() ? "" : " ") + k + ":" + std::to_string(v);
+    for (const auto& [k, v] : s.ends)
+      ends += (ends.empty() ? "" : " ") + k + ":" + std::to_string(v);
     char latency[48];
     std::snprintf(latency, sizeof latency, "%.1f/%.1f", s.latency_mean_us, s.latency_p99_us);
-    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", pw, s.policy.c_str(),
-                  sw, names[i].c_str(), s.episodes, success, time, s.average_speed_mean, s.max_speed_mean,
-                  s.min_clearance_median, latency, ends.c_str());
+    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", pw,
+                  s.policy.c_str(), sw, names[i].c_str(), s.episodes, success, time,
+                  s.average_speed_mean, s.max_speed_mean, s.min_clearance_median, latency,
+                  ends.c_str());
     out << line;
   }
-  out << "(success: goal reached without contact; time: mean time to finish of the successful episodes; "
-         "avg/max: mean over episodes; clear: median of the minimum signed clearance; latency: mean/p99 "
+  out << "(success: goal reached without contact; time: mean time to finish of the successful "
+         "episodes; "
+         "avg/max: mean over episodes; clear: median of the minimum signed clearance; latency: "
+         "mean/p99 "
          "wall time per policy call)\n";
   return out.str();
 }

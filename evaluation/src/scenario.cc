@@ -237,8 +237,7 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
       m.phase = s.phase;
     } else if (path == "sine") {
       m.amplitude = f.Vector<3>("amplitude");
-      m.angular_frequency =
-          Eigen::Vector3d::Constant(kTwoPi * Positive(&f, "frequency_hz", "Hz"));
+      m.angular_frequency = Eigen::Vector3d::Constant(kTwoPi * Positive(&f, "frequency_hz", "Hz"));
       m.phase = Eigen::Vector3d::Constant(f.Number("phase", 0.0));
     } else if (path == "lissajous") {
       m.amplitude = f.Vector<3>("amplitude");
@@ -246,8 +245,9 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
         f.Fail("frequency_hz", "either 'frequency_hz' or 'angular_frequency' (rad/s)",
                f.Has("frequency_hz") ? "both" : "neither");
       }
-      m.angular_frequency = f.Has("frequency_hz") ? Eigen::Vector3d(kTwoPi * f.Vector<3>("frequency_hz"))
-                                                  : f.Vector<3>("angular_frequency");
+      m.angular_frequency = f.Has("frequency_hz")
+                                ? Eigen::Vector3d(kTwoPi * f.Vector<3>("frequency_hz"))
+                                : f.Vector<3>("angular_frequency");
       m.phase = f.Vector<3>("phase", Eigen::Vector3d::Zero());
     } else {
       f.Fail("path", "circle, sine or lissajous", "'" + path + "'");
@@ -373,7 +373,8 @@ StartSpec DodgeDroneTrainingStart() {
 StartState SampleStart(const StartSpec& start, uint64_t seed) {
   Rng rng(seed);
   StartState out;
-  for (int i = 0; i < 3; ++i) out.p_WB(i) = rng.Uniform(start.position_min(i), start.position_max(i));
+  for (int i = 0; i < 3; ++i)
+    out.p_WB(i) = rng.Uniform(start.position_min(i), start.position_max(i));
   out.yaw = rng.Uniform(start.yaw_min, start.yaw_max);
   out.motors = start.motors;
   return out;
@@ -542,7 +543,9 @@ std::string RelativeTo(const std::string& file, const std::string& dir) {
 
 std::string SafeFileName(const std::string& id) {
   std::string out;
-  for (char c : id) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
+  for (char c : id)
+    out +=
+        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
   return out;
 }
 
@@ -648,7 +651,8 @@ void SaveScenario(const Scenario& s, const std::string& file) {
     bool rows_have_q = false;
     if (m.type == MotionSpec::Type::kSamples) {
       for (const auto& r : m.rows) rows_have_q = rows_have_q || !SameQuat(r.q_WO, m.orientation);
-      if (!IsIdentity(m.orientation)) y << "    pose: {orientation_wxyz: " << Quat(m.orientation) << "}\n";
+      if (!IsIdentity(m.orientation))
+        y << "    pose: {orientation_wxyz: " << Quat(m.orientation) << "}\n";
     } else {
       y << "    pose: {position: " << List(m.position);
       if (!IsIdentity(m.orientation)) y << ", orientation_wxyz: " << Quat(m.orientation);
@@ -662,7 +666,8 @@ void SaveScenario(const Scenario& s, const std::string& file) {
       case MotionSpec::Type::kConstantVelocity:
         y << ", velocity: " << List(m.velocity);
         if (m.reflect_in)
-          y << ", reflect_in: {min: " << List(m.reflect_in->min) << ", max: " << List(m.reflect_in->max) << "}";
+          y << ", reflect_in: {min: " << List(m.reflect_in->min)
+            << ", max: " << List(m.reflect_in->max) << "}";
         break;
       case MotionSpec::Type::kPeriodic:
         y << ", path: lissajous, amplitude: " << List(m.amplitude)
@@ -672,10 +677,15 @@ void SaveScenario(const Scenario& s, const std::string& file) {
         y << ", velocity: " << List(m.velocity) << ", launch_time: " << Num(m.launch_time)
           << ", gravity: " << Num(m.gravity)
           << ", before_launch: " << (m.absent_before_launch ? "absent" : "hold");
-        if (m.bounce) y << ", bounce: {z: " << Num((*m.bounce)(0)) << ", restitution: " << Num((*m.bounce)(1)) << "}";
+        if (m.bounce)
+          y << ", bounce: {z: " << Num((*m.bounce)(0)) << ", restitution: " << Num((*m.bounce)(1))
+            << "}";
         break;
       case MotionSpec::Type::kSamples: {
-        y << ", ends: " << (m.ends == SampleEnds::kHold ? "hold" : m.ends == SampleEnds::kLoop ? "loop" : "pingpong");
+        y << ", ends: "
+          << (m.ends == SampleEnds::kHold   ? "hold"
+              : m.ends == SampleEnds::kLoop ? "loop"
+                                            : "pingpong");
         if (m.time_offset != 0.0) y << ", time_offset_s: " << Num(m.time_offset);
         if (m.rows.size() > kMaxInlineRows) {
           if (!made_samples_dir) {
@@ -695,7 +705,9 @@ void SaveScenario(const Scenario& s, const std::string& file) {
               continue;
             }
             y << ", " << Num(r.p_WO.x()) << ", " << Num(r.p_WO.y()) << ", " << Num(r.p_WO.z());
-            if (rows_have_q) y << ", " << Num(r.q_WO.w()) << ", " << Num(r.q_WO.x()) << ", " << Num(r.q_WO.y()) << ", " << Num(r.q_WO.z());
+            if (rows_have_q)
+              y << ", " << Num(r.q_WO.w()) << ", " << Num(r.q_WO.x()) << ", " << Num(r.q_WO.y())
+                << ", " << Num(r.q_WO.z());
             y << "]";
           }
           y << "]";

@@ -64,7 +64,8 @@ Suite LoadSuite(const std::string& file) {
     if (e.Has("file")) {
       const fs::path p(e.String("file"));
       entry.file = p.is_absolute() ? p.string() : (fs::path(dir.empty() ? "." : dir) / p).string();
-      if (!fs::exists(entry.file)) e.Fail("file", "an existing scenario file", "no file " + entry.file);
+      if (!fs::exists(entry.file))
+        e.Fail("file", "an existing scenario file", "no file " + entry.file);
     } else {
       YamlFields g = e.Map("generate");
       entry.level = g.String("level");
@@ -78,10 +79,13 @@ Suite LoadSuite(const std::string& file) {
       entry.first_seed = static_cast<uint64_t>(first);
       entry.count = static_cast<size_t>(count);
       const uint64_t end = entry.first_seed + entry.count;
-      if (s.split == SuiteSplit::kTest && !(entry.first_seed >= kFirstTestSeed && end <= kEndTestSeed))
-        g.Fail("first_seed", "test seeds within [1000000, 2000000)", "seeds " + FormatDouble(first) + " .. " + std::to_string(end - 1));
+      if (s.split == SuiteSplit::kTest &&
+          !(entry.first_seed >= kFirstTestSeed && end <= kEndTestSeed))
+        g.Fail("first_seed", "test seeds within [1000000, 2000000)",
+               "seeds " + FormatDouble(first) + " .. " + std::to_string(end - 1));
       if (s.split == SuiteSplit::kTrain && !(end <= kFirstTestSeed))
-        g.Fail("first_seed", "training seeds below 1000000 (the test range)", "seeds up to " + std::to_string(end - 1));
+        g.Fail("first_seed", "training seeds below 1000000 (the test range)",
+               "seeds up to " + std::to_string(end - 1));
       g.Finish();
     }
     e.Finish();
@@ -94,15 +98,18 @@ Suite LoadSuite(const std::string& file) {
 
 Suite LoadSuiteByName(const std::string& name_or_file) {
   const fs::path builtin = fs::path(SuiteDir()) / (name_or_file + ".yaml");
-  if (name_or_file.find('/') == std::string::npos && fs::exists(builtin)) return LoadSuite(builtin.string());
+  if (name_or_file.find('/') == std::string::npos && fs::exists(builtin))
+    return LoadSuite(builtin.string());
   if (fs::exists(name_or_file)) return LoadSuite(name_or_file);
   std::string names;
   for (const auto& n : BuiltinSuites()) names += (names.empty() ? "" : ", ") + n;
-  throw InputError("suite '" + name_or_file + "': no such file or built-in suite (built-in: " + names + ")");
+  throw InputError("suite '" + name_or_file +
+                   "': no such file or built-in suite (built-in: " + names + ")");
 }
 
 bool IsSuite(const std::string& arg) {
-  if (arg.find('/') == std::string::npos && fs::exists(fs::path(SuiteDir()) / (arg + ".yaml"))) return true;
+  if (arg.find('/') == std::string::npos && fs::exists(fs::path(SuiteDir()) / (arg + ".yaml")))
+    return true;
   if (!fs::is_regular_file(arg)) return false;
   try {
     const YAML::Node doc = YamlFields::LoadFile(arg);
@@ -133,8 +140,8 @@ SuiteItem SuiteScenario(const Suite& suite, size_t index, bool summarize) {
     }
     base += e.count;
   }
-  throw InputError("suite '" + suite.name + "': no scenario " + std::to_string(index) + " (it has " +
-                   std::to_string(suite.size()) + ")");
+  throw InputError("suite '" + suite.name + "': no scenario " + std::to_string(index) +
+                   " (it has " + std::to_string(suite.size()) + ")");
 }
 
 namespace {
@@ -170,9 +177,10 @@ class Fnv {
 
 uint64_t Fingerprint(const Scenario& s) {
   Fnv h;
-  h.Str(s.environment ? (s.environment->name.empty() ? fs::path(s.environment->file).filename().string()
-                                                      : s.environment->name)
-                      : "none");
+  h.Str(s.environment
+            ? (s.environment->name.empty() ? fs::path(s.environment->file).filename().string()
+                                           : s.environment->name)
+            : "none");
   if (s.environment) {
     // The mesh itself, so that a changed environment file changes the fingerprint.
     std::ifstream in(s.environment->file, std::ios::binary);

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 
 #include "dodge/physics/check.h"
 #include "dodge/physics/errors.h"

@@ -18,9 +18,11 @@ typedef struct {
 int dodgebench_policy_abi_version(void) { return EXAMPLE_ABI_VERSION; }
 
 const char* dodgebench_policy_metadata(void) {
-  return "{\"format\": \"dodgebench-policy/1\", \"name\": \"example C plugin\", \"action\": \"ctbr\","
+  return "{\"format\": \"dodgebench-policy/1\", \"name\": \"example C plugin\", \"action\": "
+         "\"ctbr\","
          " \"control_hz\": 50, \"recurrent\": false, \"action_delay_steps\": 1,"
-         " \"observation\": [{\"component\": \"position\"}, {\"component\": \"velocity\", \"frame\": \"world\"},"
+         " \"observation\": [{\"component\": \"position\"}, {\"component\": \"velocity\", "
+         "\"frame\": \"world\"},"
          " {\"component\": \"rotation_matrix\", \"order\": \"column_major\"}], \"obs_dim\": 15}";
 }
 
@@ -35,7 +37,8 @@ void dodgebench_policy_episode_end(const void* policy, void* episode) {
   free(episode);
 }
 
-int dodgebench_policy_act(const void* policy, void* episode, const double* o, size_t n, double* command) {
+int dodgebench_policy_act(const void* policy, void* episode, const double* o, size_t n,
+                          double* command) {
   (void)policy;
   if (n != 15) return 1;
   ((Episode*)episode)->steps++;

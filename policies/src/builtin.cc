@@ -42,8 +42,8 @@ struct StateView {
 // Collective thrust and body rates that produce the world acceleration `a_cmd` (gravity
 // compensated here) with heading `yaw_des`: thrust along the current body z, rates turning body
 // z toward the needed direction.
-Command<double> TrackAcceleration(const VehicleParams& vehicle, const StateView& s, Eigen::Vector3d a_cmd,
-                                  double yaw_des) {
+Command<double> TrackAcceleration(const VehicleParams& vehicle, const StateView& s,
+                                  Eigen::Vector3d a_cmd, double yaw_des) {
   const auto& d = vehicle.dynamics();
   const double a_max = 0.8 * d.collective_thrust_max;
   Eigen::Vector3d a_des = a_cmd + Eigen::Vector3d(0, 0, d.gravity);
@@ -78,7 +78,9 @@ class Anchored : public Policy {
     spec_.observation.components = StateComponents();
   }
   const PolicySpec& spec() const override { return spec_; }
-  std::unique_ptr<PolicyState> NewEpisode() const override { return std::make_unique<AnchorState>(); }
+  std::unique_ptr<PolicyState> NewEpisode() const override {
+    return std::make_unique<AnchorState>();
+  }
   Command<double> Act(const double* o, PolicyState* state) const override {
     auto* a = static_cast<AnchorState*>(state);
     const StateView s(o);
@@ -110,12 +112,14 @@ class Hover final : public Anchored {
 class Straight final : public Anchored {
  public:
   Straight(const VehicleParams& vehicle, double speed)
-      : Anchored(vehicle, "straight (" + FormatDouble(speed) + " m/s)", "builtin:straight"), speed_(speed) {}
+      : Anchored(vehicle, "straight (" + FormatDouble(speed) + " m/s)", "builtin:straight"),
+        speed_(speed) {}
 
  protected:
   // Forward at the set speed along x, holding the start's y and height.
   Eigen::Vector3d Acceleration(const StateView& s, const Eigen::Vector3d& p0) const override {
-    return Eigen::Vector3d(std::clamp(2.0 * (speed_ - s.v.x()), -6.0, 6.0), 3.0 * (p0.y() - s.p.y()) - 2.5 * s.v.y(),
+    return Eigen::Vector3d(std::clamp(2.0 * (speed_ - s.v.x()), -6.0, 6.0),
+                           3.0 * (p0.y() - s.p.y()) - 2.5 * s.v.y(),
                            4.0 * (p0.z() - s.p.z()) - 3.0 * s.v.z());
   }
 
@@ -142,8 +146,8 @@ class Reactive final : public Policy {
     spec_.observation.components.push_back(box);
     ObservationComponent obs = Component(Kind::kObstacles);
     obs.count = kReactiveSlots;
-    obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius, ObstacleField::kVelocityWorld,
-                  ObstacleField::kSurfaceDistance};
+    obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius,
+                  ObstacleField::kVelocityWorld, ObstacleField::kSurfaceDistance};
     obs.sort = ObservationComponent::Sort::kSurfaceDistance;
     obs.clip_range = 12.0;
     obs.pad_beyond_range = true;
@@ -153,13 +157,14 @@ class Reactive final : public Policy {
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
     const StateView s(o);
-    const double* box = o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
+    const double* box =
+        o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
     const double* slots = box + 6;
-    constexpr double kBody = 0.25;     // m, the drone's reach from its centre
-    constexpr double kMargin = 0.4;    // m, clearance wanted beyond it
-    constexpr double kHorizon = 1.2;   // s, after the turn
-    constexpr double kLag = 0.25;      // s, how long the velocity takes to change
-    constexpr double kLargest = 5.0;   // m: larger bounding spheres (environment parts) are ignored
+    constexpr double kBody = 0.25;    // m, the drone's reach from its centre
+    constexpr double kMargin = 0.4;   // m, clearance wanted beyond it
+    constexpr double kHorizon = 1.2;  // s, after the turn
+    constexpr double kLag = 0.25;     // s, how long the velocity takes to change
+    constexpr double kLargest = 5.0;  // m: larger bounding spheres (environment parts) are ignored
     double best_score = -1e18, best_unsafe = -1e18;
     Eigen::Vector3d best = Eigen::Vector3d::Zero(), best_fallback = Eigen::Vector3d::Zero();
     const double cruise_z = 2.5;
@@ -167,9 +172,10 @@ class Reactive final : public Policy {
       for (int h = -4; h <= 4; ++h) {
         for (int c = -2; c <= 2; ++c) {
           const double yaw = h * 15.0 * M_PI / 180.0, climb = c * 15.0 * M_PI / 180.0;
-          const Eigen::Vector3d v = speed_ * fraction *
-                                    Eigen::Vector3d(std::cos(climb) * std::cos(yaw), std::cos(climb) * std::sin(yaw),
-                                                    std::sin(climb));
+          const Eigen::Vector3d v =
+              speed_ * fraction *
+              Eigen::Vector3d(std::cos(climb) * std::cos(yaw), std::cos(climb) * std::sin(yaw),
+                              std::sin(climb));
           // Closest approach to every obstacle over the horizon.
           double clearance = 1e9;
           for (int k = 0; k < kReactiveSlots; ++k) {
@@ -181,21 +187,27 @@ class Reactive final : public Policy {
             // Two legs: the current velocity while the controller turns (kLag), then the candidate.
             const Eigen::Vector3d rel0(f[0], f[1], f[2]);
             const Eigen::Vector3d dv0 = vo - s.v;
-            const double t0 = dv0.squaredNorm() > 1e-12 ? std::clamp(-rel0.dot(dv0) / dv0.squaredNorm(), 0.0, kLag) : 0.0;
+            const double t0 = dv0.squaredNorm() > 1e-12
+                                  ? std::clamp(-rel0.dot(dv0) / dv0.squaredNorm(), 0.0, kLag)
+                                  : 0.0;
             clearance = std::min(clearance, (rel0 + dv0 * t0).norm() - radius - kBody);
             const Eigen::Vector3d rel = rel0 + dv0 * kLag;
             const Eigen::Vector3d dv = vo - v;  // obstacle relative to us
-            const double t = dv.squaredNorm() > 1e-12 ? std::clamp(-rel.dot(dv) / dv.squaredNorm(), 0.0, kHorizon) : 0.0;
+            const double t = dv.squaredNorm() > 1e-12
+                                 ? std::clamp(-rel.dot(dv) / dv.squaredNorm(), 0.0, kHorizon)
+                                 : 0.0;
             clearance = std::min(clearance, (rel + dv * t).norm() - radius - kBody);
           }
           // The bounds, at the end of the horizon.
           const Eigen::Vector3d end = s.p + s.v * kLag + v * kHorizon;
           const double y_min = s.p.y() + box[2], y_max = s.p.y() + box[3];
           const double z_min = s.p.z() + box[4], z_max = s.p.z() + box[5];
-          const double bound_gap = std::min({end.y() - y_min, y_max - end.y(), end.z() - z_min - 0.3, z_max - end.z()}) - 0.5;
+          const double bound_gap =
+              std::min({end.y() - y_min, y_max - end.y(), end.z() - z_min - 0.3, z_max - end.z()}) -
+              0.5;
           clearance = std::min(clearance, bound_gap);
-          const double score = v.x() - 0.25 * (v - s.v).norm() - 0.3 * std::abs(end.z() - cruise_z) -
-                               0.1 * std::abs(end.y());
+          const double score = v.x() - 0.25 * (v - s.v).norm() -
+                               0.3 * std::abs(end.z() - cruise_z) - 0.1 * std::abs(end.y());
           if (clearance >= kMargin) {
             if (score > best_score) {
               best_score = score;
@@ -243,10 +255,13 @@ class Replay final : public Policy {
   PolicySpec spec_;
 };
 
-double Option(const std::string& options, const std::string& key, double fallback, const std::string& spec) {
+double Option(const std::string& options, const std::string& key, double fallback,
+              const std::string& spec) {
   if (options.empty()) return fallback;
   const std::string prefix = key + "=";
-  if (options.rfind(prefix, 0) != 0) throw InputError("policy '" + spec + "': expected option '" + key + "=<number>', found '" + options + "'");
+  if (options.rfind(prefix, 0) != 0)
+    throw InputError("policy '" + spec + "': expected option '" + key + "=<number>', found '" +
+                     options + "'");
   try {
     size_t used = 0;
     const double v = std::stod(options.substr(prefix.size()), &used);
@@ -260,16 +275,21 @@ double Option(const std::string& options, const std::string& key, double fallbac
 }  // namespace
 
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
-                                                const std::string& spec, const VehicleParams& vehicle) {
+                                                const std::string& spec,
+                                                const VehicleParams& vehicle) {
   if (name == "hover") {
     if (!options.empty()) throw InputError("policy '" + spec + "': builtin:hover takes no options");
     return std::make_shared<Hover>(vehicle);
   }
-  if (name == "straight") return std::make_shared<Straight>(vehicle, Option(options, "speed", 5.0, spec));
-  if (name == "reactive") return std::make_shared<Reactive>(vehicle, Option(options, "speed", 6.0, spec));
+  if (name == "straight")
+    return std::make_shared<Straight>(vehicle, Option(options, "speed", 5.0, spec));
+  if (name == "reactive")
+    return std::make_shared<Reactive>(vehicle, Option(options, "speed", 6.0, spec));
   throw InputError("policy '" + spec + "': unknown built-in (hover, straight, reactive)");
 }
 
-std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file) { return std::make_shared<Replay>(file); }
+std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file) {
+  return std::make_shared<Replay>(file);
+}
 
 }  // namespace dodge

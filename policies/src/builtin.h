@@ -10,7 +10,8 @@
 namespace dodge {
 
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
-                                                const std::string& spec, const VehicleParams& vehicle);
+                                                const std::string& spec,
+                                                const VehicleParams& vehicle);
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);

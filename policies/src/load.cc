@@ -28,7 +28,8 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
     return m[key].Scalar();
   };
   if (text_of("format", true) != "dodgebench-policy/1")
-    throw InputError(source + ": metadata: expected format 'dodgebench-policy/1', found '" + text_of("format", true) + "'");
+    throw InputError(source + ": metadata: expected format 'dodgebench-policy/1', found '" +
+                     text_of("format", true) + "'");
   PolicySpec spec;
   spec.source = source;
   spec.name = text_of("name", true);
@@ -43,20 +44,26 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
     if (m["vehicle_assumed"] && m["vehicle_assumed"].IsMap() && m["vehicle_assumed"]["mass_kg"])
       spec.vehicle_mass = m["vehicle_assumed"]["mass_kg"].as<double>();
   } catch (const YAML::Exception& e) {
-    throw InputError(source + ": metadata: control_hz, recurrent, action_delay_steps or vehicle_assumed.mass_kg has the wrong type");
+    throw InputError(source +
+                     ": metadata: control_hz, recurrent, action_delay_steps or "
+                     "vehicle_assumed.mass_kg has the wrong type");
   }
   if (!(spec.control_hz > 0 && spec.control_hz <= 1000))
-    throw InputError(source + ": metadata: control_hz must be in (0, 1000], found " + FormatDouble(spec.control_hz));
+    throw InputError(source + ": metadata: control_hz must be in (0, 1000], found " +
+                     FormatDouble(spec.control_hz));
   if (spec.action_delay_steps && *spec.action_delay_steps < 0)
     throw InputError(source + ": metadata: action_delay_steps must be >= 0");
   if (m["vehicle_assumed"]) spec.vehicle_assumed = YAML::Dump(m["vehicle_assumed"]);
-  if (!m["observation"]) throw InputError(source + ": metadata: missing 'observation' (a preset name or a component list)");
+  if (!m["observation"])
+    throw InputError(source +
+                     ": metadata: missing 'observation' (a preset name or a component list)");
   spec.observation = ParseObservationLayout(m["observation"], source + ": metadata: observation");
   if (m["obs_dim"]) {
     const double declared = m["obs_dim"].as<double>();
     if (declared != static_cast<double>(spec.observation.Size())) {
-      throw InputError(source + ": metadata: the policy declares obs_dim " + FormatDouble(declared) +
-                       "; its observation layout gives " + std::to_string(spec.observation.Size()) + " values:\n" +
+      throw InputError(source + ": metadata: the policy declares obs_dim " +
+                       FormatDouble(declared) + "; its observation layout gives " +
+                       std::to_string(spec.observation.Size()) + " values:\n" +
                        spec.observation.Describe());
     }
   }
@@ -67,12 +74,15 @@ std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleP
   if (spec.rfind("builtin:", 0) == 0) {
     const std::string rest = spec.substr(8);
     const size_t colon = rest.find(':');
-    return MakeBuiltinPolicy(rest.substr(0, colon), colon == std::string::npos ? "" : rest.substr(colon + 1), spec, vehicle);
+    return MakeBuiltinPolicy(rest.substr(0, colon),
+                             colon == std::string::npos ? "" : rest.substr(colon + 1), spec,
+                             vehicle);
   }
   if (spec.rfind("replay:", 0) == 0) return MakeReplayPolicy(spec.substr(7));
   if (spec.rfind("plugin:", 0) == 0) return LoadPluginPolicy(spec.substr(7));
   if (!std::filesystem::exists(spec)) {
-    throw InputError("policy '" + spec + "': no such file (expected a TorchScript .pt, plugin:LIB.so, replay:CMDS.csv, "
+    throw InputError("policy '" + spec +
+                     "': no such file (expected a TorchScript .pt, plugin:LIB.so, replay:CMDS.csv, "
                      "builtin:hover, builtin:straight[:speed=S] or builtin:reactive[:speed=S])");
   }
   return LoadTorchScriptPolicy(spec);

@@ -56,7 +56,8 @@ class PluginPolicy final : public Policy {
     const int rc = api_.act(handle_, e->episode, obs, spec_.observation.Size(), c);
     if (rc != 0) {
       const char* why = api_.last_error != nullptr ? api_.last_error(e->episode) : nullptr;
-      throw std::runtime_error("plugin act returned " + std::to_string(rc) + (why != nullptr ? std::string(": ") + why : ""));
+      throw std::runtime_error("plugin act returned " + std::to_string(rc) +
+                               (why != nullptr ? std::string(": ") + why : ""));
     }
     return Command<double>::Ctbr(c[0], Eigen::Vector3d(c[1], c[2], c[3]));
   }
@@ -77,7 +78,8 @@ std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file) {
     void* p = dlsym(lib, name);
     if (p == nullptr && required) {
       dlclose(lib);
-      throw InputError("plugin " + file + ": missing function " + name + " (see dodgebench_policy_abi.h)");
+      throw InputError("plugin " + file + ": missing function " + name +
+                       " (see dodgebench_policy_abi.h)");
     }
     return p;
   };
@@ -86,15 +88,20 @@ std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file) {
   api.metadata = reinterpret_cast<const char* (*)()>(sym("dodgebench_policy_metadata", true));
   api.create = reinterpret_cast<void* (*)()>(sym("dodgebench_policy_create", true));
   api.destroy = reinterpret_cast<void (*)(void*)>(sym("dodgebench_policy_destroy", true));
-  api.episode_begin = reinterpret_cast<void* (*)(const void*)>(sym("dodgebench_policy_episode_begin", true));
-  api.episode_end = reinterpret_cast<void (*)(const void*, void*)>(sym("dodgebench_policy_episode_end", true));
-  api.act = reinterpret_cast<int (*)(const void*, void*, const double*, size_t, double*)>(sym("dodgebench_policy_act", true));
-  api.last_error = reinterpret_cast<const char* (*)(void*)>(sym("dodgebench_policy_last_error", false));
+  api.episode_begin =
+      reinterpret_cast<void* (*)(const void*)>(sym("dodgebench_policy_episode_begin", true));
+  api.episode_end =
+      reinterpret_cast<void (*)(const void*, void*)>(sym("dodgebench_policy_episode_end", true));
+  api.act = reinterpret_cast<int (*)(const void*, void*, const double*, size_t, double*)>(
+      sym("dodgebench_policy_act", true));
+  api.last_error =
+      reinterpret_cast<const char* (*)(void*)>(sym("dodgebench_policy_last_error", false));
   const int version = api.abi_version();
   if (version != DODGEBENCH_POLICY_ABI_VERSION) {
     dlclose(lib);
     throw InputError("plugin " + file + ": built for ABI version " + std::to_string(version) +
-                     "; this benchmark offers version " + std::to_string(DODGEBENCH_POLICY_ABI_VERSION));
+                     "; this benchmark offers version " +
+                     std::to_string(DODGEBENCH_POLICY_ABI_VERSION));
   }
   PolicySpec spec;
   try {

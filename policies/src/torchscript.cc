@@ -26,14 +26,16 @@ std::string Shape(const torch::Tensor& t) {
 
 class TorchScriptPolicy final : public Policy {
  public:
-  TorchScriptPolicy(torch::jit::Module module, PolicySpec spec, std::vector<std::vector<int64_t>> state_shapes)
+  TorchScriptPolicy(torch::jit::Module module, PolicySpec spec,
+                    std::vector<std::vector<int64_t>> state_shapes)
       : module_(std::move(module)), spec_(std::move(spec)), state_shapes_(std::move(state_shapes)) {
     module_.eval();
   }
   const PolicySpec& spec() const override { return spec_; }
   std::unique_ptr<PolicyState> NewEpisode() const override {
     auto e = std::make_unique<TorchEpisode>();
-    for (const auto& shape : state_shapes_) e->state.push_back(torch::zeros(shape, torch::kFloat32));
+    for (const auto& shape : state_shapes_)
+      e->state.push_back(torch::zeros(shape, torch::kFloat32));
     e->input = torch::zeros({1, static_cast<int64_t>(spec_.observation.Size())}, torch::kFloat32);
     return e;
   }
@@ -51,7 +53,8 @@ class TorchScriptPolicy final : public Policy {
     } else {
       out = module_.forward({e->input}).toTensor();
     }
-    if (out.numel() != 4) throw std::runtime_error("forward returned shape " + Shape(out) + "; expected [1, 4]");
+    if (out.numel() != 4)
+      throw std::runtime_error("forward returned shape " + Shape(out) + "; expected [1, 4]");
     out = out.to(torch::kFloat64).contiguous();
     const double* c = out.data_ptr<double>();
     return Command<double>::Ctbr(c[0], Eigen::Vector3d(c[1], c[2], c[3]));
@@ -72,25 +75,32 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
   try {
     module = torch::jit::load(file, torch::kCPU, extra);
   } catch (const std::exception& e) {
-    throw InputError(file + ": not a TorchScript archive LibTorch can load: " + std::string(e.what()).substr(0, 300));
+    throw InputError(file + ": not a TorchScript archive LibTorch can load: " +
+                     std::string(e.what()).substr(0, 300));
   }
   if (extra["dodgebench.json"].empty())
-    throw InputError(file + ": no dodgebench.json inside (save it with torch.jit.save(m, path, _extra_files={\"dodgebench.json\": ...}))");
+    throw InputError(file +
+                     ": no dodgebench.json inside (save it with torch.jit.save(m, path, "
+                     "_extra_files={\"dodgebench.json\": ...}))");
   PolicySpec spec = ParsePolicyMetadata(extra["dodgebench.json"], file);
   std::vector<std::vector<int64_t>> shapes;
   if (spec.recurrent) {
     const YAML::Node m = YAML::Load(extra["dodgebench.json"]);
     if (!m["state_shapes"] || !m["state_shapes"].IsSequence())
-      throw InputError(file + ": metadata: a recurrent policy needs 'state_shapes' (e.g. [[1, 1, 256], [1, 1, 256]])");
+      throw InputError(
+          file +
+          ": metadata: a recurrent policy needs 'state_shapes' (e.g. [[1, 1, 256], [1, 1, 256]])");
     for (const auto& s : m["state_shapes"]) {
       std::vector<int64_t> shape;
       for (const auto& d : s) shape.push_back(d.as<int64_t>());
       if (shape.size() < 2 || shape[1] != 1)
-        throw InputError(file + ": metadata: state_shapes entries need the batch dimension (1) at index 1");
+        throw InputError(
+            file + ": metadata: state_shapes entries need the batch dimension (1) at index 1");
       shapes.push_back(shape);
     }
   }
-  auto policy = std::make_shared<TorchScriptPolicy>(std::move(module), std::move(spec), std::move(shapes));
+  auto policy =
+      std::make_shared<TorchScriptPolicy>(std::move(module), std::move(spec), std::move(shapes));
   // One call with zeros: the module must take the declared size and return 4 numbers.
   const std::vector<double> zeros(policy->spec().observation.Size(), 0.0);
   try {
@@ -98,7 +108,8 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
     policy->Act(zeros.data(), state.get());
   } catch (const std::exception& e) {
     throw InputError(file + ": the module does not accept the observation its metadata declares (" +
-                     std::to_string(zeros.size()) + " values, layout " + policy->spec().observation.name +
+                     std::to_string(zeros.size()) + " values, layout " +
+                     policy->spec().observation.name +
                      "): " + std::string(e.what()).substr(0, 400));
   }
   return policy;

@@ -283,19 +283,24 @@ TEST(Cli, FitFindsTheCommandDelayOfALog) {
   testing::TempDir dir;
   const std::string commands = dir.Write("excite.csv", Excitation(400));
   // The log holds the commands as sent; the simulated drone applies them 2 steps (40 ms) later.
-  const Result sim = Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples + "/hover_start.yaml --commands " +
-                                commands + " --delay-steps 2 --out " + dir.File("t.csv") + " --log-out " +
+  const Result sim = Dodgebench("simulate --vehicle dodgedrone --initial " + kExamples +
+                                "/hover_start.yaml --commands " + commands +
+                                " --delay-steps 2 --out " + dir.File("t.csv") + " --log-out " +
                                 dir.File("log.csv") + " --log-noise 0.002,0.01,0.01,2 --seed 4");
   ASSERT_EQ(sim.exit_code, 0) << sim.output;
-  const Result fit = Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
-                                "/dodgedrone_guess.yaml --fix drag_linear_x,drag_linear_y,drag_linear_z,"
-                                "rate_gain_x,rate_gain_y,rate_gain_z --command-delay auto --max-delay 3 --out " +
-                                dir.File("fit.yaml") + " --report " + dir.File("report.md"));
+  const Result fit =
+      Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
+                 "/dodgedrone_guess.yaml --fix drag_linear_x,drag_linear_y,drag_linear_z,"
+                 "rate_gain_x,rate_gain_y,rate_gain_z --command-delay auto --max-delay 3 --out " +
+                 dir.File("fit.yaml") + " --report " + dir.File("report.md"));
   ASSERT_EQ(fit.exit_code, 0) << fit.output;
-  EXPECT_THAT(ReadFile(dir.File("report.md")), HasSubstr("command delay: 2 steps (the best of 0 to 3"));
-  EXPECT_NEAR(VehicleParams::FromFile(dir.File("fit.yaml")).dynamics().motor_time_constant, 0.033, 0.01 * 0.033);
-  const Result bad = Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
-                                "/dodgedrone_guess.yaml --command-delay soon --out " + dir.File("x.yaml"));
+  EXPECT_THAT(ReadFile(dir.File("report.md")),
+              HasSubstr("command delay: 2 steps (the best of 0 to 3"));
+  EXPECT_NEAR(VehicleParams::FromFile(dir.File("fit.yaml")).dynamics().motor_time_constant, 0.033,
+              0.01 * 0.033);
+  const Result bad =
+      Dodgebench("fit --log " + dir.File("log.csv") + " --vehicle " + kExamples +
+                 "/dodgedrone_guess.yaml --command-delay soon --out " + dir.File("x.yaml"));
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_THAT(bad.output, HasSubstr("--command-delay: expected a number of steps >= 0 or 'auto'"));
 }
@@ -330,7 +335,9 @@ TEST(Cli, GenerateOneFileOrAFolderDeterministically) {
   std::string b = ReadFile(dir.File("b.yaml"));
   for (size_t at; (at = b.find("b.samples")) != std::string::npos;) b.replace(at, 9, "a.samples");
   EXPECT_EQ(ReadFile(dir.File("a.yaml")), b);
-  const Result many = Dodgebench("generate --level easy --environment warehouse --seed 3 --count 2 --out " + dir.File("suite"));
+  const Result many =
+      Dodgebench("generate --level easy --environment warehouse --seed 3 --count 2 --out " +
+                 dir.File("suite"));
   ASSERT_EQ(many.exit_code, 0) << many.output;
   EXPECT_THAT(many.output, HasSubstr("[2/2]"));
   EXPECT_TRUE(std::filesystem::exists(dir.File("suite/easy-warehouse-seed4.yaml")));
@@ -338,8 +345,9 @@ TEST(Cli, GenerateOneFileOrAFolderDeterministically) {
   ASSERT_TRUE(s.environment.has_value());
   EXPECT_EQ(s.environment->name, "warehouse");
   // A DodgeDrone generator file works as a level.
-  const Result dd = Dodgebench("generate --level " + kDodgeDroneData +
-                               "/generator_configs/obstacle_config.c0a8250.yaml --out " + dir.File("dd.yaml"));
+  const Result dd =
+      Dodgebench("generate --level " + kDodgeDroneData +
+                 "/generator_configs/obstacle_config.c0a8250.yaml --out " + dir.File("dd.yaml"));
   ASSERT_EQ(dd.exit_code, 0) << dd.output;
   EXPECT_EQ(LoadScenario(dir.File("dd.yaml")).provenance.at("placement"), "dodgedrone");
   const Result bad = Dodgebench("generate --level hard --count 3 --out " + dir.File("x.yaml"));
@@ -347,33 +355,44 @@ TEST(Cli, GenerateOneFileOrAFolderDeterministically) {
   EXPECT_THAT(bad.output, HasSubstr("3 scenarios go to a folder"));
   const Result no_level = Dodgebench("generate --level impossible --out " + dir.File("x.yaml"));
   EXPECT_EQ(no_level.exit_code, 1);
-  EXPECT_THAT(no_level.output, HasSubstr("level 'impossible': expected easy, medium, hard or a level file"));
+  EXPECT_THAT(no_level.output,
+              HasSubstr("level 'impossible': expected easy, medium, hard or a level file"));
 }
 
 TEST(Cli, ImportAndExportDodgeDrone) {
   testing::TempDir dir;
-  const Result imp = Dodgebench("import-dodgedrone " + kDodgeDroneData + "/fm-median/environment_0 --out " + dir.File("m.yaml"));
+  const Result imp = Dodgebench("import-dodgedrone " + kDodgeDroneData +
+                                "/fm-median/environment_0 --out " + dir.File("m.yaml"));
   ASSERT_EQ(imp.exit_code, 0) << imp.output;
   EXPECT_THAT(imp.output, HasSubstr("100 obstacles"));
-  const Result exp = Dodgebench("export-dodgedrone " + dir.File("m.yaml") + " --out " + dir.File("back"));
+  const Result exp =
+      Dodgebench("export-dodgedrone " + dir.File("m.yaml") + " --out " + dir.File("back"));
   ASSERT_EQ(exp.exit_code, 0) << exp.output;
   EXPECT_THAT(exp.output, HasSubstr("50 static + 50 dynamic spheres"));
-  const Result again = Dodgebench("import-dodgedrone " + dir.File("back") + " --out " + dir.File("m2.yaml"));
+  const Result again =
+      Dodgebench("import-dodgedrone " + dir.File("back") + " --out " + dir.File("m2.yaml"));
   ASSERT_EQ(again.exit_code, 0) << again.output;
   std::string difference;
-  EXPECT_TRUE(SameScenario(LoadScenario(dir.File("m.yaml")), LoadScenario(dir.File("m2.yaml")), &difference)) << difference;
+  EXPECT_TRUE(SameScenario(LoadScenario(dir.File("m.yaml")), LoadScenario(dir.File("m2.yaml")),
+                           &difference))
+      << difference;
   // A suite folder: every <level>/environment_<N>/ and a suite file listing them.
-  const Result suite = Dodgebench("import-dodgedrone " + kDodgeDroneData + "/static-only --out " + dir.File("so") + " --playback ros");
+  const Result suite = Dodgebench("import-dodgedrone " + kDodgeDroneData + "/static-only --out " +
+                                  dir.File("so") + " --playback ros");
   ASSERT_EQ(suite.exit_code, 0) << suite.output;
   EXPECT_THAT(suite.output, HasSubstr("imported 3 scenes"));
   const Result stats = Dodgebench("scenario stats " + dir.File("so/suite.yaml"));
   ASSERT_EQ(stats.exit_code, 0) << stats.output;
   EXPECT_THAT(stats.output, HasSubstr("static-only-imported/2"));
   // Exporting a box is refused, and nothing claims success.
-  const Result box = Dodgebench("export-dodgedrone " + kExamples + "/gate_and_ball.yaml --out " + dir.File("gb"));
+  const Result box =
+      Dodgebench("export-dodgedrone " + kExamples + "/gate_and_ball.yaml --out " + dir.File("gb"));
   EXPECT_EQ(box.exit_code, 1);
-  EXPECT_THAT(box.output, HasSubstr("obstacle 'column_left' is a cylinder; DodgeDrone's format has spheres only"));
-  const Result missing = Dodgebench("import-dodgedrone " + dir.File("nowhere") + " --out " + dir.File("n.yaml"));
+  EXPECT_THAT(
+      box.output,
+      HasSubstr("obstacle 'column_left' is a cylinder; DodgeDrone's format has spheres only"));
+  const Result missing =
+      Dodgebench("import-dodgedrone " + dir.File("nowhere") + " --out " + dir.File("n.yaml"));
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_THAT(missing.output, HasSubstr("not a folder"));
 }
@@ -382,15 +401,18 @@ TEST(Cli, ScenarioStatsValidateAndSuites) {
   testing::TempDir dir;
   const Result suites = Dodgebench("scenario suites");
   ASSERT_EQ(suites.exit_code, 0) << suites.output;
-  for (const char* name : {"dodgedrone-easy", "dodgedrone-medium", "dodgedrone-hard", "forest-hard", "train"})
+  for (const char* name :
+       {"dodgedrone-easy", "dodgedrone-medium", "dodgedrone-hard", "forest-hard", "train"})
     EXPECT_THAT(suites.output, HasSubstr(name));
-  const Result stats = Dodgebench("scenario stats dodgedrone-prerelease " + kExamples + "/gate_and_ball.yaml --csv " + dir.File("s.csv"));
+  const Result stats = Dodgebench("scenario stats dodgedrone-prerelease " + kExamples +
+                                  "/gate_and_ball.yaml --csv " + dir.File("s.csv"));
   ASSERT_EQ(stats.exit_code, 0) << stats.output;
   EXPECT_THAT(stats.output, HasSubstr("988 static"));
   EXPECT_THAT(stats.output, HasSubstr("peak speed of the moving obstacles"));
   const std::string csv = ReadFile(dir.File("s.csv"));
   EXPECT_THAT(csv, HasSubstr("scenario,name,seed,static_obstacles"));
-  EXPECT_THAT(csv, HasSubstr("dodgedrone-prerelease/0,fm-hard-prerelease/environment_0,0,988,132,0,"));
+  EXPECT_THAT(csv,
+              HasSubstr("dodgedrone-prerelease/0,fm-hard-prerelease/environment_0,0,988,132,0,"));
   const Result ok = Dodgebench("scenario validate " + kExamples + "/gate_and_ball.yaml");
   EXPECT_EQ(ok.exit_code, 0) << ok.output;
   EXPECT_THAT(ok.output, HasSubstr("1 of 1 scenarios valid"));
@@ -408,17 +430,21 @@ TEST(Cli, ScenarioStatsValidateAndSuites) {
 
 TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
   testing::TempDir dir;
-  const std::string suite = dir.Write("tiny.yaml", "format: dodgebench-suite/1\nname: tiny\nversion: 1\nsplit: any\n"
-                                      "scenarios:\n  - generate: {level: easy, first_seed: 3, count: 2}\n");
-  const std::string args = "run --policy builtin:straight --policy builtin:reactive --suite " + suite +
-                           " --scenarios " + kExamples + "/gate_and_ball.yaml --threads 2 --quiet --record --out ";
+  const std::string suite =
+      dir.Write("tiny.yaml",
+                "format: dodgebench-suite/1\nname: tiny\nversion: 1\nsplit: any\n"
+                "scenarios:\n  - generate: {level: easy, first_seed: 3, count: 2}\n");
+  const std::string args = "run --policy builtin:straight --policy builtin:reactive --suite " +
+                           suite + " --scenarios " + kExamples +
+                           "/gate_and_ball.yaml --threads 2 --quiet --record --out ";
   const Result r = Dodgebench(args + dir.File("out"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("success [95% CI]"));
   EXPECT_THAT(r.output, HasSubstr("builtin:reactive"));
   const std::string episodes = ReadFile(dir.File("out/episodes.csv"));
   EXPECT_THAT(episodes, HasSubstr("# collision mode: swept"));
-  EXPECT_THAT(episodes, HasSubstr("policy,suite,scenario_index,scenario,level,environment,episode,seed"));
+  EXPECT_THAT(episodes,
+              HasSubstr("policy,suite,scenario_index,scenario,level,environment,episode,seed"));
   EXPECT_THAT(episodes, HasSubstr("builtin:straight,scenarios,0,gate_and_ball,-,none,0,"));
   EXPECT_THAT(episodes, HasSubstr("builtin:reactive,tiny,1,easy-seed4,easy,none,0,"));
   EXPECT_THAT(ReadFile(dir.File("out/summary.csv")), HasSubstr("success_ci95_low"));
@@ -430,7 +456,8 @@ TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
   const Result refused = Dodgebench(args + dir.File("out"));
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_THAT(refused.output, HasSubstr("exists: use --resume"));
-  const Result bad = Dodgebench("run --policy builtin:teleport --suite " + suite + " --out " + dir.File("bad"));
+  const Result bad =
+      Dodgebench("run --policy builtin:teleport --suite " + suite + " --out " + dir.File("bad"));
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_THAT(bad.output, HasSubstr("unknown built-in"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("bad/episodes.csv")));

@@ -80,12 +80,17 @@ TEST(DodgeDrone, ImportsTheHardSceneAsDodgeDroneLoadedIt) {
     const size_t n = rows.size();
     for (size_t j : {size_t{0}, n / 2, n - 1}) {
       EXPECT_NEAR((o.motion->At(0.02 * static_cast<double>(j)).p_WO -
-                   Eigen::Vector3d(rows[j][1], rows[j][2], rows[j][3])).norm(), 0.0, 1e-9) << k;
+                   Eigen::Vector3d(rows[j][1], rows[j][2], rows[j][3]))
+                      .norm(),
+                  0.0, 1e-9)
+          << k;
     }
     if (n > 3) {  // two steps past the end: two rows back from the last
       const double t = 0.02 * static_cast<double>(n - 1 + 2);
-      EXPECT_NEAR((o.motion->At(t).p_WO -
-                   Eigen::Vector3d(rows[n - 3][1], rows[n - 3][2], rows[n - 3][3])).norm(), 0.0, 1e-9);
+      EXPECT_NEAR(
+          (o.motion->At(t).p_WO - Eigen::Vector3d(rows[n - 3][1], rows[n - 3][2], rows[n - 3][3]))
+              .norm(),
+          0.0, 1e-9);
     }
   }
 }
@@ -166,12 +171,18 @@ TEST(DodgeDrone, ExportResamplesOtherMotionsAndRefusesOtherShapes) {
   for (double t : {0.0, 1.3, 29.0}) {
     EXPECT_NEAR((back.obstacles[1].motion->At(t).p_WO - ball.motion->At(t).p_WO).norm(), 0.0, 1e-9);
   }
-  s.obstacles.push_back({"crate", Shape::Box(Eigen::Vector3d(1, 1, 1)), "", {}, s.obstacles.back().motion_spec, s.obstacles.back().motion});
+  s.obstacles.push_back({"crate",
+                         Shape::Box(Eigen::Vector3d(1, 1, 1)),
+                         "",
+                         {},
+                         s.obstacles.back().motion_spec,
+                         s.obstacles.back().motion});
   try {
     ExportDodgeDrone(s, dir.File("out2"));
     ADD_FAILURE() << "exported a box";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("obstacle 'crate' is a box; DodgeDrone's format has spheres only"));
+    EXPECT_THAT(e.what(),
+                HasSubstr("obstacle 'crate' is a box; DodgeDrone's format has spheres only"));
   }
 }
 
@@ -204,14 +215,16 @@ TEST(DodgeDrone, BadFilesNameTheFileAndLine) {
   const std::string traj = scene + "/csvtrajs/traj_501743091401155677.csv";
   std::ofstream(traj, std::ios::app) << "0.5,1,2,3,1,0,0\n";
   EXPECT_THAT(ImportError(scene), HasSubstr("traj_501743091401155677.csv:"));
-  EXPECT_THAT(ImportError(scene), HasSubstr("expected 8 fields (t, x, y, z, qw, qx, qy, qz), found 7"));
+  EXPECT_THAT(ImportError(scene),
+              HasSubstr("expected 8 fields (t, x, y, z, qw, qx, qy, qz), found 7"));
   fs::remove(traj);
   EXPECT_THAT(ImportError(scene),
               HasSubstr("field 'Object1.csvtraj': expected a trajectory file csvtrajs/"));
   std::ofstream(scene + "/dynamic_obstacles.yaml") << "N: 2\nObject1: {}\n";
   EXPECT_THAT(ImportError(scene), HasSubstr("field 'Object1.scale': required field is missing"));
   std::ofstream(scene + "/dynamic_obstacles.yaml") << "N: 1\n";
-  EXPECT_THAT(ImportError(scene), HasSubstr("field 'Object1': expected Object1 .. Object1 (N: 1), found no Object1"));
+  EXPECT_THAT(ImportError(scene),
+              HasSubstr("field 'Object1': expected Object1 .. Object1 (N: 1), found no Object1"));
   EXPECT_THAT(ImportError(dir.File("nothing")), HasSubstr("not a folder"));
 }
 

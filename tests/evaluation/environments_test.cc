@@ -58,7 +58,9 @@ TEST(Environments, EachIsADifferentProblem) {
   for (const std::string& name : BuiltinEnvironments()) {
     const auto objects = WorldObjects(Open(name));
     std::set<std::string> prefixes;
-    for (const auto& o : objects) prefixes.insert(o.id.substr(4, o.id.find('_') == std::string::npos ? std::string::npos : o.id.find('_') - 4));
+    for (const auto& o : objects)
+      prefixes.insert(o.id.substr(
+          4, o.id.find('_') == std::string::npos ? std::string::npos : o.id.find('_') - 4));
     std::string key;
     for (const auto& p : prefixes) key += p + ",";
     kinds.insert(key);

@@ -31,7 +31,8 @@ class Forward final : public Policy {
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
     if (mode_ == "throw" && o[0] > 2.0) throw std::runtime_error("boom");
-    if (mode_ == "nan" && o[0] > 2.0) return Command<double>::Ctbr(std::nan(""), Eigen::Vector3d::Zero());
+    if (mode_ == "nan" && o[0] > 2.0)
+      return Command<double>::Ctbr(std::nan(""), Eigen::Vector3d::Zero());
     if (mode_ == "climb") return Command<double>::Ctbr(14.0, Eigen::Vector3d::Zero());
     const Eigen::Vector3d p(o[0], o[1], o[2]), v(o[3], o[4], o[5]);
     Eigen::Matrix3d R;
@@ -49,7 +50,8 @@ class Forward final : public Policy {
   PolicySpec spec_;
 };
 
-Scenario Course(const std::vector<std::pair<Eigen::Vector3d, double>>& spheres, double time_limit = 30) {
+Scenario Course(const std::vector<std::pair<Eigen::Vector3d, double>>& spheres,
+                double time_limit = 30) {
   Scenario s;
   s.name = "course";
   s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
@@ -69,19 +71,24 @@ Scenario Course(const std::vector<std::pair<Eigen::Vector3d, double>>& spheres, 
 // Independent of the collision world: the body sampled densely (box corners and edges, 128
 // points on each rotor disc's rim) against the analytic sphere, along the recorded poses
 // interpolated between steps.
-double BodyToSphere(const VehicleParams& vehicle, const Eigen::Vector3d& p, const Eigen::Quaterniond& q,
-                    const Eigen::Vector3d& c, double r) {
+double BodyToSphere(const VehicleParams& vehicle, const Eigen::Vector3d& p,
+                    const Eigen::Quaterniond& q, const Eigen::Vector3d& c, double r) {
   const auto& body = vehicle.collision_body();
   double best = 1e9;
-  auto test = [&](const Eigen::Vector3d& p_B) { best = std::min(best, (p + q * p_B - c).norm() - r); };
+  auto test = [&](const Eigen::Vector3d& p_B) {
+    best = std::min(best, (p + q * p_B - c).norm() - r);
+  };
   const Eigen::Vector3d h = body.body_size / 2;
-  for (int k = 0; k < 8; ++k) test(Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
+  for (int k = 0; k < 8; ++k)
+    test(Eigen::Vector3d(k & 1 ? h.x() : -h.x(), k & 2 ? h.y() : -h.y(), k & 4 ? h.z() : -h.z()));
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d centre(vehicle.dynamics().rotor_xy_B(0, i), vehicle.dynamics().rotor_xy_B(1, i), body.propeller_z);
+    const Eigen::Vector3d centre(vehicle.dynamics().rotor_xy_B(0, i),
+                                 vehicle.dynamics().rotor_xy_B(1, i), body.propeller_z);
     for (int k = 0; k < 128; ++k) {
       const double a = 2 * M_PI * k / 128;
       for (double dz : {-body.propeller_thickness / 2, body.propeller_thickness / 2})
-        test(centre + Eigen::Vector3d(body.propeller_radius * std::cos(a), body.propeller_radius * std::sin(a), dz));
+        test(centre + Eigen::Vector3d(body.propeller_radius * std::cos(a),
+                                      body.propeller_radius * std::sin(a), dz));
     }
   }
   return best;
@@ -145,7 +152,8 @@ TEST(Episode, EveryEndIsReachable) {
   const CollisionWorld world(WorldObjects(s), vehicle);
   EpisodeConfig config;
   EXPECT_EQ(RunEpisode(s, world, vehicle, Forward(5.0), config, 0).end, EpisodeEnd::kTimeout);
-  EXPECT_EQ(RunEpisode(s, world, vehicle, Forward(5.0, "climb"), config, 0).end, EpisodeEnd::kOutOfBounds);
+  EXPECT_EQ(RunEpisode(s, world, vehicle, Forward(5.0, "climb"), config, 0).end,
+            EpisodeEnd::kOutOfBounds);
   const EpisodeResult thrown = RunEpisode(s, world, vehicle, Forward(5.0, "throw"), config, 0);
   EXPECT_EQ(thrown.end, EpisodeEnd::kPolicyError);
   EXPECT_THAT(thrown.error, ::testing::HasSubstr("boom"));
@@ -154,7 +162,8 @@ TEST(Episode, EveryEndIsReachable) {
   EXPECT_THAT(nan.error, ::testing::HasSubstr("non-finite command"));
   const Scenario long_run = Course({{{30, 0, 1}, 0.5}});
   const CollisionWorld long_world(WorldObjects(long_run), vehicle);
-  EXPECT_EQ(RunEpisode(long_run, long_world, vehicle, Forward(5.0), config, 0).end, EpisodeEnd::kContact);
+  EXPECT_EQ(RunEpisode(long_run, long_world, vehicle, Forward(5.0), config, 0).end,
+            EpisodeEnd::kContact);
   // DodgeDrone's counting: the contact does not end the episode, each step in contact is a crash.
   config.dodgedrone_compat = true;
   const EpisodeResult compat = RunEpisode(long_run, long_world, vehicle, Forward(5.0), config, 0);
@@ -230,7 +239,8 @@ scenarios:
   // A run killed after 5 episodes, mid-line: resume finishes it, same files.
   const std::string full = Read(dir.File("one/episodes.csv"));
   size_t cut = 0;
-  for (int lines = 0; lines < 6 + 5; ++lines) cut = full.find('\n', cut) + 1;  // header block + 5 rows
+  for (int lines = 0; lines < 6 + 5; ++lines)
+    cut = full.find('\n', cut) + 1;  // header block + 5 rows
   std::filesystem::create_directories(dir.File("killed"));
   std::ofstream(dir.File("killed/episodes.csv")) << full.substr(0, cut + 20);  // and part of a row
   config.out_dir = dir.File("killed");

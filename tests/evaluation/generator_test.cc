@@ -64,7 +64,8 @@ TEST(Generator, CountsScalesSpeedsAndBoxesFollowTheLevel) {
       for (const PoseSample& r : o.motion_spec.rows) {  // cut at the group box
         const Box6& b = g.pos_bb;
         ASSERT_TRUE(r.p_WO.x() >= b[0] && r.p_WO.x() <= b[1] && r.p_WO.y() >= b[2] &&
-                    r.p_WO.y() <= b[3] && r.p_WO.z() >= b[4] && r.p_WO.z() <= b[5]) << o.id;
+                    r.p_WO.y() <= b[3] && r.p_WO.z() >= b[4] && r.p_WO.z() <= b[5])
+            << o.id;
       }
       if (code == "ccc000" && o.motion_spec.rows.size() > 1) {
         // Constant velocity: every step the same displacement, within vel_bb on each axis.
@@ -99,9 +100,8 @@ TEST(Generator, CountsScalesSpeedsAndBoxesFollowTheLevel) {
 
 TEST(Generator, HardAndMediumAreDodgeDronesPublishedConfigurations) {
   // Our level files carry the same numbers as DodgeDrone's own files, group for group.
-  for (const auto& [ours, theirs] :
-       std::vector<std::pair<std::string, std::string>>{{"hard", "obstacle_config.8177c74.yaml"},
-                                                        {"medium", "obstacle_config.c0a8250.yaml"}}) {
+  for (const auto& [ours, theirs] : std::vector<std::pair<std::string, std::string>>{
+           {"hard", "obstacle_config.8177c74.yaml"}, {"medium", "obstacle_config.c0a8250.yaml"}}) {
     const LevelConfig a = LoadLevelByName(ours);
     const LevelConfig b = LoadLevel(kConfigs + "/" + theirs);
     EXPECT_EQ(b.placement, Placement::kDodgeDrone);
@@ -161,7 +161,8 @@ void AddBox(TriangleMesh* m, const Box6& b) {
   const int base = static_cast<int>(m->vertices.size());
   for (int k = 0; k < 8; ++k)
     m->vertices.emplace_back(b[(k & 1) ? 1 : 0], b[(k & 2) ? 3 : 2], b[(k & 4) ? 5 : 4]);
-  const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
+  const int faces[6][4] = {{0, 2, 6, 4}, {1, 5, 7, 3}, {0, 4, 5, 1},
+                           {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 6, 7, 5}};
   for (const auto& f : faces) {
     m->triangles.push_back({base + f[0], base + f[1], base + f[2]});
     m->triangles.push_back({base + f[0], base + f[2], base + f[3]});
@@ -171,9 +172,8 @@ void AddBox(TriangleMesh* m, const Box6& b) {
 TEST(Generator, NothingTouchesTheEnvironment) {
   testing::TempDir dir;
   // Boxes, so that the oracle is exact: a floor slab, a wide building, a bridge over the course.
-  const std::vector<Box6> boxes = {{-5, 65, -10, 10, -0.5, 0.3},
-                                   {20, 35, -10, 2, 0.3, 8},
-                                   {45, 47, -10, 10, 6, 7}};
+  const std::vector<Box6> boxes = {
+      {-5, 65, -10, 10, -0.5, 0.3}, {20, 35, -10, 2, 0.3, 8}, {45, 47, -10, 10, 6, 7}};
   std::vector<MeshNode> nodes;
   for (size_t i = 0; i < boxes.size(); ++i) {
     auto m = std::make_shared<TriangleMesh>();
@@ -258,14 +258,18 @@ TEST(Generator, BadLevelsAreNamed) {
               HasSubstr("field 'groups[0].traj_type': expected 6 characters from '0', 'c', 'r'"));
   EXPECT_THAT(error(head + "groups:\n  - {name: a, traj_type: cc0000, density: -1}\n"),
               HasSubstr("field 'groups[0].density': expected a density >= 0"));
-  EXPECT_THAT(error(head + "groups:\n  - {name: a, traj_type: cc0000, pos_bb: [0, 60, 10, -10, 0, 10]}\n"),
-              HasSubstr("field 'groups[0].pos_bb': expected [min_x, max_x, min_y, max_y, min_z, max_z] with min <= max"));
+  EXPECT_THAT(
+      error(head + "groups:\n  - {name: a, traj_type: cc0000, pos_bb: [0, 60, 10, -10, 0, 10]}\n"),
+      HasSubstr("field 'groups[0].pos_bb': expected [min_x, max_x, min_y, max_y, min_z, max_z] "
+                "with min <= max"));
   EXPECT_THAT(error(head + "groups:\n  - {name: a, motion: teleport}\n"),
               HasSubstr("expected dodgedrone, ballistic or periodic"));
   EXPECT_THAT(error(head + "groups: []\ncolour: red\n"), HasSubstr("unknown field 'colour'"));
   // Too dense to place: the message names the group.
-  const std::string crowded = dir.Write("crowded.yaml", head +
-      "exclusion_zone: [[-1, 61, -11, 11, -1, 11]]\ngroups:\n  - {name: a, traj_type: cc0000, density: 0.01}\n");
+  const std::string crowded =
+      dir.Write("crowded.yaml", head +
+                                    "exclusion_zone: [[-1, 61, -11, 11, -1, 11]]\ngroups:\n  - "
+                                    "{name: a, traj_type: cc0000, density: 0.01}\n");
   GenerateOptions options;
   options.max_attempts = 20;
   try {

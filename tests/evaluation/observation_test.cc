@@ -47,8 +47,8 @@ TEST(Observation, PresetSizes) {
 TEST(Observation, DodgeDroneLayoutValueByValue) {
   // Static spheres listed s0 (12 m away: beyond the 10 m clip), s1 (3 m), s2 (11 m), then one
   // moving sphere m3 at 5 m. DodgeDrone: moving first, stable sort on min(distance, 10).
-  const Scenario s = Spheres({{{12, 0, 1}, 0.5}, {{0, 3, 1}, 0.25}, {{0, -11, 1}, 1.0}},
-                             {{{5, 0, 1}, {0, 1, 0}}});
+  const Scenario s =
+      Spheres({{{12, 0, 1}, 0.5}, {{0, 3, 1}, 0.25}, {{0, -11, 1}, 1.0}}, {{{5, 0, 1}, {0, 1, 0}}});
   const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
   const CollisionWorld world(WorldObjects(s), vehicle);
   const ObservationLayout layout = ObservationPreset("dodgedrone-v1");
@@ -62,17 +62,21 @@ TEST(Observation, DodgeDroneLayoutValueByValue) {
   EXPECT_EQ(o[0], 3.0);
   EXPECT_EQ(o[1], 0.0);
   const Eigen::Matrix3d R = q.q_WB.toRotationMatrix();
-  for (int k = 0; k < 9; ++k) EXPECT_DOUBLE_EQ(o[static_cast<size_t>(3 + k)], R(k % 3, k / 3)) << k;  // column-major
+  for (int k = 0; k < 9; ++k)
+    EXPECT_DOUBLE_EQ(o[static_cast<size_t>(3 + k)], R(k % 3, k / 3)) << k;  // column-major
   EXPECT_EQ(o[12], 1.0);
   EXPECT_EQ(o[14], 3.0);
   // Slot 0: s1 (3 m); slot 1: m3 at t = 2 is at (5, 2, 1), 5.39 m; then the clipped ones in list
   // order: m3 is moving so it comes first overall, but both beyond-range statics keep file order.
-  auto slot = [&](size_t k) { return Eigen::Vector4d(o[15 + 4 * k], o[16 + 4 * k], o[17 + 4 * k], o[18 + 4 * k]); };
+  auto slot = [&](size_t k) {
+    return Eigen::Vector4d(o[15 + 4 * k], o[16 + 4 * k], o[17 + 4 * k], o[18 + 4 * k]);
+  };
   EXPECT_TRUE(slot(0).isApprox(Eigen::Vector4d(0, 3, 0, 0.25)));
   EXPECT_TRUE(slot(1).isApprox(Eigen::Vector4d(5, 2, 0, 0.5)));
-  EXPECT_TRUE(slot(2).isApprox(Eigen::Vector4d(12, 0, 0, 0.5)));   // true value beyond range
+  EXPECT_TRUE(slot(2).isApprox(Eigen::Vector4d(12, 0, 0, 0.5)));  // true value beyond range
   EXPECT_TRUE(slot(3).isApprox(Eigen::Vector4d(0, -11, 0, 1.0)));
-  for (size_t k = 4; k < 10; ++k) EXPECT_EQ(slot(k), Eigen::Vector4d(10, 10, 10, 0)) << k;  // padding
+  for (size_t k = 4; k < 10; ++k)
+    EXPECT_EQ(slot(k), Eigen::Vector4d(10, 10, 10, 0)) << k;  // padding
 }
 
 TEST(Observation, TeacherAndStudentUseSurfaceDistanceAndPad) {
@@ -128,10 +132,12 @@ TEST(Observation, MetadataLayoutsAreChecked) {
     }
     return std::string("(no error)");
   };
-  EXPECT_THAT(error("[{component: position, size: 4}]"),
-              HasSubstr("p.json[0].size: the component declares 4 values; the benchmark computes 3"));
+  EXPECT_THAT(
+      error("[{component: position, size: 4}]"),
+      HasSubstr("p.json[0].size: the component declares 4 values; the benchmark computes 3"));
   EXPECT_THAT(error("[{component: lidar}]"), HasSubstr("unknown component 'lidar'"));
-  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [speed]}]"), HasSubstr("unknown obstacle field 'speed'"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [speed]}]"),
+              HasSubstr("unknown obstacle field 'speed'"));
   EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], padding: [1, 2]}]"),
               HasSubstr("expected 1 values (one slot), found 2"));
   EXPECT_THAT(error("nonsense-v9"), HasSubstr("observation preset 'nonsense-v9'"));

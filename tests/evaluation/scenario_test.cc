@@ -125,7 +125,8 @@ TEST(Scenario, ErrorsNameTheField) {
               HasSubstr("sample times must increase"));
   EXPECT_THAT(ErrorOf(Replace(ex, "      type: samples", "      type: samples\n      file: x.csv")),
               HasSubstr("expected either 'rows' or 'file', found both"));
-  EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}", "start: {position: [0, 0, 1], motors: off}")),
+  EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}",
+                              "start: {position: [0, 0, 1], motors: off}")),
               HasSubstr("field 'start.motors': expected 'hover' or 'rest', found 'off'"));
   EXPECT_THAT(ErrorOf(Replace(ex, "start: {position: [0, 0, 1]}", "start: sky")),
               HasSubstr("expected a mapping, 'dodgedrone_evaluation' or 'dodgedrone_training'"));
@@ -197,9 +198,9 @@ TEST(Scenario, StartDistributionsAreSampledFromTheSeed) {
   EXPECT_GE(lo.minCoeff() - Eigen::Vector3d(-1, -9, 1).minCoeff(), 0.0);
   EXPECT_LT((Eigen::Vector3d(1, 9, 9) - hi).maxCoeff(), 0.09);
   EXPECT_NE(SampleStart(s.start, 1).p_WB, SampleStart(s.start, 2).p_WB);
-  const Scenario named = ParseScenario(
-      Replace(kExample, "start: {position: [0, 0, 1]}", "start: dodgedrone_training"), "s.yaml",
-      ".");
+  const Scenario named =
+      ParseScenario(Replace(kExample, "start: {position: [0, 0, 1]}", "start: dodgedrone_training"),
+                    "s.yaml", ".");
   EXPECT_EQ(named.start.position_max, Eigen::Vector3d(1, 9, 9));
   EXPECT_EQ(named.start.motors, StartMotors::kRest);
 }
@@ -217,7 +218,8 @@ TEST(Scenario, SaveThenLoadGivesTheSameScenario) {
   yaml += R"(  - id: long/recorded
     shape: {type: sphere, radius: 0.1}
     pose: {orientation_wxyz: [0, 0, 0, 1]}
-    motion: {type: samples, ends: pingpong, time_offset_s: 0.3, rows: )" + rows + "}\n";
+    motion: {type: samples, ends: pingpong, time_offset_s: 0.3, rows: )" +
+          rows + "}\n";
   const Scenario a = ParseScenario(yaml, "a.yaml", ".");
   SaveScenario(a, dir.File("b.yaml"));
   EXPECT_TRUE(std::filesystem::exists(dir.File("b.samples/long_recorded.csv")));
@@ -244,8 +246,8 @@ TEST(Scenario, SaveThenLoadGivesTheSameScenario) {
   EXPECT_EQ(read(dir.File("b.samples/long_recorded.csv")),
             read(dir.File("c.samples/long_recorded.csv")));
   // A change is found and named.
-  Scenario changed = ParseScenario(Replace(yaml, "radius: 0.3}", "radius: 0.30000000000000004}"),
-                                   "a.yaml", ".");
+  Scenario changed =
+      ParseScenario(Replace(yaml, "radius: 0.3}", "radius: 0.30000000000000004}"), "a.yaml", ".");
   EXPECT_FALSE(SameScenario(a, changed, &difference));
   EXPECT_EQ(difference, "obstacles[1] (d1).shape.radius");
 }

@@ -53,7 +53,8 @@ TEST(Suites, EveryTestSuiteIsFrozen) {
   const auto frozen = ReadFrozen();
   const auto names = TestSuites();
   EXPECT_GE(names.size(), 3u + 12u);
-  for (const std::string& n : names) EXPECT_TRUE(frozen.count(n)) << n << " is not in frozen_suites.txt";
+  for (const std::string& n : names)
+    EXPECT_TRUE(frozen.count(n)) << n << " is not in frozen_suites.txt";
   for (const char* n : {"dodgedrone-easy", "dodgedrone-medium", "dodgedrone-hard", "forest-hard",
                         "warehouse-easy", "street-medium", "wasteland-hard"}) {
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
@@ -96,13 +97,20 @@ TEST(Suites, TrainingAndTestSeedsAreDisjoint) {
     return std::string("(no error)");
   };
   const std::string head = "format: dodgebench-suite/1\nname: x\nversion: 1\n";
-  EXPECT_THAT(error(head + "split: test\nscenarios:\n  - generate: {level: easy, first_seed: 5, count: 10}\n"),
-              HasSubstr("expected test seeds within [1000000, 2000000)"));
-  EXPECT_THAT(error(head + "split: train\nscenarios:\n  - generate: {level: easy, first_seed: 999995, count: 10}\n"),
-              HasSubstr("expected training seeds below 1000000"));
-  EXPECT_THAT(error(head + "split: train\nscenarios:\n  - {file: a.yaml, generate: {level: easy, first_seed: 0, count: 1}}\n"),
+  EXPECT_THAT(
+      error(head +
+            "split: test\nscenarios:\n  - generate: {level: easy, first_seed: 5, count: 10}\n"),
+      HasSubstr("expected test seeds within [1000000, 2000000)"));
+  EXPECT_THAT(
+      error(
+          head +
+          "split: train\nscenarios:\n  - generate: {level: easy, first_seed: 999995, count: 10}\n"),
+      HasSubstr("expected training seeds below 1000000"));
+  EXPECT_THAT(error(head + "split: train\nscenarios:\n  - {file: a.yaml, generate: {level: easy, "
+                           "first_seed: 0, count: 1}}\n"),
               HasSubstr("expected either 'file' or 'generate', found both"));
-  EXPECT_THAT(error(head + "split: sometimes\nscenarios: []\n"), HasSubstr("expected test, train or any"));
+  EXPECT_THAT(error(head + "split: sometimes\nscenarios: []\n"),
+              HasSubstr("expected test, train or any"));
   const Suite train = LoadSuiteByName("train");
   EXPECT_EQ(train.split, SuiteSplit::kTrain);
   for (const SuiteEntry& e : train.entries) EXPECT_LE(e.first_seed + e.count, kFirstTestSeed);
@@ -118,8 +126,8 @@ TEST(Suites, TrainingAndTestSeedsAreDisjoint) {
 TEST(Suites, PrereleaseSceneIsTheOrganisersFile) {
   const Suite s = LoadSuiteByName("dodgedrone-prerelease");
   const Scenario shipped = SuiteScenario(s, 0).scenario;
-  const Scenario fixture =
-      ImportDodgeDrone(std::string(DODGE_TEST_DATA_DIR) + "/dodgedrone/fm-hard-prerelease/environment_0");
+  const Scenario fixture = ImportDodgeDrone(std::string(DODGE_TEST_DATA_DIR) +
+                                            "/dodgedrone/fm-hard-prerelease/environment_0");
   std::string difference;
   EXPECT_TRUE(SameScenario(shipped, fixture, &difference)) << difference;
   EXPECT_EQ(Fingerprint(shipped), Fingerprint(fixture));

@@ -39,16 +39,19 @@ Scenario Empty() {
   return s;
 }
 
-std::string Meta(const std::string& name, const std::string& action = "ctbr", bool recurrent = false,
-                 int obs_dim = 6, const std::string& extra = "") {
-  return "{\"format\": \"dodgebench-policy/1\", \"name\": \"" + name + "\", \"action\": \"" + action +
-         "\", \"control_hz\": 50, \"recurrent\": " + (recurrent ? "true" : "false") + ", " + extra +
-         " \"observation\": [{\"component\": \"position\"}, {\"component\": \"velocity\", \"frame\": \"world\"}],"
-         " \"obs_dim\": " + std::to_string(obs_dim) + ", \"future_key\": {\"ignored\": true}}";
+std::string Meta(const std::string& name, const std::string& action = "ctbr",
+                 bool recurrent = false, int obs_dim = 6, const std::string& extra = "") {
+  return "{\"format\": \"dodgebench-policy/1\", \"name\": \"" + name + "\", \"action\": \"" +
+         action + "\", \"control_hz\": 50, \"recurrent\": " + (recurrent ? "true" : "false") +
+         ", " + extra +
+         " \"observation\": [{\"component\": \"position\"}, {\"component\": \"velocity\", "
+         "\"frame\": \"world\"}],"
+         " \"obs_dim\": " +
+         std::to_string(obs_dim) + ", \"future_key\": {\"ignored\": true}}";
 }
 
-std::string SaveModule(const testing::TempDir& dir, const std::string& file, const std::string& code,
-                       const std::string& meta) {
+std::string SaveModule(const testing::TempDir& dir, const std::string& file,
+                       const std::string& code, const std::string& meta) {
   torch::jit::Module m("Policy");
   m.define(code);
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", meta}};
@@ -57,27 +60,33 @@ std::string SaveModule(const testing::TempDir& dir, const std::string& file, con
 }
 
 TEST(Builtins, LoadAndFly) {
-  for (const char* spec : {"builtin:hover", "builtin:straight", "builtin:straight:speed=7", "builtin:reactive"}) {
+  for (const char* spec :
+       {"builtin:hover", "builtin:straight", "builtin:straight:speed=7", "builtin:reactive"}) {
     EXPECT_NE(LoadPolicy(spec, Drone()), nullptr) << spec;
   }
   EXPECT_THAT(LoadError("builtin:teleport"), HasSubstr("unknown built-in"));
-  EXPECT_THAT(LoadError("builtin:straight:speed=-1"), HasSubstr("expected a positive number after 'speed='"));
+  EXPECT_THAT(LoadError("builtin:straight:speed=-1"),
+              HasSubstr("expected a positive number after 'speed='"));
   EXPECT_THAT(LoadError("nothing.pt"), HasSubstr("no such file"));
   const Scenario s = Empty();
   const CollisionWorld world(WorldObjects(s), Drone());
   EpisodeConfig config;
-  const EpisodeResult straight = RunEpisode(s, world, Drone(), *LoadPolicy("builtin:straight:speed=7", Drone()), config, 0);
+  const EpisodeResult straight =
+      RunEpisode(s, world, Drone(), *LoadPolicy("builtin:straight:speed=7", Drone()), config, 0);
   EXPECT_TRUE(straight.success);
   EXPECT_NEAR(straight.max_speed, 7.0, 0.5);
-  const EpisodeResult hover = RunEpisode(s, world, Drone(), *LoadPolicy("builtin:hover", Drone()), config, 0);
+  const EpisodeResult hover =
+      RunEpisode(s, world, Drone(), *LoadPolicy("builtin:hover", Drone()), config, 0);
   EXPECT_EQ(hover.end, EpisodeEnd::kTimeout);
   EXPECT_LT(hover.max_speed, 0.5);
-  const EpisodeResult reactive = RunEpisode(s, world, Drone(), *LoadPolicy("builtin:reactive", Drone()), config, 0);
+  const EpisodeResult reactive =
+      RunEpisode(s, world, Drone(), *LoadPolicy("builtin:reactive", Drone()), config, 0);
   EXPECT_TRUE(reactive.success);
 }
 
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
-  const auto p = LoadPolicy("replay:" + std::string(DODGE_SOURCE_DIR) + "/assets/examples/pitch_forward.csv", Drone());
+  const auto p = LoadPolicy(
+      "replay:" + std::string(DODGE_SOURCE_DIR) + "/assets/examples/pitch_forward.csv", Drone());
   auto state = p->NewEpisode();
   const Command<double> first = p->Act(nullptr, state.get());
   Command<double> last = first;
@@ -89,13 +98,16 @@ TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
 
 TEST(TorchScript, AModuleMadeHereRunsAnEpisode) {
   testing::TempDir dir;
-  const std::string file = SaveModule(dir, "hover.pt", R"(
+  const std::string file =
+      SaveModule(dir, "hover.pt", R"(
 def forward(self, obs):
     z = obs[:, 2:3]
     vz = obs[:, 5:6]
     thrust = 9.8066 + 3.0 * (1.0 - z) - 2.0 * vz
     return torch.cat([thrust, obs[:, 0:3] * 0.0], 1)
-)", Meta("torch hover", "ctbr", false, 6, R"("action_delay_steps": 0, "vehicle_assumed": {"mass_kg": 0.752},)"));
+)",
+                 Meta("torch hover", "ctbr", false, 6,
+                      R"("action_delay_steps": 0, "vehicle_assumed": {"mass_kg": 0.752},)"));
   const auto p = LoadPolicy(file, Drone());
   EXPECT_EQ(p->spec().name, "torch hover");
   EXPECT_EQ(p->spec().observation.Size(), 6u);
@@ -114,12 +126,14 @@ def forward(self, obs):
 
 TEST(TorchScript, RecurrentStateIsCarriedAndResetPerEpisode) {
   testing::TempDir dir;
-  const std::string file = SaveModule(dir, "counter.pt", R"(
+  const std::string file =
+      SaveModule(dir, "counter.pt", R"(
 def forward(self, obs, state: List[Tensor]):
     count = state[0] + 1.0
     out = torch.cat([obs[:, 0:1] * 0.0 + 9.8066, count[0], obs[:, 0:2] * 0.0], 1)
     return out, [count]
-)", Meta("counter", "ctbr", true, 6, R"("state_shapes": [[1, 1, 1]],)"));
+)",
+                 Meta("counter", "ctbr", true, 6, R"("state_shapes": [[1, 1, 1]],)"));
   const auto p = LoadPolicy(file, Drone());
   EXPECT_TRUE(p->spec().recurrent);
   const std::vector<double> obs(6, 0.0);
@@ -138,7 +152,8 @@ TEST(TorchScript, MismatchesFailAtLoadTime) {
               HasSubstr("declares action 'rotor_thrusts'; the benchmark offers 'ctbr'"));
   EXPECT_THAT(LoadError(SaveModule(dir, "b.pt", code, Meta("b", "ctbr", false, 7))),
               HasSubstr("declares obs_dim 7; its observation layout gives 6 values"));
-  EXPECT_THAT(LoadError(SaveModule(dir, "c.pt", "\ndef forward(self, obs):\n    return obs[:, 0:3]\n", Meta("c"))),
+  EXPECT_THAT(LoadError(SaveModule(
+                  dir, "c.pt", "\ndef forward(self, obs):\n    return obs[:, 0:3]\n", Meta("c"))),
               HasSubstr("forward returned shape [1, 3]; expected [1, 4]"));
   EXPECT_THAT(LoadError(SaveModule(dir, "d.pt", code, "{\"format\": \"other/2\"}")),
               HasSubstr("expected format 'dodgebench-policy/1'"));
@@ -149,11 +164,13 @@ TEST(TorchScript, MismatchesFailAtLoadTime) {
   bare.save(dir.File("f.pt"));
   EXPECT_THAT(LoadError(dir.File("f.pt")), HasSubstr("no dodgebench.json inside"));
   dir.Write("g.pt", "not a zip");
-  EXPECT_THAT(LoadError(dir.File("g.pt")), HasSubstr("not a TorchScript archive LibTorch can load"));
+  EXPECT_THAT(LoadError(dir.File("g.pt")),
+              HasSubstr("not a TorchScript archive LibTorch can load"));
 }
 
 TEST(TorchScript, DodgeDronesOwnBaselineLoadsWithItsDiameterLayout) {
-  const std::string file = std::string(DODGE_TEST_DATA_DIR) + "/policies/dodgedrone_ppo_iter00800.pt";
+  const std::string file =
+      std::string(DODGE_TEST_DATA_DIR) + "/policies/dodgedrone_ppo_iter00800.pt";
   const auto p = LoadPolicy(file, Drone());
   const PolicySpec& spec = p->spec();
   EXPECT_EQ(spec.observation.Size(), 55u);
@@ -178,7 +195,8 @@ TEST(TorchScript, DodgeDronesOwnBaselineLoadsWithItsDiameterLayout) {
 }
 
 TEST(Plugin, TheExampleCPluginFliesAndAWrongAbiIsRefused) {
-  const auto p = LoadPolicy(std::string("plugin:") + DODGE_PLUGIN_DIR + "/libexample_policy.so", Drone());
+  const auto p =
+      LoadPolicy(std::string("plugin:") + DODGE_PLUGIN_DIR + "/libexample_policy.so", Drone());
   EXPECT_EQ(p->spec().name, "example C plugin");
   EXPECT_EQ(p->spec().observation.Size(), 15u);
   const Scenario s = Empty();

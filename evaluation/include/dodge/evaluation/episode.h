@@ -46,12 +46,12 @@ struct EpisodeStep {
 struct EpisodeResult {
   bool success = false;
   EpisodeEnd end = EpisodeEnd::kTimeout;
-  std::string error;  // for kPolicyError / kDiverged
-  double duration = 0.0;  // s, simulated
-  std::optional<double> time_to_finish;  // s, when x crossed the goal plane
+  std::string error;                                     // for kPolicyError / kDiverged
+  double duration = 0.0;                                 // s, simulated
+  std::optional<double> time_to_finish;                  // s, when x crossed the goal plane
   std::array<std::optional<double>, 6> segment_times{};  // first time x >= 10, 20, ... 60 m
   double max_speed = 0.0, average_speed = 0.0, path_length = 0.0;  // m/s, m
-  double min_clearance = 1e9;  // m, signed
+  double min_clearance = 1e9;                                      // m, signed
   std::string min_clearance_object;
   int near_misses = 0;  // separate approaches closer than near_miss_distance without contact
   int crashes = 0;      // DodgeDrone-compatible count (steps ending in contact)

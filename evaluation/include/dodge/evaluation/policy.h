@@ -36,8 +36,15 @@ enum class ObstacleField {
 };
 
 struct ObservationComponent {
-  enum class Kind { kGoalVelocity, kRotationMatrix, kPosition, kVelocity, kBodyRates,
-                    kWorldBoxDistance, kObstacles };
+  enum class Kind {
+    kGoalVelocity,
+    kRotationMatrix,
+    kPosition,
+    kVelocity,
+    kBodyRates,
+    kWorldBoxDistance,
+    kObstacles
+  };
   Kind kind = Kind::kPosition;
   Eigen::Vector3d value = Eigen::Vector3d::Zero();  // goal_velocity
   bool column_major = true;                         // rotation_matrix
@@ -61,7 +68,7 @@ struct ObservationLayout {
   std::string name;  // the preset's name, or "custom"
   std::vector<ObservationComponent> components;
   size_t Size() const;
-  bool Privileged() const;  // any velocity-bearing obstacle field: a teacher layout
+  bool Privileged() const;       // any velocity-bearing obstacle field: a teacher layout
   std::string Describe() const;  // one line per value index, for the README and errors
 };
 

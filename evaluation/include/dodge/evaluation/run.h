@@ -3,7 +3,8 @@
 // a canonical order so that the files do not depend on the thread count or on interruptions.
 //
 // OUT/episodes.csv   one row per episode (deterministic)
-// OUT/summary.csv    per policy x suite x level x environment: success rate with a Wilson 95 % interval, times, speeds,
+// OUT/summary.csv    per policy x suite x level x environment: success rate with a Wilson 95 %
+// interval, times, speeds,
 //                    clearance, failure-reason counts (deterministic)
 // OUT/latency.csv    wall time of the policy calls per episode (measured: not deterministic)
 // OUT/recordings/    with `record`: one CSV per episode, one row per control step
@@ -45,14 +46,15 @@ struct SummaryRow {
   double success_rate = 0, ci_low = 0, ci_high = 0;
   double time_to_finish_mean = 0, time_to_finish_median = 0;  // successful episodes
   double average_speed_mean = 0, max_speed_mean = 0, min_clearance_median = 0;
-  std::vector<std::pair<std::string, int>> ends;  // failure reason -> count
+  std::vector<std::pair<std::string, int>> ends;   // failure reason -> count
   double latency_mean_us = 0, latency_p99_us = 0;  // from latency.csv (this and resumed runs)
 };
 
 // Wilson score interval for k successes in n trials (95 %: z = 1.959963984540054).
 std::pair<double, double> WilsonInterval(int k, int n, double z = 1.959963984540054);
 
-std::vector<SummaryRow> RunBenchmark(const RunConfig& config, const std::vector<NamedPolicy>& policies,
+std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
+                                     const std::vector<NamedPolicy>& policies,
                                      const VehicleParams& vehicle);
 
 // The console table (thesis Table 5.7 style).
