@@ -61,9 +61,19 @@ std::string Histogram(std::vector<double> values, double lo, double hi, int bins
   return out;
 }
 
-void PrintOne(const SuiteItem& item) {
+// One row of `stats --csv`; `seed` is empty for a scenario file.
+void WriteCsvRow(std::ostream& out, const SuiteItem& item, const std::string& seed,
+                 const DifficultySummary& d) {
+  out << item.label << ',' << item.scenario.name << ',' << seed << ',' << d.static_obstacles << ','
+      << d.moving_obstacles << ',' << d.environment_objects << ',' << FormatDouble(d.density)
+      << ',' << FormatDouble(d.radius_min) << ',' << FormatDouble(d.radius_median) << ','
+      << FormatDouble(d.radius_max) << ',' << FormatDouble(d.speed_median) << ','
+      << FormatDouble(d.speed_p90) << ',' << FormatDouble(d.speed_max) << ','
+      << FormatDouble(d.static_gap) << '\n';
+}
+
+void PrintOne(const SuiteItem& item, const DifficultySummary& d) {
   const Scenario& s = item.scenario;
-  const DifficultySummary d = Summarize(s);
   std::printf("%s: %s\n", item.label.c_str(), s.name.c_str());
   for (const auto& [k, v] : s.provenance) {
     if (k != "difficulty") std::printf("  %s: %s\n", k.c_str(), v.c_str());
@@ -103,16 +113,9 @@ void RunStats(const StatsArgs& args) {
     const Source src = Open(arg);
     if (!src.suite) {
       const SuiteItem item = src.Get(0, false);
-      PrintOne(item);
-      if (csv) {
-        const DifficultySummary d = Summarize(item.scenario);
-        csv->stream() << item.label << ',' << item.scenario.name << ",," << d.static_obstacles
-                      << ',' << d.moving_obstacles << ',' << d.environment_objects << ','
-                      << FormatDouble(d.density) << ',' << FormatDouble(d.radius_min) << ','
-                      << FormatDouble(d.radius_median) << ',' << FormatDouble(d.radius_max) << ','
-                      << FormatDouble(d.speed_median) << ',' << FormatDouble(d.speed_p90) << ','
-                      << FormatDouble(d.speed_max) << ',' << FormatDouble(d.static_gap) << '\n';
-      }
+      const DifficultySummary d = Summarize(item.scenario);
+      PrintOne(item, d);
+      if (csv) WriteCsvRow(csv->stream(), item, "", d);
       continue;
     }
     std::printf("suite %s (version %d, %s split, %zu scenarios): %s\n", src.s.name.c_str(),
@@ -135,15 +138,7 @@ void RunStats(const StatsArgs& args) {
       statics.push_back(static_cast<double>(d.static_obstacles));
       movings.push_back(static_cast<double>(d.moving_obstacles));
       vmax.push_back(d.speed_max);
-      if (csv) {
-        csv->stream() << item.label << ',' << item.scenario.name << ',' << item.seed << ','
-                      << d.static_obstacles << ',' << d.moving_obstacles << ','
-                      << d.environment_objects << ',' << FormatDouble(d.density) << ','
-                      << FormatDouble(d.radius_min) << ',' << FormatDouble(d.radius_median) << ','
-                      << FormatDouble(d.radius_max) << ',' << FormatDouble(d.speed_median) << ','
-                      << FormatDouble(d.speed_p90) << ',' << FormatDouble(d.speed_max) << ','
-                      << FormatDouble(d.static_gap) << '\n';
-      }
+      if (csv) WriteCsvRow(csv->stream(), item, std::to_string(item.seed), d);
     }
     auto median = [](std::vector<double> v) {
       std::sort(v.begin(), v.end());

@@ -63,7 +63,7 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
   DODGE_CHECK(config.latency >= 0.0 && config.latency < sim.dt,
               "latency must be shorter than one step");
   const int max_steps = static_cast<int>(std::ceil(scenario.time_limit * spec.control_hz - 1e-9));
-  bool in_near_miss = false, in_contact = false;
+  bool in_near_miss = false;
   Eigen::Vector3d prev_accel = Eigen::Vector3d::Zero();
   double jerk_sum = 0.0;
   int jerk_n = 0;
@@ -174,7 +174,6 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
       }
       ++r.crashes;
     }
-    in_contact = contact.has_value();
     if (r.time_to_finish) {
       r.end = EpisodeEnd::kGoal;
       break;
@@ -184,7 +183,6 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
       break;
     }
   }
-  (void)in_contact;
   r.success = r.end == EpisodeEnd::kGoal && r.crashes == 0 && !r.contact_time;
   r.average_speed = r.duration > 0 ? r.path_length / r.duration : 0.0;
   r.mean_jerk = jerk_n > 0 ? jerk_sum / jerk_n : 0.0;

@@ -505,8 +505,9 @@ DifficultySummary Summarize(const Scenario& s) {
         }
   }
   if (s.environment) {
-    const EnvironmentClearance env(EnvironmentNodes(s.environment));
-    d.environment_objects = LoadMeshNodes(s.environment->file, s.environment->options).size();
+    const std::vector<MeshNode> nodes = EnvironmentNodes(s.environment);
+    const EnvironmentClearance env(nodes);
+    d.environment_objects = nodes.size();
     for (int z = 0; z < n.z(); ++z)
       for (int y = 0; y < n.y(); ++y)
         for (int x = 0; x < n.x(); ++x) {

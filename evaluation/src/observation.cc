@@ -360,6 +360,8 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
       if (world.object(i).motion->IsStatic() == (pass == 1)) dynamic_first_.push_back(i);
     }
   }
+  scene_order_.resize(world.num_objects());
+  for (size_t i = 0; i < scene_order_.size(); ++i) scene_order_[i] = i;
   scratch_.reserve(world.num_objects());
 }
 
@@ -411,15 +413,8 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
     for (size_t k = 0; k < nearest.size(); ++k)
       scratch_.push_back({nearest[k].distance, k, nearest[k].object});
   } else {
-    const std::vector<size_t>* order = nullptr;
-    std::vector<size_t> scene;
-    if (c.tie_order == ObservationComponent::TieOrder::kDynamicFirst) {
-      order = &dynamic_first_;
-    } else {
-      scene.resize(world_.num_objects());
-      for (size_t i = 0; i < scene.size(); ++i) scene[i] = i;
-      order = &scene;
-    }
+    const std::vector<size_t>* order =
+        c.tie_order == ObservationComponent::TieOrder::kDynamicFirst ? &dynamic_first_ : &scene_order_;
     for (size_t k = 0; k < order->size(); ++k) {
       const size_t i = (*order)[k];
       const WorldObject& o = world_.object(i);

@@ -253,13 +253,15 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
         if (all_done) continue;
         const SuiteItem item = SuiteScenario(suite, job.scenario);
         const CollisionWorld world(WorldObjects(item.scenario), vehicle);
+        // Episode seeds come from the scenario's content (so the same scenario in two suites
+        // gets the same starts); its fingerprint reads the environment file: once per scenario.
+        const uint64_t scenario_seed =
+            DeriveSeed(DeriveSeed(config.seed, Fingerprint(item.scenario)), job.scenario);
         for (size_t p = 0; p < policies.size(); ++p) {
           for (int e = 0; e < config.episodes_per_scenario; ++e) {
             const Key key{p, job.suite, job.scenario, e};
             if (done.count(key)) continue;
-            const uint64_t seed = DeriveSeed(
-                DeriveSeed(DeriveSeed(config.seed, Fingerprint(item.scenario)), job.scenario),
-                static_cast<uint64_t>(e));
+            const uint64_t seed = DeriveSeed(scenario_seed, static_cast<uint64_t>(e));
             EpisodeConfig ec = config.episode;
             ec.action_delay_steps = policies[p].action_delay_steps;
             ec.latency = policies[p].latency;

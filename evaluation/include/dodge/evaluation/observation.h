@@ -1,6 +1,7 @@
 // Builds a policy's observation vector from the drone state and the world at the same instant,
-// exactly as its layout says (policy.h). One builder per episode: it keeps scratch space so that
-// building does not allocate.
+// exactly as its layout says (policy.h). One builder per episode: it keeps its candidate lists
+// and scratch space, so the centre-distance sort does not allocate (a surface-distance layout
+// still gets a fresh list from CollisionWorld::Nearest each step).
 #pragma once
 
 #include <vector>
@@ -28,6 +29,7 @@ class ObservationBuilder {
   const CollisionWorld& world_;
   size_t size_ = 0;
   std::vector<size_t> dynamic_first_;  // object indices: moving ones, then static ones
+  std::vector<size_t> scene_order_;    // object indices in world order
   struct Candidate {
     double key;
     size_t order;
