@@ -38,7 +38,7 @@ esac
 packages=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libbullet-dev libfcl-dev libassimp-dev libceres-dev zlib1g-dev
-  libtorch-dev libyaml-cpp-dev libcli11-dev
+  libtorch-dev libopenblas0-pthread libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -40,152 +40,186 @@ bool Inside(const AxisBox& b, const Eigen::Vector3d& p) {
 
 }  // namespace
 
+EpisodeStepper::EpisodeStepper(const Scenario& scenario, const CollisionWorld& world,
+                               const VehicleParams& vehicle, const ObservationLayout& layout,
+                               double control_hz, const EpisodeConfig& config, uint64_t seed)
+    : scenario_(scenario),
+      world_(world),
+      vehicle_(vehicle),
+      config_(config),
+      delay_(config.action_delay_steps, Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero())),
+      previous_applied_(Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero())) {
+  dt_ = 1.0 / control_hz;
+  const StartState start = SampleStart(scenario.start, seed);
+  s_.p_WB = start.p_WB;
+  s_.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(start.yaw, Eigen::Vector3d::UnitZ()));
+  if (start.motors == StartMotors::kHover) s_.motor_speeds = vehicle.HoverMotorSpeeds();
+  builder_ = std::make_unique<ObservationBuilder>(layout, scenario, world);
+  DODGE_CHECK(config.latency >= 0.0 && config.latency < dt_,
+              "latency must be shorter than one step");
+  max_steps_ = static_cast<int>(std::ceil(scenario.time_limit * control_hz - 1e-9));
+  const auto n = world.Nearest(s_.p_WB, s_.q_WB, 0.0, 1);
+  if (!n.empty()) {
+    r_.min_clearance = n[0].distance;
+    r_.min_clearance_object = world.object(n[0].object).id;
+  }
+  last_clearance_ = r_.min_clearance;
+  v_prev_ = s_.v_WB;
+  r_.end = EpisodeEnd::kTimeout;
+  if (max_steps_ <= 0) Finish();
+}
+
+EpisodeStepper::~EpisodeStepper() = default;
+
+size_t EpisodeStepper::observation_size() const { return builder_->size(); }
+
+void EpisodeStepper::Observe(double* out) { builder_->Build(s_, t_, out); }
+
+void EpisodeStepper::FailPolicy(const std::string& error) {
+  DODGE_CHECK(!done_, "the episode has ended");
+  r_.end = EpisodeEnd::kPolicyError;
+  r_.error = error;
+  Finish();
+}
+
+void EpisodeStepper::Finish() {
+  done_ = true;
+  r_.success = r_.end == EpisodeEnd::kGoal && r_.crashes == 0 && !r_.contact_time;
+  r_.average_speed = r_.duration > 0 ? r_.path_length / r_.duration : 0.0;
+  r_.mean_jerk = jerk_n_ > 0 ? jerk_sum_ / jerk_n_ : 0.0;
+}
+
+bool EpisodeStepper::Step(const Command<double>& cmd) {
+  DODGE_CHECK(!done_, "the episode has ended");
+  ++r_.policy_calls;
+  contact_last_ = false;
+  if (!std::isfinite(cmd.collective_thrust) || !cmd.w_cmd_B.allFinite()) {
+    r_.end = EpisodeEnd::kPolicyError;
+    r_.error = "the policy returned a non-finite command";
+    Finish();
+    return true;
+  }
+  SimulationOptions sim;
+  sim.dt = dt_;
+  const Command<double> applied = delay_.Push(cmd);
+  const Eigen::Vector3d v0 = s_.v_WB;
+  v_prev_ = v0;
+  if (config_.latency > 0.0) {
+    // The previous command for the latency, then this one: two integrations, one path.
+    SimulationOptions first = sim, rest = sim;
+    first.dt = config_.latency;
+    rest.dt = sim.dt - config_.latency;
+    StepWithKeyframes(vehicle_, previous_applied_, t_, first, &s_, &keyframes_);
+    StepWithKeyframes(vehicle_, applied, t_ + config_.latency, rest, &s_, &tail_);
+    keyframes_.insert(keyframes_.end(), tail_.begin() + 1, tail_.end());
+  } else {
+    StepWithKeyframes(vehicle_, applied, t_, sim, &s_, &keyframes_);
+  }
+  previous_applied_ = applied;
+  const double t1 = t_ + sim.dt;
+  ++steps_;
+  if (!Finite(s_)) {
+    r_.end = EpisodeEnd::kDiverged;
+    r_.error = "the simulation produced a non-finite state";
+    Finish();
+    return true;
+  }
+  // Progress metrics from the sub-step keyframes.
+  for (size_t i = 1; i < keyframes_.size(); ++i) {
+    const DroneKeyframe& a = keyframes_[i - 1];
+    const DroneKeyframe& b = keyframes_[i];
+    r_.path_length += (b.p_WB - a.p_WB).norm();
+    r_.max_speed = std::max(r_.max_speed, b.v_WB.norm());
+    for (size_t seg = 0; seg < r_.segment_times.size(); ++seg) {
+      const double x = 10.0 * static_cast<double>(seg + 1);
+      if (!r_.segment_times[seg] && a.p_WB.x() < x && b.p_WB.x() >= x) {
+        r_.segment_times[seg] = a.t + (b.t - a.t) * (x - a.p_WB.x()) / (b.p_WB.x() - a.p_WB.x());
+      }
+    }
+    if (!r_.time_to_finish && a.p_WB.x() < scenario_.goal_x && b.p_WB.x() >= scenario_.goal_x) {
+      r_.time_to_finish =
+          a.t + (b.t - a.t) * (scenario_.goal_x - a.p_WB.x()) / (b.p_WB.x() - a.p_WB.x());
+    }
+  }
+  const Eigen::Vector3d accel = (s_.v_WB - v0) / sim.dt;
+  if (steps_ > 1) {
+    jerk_sum_ += (accel - prev_accel_).norm() / sim.dt;
+    ++jerk_n_;
+  }
+  prev_accel_ = accel;
+  // Contact, in the run's mode, between t and t1.
+  const std::optional<Contact> contact = world_.FirstContact(keyframes_, config_.mode);
+  const auto n = world_.Nearest(s_.p_WB, s_.q_WB, t1, 1);
+  const double d = n.empty() ? 1e9 : n[0].distance;
+  const size_t nearest = n.empty() ? 0 : n[0].object;
+  double clearance = d;
+  if (contact) clearance = std::min(clearance, contact->distance);
+  last_clearance_ = clearance;
+  if (clearance < r_.min_clearance) {
+    r_.min_clearance = clearance;
+    r_.min_clearance_object =
+        world_.object(contact && contact->distance <= d ? contact->object : nearest).id;
+  }
+  const bool near = !contact && d < config_.near_miss_distance;
+  if (near && !in_near_miss_) ++r_.near_misses;
+  in_near_miss_ = near;
+  if (config_.record) r_.steps.push_back({t1, s_, applied, clearance});
+  t_ = t1;
+  r_.duration = t_;
+  if (contact) {
+    contact_last_ = true;
+    if (!r_.contact_time) {
+      r_.contact_time = contact->t;
+      r_.contact_object = world_.object(contact->object).id;
+      r_.contact_point = contact->point_W;
+    }
+    if (!config_.dodgedrone_compat) {
+      r_.end = EpisodeEnd::kContact;
+      r_.duration = contact->t;
+      Finish();
+      return true;
+    }
+    ++r_.crashes;
+  }
+  if (r_.time_to_finish) {
+    r_.end = EpisodeEnd::kGoal;
+  } else if (!Inside(scenario_.bounds, s_.p_WB)) {
+    r_.end = EpisodeEnd::kOutOfBounds;
+  } else if (steps_ < max_steps_) {
+    return false;
+  }
+  Finish();
+  return true;
+}
+
 EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
                          const VehicleParams& vehicle, const Policy& policy,
                          const EpisodeConfig& config, uint64_t seed) {
-  EpisodeResult r;
   const PolicySpec& spec = policy.spec();
-  SimulationOptions sim;
-  sim.dt = 1.0 / spec.control_hz;
-  const StartState start = SampleStart(scenario.start, seed);
-  QuadState<double> s;
-  s.p_WB = start.p_WB;
-  s.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(start.yaw, Eigen::Vector3d::UnitZ()));
-  if (start.motors == StartMotors::kHover) s.motor_speeds = vehicle.HoverMotorSpeeds();
-
-  ObservationBuilder builder(spec.observation, scenario, world);
-  std::vector<double> obs(builder.size());
+  EpisodeStepper episode(scenario, world, vehicle, spec.observation, spec.control_hz, config,
+                         seed);
+  std::vector<double> obs(episode.observation_size());
   std::unique_ptr<PolicyState> policy_state = policy.NewEpisode();
-  CommandDelay delay(config.action_delay_steps,
-                     Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero()));
-  std::vector<DroneKeyframe> keyframes;
-  Command<double> previous_applied = Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero());
-  DODGE_CHECK(config.latency >= 0.0 && config.latency < sim.dt,
-              "latency must be shorter than one step");
-  const int max_steps = static_cast<int>(std::ceil(scenario.time_limit * spec.control_hz - 1e-9));
-  bool in_near_miss = false;
-  Eigen::Vector3d prev_accel = Eigen::Vector3d::Zero();
-  double jerk_sum = 0.0;
-  int jerk_n = 0;
-  r.latencies_us.reserve(static_cast<size_t>(max_steps));
-  auto clearance_at = [&](const QuadState<double>& q, double t) {
-    const auto n = world.Nearest(q.p_WB, q.q_WB, t, 1);
-    if (n.empty()) return std::pair<double, size_t>{1e9, 0};
-    return std::pair<double, size_t>{n[0].distance, n[0].object};
-  };
-  {
-    const auto [d, i] = clearance_at(s, 0.0);
-    r.min_clearance = d;
-    if (d < 1e9) r.min_clearance_object = world.object(i).id;
-  }
-  r.end = EpisodeEnd::kTimeout;
-  double t = 0.0;
-  for (int k = 0; k < max_steps; ++k) {
+  std::vector<double> latencies;
+  latencies.reserve(static_cast<size_t>(scenario.time_limit * spec.control_hz) + 1);
+  while (!episode.done()) {
     // The policy acts on the state at t (after the previous step).
-    builder.Build(s, t, obs.data());
+    episode.Observe(obs.data());
     Command<double> cmd;
     const auto before = std::chrono::steady_clock::now();
     try {
       cmd = policy.Act(obs.data(), policy_state.get());
     } catch (const std::exception& e) {
-      r.end = EpisodeEnd::kPolicyError;
-      r.error = std::string("policy threw: ") + e.what();
+      episode.FailPolicy(std::string("policy threw: ") + e.what());
       break;
     }
-    r.latencies_us.push_back(
+    latencies.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - before)
             .count());
-    ++r.policy_calls;
-    if (!std::isfinite(cmd.collective_thrust) || !cmd.w_cmd_B.allFinite()) {
-      r.end = EpisodeEnd::kPolicyError;
-      r.error = "the policy returned a non-finite command";
-      break;
-    }
-    const Command<double> applied = delay.Push(cmd);
-    const Eigen::Vector3d v0 = s.v_WB;
-    if (config.latency > 0.0) {
-      // The previous command for the latency, then this one: two integrations, one path.
-      SimulationOptions first = sim, rest = sim;
-      first.dt = config.latency;
-      rest.dt = sim.dt - config.latency;
-      StepWithKeyframes(vehicle, previous_applied, t, first, &s, &keyframes);
-      std::vector<DroneKeyframe> tail;
-      StepWithKeyframes(vehicle, applied, t + config.latency, rest, &s, &tail);
-      keyframes.insert(keyframes.end(), tail.begin() + 1, tail.end());
-    } else {
-      StepWithKeyframes(vehicle, applied, t, sim, &s, &keyframes);
-    }
-    previous_applied = applied;
-    const double t1 = t + sim.dt;
-    if (!Finite(s)) {
-      r.end = EpisodeEnd::kDiverged;
-      r.error = "the simulation produced a non-finite state";
-      break;
-    }
-    // Progress metrics from the sub-step keyframes.
-    for (size_t i = 1; i < keyframes.size(); ++i) {
-      const DroneKeyframe& a = keyframes[i - 1];
-      const DroneKeyframe& b = keyframes[i];
-      r.path_length += (b.p_WB - a.p_WB).norm();
-      r.max_speed = std::max(r.max_speed, b.v_WB.norm());
-      for (size_t seg = 0; seg < r.segment_times.size(); ++seg) {
-        const double x = 10.0 * static_cast<double>(seg + 1);
-        if (!r.segment_times[seg] && a.p_WB.x() < x && b.p_WB.x() >= x) {
-          r.segment_times[seg] = a.t + (b.t - a.t) * (x - a.p_WB.x()) / (b.p_WB.x() - a.p_WB.x());
-        }
-      }
-      if (!r.time_to_finish && a.p_WB.x() < scenario.goal_x && b.p_WB.x() >= scenario.goal_x) {
-        r.time_to_finish =
-            a.t + (b.t - a.t) * (scenario.goal_x - a.p_WB.x()) / (b.p_WB.x() - a.p_WB.x());
-      }
-    }
-    const Eigen::Vector3d accel = (s.v_WB - v0) / sim.dt;
-    if (k > 0) {
-      jerk_sum += (accel - prev_accel).norm() / sim.dt;
-      ++jerk_n;
-    }
-    prev_accel = accel;
-    // Contact, in the run's mode, between t and t1.
-    const std::optional<Contact> contact = world.FirstContact(keyframes, config.mode);
-    const auto [d, nearest] = clearance_at(s, t1);
-    double clearance = d;
-    if (contact) clearance = std::min(clearance, contact->distance);
-    if (clearance < r.min_clearance) {
-      r.min_clearance = clearance;
-      r.min_clearance_object =
-          world.object(contact && contact->distance <= d ? contact->object : nearest).id;
-    }
-    const bool near = !contact && d < config.near_miss_distance;
-    if (near && !in_near_miss) ++r.near_misses;
-    in_near_miss = near;
-    if (config.record) r.steps.push_back({t1, s, applied, clearance});
-    t = t1;
-    r.duration = t;
-    if (contact) {
-      if (!r.contact_time) {
-        r.contact_time = contact->t;
-        r.contact_object = world.object(contact->object).id;
-        r.contact_point = contact->point_W;
-      }
-      if (!config.dodgedrone_compat) {
-        r.end = EpisodeEnd::kContact;
-        r.duration = contact->t;
-        break;
-      }
-      ++r.crashes;
-    }
-    if (r.time_to_finish) {
-      r.end = EpisodeEnd::kGoal;
-      break;
-    }
-    if (!Inside(scenario.bounds, s.p_WB)) {
-      r.end = EpisodeEnd::kOutOfBounds;
-      break;
-    }
+    episode.Step(cmd);
   }
-  r.success = r.end == EpisodeEnd::kGoal && r.crashes == 0 && !r.contact_time;
-  r.average_speed = r.duration > 0 ? r.path_length / r.duration : 0.0;
-  r.mean_jerk = jerk_n > 0 ? jerk_sum / jerk_n : 0.0;
+  EpisodeResult r = std::move(episode.mutable_result());
+  r.latencies_us = std::move(latencies);
   return r;
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -14,9 +15,12 @@
 #include "dodge/evaluation/policy.h"
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/collision_world.h"
+#include "dodge/physics/simulation.h"
 #include "dodge/physics/vehicle.h"
 
 namespace dodge {
+
+class ObservationBuilder;
 
 enum class EpisodeEnd { kGoal, kContact, kOutOfBounds, kTimeout, kPolicyError, kDiverged };
 const char* ToString(EpisodeEnd end);
@@ -62,6 +66,69 @@ struct EpisodeResult {
   int policy_calls = 0;
   std::vector<double> latencies_us;  // wall time of every policy call (not deterministic)
   std::vector<EpisodeStep> steps;    // with EpisodeConfig::record
+};
+
+// One episode as a stepper, the single implementation of the episode: RunEpisode drives it
+// with a Policy, training drives many of them with a batched network. Observe, then Step with
+// the command computed from that observation; after the step that ends the episode, done() is
+// true and result() is final.
+class EpisodeStepper {
+ public:
+  // The references must outlive the stepper. `layout` is the observation Observe() builds.
+  EpisodeStepper(const Scenario& scenario, const CollisionWorld& world,
+                 const VehicleParams& vehicle, const ObservationLayout& layout, double control_hz,
+                 const EpisodeConfig& config, uint64_t seed);
+  ~EpisodeStepper();
+  EpisodeStepper(const EpisodeStepper&) = delete;
+  EpisodeStepper& operator=(const EpisodeStepper&) = delete;
+
+  size_t observation_size() const;
+  // The observation of the current state at time(), in the constructor's layout.
+  void Observe(double* out);
+  // Applies the command (computed from the latest observation) for one control step through the
+  // delay line; returns done(). A non-finite command ends the episode as a policy error.
+  bool Step(const Command<double>& command);
+  // Ends the episode as a policy error (the policy threw) before the pending step.
+  void FailPolicy(const std::string& error);
+
+  bool done() const { return done_; }
+  int steps() const { return steps_; }
+  double time() const { return t_; }
+  double dt() const { return dt_; }
+  const QuadState<double>& state() const { return s_; }
+  // Velocity at the start of the last step (for acceleration terms).
+  const Eigen::Vector3d& previous_velocity() const { return v_prev_; }
+  // The contact found in the last step (swept or the run's mode), if any.
+  bool contact_in_last_step() const { return contact_last_; }
+  // Clearance (signed, m) at the end of the last step, the contact's when there was one.
+  double last_clearance() const { return last_clearance_; }
+  const Scenario& scenario() const { return scenario_; }
+  const CollisionWorld& world() const { return world_; }
+  // Metrics so far; final once done().
+  const EpisodeResult& result() const { return r_; }
+  EpisodeResult& mutable_result() { return r_; }
+
+ private:
+  void Finish();
+
+  const Scenario& scenario_;
+  const CollisionWorld& world_;
+  const VehicleParams& vehicle_;
+  EpisodeConfig config_;
+  std::unique_ptr<ObservationBuilder> builder_;
+  EpisodeResult r_;
+  QuadState<double> s_;
+  CommandDelay delay_;
+  Command<double> previous_applied_;
+  std::vector<DroneKeyframe> keyframes_, tail_;
+  double dt_ = 0.02, t_ = 0.0;
+  int steps_ = 0, max_steps_ = 0;
+  bool done_ = false, in_near_miss_ = false, contact_last_ = false;
+  double last_clearance_ = 1e9;
+  Eigen::Vector3d prev_accel_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d v_prev_ = Eigen::Vector3d::Zero();
+  double jerk_sum_ = 0.0;
+  int jerk_n_ = 0;
 };
 
 EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
