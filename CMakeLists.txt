@@ -28,6 +28,13 @@ function(dodge_target_defaults target)
     # GCC 12 at -O3 reports false -Wrestrict overlaps inside std::string concatenation.
     $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
   target_compile_features(${target} PUBLIC cxx_std_20)
+  # LibTorch calls the BLAS through sgemm_; Ceres' exported targets name ATLAS's libf77blas,
+  # which would win the symbol lookup. OpenBLAS (3-4x faster for training updates, installed by
+  # setup.sh) is put first into every executable so that its sgemm_ is the one found.
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "EXECUTABLE" AND DODGE_OPENBLAS)
+    target_link_libraries(${target} PRIVATE "-Wl,--no-as-needed,${DODGE_OPENBLAS}" -Wl,--as-needed)
+  endif()
 endfunction()
 
 # Every third-party library, found the way that works with Debian 12's packages
@@ -43,6 +50,8 @@ find_package(Ceres REQUIRED)                             # Ceres::ceres
 find_package(yaml-cpp REQUIRED)                          # yaml-cpp
 find_package(CLI11 REQUIRED)                             # CLI11::CLI11
 find_package(Torch 1.13 REQUIRED)                        # TORCH_LIBRARIES
+find_library(DODGE_OPENBLAS NAMES libopenblas.so.0 openblas
+             PATHS /usr/lib/x86_64-linux-gnu/openblas-pthread)  # see dodge_target_defaults
 
 if(DODGE_BUILD_TESTS)
   find_package(GTest REQUIRED)                           # GTest::gtest_main
@@ -54,6 +63,7 @@ endif()
 add_subdirectory(physics)
 add_subdirectory(evaluation)
 add_subdirectory(policies)
+add_subdirectory(training)
 add_subdirectory(benchmark)
 
 if(DODGE_BUILD_TESTS)

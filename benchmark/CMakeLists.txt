@@ -15,9 +15,10 @@ add_executable(dodgebench
   src/cmd_run.cc
   src/cmd_scenario.cc
   src/cmd_simulate.cc
+  src/cmd_train.cc
   src/cmd_version.cc)
 dodge_target_defaults(dodgebench)
-target_link_libraries(dodgebench PRIVATE dodge::physics dodge::evaluation dodge::policies
+target_link_libraries(dodgebench PRIVATE dodge::physics dodge::evaluation dodge::policies dodge::training
                                          CLI11::CLI11)
 add_dependencies(dodgebench dodge_git_commit)
 target_include_directories(dodgebench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -43,3 +43,6 @@ add_test(NAME Environments.AreReproducible
           -DEXPECTED=${PROJECT_SOURCE_DIR}/assets/environments
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/environments_check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_environments.cmake)
+dodge_test(test_training
+  SOURCES training/training_test.cc
+  LIBS dodge::training dodge::policies)

@@ -25,6 +25,7 @@ void AddVersion(CLI::App* app) {
     const TorchRuntime torch = GetTorchRuntime();
     std::printf("  %-9s %s (%d intra-op threads, CUDA %s)\n", "libtorch", torch.version.c_str(),
                 torch.intra_op_threads, torch.cuda_available ? "available" : "not available");
+    std::printf("  %-9s %s\n", "blas", BlasName().c_str());
     std::string presets;
     for (const auto& n : VehicleParams::PresetNames()) presets += " " + n;
     std::printf("vehicle presets:%s\n", presets.c_str());

@@ -13,6 +13,7 @@ void AddGenerate(CLI::App* app);
 void AddRun(CLI::App* app);
 void AddScenario(CLI::App* app);
 void AddSimulate(CLI::App* app);
+void AddTrain(CLI::App* app);
 void AddVersion(CLI::App* app);
 
 }  // namespace dodge::cli

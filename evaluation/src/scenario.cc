@@ -300,6 +300,8 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
   return m;
 }
 
+}  // namespace
+
 StartSpec ReadStart(YamlFields* parent, const AxisBox& bounds) {
   StartSpec start;
   const YAML::Node raw = parent->Raw("start");
@@ -342,7 +344,6 @@ StartSpec ReadStart(YamlFields* parent, const AxisBox& bounds) {
   return start;
 }
 
-}  // namespace
 
 const std::vector<std::string>& BuiltinEnvironments() {
   static const std::vector<std::string> names = {"warehouse", "street", "forest", "wasteland"};

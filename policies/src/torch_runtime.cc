@@ -13,6 +13,23 @@ TorchRuntime GetTorchRuntime() {
 
 }  // namespace dodge
 
+#include <dlfcn.h>
+
 namespace dodge {
 void SetTorchThreads(int threads) { at::set_num_threads(threads); }
+
+bool SetBlasThreads(int threads) {
+  // OpenBLAS, when it is the BLAS loaded (its own thread pool, apart from LibTorch's).
+  using Fn = void (*)(int);
+  auto fn = reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+  if (fn == nullptr) return false;
+  fn(threads);
+  return true;
+}
+
+std::string BlasName() {
+  using Fn = char* (*)();
+  auto fn = reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
+  return fn != nullptr ? std::string("OpenBLAS ") + fn() : std::string("not OpenBLAS (reference or ATLAS)");
+}
 }  // namespace dodge

@@ -47,6 +47,9 @@ struct StartState {
   StartMotors motors = StartMotors::kHover;
 };
 StartState SampleStart(const StartSpec& start, uint64_t seed);
+class YamlFields;
+// The `start` field of `parent` (a mapping or a preset's name), checked against `bounds`.
+StartSpec ReadStart(YamlFields* parent, const AxisBox& bounds);
 // DodgeDrone's two starts: its evaluation (hover at (0, 0, 1)) and its RL training
 // (x in U(-1, 1), y in U(-9, 9), z in U(1, 9), motors at rest).
 StartSpec DodgeDroneEvaluationStart();

@@ -4,6 +4,7 @@
 
 #include <string>
 
+
 namespace dodge {
 
 struct TorchRuntime {
@@ -19,4 +20,8 @@ TorchRuntime GetTorchRuntime();
 namespace dodge {
 // LibTorch's intra-op threads (the benchmark runs episodes in parallel instead: 1).
 void SetTorchThreads(int threads);
+// OpenBLAS's own threads (the matrix products under LibTorch); false when the BLAS is another.
+bool SetBlasThreads(int threads);
+// Which BLAS LibTorch's matrix products run on.
+std::string BlasName();
 }  // namespace dodge

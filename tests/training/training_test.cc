@@ -1,0 +1,331 @@
+// Training: the action map, the reward against an independent geometric oracle, the vectorised
+// environments (determinism for any thread count, episode boundaries, the curriculum), GAE
+// against a hand computation, and short PPO and DAgger runs whose archives the evaluator loads.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "../evaluation/test_files.h"
+#include "../physics/collision_oracle.h"
+#include "dodge/evaluation/generator.h"
+#include "dodge/physics/errors.h"
+#include "dodge/policies/load.h"
+#include "dodge/training/env.h"
+#include "dodge/training/train.h"
+
+namespace dodge {
+namespace {
+
+using ::testing::HasSubstr;
+
+const VehicleParams& Drone() {
+  static const VehicleParams v = VehicleParams::Preset("dodgedrone");
+  return v;
+}
+
+TEST(ActionMap, HoverAtZeroAndRoundTrip) {
+  const ActionMap m = ActionMap::ForVehicle(Drone());
+  const float zero[4] = {0, 0, 0, 0};
+  const Command<double> hover = m.ToCommand(zero);
+  EXPECT_DOUBLE_EQ(hover.collective_thrust, Drone().dynamics().gravity);
+  const float full[4] = {1, -1, 0.5f, 2.0f};  // the last one is clipped
+  const Command<double> c = m.ToCommand(full);
+  EXPECT_NEAR(c.collective_thrust, Drone().dynamics().collective_thrust_max, 1e-9);
+  EXPECT_DOUBLE_EQ(c.w_cmd_B.x(), -Drone().dynamics().body_rate_limit.x());
+  EXPECT_DOUBLE_EQ(c.w_cmd_B.z(), Drone().dynamics().body_rate_limit.z());
+  for (float a0 : {-0.1f, 0.0f, 0.3f, 0.9f}) {
+    const float a[4] = {a0, 0.25f, -0.75f, 0.1f};
+    const auto back = m.FromCommand(m.ToCommand(a));
+    for (int k = 0; k < 4; ++k) EXPECT_NEAR(back[static_cast<size_t>(k)], a[k], 1e-6) << k;
+  }
+}
+
+Scenario OneSphere(const Eigen::Vector3d& centre, const Eigen::Vector3d& velocity, double r) {
+  Scenario s;
+  s.name = "one sphere";
+  s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
+  s.start.position_min = s.start.position_max = Eigen::Vector3d(0, 0, 1);
+  s.goal_x = 60;
+  s.time_limit = 30;
+  ObstacleSpec o{"ball", Shape::Sphere(r), "", {}, {}, nullptr};
+  o.motion_spec.type = MotionSpec::Type::kConstantVelocity;
+  o.motion_spec.position = centre;
+  o.motion_spec.velocity = velocity;
+  o.motion = MakeMotion(o.motion_spec, "test");
+  s.obstacles.push_back(o);
+  return s;
+}
+
+// One hover step toward (or away from) a sphere; the proximity term against the analytic
+// body-to-sphere distance of the test oracle (no Bullet or FCL).
+double ProximityAfterHoverStep(const Eigen::Vector3d& ball_velocity, double* oracle_term) {
+  const Eigen::Vector3d centre(2.0, 0.3, 1.2);
+  const double r = 0.5;
+  const Scenario s = OneSphere(centre, ball_velocity, r);
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig ec;
+  ec.action_delay_steps = 0;
+  EpisodeStepper ep(s, world, Drone(), ObservationPreset("teacher-v1"), 50.0, ec, 0);
+  RewardConfig rc;
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  const double x0 = ep.state().p_WB.x();
+  ep.Step(Command<double>::Ctbr(Drone().dynamics().gravity, Eigen::Vector3d::Zero()));
+  const RewardTerms terms = StepReward(rc, ep, x0, &accel);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = ep.state().p_WB;
+  X.linear() = ep.state().q_WB.toRotationMatrix();
+  const Eigen::Vector3d c_now = centre + ball_velocity * ep.time();
+  const double d = oracle::DroneSphereDistance(oracle::DroneSolids(Drone(), X), c_now, r);
+  *oracle_term = rc.proximity * std::exp(-(d - rc.proximity_margin) / rc.proximity_scale);
+  // The other terms, from the state alone.
+  const Eigen::Vector3d v = ep.state().v_WB;
+  EXPECT_NEAR(terms.progress, rc.progress * (ep.state().p_WB.x() - x0), 1e-15);
+  const Eigen::Vector3d vr(std::log1p(std::max(v.x(), 0.0)), std::log1p(std::abs(v.y())),
+                           std::log1p(std::abs(v.z())));
+  EXPECT_NEAR(terms.velocity, rc.velocity * vr.cwiseProduct(rc.velocity_mask).norm(), 1e-15);
+  EXPECT_NEAR(terms.body_rate, rc.body_rate * ep.state().w_WB_B.norm(), 1e-15);
+  EXPECT_DOUBLE_EQ(terms.terminal, 0.0);
+  EXPECT_NEAR(terms.total,
+              terms.progress + terms.velocity + terms.body_rate + terms.proximity + terms.survive,
+              1e-12);
+  return terms.proximity;
+}
+
+TEST(Reward, ProximityCountsObstaclesClosingInOnly) {
+  double oracle_term = 0;
+  // Coming at the drone: penalised, by the oracle's distance.
+  const double closing = ProximityAfterHoverStep(Eigen::Vector3d(-3, 0, 0), &oracle_term);
+  EXPECT_LT(closing, 0.0);
+  EXPECT_NEAR(closing, oracle_term, 1e-3 * std::abs(oracle_term));
+  // Moving away: not penalised (the thesis' "only obstacles on the direction of motion").
+  EXPECT_EQ(ProximityAfterHoverStep(Eigen::Vector3d(3, 0, 0), &oracle_term), 0.0);
+}
+
+TEST(Reward, TerminalTermsAndStrictConfig) {
+  // Fly into a sphere right ahead: the step that touches it ends the episode with `crash`.
+  const Scenario s = OneSphere(Eigen::Vector3d(0.9, 0, 1), Eigen::Vector3d(-20, 0, 0), 0.5);
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig ec;
+  EpisodeStepper ep(s, world, Drone(), ObservationPreset("student-v1"), 50.0, ec, 0);
+  RewardConfig rc;
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  RewardTerms t;
+  while (!ep.done()) {
+    const double x0 = ep.state().p_WB.x();
+    ep.Step(Command<double>::Ctbr(9.81, Eigen::Vector3d::Zero()));
+    t = StepReward(rc, ep, x0, &accel);
+  }
+  EXPECT_EQ(ep.result().end, EpisodeEnd::kContact);
+  EXPECT_DOUBLE_EQ(t.terminal, rc.crash);
+  EXPECT_THAT(
+      [] {
+        try {
+          RewardConfig::FromYaml(YAML::Load("{progress: 1, speeed: 2}"), "r.yaml");
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string();
+      }(),
+      HasSubstr("speeed"));
+}
+
+EnvConfig SmallEnv(int threads) {
+  EnvConfig c;
+  c.num_envs = 5;
+  c.threads = threads;
+  c.seed = 3;
+  c.observation = "teacher-v1";
+  c.scenarios_per_level = 2;
+  c.start.position_min = Eigen::Vector3d(-1, -1, 1);
+  c.start.position_max = Eigen::Vector3d(0, 1, 2);
+  CurriculumStage first{150, {{"easy", "none", 1.0}}};
+  CurriculumStage then{0, {{"hard", "none", 1.0}}};
+  c.curriculum = {first, then};
+  return c;
+}
+
+// Steps with a fixed, deterministic action pattern; returns everything observable.
+std::vector<float> Rollout(VecEnv& env, int steps, std::vector<EpisodeStats>* stats) {
+  std::vector<float> trace;
+  std::vector<float> a(static_cast<size_t>(4 * env.num_envs()));
+  for (int t = 0; t < steps; ++t) {
+    for (size_t k = 0; k < a.size(); ++k)
+      a[k] = 0.6f * std::sin(0.05f * static_cast<float>(t) + static_cast<float>(k));
+    env.Step(a.data(), static_cast<double>(t * env.num_envs()));
+    trace.insert(trace.end(), env.observations().begin(), env.observations().end());
+    trace.insert(trace.end(), env.rewards().begin(), env.rewards().end());
+    for (int i = 0; i < env.num_envs(); ++i) {
+      trace.push_back(env.terminated()[static_cast<size_t>(i)]);
+      trace.push_back(env.truncated()[static_cast<size_t>(i)]);
+    }
+    const auto f = env.TakeFinished();
+    stats->insert(stats->end(), f.begin(), f.end());
+  }
+  return trace;
+}
+
+TEST(VecEnv, SameForAnyThreadCountEpisodesRestartAndCurriculumAdvances) {
+  VecEnv one(SmallEnv(1), Drone());
+  VecEnv two(SmallEnv(2), Drone());
+  EXPECT_EQ(one.obs_size(), 105u);
+  std::vector<EpisodeStats> s1, s2;
+  const std::vector<float> a = Rollout(one, 120, &s1);
+  const std::vector<float> b = Rollout(two, 120, &s2);
+  ASSERT_EQ(a.size(), b.size());
+  EXPECT_TRUE(a == b) << "the rollout depends on the thread count";
+  ASSERT_EQ(s1.size(), s2.size());
+  ASSERT_GT(s1.size(), 5u) << "the wild actions should end episodes quickly";
+  bool saw_easy = false, saw_hard = false;
+  for (const auto& s : s1) {
+    saw_easy = saw_easy || s.level == "easy";
+    saw_hard = saw_hard || s.level == "hard";
+    EXPECT_NE(s.end, EpisodeEnd::kTimeout);
+  }
+  EXPECT_TRUE(saw_easy);
+  EXPECT_TRUE(saw_hard) << "episodes started after 150 steps come from the second stage";
+  // After an episode ends, the observation is the new episode's start: position (indices
+  // 12..14 of teacher-v1) inside the start box, velocity (15..17) zero.
+  std::vector<float> act(static_cast<size_t>(4 * one.num_envs()), 1.0f);  // full thrust, spin
+  for (int t = 0; t < 200; ++t) {
+    one.Step(act.data(), 1e9);
+    for (int i = 0; i < one.num_envs(); ++i) {
+      if (!one.terminated()[static_cast<size_t>(i)]) continue;
+      const float* o = one.observations().data() + static_cast<size_t>(i) * one.obs_size();
+      EXPECT_GE(o[12], -1.0f);
+      EXPECT_LE(o[12], 0.0f);
+      EXPECT_GE(o[14], 1.0f);
+      EXPECT_LE(o[14], 2.0f);
+      EXPECT_EQ(o[15], 0.0f);
+      EXPECT_EQ(o[17], 0.0f);
+    }
+  }
+}
+
+TEST(Ppo, GaeMatchesHandComputation) {
+  // Two environments, three steps; environment 1's episode ends after step 1.
+  const std::vector<float> r = {1, 2, 0.5f, -1, 0, 3};  // [t][i]
+  const std::vector<float> v = {0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f};
+  const std::vector<float> done = {0, 0, 0, 1, 0, 0};
+  const std::vector<float> last = {0.7f, 0.8f};
+  const double g = 0.9, l = 0.8;
+  const std::vector<float> adv = Gae(r, v, done, last, 2, g, l);
+  // Environment 0: no ends.
+  const double d2 = 0 + g * 0.7 - 0.5, d1 = 0.5 + g * 0.5 - 0.3, d0 = 1 + g * 0.3 - 0.1;
+  EXPECT_NEAR(adv[4], d2, 1e-6);
+  EXPECT_NEAR(adv[2], d1 + g * l * d2, 1e-6);
+  EXPECT_NEAR(adv[0], d0 + g * l * (d1 + g * l * d2), 1e-6);
+  // Environment 1: the end after step 1 cuts both the bootstrap and the trace.
+  const double e2 = 3 + g * 0.8 - 0.6, e1 = -1 - 0.4, e0 = 2 + g * 0.4 - 0.2;
+  EXPECT_NEAR(adv[5], e2, 1e-6);
+  EXPECT_NEAR(adv[3], e1, 1e-6);
+  EXPECT_NEAR(adv[1], e0 + g * l * e1, 1e-6);
+  EXPECT_THROW(Gae(r, v, done, {0.7f}, 2, g, l), std::invalid_argument);
+}
+
+std::string TinyConfig(const testing::TempDir& dir, const std::string& kind) {
+  const std::string text = "format: dodgebench-train/1\nkind: " + kind +
+                           "\n"
+                           "environment:\n"
+                           "  num_envs: 4\n  threads: 2\n  seed: 5\n"
+                           "  observation: " +
+                           (kind == "teacher" ? "teacher-v1" : "student-v1") +
+                           "\n  scenarios_per_level: 2\n"
+                           "  curriculum: [{levels: [{level: easy}]}]\n"
+                           "ppo: {total_steps: 256, n_steps: 32, epochs: 2, minibatch: 64, "
+                           "hidden: [16, 16]}\n"
+                           "dagger: {iterations: 2, episodes_per_iteration: 4, chunk: 8, batch: 2, "
+                           "hidden: [16], lstm: 8}\n"
+                           "validation: {level: easy, episodes: 2, every: 1}\n";
+  const std::string file = dir.File(kind + ".yaml");
+  std::ofstream(file) << text;
+  return file;
+}
+
+TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
+  testing::TempDir dir;
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("teacher.pt");
+  run.curve_csv = dir.File("teacher.csv");
+  const TrainConfig tc = LoadTrainConfig(TinyConfig(dir, "teacher"));
+  TrainTeacher(tc, Drone(), run);
+  TrainRun again = run;
+  again.out = dir.File("teacher2.pt");
+  again.curve_csv = "";
+  TrainTeacher(tc, Drone(), again);
+  const auto a = LoadPolicy(run.out, Drone());
+  const auto b = LoadPolicy(again.out, Drone());
+  EXPECT_EQ(a->spec().observation.Size(), 105u);
+  EXPECT_FALSE(a->spec().recurrent);
+  // Same configuration and seed: the same network (compared on a few observations).
+  std::vector<double> obs(105);
+  for (int k = 0; k < 5; ++k) {
+    for (size_t i = 0; i < obs.size(); ++i) obs[i] = std::sin(static_cast<double>(i * 7) + k);
+    auto sa = a->NewEpisode(), sb = b->NewEpisode();
+    const Command<double> ca = a->Act(obs.data(), sa.get()), cb = b->Act(obs.data(), sb.get());
+    EXPECT_EQ(ca.collective_thrust, cb.collective_thrust);
+    EXPECT_EQ(ca.w_cmd_B, cb.w_cmd_B);
+    EXPECT_GE(ca.collective_thrust, 0.0);
+    EXPECT_LE(std::abs(ca.w_cmd_B.x()), Drone().dynamics().body_rate_limit.x() + 1e-6);
+  }
+  std::ifstream curve(run.curve_csv);
+  std::string header, row;
+  std::getline(curve, header);
+  EXPECT_THAT(header, HasSubstr("steps_per_s"));
+  int rows = 0;
+  while (std::getline(curve, row)) ++rows;
+  EXPECT_EQ(rows, 2);  // 256 steps / (32 x 4) per iteration
+
+  TrainRun srun;
+  srun.git_commit = "test";
+  srun.teacher = run.out;
+  srun.out = dir.File("student.pt");
+  TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), srun);
+  const auto s = LoadPolicy(srun.out, Drone());
+  EXPECT_TRUE(s->spec().recurrent);
+  EXPECT_EQ(s->spec().observation.Size(), 75u);
+  // The memory matters: the same observation twice gives different commands.
+  auto state = s->NewEpisode();
+  std::vector<double> sobs(75, 0.5);
+  const Command<double> first = s->Act(sobs.data(), state.get());
+  const Command<double> second = s->Act(sobs.data(), state.get());
+  EXPECT_NE(first.w_cmd_B, second.w_cmd_B);
+  auto fresh = s->NewEpisode();
+  EXPECT_EQ(s->Act(sobs.data(), fresh.get()).w_cmd_B, first.w_cmd_B);
+  // A student configuration given to `train teacher` is refused by the command; here: the
+  // teacher must not be recurrent.
+  TrainRun bad = srun;
+  bad.teacher = srun.out;
+  bad.out = dir.File("x.pt");
+  EXPECT_THROW(TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), bad),
+               InputError);
+}
+
+TEST(Train, ConfigErrorsNameTheField) {
+  testing::TempDir dir;
+  std::ofstream(dir.File("a.yaml")) << "format: dodgebench-train/1\nkind: teacher\n"
+                                       "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
+                                       "ppo: {n_steps: 0}\n";
+  try {
+    LoadTrainConfig(dir.File("a.yaml"));
+    ADD_FAILURE() << "accepted n_steps: 0";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("n_steps"));
+  }
+  std::ofstream(dir.File("b.yaml")) << "format: dodgebench-train/1\nkind: tutor\n";
+  EXPECT_THROW(LoadTrainConfig(dir.File("b.yaml")), InputError);
+  std::ofstream(dir.File("c.yaml")) << "format: dodgebench-train/1\nkind: teacher\n"
+                                       "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
+                                       "validation: {first_seed: 1000000}\n";
+  try {
+    LoadTrainConfig(dir.File("c.yaml"));
+    ADD_FAILURE() << "accepted validation on test seeds";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("training-split seeds"));
+  }
+}
+
+}  // namespace
+}  // namespace dodge

@@ -1,0 +1,178 @@
+// Training environments: many evaluator episodes (EpisodeStepper) stepped in lockstep on
+// training-split scenarios, with the thesis' reward. There is no second simulator: dynamics,
+// observation, contact (swept, first contact ends the episode), goal and bounds are the
+// evaluator's own code.
+//
+// Actions are normalised, a in [-1, 1]^4 (clipped), and map to a CTBR command by ActionMap:
+// collective thrust = max(0, g + a0 * (T_max - g)), body rates = a1..3 * the rate limits.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dodge/evaluation/episode.h"
+#include "dodge/evaluation/policy.h"
+#include "dodge/evaluation/scenario.h"
+#include "dodge/physics/vehicle.h"
+
+namespace dodge {
+
+struct ActionMap {
+  double thrust_hover = 9.80665;  // m/s^2, a0 = 0
+  double thrust_scale = 1.0;      // m/s^2 per unit of a0
+  Eigen::Vector3d rate_scale = Eigen::Vector3d::Ones();  // rad/s per unit
+
+  static ActionMap ForVehicle(const VehicleParams& vehicle);
+  Command<double> ToCommand(const float* a) const;
+  // The normalised action that ToCommand maps to `command` (a0 may lie below -1 when the
+  // thrust is 0; it is clipped to [-1, 1]).
+  std::array<float, 4> FromCommand(const Command<double>& command) const;
+};
+
+// The thesis' reward (its equations 2-15), every coefficient a field; `docs/training.md`-style
+// notes are in the README ("Training"). Per control step:
+//   progress * dx  +  position * p_x
+//   + velocity * || mask (.) log(1 + min(cap, |v_i|)) ||   (x: forward speed only, max(v_x, 0))
+//   + acceleration * log(1 + |a|) + jerk * log(1 + |j|) + body_rate * |w|
+//   + proximity * sum over the nearest `proximity_count` obstacles that the drone is closing
+//     in on of exp(-(d - proximity_margin) / proximity_scale), d = body-to-surface distance
+//   + survive
+// and once at the end: goal, crash (contact) or out_of_bounds. Timeouts are truncations (the
+// learner bootstraps them).
+struct RewardConfig {
+  double progress = 0.1;
+  double position = 0.0;
+  double velocity = 0.02;
+  Eigen::Vector3d velocity_mask{0.95, 0.35, 0.35};
+  double velocity_cap = 10.0;  // m/s
+  double acceleration = 0.0;
+  double jerk = 0.0;
+  double body_rate = -0.002;
+  double proximity = -0.05;
+  int proximity_count = 10;
+  double proximity_margin = 0.1;  // m
+  double proximity_scale = 1.0;   // m
+  bool proximity_ahead_only = true;
+  double survive = 0.0;
+  double goal = 5.0;
+  double crash = -5.0;
+  double out_of_bounds = -5.0;
+
+  static RewardConfig FromYaml(const YAML::Node& node, const std::string& where);
+  std::string ToYaml() const;
+};
+
+// One step's reward terms (for logging, tests and ablations): the weighted sum is `total`.
+struct RewardTerms {
+  double progress = 0, position = 0, velocity = 0, acceleration = 0, jerk = 0, body_rate = 0,
+         proximity = 0, survive = 0, terminal = 0, total = 0;
+};
+
+// The reward of the step that `episode` just took; `accel_prev` is the acceleration of the step
+// before (updated in place), `x_before` the position x before the step.
+RewardTerms StepReward(const RewardConfig& config, const EpisodeStepper& episode, double x_before,
+                       Eigen::Vector3d* accel_prev);
+
+// One training level with its share of episodes.
+struct LevelWeight {
+  std::string level;                   // easy | medium | hard | a level file
+  std::string environment = "none";
+  double weight = 1.0;
+};
+// Curriculum stage: used until `until_steps` environment steps (the last stage: forever).
+struct CurriculumStage {
+  double until_steps = 0.0;
+  std::vector<LevelWeight> levels;
+};
+
+struct EnvConfig {
+  int num_envs = 64;
+  int threads = 2;
+  uint64_t seed = 1;
+  std::string observation = "teacher-v1";  // a preset name
+  // A second observation of the same states (a teacher's, to label a student's): "" for none.
+  std::string label_observation;
+  std::vector<CurriculumStage> curriculum;
+  size_t scenarios_per_level = 200;  // a pool of training-seed scenarios per level x environment
+  StartSpec start;                   // replaces the scenarios' start
+  int action_delay_steps = 1;
+  RewardConfig reward;
+};
+
+struct EpisodeStats {
+  std::string level, environment;
+  EpisodeEnd end = EpisodeEnd::kTimeout;
+  bool success = false;
+  double duration = 0, average_speed = 0, progress = 0, reward = 0;
+};
+
+// A pool of training scenarios with their worlds, shared read-only by every environment.
+class ScenarioPool {
+ public:
+  ScenarioPool(const std::vector<LevelWeight>& levels, size_t per_level, const StartSpec& start,
+               const VehicleParams& vehicle, uint64_t first_seed = 0, int threads = 1);
+  struct Entry {
+    std::string level, environment;
+    uint64_t seed = 0;
+    Scenario scenario;
+    std::unique_ptr<CollisionWorld> world;
+  };
+  // The pool's entries for one level x environment.
+  const std::vector<const Entry*>& Of(const std::string& level, const std::string& env) const;
+
+ private:
+  std::vector<std::unique_ptr<Entry>> entries_;
+  std::vector<std::pair<std::string, std::vector<const Entry*>>> by_key_;
+};
+
+class VecEnv {
+ public:
+  VecEnv(const EnvConfig& config, const VehicleParams& vehicle);
+  ~VecEnv();
+  int num_envs() const { return config_.num_envs; }
+  size_t obs_size() const { return obs_size_; }
+  const ActionMap& action_map() const { return map_; }
+  const ObservationLayout& layout() const { return layout_; }
+
+  // Observations of the current states, num_envs x obs_size (row-major).
+  const std::vector<float>& observations() const { return obs_; }
+  // The label observation of the same states, num_envs x label_obs_size() (when configured).
+  const std::vector<float>& label_observations() const { return label_obs_; }
+  size_t label_obs_size() const { return label_size_; }
+  // Steps every environment with its action (num_envs x 4); ended episodes restart at once.
+  // `total_steps` (so far) selects the curriculum stage for new episodes.
+  void Step(const float* actions, double total_steps);
+  const std::vector<float>& rewards() const { return rewards_; }
+  // 1 when the step ended an episode by goal, contact or leaving the bounds (no bootstrap).
+  const std::vector<uint8_t>& terminated() const { return terminated_; }
+  // 1 when the step hit the time limit (bootstrap from truncated_obs()).
+  const std::vector<uint8_t>& truncated() const { return truncated_; }
+  const std::vector<float>& truncated_obs() const { return truncated_obs_; }
+  // Episodes finished since the last call.
+  std::vector<EpisodeStats> TakeFinished();
+
+ private:
+  struct Slot;
+  void Reset(int i, double total_steps);
+  void Observe(int i);
+  void StepRange(int begin, int end, const float* actions, double total_steps);
+
+  EnvConfig config_;
+  const VehicleParams& vehicle_;
+  ActionMap map_;
+  ObservationLayout layout_, label_layout_;
+  size_t obs_size_ = 0, label_size_ = 0;
+  std::unique_ptr<ScenarioPool> pool_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  std::vector<float> obs_, label_obs_, rewards_, truncated_obs_;
+  std::vector<uint8_t> terminated_, truncated_;
+  std::vector<std::vector<EpisodeStats>> finished_;  // per slot
+};
+
+EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where);
+
+}  // namespace dodge

@@ -1,0 +1,98 @@
+// `dodgebench train teacher|student`: PPO for the privileged teacher and DAgger for the
+// recurrent student, both on VecEnv (the evaluator's episode code), both written out as
+// dodgebench-policy/1 TorchScript archives that `dodgebench run` loads like any submission.
+//
+// Configuration files (`dodgebench-train/1`, assets/training/*.yaml) hold every setting:
+// environment (envs, curriculum, start, reward), and the learner's. Runs are seeded; with the
+// same configuration, seed and thread counts they repeat exactly.
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "dodge/training/env.h"
+
+namespace dodge {
+
+struct PpoConfig {
+  double total_steps = 20e6;  // environment steps
+  int n_steps = 150;          // per environment per rollout
+  int epochs = 5;
+  int minibatch = 2400;
+  double learning_rate = 7e-4;  // linear schedule to 0 over total_steps
+  double gamma = 0.99, gae_lambda = 0.95, clip_range = 0.2;
+  double ent_coef = 0.0, vf_coef = 0.3, max_grad_norm = 0.5;
+  std::vector<int> hidden = {256, 256};
+  double init_log_std = -0.7;
+  int torch_threads = 1;  // LibTorch's intra-op threads
+  int blas_threads = 2;   // OpenBLAS's threads (matrix products)
+  double max_wall_s = 0;  // > 0: stop (and save) after this much wall time
+};
+
+struct DaggerConfig {
+  int iterations = 8;
+  int episodes_per_iteration = 64;  // flown in lockstep by the environment's num_envs
+  double beta0 = 1.0;               // probability that the teacher flies an episode, iteration 0
+  double beta_decay = 0.5;          // beta_k = beta0 * decay^k
+  int epochs = 3;                   // passes over the aggregated data per iteration
+  int chunk = 50;                   // truncated BPTT length (steps)
+  int batch = 32;                   // sequences per gradient step
+  double learning_rate = 1e-3;
+  std::vector<int> hidden = {256, 256};  // the MLP before the LSTM
+  int lstm = 256;
+  int torch_threads = 2;
+  double max_wall_s = 0;
+};
+
+// Validation during training: the current policy, exported, flown by the evaluator itself
+// (RunEpisode, swept, the test start) on training-split seeds set apart from the pool.
+struct ValidationConfig {
+  std::string level = "medium";
+  std::string environment = "none";
+  int episodes = 32;
+  uint64_t first_seed = 900000;
+  int every = 20;  // iterations (teacher) / every iteration (student)
+};
+
+struct TrainConfig {
+  std::string source;  // the file
+  std::string text;    // its contents, stored in the policy's metadata
+  std::string kind;    // teacher | student
+  EnvConfig env;
+  PpoConfig ppo;
+  DaggerConfig dagger;
+  ValidationConfig validation;
+};
+TrainConfig LoadTrainConfig(const std::string& file);
+
+struct ValidationResult {
+  int episodes = 0, successes = 0;
+  double average_speed = 0;  // mean over successful episodes, m/s
+  double progress = 0;       // mean furthest 10 m mark passed, m
+};
+// Flies `policy_file` through the validation scenarios with the evaluator.
+ValidationResult Validate(const std::string& policy_file, const ValidationConfig& config,
+                          const VehicleParams& vehicle, int threads);
+
+struct TrainRun {
+  std::string out;          // the policy archive to write
+  std::string curve_csv;    // learning curve (one row per iteration); "" for none
+  std::string git_commit;   // for the metadata
+  std::string teacher;      // student: the teacher's archive
+  std::ostream* progress = nullptr;
+};
+
+// Generalised advantage estimation (Schulman et al. 2016) over a rollout stored step-major
+// (index t * n + i for step t of environment i): done = 1 where the episode ended with that step
+// (nothing is carried across it; time-limit bootstraps are already in the reward),
+// `last_value` the values of the states after the last step. Returns the advantages.
+std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<float>& values,
+                       const std::vector<float>& done, const std::vector<float>& last_value,
+                       int n, double gamma, double lambda);
+
+void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run);
+void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run);
+
+}  // namespace dodge

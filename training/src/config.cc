@@ -1,0 +1,144 @@
+#include <atomic>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "dodge/evaluation/generator.h"
+#include "dodge/evaluation/suite.h"
+#include "dodge/physics/errors.h"
+#include "dodge/physics/yaml_reader.h"
+#include "dodge/policies/load.h"
+#include "dodge/training/train.h"
+
+namespace dodge {
+
+namespace {
+
+std::vector<int> Layers(YamlFields& f, const std::string& key, std::vector<int> fallback) {
+  if (!f.Has(key)) return fallback;
+  std::vector<int> out;
+  for (double v : f.Numbers(key)) {
+    if (!(v >= 1 && v <= 4096 && v == static_cast<int>(v)))
+      f.Fail(key, "layer widths between 1 and 4096", std::to_string(v));
+    out.push_back(static_cast<int>(v));
+  }
+  if (out.empty()) f.Fail(key, "at least one layer", "an empty list");
+  return out;
+}
+
+int Positive(YamlFields& f, const std::string& key, int fallback) {
+  const double v = f.Number(key, fallback);
+  if (!(v >= 1 && v == static_cast<int>(v))) f.Fail(key, "a positive integer", std::to_string(v));
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+TrainConfig LoadTrainConfig(const std::string& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot open the training configuration");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  TrainConfig c;
+  c.source = file;
+  c.text = ss.str();
+  YamlFields f(YamlFields::ParseDocument(c.text, file), file);
+  f.RequireFormat("dodgebench-train/1");
+  c.kind = f.String("kind");
+  if (c.kind != "teacher" && c.kind != "student") f.Fail("kind", "teacher or student", c.kind);
+  c.env = ParseEnvConfig(f.Raw("environment"), file);
+  if (f.Has("ppo")) {
+    YamlFields p = f.Map("ppo");
+    PpoConfig& o = c.ppo;
+    o.total_steps = p.Number("total_steps", o.total_steps);
+    o.n_steps = Positive(p, "n_steps", o.n_steps);
+    o.epochs = Positive(p, "epochs", o.epochs);
+    o.minibatch = Positive(p, "minibatch", o.minibatch);
+    o.learning_rate = p.Number("learning_rate", o.learning_rate);
+    o.gamma = p.Number("gamma", o.gamma);
+    o.gae_lambda = p.Number("gae_lambda", o.gae_lambda);
+    o.clip_range = p.Number("clip_range", o.clip_range);
+    o.ent_coef = p.Number("ent_coef", o.ent_coef);
+    o.vf_coef = p.Number("vf_coef", o.vf_coef);
+    o.max_grad_norm = p.Number("max_grad_norm", o.max_grad_norm);
+    o.hidden = Layers(p, "hidden", o.hidden);
+    o.init_log_std = p.Number("init_log_std", o.init_log_std);
+    o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
+    o.blas_threads = Positive(p, "blas_threads", o.blas_threads);
+    o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
+    p.Finish();
+  }
+  if (f.Has("dagger")) {
+    YamlFields p = f.Map("dagger");
+    DaggerConfig& o = c.dagger;
+    o.iterations = Positive(p, "iterations", o.iterations);
+    o.episodes_per_iteration = Positive(p, "episodes_per_iteration", o.episodes_per_iteration);
+    o.beta0 = p.Number("beta0", o.beta0);
+    o.beta_decay = p.Number("beta_decay", o.beta_decay);
+    o.epochs = Positive(p, "epochs", o.epochs);
+    o.chunk = Positive(p, "chunk", o.chunk);
+    o.batch = Positive(p, "batch", o.batch);
+    o.learning_rate = p.Number("learning_rate", o.learning_rate);
+    o.hidden = Layers(p, "hidden", o.hidden);
+    o.lstm = Positive(p, "lstm", o.lstm);
+    o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
+    o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
+    p.Finish();
+  }
+  if (f.Has("validation")) {
+    YamlFields v = f.Map("validation");
+    ValidationConfig& o = c.validation;
+    o.level = v.String("level", o.level);
+    o.environment = v.String("environment", o.environment);
+    o.episodes = Positive(v, "episodes", o.episodes);
+    o.first_seed = static_cast<uint64_t>(v.Number("first_seed", static_cast<double>(o.first_seed)));
+    if (o.first_seed + static_cast<uint64_t>(o.episodes) > kFirstTestSeed)
+      v.Fail("first_seed", "training-split seeds (below 1000000)", std::to_string(o.first_seed));
+    o.every = Positive(v, "every", o.every);
+    v.Finish();
+  }
+  f.Finish();
+  return c;
+}
+
+ValidationResult Validate(const std::string& policy_file, const ValidationConfig& config,
+                          const VehicleParams& vehicle, int threads) {
+  // Validation flies from the level's own start (the test start: hover at (0, 0, 1)).
+  const auto policy = LoadPolicy(policy_file, vehicle);
+  const LevelConfig level = LoadLevelByName(config.level);
+  std::vector<EpisodeResult> results(static_cast<size_t>(config.episodes));
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int i = next++; i < config.episodes; i = next++) {
+      GenerateOptions g;
+      g.seed = config.first_seed + static_cast<uint64_t>(i);
+      g.environment = config.environment;
+      g.summarize = false;
+      const Scenario s = GenerateScenario(level, g);
+      const CollisionWorld world(WorldObjects(s), vehicle);
+      EpisodeConfig ec;
+      ec.action_delay_steps = policy->spec().action_delay_steps.value_or(1);
+      results[static_cast<size_t>(i)] = RunEpisode(s, world, vehicle, *policy, ec, 0);
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  ValidationResult v;
+  for (const auto& r : results) {
+    ++v.episodes;
+    double mark = 0.0;
+    for (size_t k = 0; k < r.segment_times.size(); ++k)
+      if (r.segment_times[k]) mark = 10.0 * static_cast<double>(k + 1);
+    v.progress += mark / config.episodes;
+    if (r.success) {
+      ++v.successes;
+      v.average_speed += r.average_speed;
+    }
+  }
+  if (v.successes > 0) v.average_speed /= v.successes;
+  return v;
+}
+
+}  // namespace dodge

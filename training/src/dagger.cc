@@ -1,0 +1,290 @@
+// DAgger for the recurrent student: the student (or, with probability beta, the teacher) flies
+// whole episodes; the teacher labels every state visited with the action it would take; the
+// student (MLP -> LSTM -> linear) is trained on the aggregate by truncated back-propagation
+// through time over consecutive chunks of each episode, its memory carried between the chunks of
+// one episode and reset at every episode's start.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+
+#include "dodge/evaluation/random.h"
+#include "dodge/physics/errors.h"
+#include "dodge/policies/load.h"
+#include "dodge/policies/torch_runtime.h"
+#include "dodge/training/train.h"
+#include "nets.h"
+
+namespace dodge {
+
+namespace {
+
+struct Student : torch::nn::Module {
+  Student(int obs, const DaggerConfig& c) : hidden(c.lstm) {
+    mlp = register_module("mlp", nets::Mlp(obs, c.hidden, 0, 1.0));
+    cell = register_module("cell", torch::nn::LSTMCell(c.hidden.back(), c.lstm));
+    head = register_module("head", torch::nn::Linear(c.lstm, 4));
+    torch::nn::init::orthogonal_(head->weight, 0.01);
+    torch::nn::init::zeros_(head->bias);
+  }
+  // x: [B, D] normalised; h, c: [B, H] (updated).
+  torch::Tensor Step(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c) {
+    auto hc = cell->forward(mlp->forward(x), std::make_tuple(*h, *c));
+    *h = std::get<0>(hc);
+    *c = std::get<1>(hc);
+    return head->forward(*h);
+  }
+  int hidden;
+  torch::nn::Sequential mlp{nullptr};
+  torch::nn::LSTMCell cell{nullptr};
+  torch::nn::Linear head{nullptr};
+};
+
+void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& map,
+                 const std::string& metadata, const std::string& file) {
+  torch::jit::Module m("DodgebenchStudent");
+  nets::RegisterInputAndAction(m, norm, map);
+  m.register_buffer("w_ih", net.cell->weight_ih.detach().clone());
+  m.register_buffer("w_hh", net.cell->weight_hh.detach().clone());
+  m.register_buffer("b_ih", net.cell->bias_ih.detach().clone());
+  m.register_buffer("b_hh", net.cell->bias_hh.detach().clone());
+  m.register_buffer("head_w", net.head->weight.detach().clone());
+  m.register_buffer("head_b", net.head->bias.detach().clone());
+  const std::string H = std::to_string(net.hidden), H2 = std::to_string(2 * net.hidden),
+                    H3 = std::to_string(3 * net.hidden), H4 = std::to_string(4 * net.hidden);
+  std::string code = "\ndef forward(self, obs, state: List[Tensor]):\n";
+  code += nets::kNormalise;
+  code += nets::RegisterMlp(m, net.mlp, "mlp", "x", "z", true);
+  code += "    h = state[0][0]\n    c = state[1][0]\n";
+  code += "    g = torch.matmul(z, self.w_ih.t()) + self.b_ih + torch.matmul(h, self.w_hh.t()) + "
+          "self.b_hh\n";
+  code += "    c2 = torch.sigmoid(g[:, " + H + ":" + H2 + "]) * c + torch.sigmoid(g[:, 0:" + H +
+          "]) * torch.tanh(g[:, " + H2 + ":" + H3 + "])\n";
+  code += "    h2 = torch.sigmoid(g[:, " + H3 + ":" + H4 + "]) * torch.tanh(c2)\n";
+  code += "    a = torch.matmul(h2, self.head_w.t()) + self.head_b\n";
+  code += nets::kToCommand;
+  code += "    return torch.cat([thrust, rates], 1), [h2.unsqueeze(0), c2.unsqueeze(0)]\n";
+  m.define(code);
+  torch::jit::ExtraFilesMap extra{{"dodgebench.json", metadata}};
+  const std::string tmp = file + ".tmp";
+  m.save(tmp, extra);
+  std::filesystem::rename(tmp, file);
+}
+
+struct Sequence {
+  std::vector<float> obs;     // steps x D (raw)
+  std::vector<float> labels;  // steps x 4 (the teacher's normalised actions)
+  size_t steps() const { return labels.size() / 4; }
+};
+
+}  // namespace
+
+void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run) {
+  const DaggerConfig& c = config.dagger;
+  std::ostream* log = run.progress;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  torch::manual_seed(config.env.seed);
+  SetTorchThreads(c.torch_threads);
+  SetBlasThreads(2);
+  // The teacher: its archive and the observation it declares.
+  torch::jit::ExtraFilesMap extra{{"dodgebench.json", ""}};
+  torch::jit::Module teacher;
+  try {
+    teacher = torch::jit::load(run.teacher, torch::kCPU, extra);
+  } catch (const std::exception& e) {
+    throw InputError(run.teacher + ": not a TorchScript archive: " +
+                     std::string(e.what()).substr(0, 200));
+  }
+  teacher.eval();
+  const PolicySpec tspec = ParsePolicyMetadata(extra["dodgebench.json"], run.teacher);
+  if (tspec.recurrent) throw InputError(run.teacher + ": the teacher must not be recurrent");
+  if (tspec.observation.name == "custom")
+    throw InputError(run.teacher + ": the teacher's observation must be a preset");
+  EnvConfig ec = config.env;
+  ec.label_observation = tspec.observation.name;
+  VecEnv env(ec, vehicle);
+  const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
+  const int64_t DL = static_cast<int64_t>(env.label_obs_size());
+  const ActionMap& map = env.action_map();
+  if (log)
+    *log << "train student: " << N << " environments, observation " << config.env.observation
+         << " (" << D << "), teacher " << run.teacher << " (" << tspec.observation.name << ")\n";
+  Student net(static_cast<int>(D), c);
+  torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate));
+  nets::RunningNorm norm(D);
+  std::ofstream curve;
+  if (!run.curve_csv.empty()) {
+    curve.open(run.curve_csv);
+    if (!curve) throw InputError(run.curve_csv + ": cannot write the learning curve");
+    curve << "iteration,beta,episodes,dataset_steps,wall_s,loss,student_flown_success,"
+             "validation_success,validation_speed\n";
+  }
+  Rng rng(DeriveSeed(config.env.seed, 77));
+  std::vector<Sequence> data;
+  std::vector<Sequence> current(static_cast<size_t>(N));
+  std::vector<uint8_t> teacher_flies(static_cast<size_t>(N), 1);
+  torch::Tensor h = torch::zeros({N, net.hidden}), cs = torch::zeros({N, net.hidden});
+  double env_steps = 0;
+  int best = -1;
+  double best_speed = 0;
+  int selected_iteration = -1;
+  const std::string tmp_policy = run.out + ".validating.pt";
+  auto metadata = [&](int it, const ValidationResult& v) {
+    std::ostringstream m;
+    m.precision(10);
+    m << "{\"format\": \"dodgebench-policy/1\", \"name\": \"dodgebench student (DAgger LSTM, "
+      << config.env.observation << ")\", \"action\": \"ctbr\", \"control_hz\": 50, "
+      << "\"recurrent\": true, \"state_shapes\": [[1, 1, " << net.hidden << "], [1, 1, "
+      << net.hidden << "]], \"observation\": " << nets::JsonString(config.env.observation)
+      << ", \"obs_dim\": " << D << ", \"action_delay_steps\": " << config.env.action_delay_steps
+      << ", \"vehicle_assumed\": {\"name\": " << nets::JsonString(vehicle.name())
+      << ", \"mass_kg\": " << vehicle.dynamics().mass
+      << "}, \"training\": {\"method\": \"dagger\", \"teacher\": " << nets::JsonString(run.teacher)
+      << ", \"git_commit\": " << nets::JsonString(run.git_commit) << ", \"steps\": " << env_steps
+      << ", \"wall_time_s\": " << wall() << ", \"iteration\": " << it
+      << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
+      << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
+      << ", \"average_speed\": " << v.average_speed << "}, \"config_file\": "
+      << nets::JsonString(config.source) << ", \"config\": " << nets::JsonString(config.text)
+      << "}}";
+    return m.str();
+  };
+
+  for (int it = 0; it < c.iterations && !(c.max_wall_s > 0 && wall() > c.max_wall_s); ++it) {
+    const double beta = c.beta0 * std::pow(c.beta_decay, it);
+    // Collect: whole episodes, flown by the teacher (probability beta) or the student.
+    int finished = 0, student_episodes = 0, student_successes = 0;
+    net.eval();
+    while (finished < c.episodes_per_iteration) {
+      torch::NoGradGuard no_grad;
+      const torch::Tensor raw =
+          torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
+      const torch::Tensor lab_obs =
+          torch::from_blob(const_cast<float*>(env.label_observations().data()), {N, DL}).clone();
+      if (it == 0) norm.Update(raw);
+      const torch::Tensor cmd = teacher.forward({lab_obs}).toTensor().to(torch::kFloat64).contiguous();
+      const double* tc = cmd.data_ptr<double>();
+      const torch::Tensor sa = net.Step(norm.Apply(raw), &h, &cs).contiguous();
+      const float* sp = sa.data_ptr<float>();
+      std::vector<float> actions(static_cast<size_t>(4 * N));
+      const float* rp = raw.data_ptr<float>();
+      for (int64_t i = 0; i < N; ++i) {
+        const auto label = map.FromCommand(
+            Command<double>::Ctbr(tc[4 * i], Eigen::Vector3d(tc[4 * i + 1], tc[4 * i + 2], tc[4 * i + 3])));
+        Sequence& seq = current[static_cast<size_t>(i)];
+        seq.obs.insert(seq.obs.end(), rp + i * D, rp + (i + 1) * D);
+        seq.labels.insert(seq.labels.end(), label.begin(), label.end());
+        for (int k = 0; k < 4; ++k)
+          actions[static_cast<size_t>(4 * i + k)] =
+              teacher_flies[static_cast<size_t>(i)] ? label[static_cast<size_t>(k)] : sp[4 * i + k];
+      }
+      env.Step(actions.data(), 1e300);
+      env_steps += static_cast<double>(N);
+      const auto stats = env.TakeFinished();
+      size_t next_stat = 0;
+      for (int64_t i = 0; i < N; ++i) {
+        if (!env.terminated()[static_cast<size_t>(i)] && !env.truncated()[static_cast<size_t>(i)])
+          continue;
+        // Finished episodes come out of TakeFinished in environment order.
+        const EpisodeStats& st = stats.at(next_stat++);
+        if (!teacher_flies[static_cast<size_t>(i)]) {
+          ++student_episodes;
+          student_successes += st.success ? 1 : 0;
+        }
+        data.push_back(std::move(current[static_cast<size_t>(i)]));
+        current[static_cast<size_t>(i)] = Sequence();
+        teacher_flies[static_cast<size_t>(i)] = rng.Uniform01() < beta ? 1 : 0;
+        h[i].zero_();
+        cs[i].zero_();
+        ++finished;
+      }
+    }
+    // Train on the aggregate: batches of episodes, chunk by chunk, memory carried across chunks.
+    net.train();
+    size_t total_steps = 0;
+    for (const auto& s : data) total_steps += s.steps();
+    double loss_sum = 0;
+    int loss_n = 0;
+    for (int e = 0; e < c.epochs; ++e) {
+      std::vector<size_t> order(data.size());
+      for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+      for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.Below(k)]);
+      for (size_t b0 = 0; b0 < order.size(); b0 += static_cast<size_t>(c.batch)) {
+        const size_t B = std::min(order.size() - b0, static_cast<size_t>(c.batch));
+        size_t longest = 0;
+        for (size_t k = 0; k < B; ++k) longest = std::max(longest, data[order[b0 + k]].steps());
+        torch::Tensor bh = torch::zeros({static_cast<int64_t>(B), net.hidden});
+        torch::Tensor bc = torch::zeros({static_cast<int64_t>(B), net.hidden});
+        for (size_t t0c = 0; t0c < longest; t0c += static_cast<size_t>(c.chunk)) {
+          const size_t L = std::min(static_cast<size_t>(c.chunk), longest - t0c);
+          torch::Tensor x = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), D});
+          torch::Tensor y = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), 4});
+          torch::Tensor mask = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), 1});
+          float* xp = x.data_ptr<float>();
+          float* yp = y.data_ptr<float>();
+          float* mp = mask.data_ptr<float>();
+          for (size_t k = 0; k < B; ++k) {
+            const Sequence& s = data[order[b0 + k]];
+            for (size_t t = 0; t < L && t0c + t < s.steps(); ++t) {
+              std::copy_n(s.obs.data() + (t0c + t) * static_cast<size_t>(D), D,
+                          xp + (t * B + k) * static_cast<size_t>(D));
+              std::copy_n(s.labels.data() + (t0c + t) * 4, 4, yp + (t * B + k) * 4);
+              mp[t * B + k] = 1.0f;
+            }
+          }
+          x = norm.Apply(x);
+          std::vector<torch::Tensor> outs;
+          for (size_t t = 0; t < L; ++t) outs.push_back(net.Step(x[static_cast<int64_t>(t)], &bh, &bc));
+          const torch::Tensor out = torch::stack(outs);
+          const torch::Tensor loss =
+              ((out - y).pow(2) * mask).sum() / (mask.sum() * 4.0 + 1e-8);
+          opt.zero_grad();
+          loss.backward();
+          torch::nn::utils::clip_grad_norm_(net.parameters(), 1.0);
+          opt.step();
+          loss_sum += loss.item<double>();
+          ++loss_n;
+          bh = bh.detach();
+          bc = bc.detach();
+        }
+      }
+    }
+    // Validate with the evaluator, keep the best.
+    ValidationResult v;
+    SaveStudent(net, norm, map, metadata(it, v), tmp_policy);
+    v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
+    std::filesystem::remove(tmp_policy);
+    if (v.successes > best || (v.successes == best && v.average_speed > best_speed)) {
+      best = v.successes;
+      best_speed = v.average_speed;
+      selected_iteration = it;
+      SaveStudent(net, norm, map, metadata(it, v), run.out);
+    }
+    const double sflown = student_episodes ? static_cast<double>(student_successes) / student_episodes : 0.0;
+    if (log) {
+      char line[400];
+      std::snprintf(line, sizeof line,
+                    "dagger it %2d  beta %.3f  %zu episodes / %zu steps  loss %.5f  "
+                    "student-flown success %.1f %% (%d)  validation %s %d/%d at %.2f m/s  %.0f s\n",
+                    it, beta, data.size(), total_steps, loss_sum / std::max(1, loss_n),
+                    100.0 * sflown, student_episodes, config.validation.level.c_str(),
+                    v.successes, v.episodes, v.average_speed, wall());
+      *log << line << std::flush;
+    }
+    if (curve.is_open())
+      curve << it << "," << beta << "," << data.size() << "," << total_steps << "," << wall()
+            << "," << loss_sum / std::max(1, loss_n) << "," << sflown << ","
+            << static_cast<double>(v.successes) / v.episodes << "," << v.average_speed << "\n"
+            << std::flush;
+  }
+  if (log)
+    *log << "train student: " << wall() << " s; " << run.out << " is iteration "
+         << selected_iteration << "\n";
+}
+
+}  // namespace dodge

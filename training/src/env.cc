@@ -1,0 +1,384 @@
+#include "dodge/training/env.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "dodge/evaluation/generator.h"
+#include "dodge/evaluation/observation.h"
+#include "dodge/evaluation/random.h"
+#include "dodge/evaluation/suite.h"
+#include "dodge/physics/check.h"
+#include "dodge/physics/errors.h"
+#include "dodge/physics/yaml_reader.h"
+
+namespace dodge {
+
+ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle) {
+  const DynamicsParams<double>& d = vehicle.dynamics();
+  ActionMap m;
+  m.thrust_hover = d.gravity;
+  m.thrust_scale = d.collective_thrust_max - d.gravity;
+  DODGE_CHECK(m.thrust_scale > 0, "the vehicle cannot lift itself");
+  m.rate_scale = d.body_rate_limit;
+  return m;
+}
+
+Command<double> ActionMap::ToCommand(const float* a) const {
+  auto clip = [](float v) { return std::clamp(static_cast<double>(v), -1.0, 1.0); };
+  const double thrust = std::max(0.0, thrust_hover + clip(a[0]) * thrust_scale);
+  return Command<double>::Ctbr(
+      thrust, Eigen::Vector3d(clip(a[1]) * rate_scale.x(), clip(a[2]) * rate_scale.y(),
+                              clip(a[3]) * rate_scale.z()));
+}
+
+std::array<float, 4> ActionMap::FromCommand(const Command<double>& c) const {
+  auto clip = [](double v) { return static_cast<float>(std::clamp(v, -1.0, 1.0)); };
+  return {clip((c.collective_thrust - thrust_hover) / thrust_scale),
+          clip(c.w_cmd_B.x() / rate_scale.x()), clip(c.w_cmd_B.y() / rate_scale.y()),
+          clip(c.w_cmd_B.z() / rate_scale.z())};
+}
+
+RewardConfig RewardConfig::FromYaml(const YAML::Node& node, const std::string& where) {
+  YamlFields f(node, where, "reward");
+  RewardConfig c;
+  c.progress = f.Number("progress", c.progress);
+  c.position = f.Number("position", c.position);
+  c.velocity = f.Number("velocity", c.velocity);
+  c.velocity_mask = f.Vector<3>("velocity_mask", c.velocity_mask);
+  c.velocity_cap = f.Number("velocity_cap", c.velocity_cap);
+  c.acceleration = f.Number("acceleration", c.acceleration);
+  c.jerk = f.Number("jerk", c.jerk);
+  c.body_rate = f.Number("body_rate", c.body_rate);
+  c.proximity = f.Number("proximity", c.proximity);
+  c.proximity_count = static_cast<int>(f.Number("proximity_count", c.proximity_count));
+  c.proximity_margin = f.Number("proximity_margin", c.proximity_margin);
+  c.proximity_scale = f.Number("proximity_scale", c.proximity_scale);
+  if (c.proximity_scale <= 0) f.Fail("proximity_scale", "a positive length (m)", "<= 0");
+  if (c.proximity_count < 0) f.Fail("proximity_count", "a count >= 0", "a negative number");
+  const std::string ahead = f.String("proximity_ahead_only", c.proximity_ahead_only ? "true" : "false");
+  if (ahead != "true" && ahead != "false") f.Fail("proximity_ahead_only", "true or false", ahead);
+  c.proximity_ahead_only = ahead == "true";
+  c.survive = f.Number("survive", c.survive);
+  c.goal = f.Number("goal", c.goal);
+  c.crash = f.Number("crash", c.crash);
+  c.out_of_bounds = f.Number("out_of_bounds", c.out_of_bounds);
+  f.Finish();
+  return c;
+}
+
+std::string RewardConfig::ToYaml() const {
+  std::ostringstream o;
+  o.precision(17);
+  o << "{progress: " << progress << ", position: " << position << ", velocity: " << velocity
+    << ", velocity_mask: [" << velocity_mask.x() << ", " << velocity_mask.y() << ", "
+    << velocity_mask.z() << "], velocity_cap: " << velocity_cap
+    << ", acceleration: " << acceleration << ", jerk: " << jerk << ", body_rate: " << body_rate
+    << ", proximity: " << proximity << ", proximity_count: " << proximity_count
+    << ", proximity_margin: " << proximity_margin << ", proximity_scale: " << proximity_scale
+    << ", proximity_ahead_only: " << (proximity_ahead_only ? "true" : "false")
+    << ", survive: " << survive << ", goal: " << goal << ", crash: " << crash
+    << ", out_of_bounds: " << out_of_bounds << "}";
+  return o.str();
+}
+
+RewardTerms StepReward(const RewardConfig& c, const EpisodeStepper& ep, double x_before,
+                       Eigen::Vector3d* accel_prev) {
+  RewardTerms r;
+  const QuadState<double>& s = ep.state();
+  r.progress = c.progress * (s.p_WB.x() - x_before);
+  r.position = c.position * s.p_WB.x();
+  const Eigen::Vector3d speed(std::max(s.v_WB.x(), 0.0), std::abs(s.v_WB.y()),
+                              std::abs(s.v_WB.z()));
+  Eigen::Vector3d v_rew;
+  for (int i = 0; i < 3; ++i) v_rew(i) = std::log1p(std::min(c.velocity_cap, speed(i)));
+  r.velocity = c.velocity * v_rew.cwiseProduct(c.velocity_mask).norm();
+  const Eigen::Vector3d accel = (s.v_WB - ep.previous_velocity()) / ep.dt();
+  const Eigen::Vector3d jerk = (accel - *accel_prev) / ep.dt();
+  *accel_prev = accel;
+  r.acceleration = c.acceleration * std::log1p(accel.norm());
+  r.jerk = c.jerk * std::log1p(jerk.norm());
+  r.body_rate = c.body_rate * s.w_WB_B.norm();
+  if (c.proximity != 0.0 && c.proximity_count > 0) {
+    double sum = 0.0;
+    for (const ObjectDistance& o :
+         ep.world().Nearest(s.p_WB, s.q_WB, ep.time(), static_cast<size_t>(c.proximity_count))) {
+      // Only obstacles the drone is closing in on (the thesis: "on the direction of motion").
+      const Eigen::Vector3d toward = o.point_on_object_W - o.point_on_drone_W;
+      if (c.proximity_ahead_only && toward.dot(s.v_WB - o.v_object_W) <= 0.0) continue;
+      sum += std::exp(-(o.distance - c.proximity_margin) / c.proximity_scale);
+    }
+    r.proximity = c.proximity * sum;
+  }
+  r.survive = c.survive;
+  if (ep.done()) {
+    switch (ep.result().end) {
+      case EpisodeEnd::kGoal:
+        r.terminal = c.goal;
+        break;
+      case EpisodeEnd::kOutOfBounds:
+        r.terminal = c.out_of_bounds;
+        break;
+      case EpisodeEnd::kTimeout:
+        break;
+      default:  // contact, a non-finite command, divergence
+        r.terminal = c.crash;
+    }
+  }
+  r.total = r.progress + r.position + r.velocity + r.acceleration + r.jerk + r.body_rate +
+            r.proximity + r.survive + r.terminal;
+  return r;
+}
+
+namespace {
+
+std::string Key(const std::string& level, const std::string& env) { return level + "@" + env; }
+
+}  // namespace
+
+ScenarioPool::ScenarioPool(const std::vector<LevelWeight>& levels, size_t per_level,
+                           const StartSpec& start, const VehicleParams& vehicle,
+                           uint64_t first_seed, int threads) {
+  DODGE_CHECK(first_seed + per_level <= kFirstTestSeed, "training scenarios use training seeds");
+  for (const LevelWeight& lw : levels) {
+    const std::string key = Key(lw.level, lw.environment);
+    if (std::any_of(by_key_.begin(), by_key_.end(), [&](const auto& k) { return k.first == key; }))
+      continue;
+    const LevelConfig level = LoadLevelByName(lw.level);
+    std::vector<std::unique_ptr<Entry>> made(per_level);
+    // Generated in parallel; each entry depends on its seed only.
+    std::atomic<size_t> next{0};
+    auto work = [&] {
+      for (size_t i = next++; i < per_level; i = next++) {
+        auto e = std::make_unique<Entry>();
+        e->level = lw.level;
+        e->environment = lw.environment;
+        e->seed = first_seed + i;
+        GenerateOptions g;
+        g.seed = e->seed;
+        g.environment = lw.environment;
+        g.summarize = false;
+        e->scenario = GenerateScenario(level, g);
+        e->scenario.start = start;
+        e->world = std::make_unique<CollisionWorld>(WorldObjects(e->scenario), vehicle);
+        made[i] = std::move(e);
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int k = 1; k < threads; ++k) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    std::vector<const Entry*> list;
+    for (auto& e : made) {
+      list.push_back(e.get());
+      entries_.push_back(std::move(e));
+    }
+    by_key_.emplace_back(key, std::move(list));
+  }
+}
+
+const std::vector<const ScenarioPool::Entry*>& ScenarioPool::Of(const std::string& level,
+                                                                const std::string& env) const {
+  const std::string key = Key(level, env);
+  for (const auto& k : by_key_)
+    if (k.first == key) return k.second;
+  throw InputError("no training scenarios for level '" + level + "' in '" + env + "'");
+}
+
+struct VecEnv::Slot {
+  explicit Slot(uint64_t seed) : rng(seed) {}
+  Rng rng;
+  uint64_t episodes = 0;
+  const ScenarioPool::Entry* entry = nullptr;
+  std::unique_ptr<EpisodeStepper> episode;
+  Eigen::Vector3d accel_prev = Eigen::Vector3d::Zero();
+  double reward = 0.0;
+  double x_start = 0.0;
+  std::vector<double> obs, label;
+  std::unique_ptr<ObservationBuilder> label_builder;
+};
+
+VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
+    : config_(config), vehicle_(vehicle), map_(ActionMap::ForVehicle(vehicle)) {
+  if (config_.num_envs <= 0) throw InputError("num_envs must be positive");
+  if (config_.curriculum.empty()) throw InputError("the curriculum lists no stage");
+  layout_ = ObservationPreset(config_.observation);
+  obs_size_ = layout_.Size();
+  if (!config_.label_observation.empty()) {
+    label_layout_ = ObservationPreset(config_.label_observation);
+    label_size_ = label_layout_.Size();
+  }
+  std::vector<LevelWeight> all;
+  for (const auto& stage : config_.curriculum) {
+    if (stage.levels.empty()) throw InputError("a curriculum stage lists no level");
+    all.insert(all.end(), stage.levels.begin(), stage.levels.end());
+  }
+  pool_ = std::make_unique<ScenarioPool>(all, config_.scenarios_per_level, config_.start, vehicle, 0,
+                                         config_.threads);
+  const size_t n = static_cast<size_t>(config_.num_envs);
+  obs_.assign(n * obs_size_, 0.0f);
+  label_obs_.assign(n * label_size_, 0.0f);
+  truncated_obs_.assign(n * obs_size_, 0.0f);
+  rewards_.assign(n, 0.0f);
+  terminated_.assign(n, 0);
+  truncated_.assign(n, 0);
+  finished_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    slots_.push_back(std::make_unique<Slot>(DeriveSeed(config_.seed, i)));
+    slots_.back()->obs.resize(obs_size_);
+    slots_.back()->label.resize(label_size_);
+    Reset(static_cast<int>(i), 0.0);
+  }
+}
+
+VecEnv::~VecEnv() = default;
+
+void VecEnv::Reset(int i, double total_steps) {
+  Slot& s = *slots_[static_cast<size_t>(i)];
+  const CurriculumStage* stage = &config_.curriculum.back();
+  for (const auto& st : config_.curriculum) {
+    if (total_steps < st.until_steps) {
+      stage = &st;
+      break;
+    }
+  }
+  double sum = 0.0;
+  for (const auto& l : stage->levels) sum += l.weight;
+  double u = s.rng.Uniform(0.0, sum);
+  const LevelWeight* pick = &stage->levels.back();
+  for (const auto& l : stage->levels) {
+    if (u < l.weight) {
+      pick = &l;
+      break;
+    }
+    u -= l.weight;
+  }
+  const auto& list = pool_->Of(pick->level, pick->environment);
+  s.entry = list[s.rng.Below(list.size())];
+  EpisodeConfig ec;
+  ec.mode = CollisionMode::kSwept;
+  ec.action_delay_steps = config_.action_delay_steps;
+  s.episode = std::make_unique<EpisodeStepper>(s.entry->scenario, *s.entry->world, vehicle_,
+                                               layout_, 50.0, ec,
+                                               DeriveSeed(DeriveSeed(config_.seed, (uint64_t{1} << 20) + static_cast<uint64_t>(i)),
+                                                          s.episodes++));
+  s.accel_prev.setZero();
+  s.reward = 0.0;
+  s.x_start = s.episode->state().p_WB.x();
+  if (label_size_ > 0)
+    s.label_builder =
+        std::make_unique<ObservationBuilder>(label_layout_, s.entry->scenario, *s.entry->world);
+  Observe(i);
+}
+
+void VecEnv::Observe(int i) {
+  Slot& s = *slots_[static_cast<size_t>(i)];
+  s.episode->Observe(s.obs.data());
+  std::copy(s.obs.begin(), s.obs.end(), obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
+  if (label_size_ > 0) {
+    s.label_builder->Build(s.episode->state(), s.episode->time(), s.label.data());
+    std::copy(s.label.begin(), s.label.end(),
+              label_obs_.begin() + static_cast<long>(static_cast<size_t>(i) * label_size_));
+  }
+}
+
+void VecEnv::StepRange(int begin, int end, const float* actions, double total_steps) {
+  for (int i = begin; i < end; ++i) {
+    Slot& s = *slots_[static_cast<size_t>(i)];
+    const size_t row = static_cast<size_t>(i) * obs_size_;
+    const double x_before = s.episode->state().p_WB.x();
+    s.episode->Step(map_.ToCommand(actions + 4 * i));
+    const RewardTerms r = StepReward(config_.reward, *s.episode, x_before, &s.accel_prev);
+    rewards_[static_cast<size_t>(i)] = static_cast<float>(r.total);
+    s.reward += r.total;
+    terminated_[static_cast<size_t>(i)] = 0;
+    truncated_[static_cast<size_t>(i)] = 0;
+    if (s.episode->done()) {
+      const EpisodeResult& res = s.episode->result();
+      if (res.end == EpisodeEnd::kTimeout) {
+        truncated_[static_cast<size_t>(i)] = 1;
+        s.episode->Observe(s.obs.data());
+        std::copy(s.obs.begin(), s.obs.end(), truncated_obs_.begin() + static_cast<long>(row));
+      } else {
+        terminated_[static_cast<size_t>(i)] = 1;
+      }
+      EpisodeStats st;
+      st.level = s.entry->level;
+      st.environment = s.entry->environment;
+      st.end = res.end;
+      st.success = res.success;
+      st.duration = res.duration;
+      st.average_speed = res.average_speed;
+      st.progress = s.episode->state().p_WB.x() - s.x_start;
+      st.reward = s.reward;
+      finished_[static_cast<size_t>(i)].push_back(st);
+      Reset(i, total_steps);
+    } else {
+      Observe(i);
+    }
+  }
+}
+
+void VecEnv::Step(const float* actions, double total_steps) {
+  const int n = config_.num_envs;
+  const int threads = std::max(1, std::min(config_.threads, n));
+  if (threads == 1) {
+    StepRange(0, n, actions, total_steps);
+    return;
+  }
+  std::vector<std::thread> workers;
+  for (int k = 1; k < threads; ++k) {
+    workers.emplace_back([this, k, n, threads, actions, total_steps] {
+      StepRange(k * n / threads, (k + 1) * n / threads, actions, total_steps);
+    });
+  }
+  StepRange(0, n / threads, actions, total_steps);
+  for (auto& w : workers) w.join();
+}
+
+std::vector<EpisodeStats> VecEnv::TakeFinished() {
+  std::vector<EpisodeStats> out;
+  for (auto& f : finished_) {
+    out.insert(out.end(), f.begin(), f.end());
+    f.clear();
+  }
+  return out;
+}
+
+EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
+  YamlFields f(node, where, "environment");
+  EnvConfig c;
+  c.num_envs = static_cast<int>(f.Number("num_envs", c.num_envs));
+  c.threads = static_cast<int>(f.Number("threads", c.threads));
+  c.seed = static_cast<uint64_t>(f.Number("seed", static_cast<double>(c.seed)));
+  c.observation = f.String("observation", c.observation);
+  ObservationPreset(c.observation);  // checks the name
+  c.scenarios_per_level =
+      static_cast<size_t>(f.Number("scenarios_per_level", static_cast<double>(c.scenarios_per_level)));
+  c.action_delay_steps = static_cast<int>(f.Number("action_delay_steps", c.action_delay_steps));
+  c.start = DodgeDroneEvaluationStart();
+  if (f.Has("start"))
+    c.start = ReadStart(&f, AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)});
+  for (YamlFields& st : f.MapList("curriculum")) {
+    CurriculumStage stage;
+    stage.until_steps = st.Number("until_steps", 1e300);
+    for (YamlFields& l : st.MapList("levels")) {
+      LevelWeight w;
+      w.level = l.String("level");
+      w.environment = l.String("environment", "none");
+      w.weight = l.Number("weight", 1.0);
+      if (!(w.weight > 0)) l.Fail("weight", "a positive share", "<= 0");
+      l.Finish();
+      stage.levels.push_back(w);
+    }
+    st.Finish();
+    c.curriculum.push_back(stage);
+  }
+  if (f.Has("reward")) c.reward = RewardConfig::FromYaml(f.Raw("reward"), where);
+  f.Finish();
+  return c;
+}
+
+}  // namespace dodge

@@ -1,0 +1,315 @@
+// PPO (clipped objective, GAE, value loss, entropy term, gradient clipping, running observation
+// normalisation, linear learning-rate schedule, minibatches x epochs) for the teacher.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <ostream>
+
+#include "dodge/physics/errors.h"
+#include "dodge/policies/torch_runtime.h"
+#include "dodge/training/train.h"
+#include "nets.h"
+
+namespace dodge {
+
+namespace {
+
+struct ActorCritic : torch::nn::Module {
+  ActorCritic(int obs, const PpoConfig& c) {
+    actor = register_module("actor", nets::Mlp(obs, c.hidden, 4, 0.01));
+    critic = register_module("critic", nets::Mlp(obs, c.hidden, 1, 1.0));
+    log_std = register_parameter("log_std", torch::full({4}, c.init_log_std));
+  }
+  torch::nn::Sequential actor{nullptr}, critic{nullptr};
+  torch::Tensor log_std;
+};
+
+torch::Tensor LogProb(const torch::Tensor& mu, const torch::Tensor& log_std,
+                      const torch::Tensor& a) {
+  const torch::Tensor z = (a - mu) / torch::exp(log_std);
+  return (-0.5 * z * z - log_std - 0.5 * std::log(2.0 * M_PI)).sum(-1);
+}
+
+// GAE(lambda) on [T, N] tensors (the one implementation; Gae() below wraps it for tests).
+torch::Tensor GaeTensor(const torch::Tensor& rew, const torch::Tensor& val,
+                        const torch::Tensor& done, const torch::Tensor& last_v, double gamma,
+                        double lambda) {
+  const int64_t T = rew.size(0);
+  auto adv = torch::zeros_like(rew);
+  torch::Tensor next_adv = torch::zeros_like(last_v), next_v = last_v;
+  for (int64_t t = T - 1; t >= 0; --t) {
+    const torch::Tensor alive = 1.0 - done[t];
+    const torch::Tensor delta = rew[t] + gamma * next_v * alive - val[t];
+    next_adv = delta + gamma * lambda * alive * next_adv;
+    adv[t] = next_adv;
+    next_v = val[t];
+  }
+  return adv;
+}
+
+void SaveTeacher(const ActorCritic& net, const nets::RunningNorm& norm, const ActionMap& map,
+                 const std::string& metadata, const std::string& file) {
+  torch::jit::Module m("DodgebenchTeacher");
+  nets::RegisterInputAndAction(m, norm, map);
+  std::string code = "\ndef forward(self, obs):\n";
+  code += nets::kNormalise;
+  code += nets::RegisterMlp(m, net.actor, "pi", "x", "a", false);
+  code += nets::kToCommand;
+  code += "    return torch.cat([thrust, rates], 1)\n";
+  m.define(code);
+  torch::jit::ExtraFilesMap extra{{"dodgebench.json", metadata}};
+  const std::string tmp = file + ".tmp";
+  m.save(tmp, extra);
+  std::filesystem::rename(tmp, file);
+}
+
+}  // namespace
+
+std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<float>& values,
+                       const std::vector<float>& done, const std::vector<float>& last_value,
+                       int n, double gamma, double lambda) {
+  const size_t N = static_cast<size_t>(n);
+  if (N == 0 || rewards.size() % N != 0 || values.size() != rewards.size() ||
+      done.size() != rewards.size() || last_value.size() != N)
+    throw std::invalid_argument("Gae: inconsistent sizes");
+  const int64_t T = static_cast<int64_t>(rewards.size() / N), n64 = static_cast<int64_t>(N);
+  auto tensor = [&](const std::vector<float>& v, std::vector<int64_t> shape) {
+    return torch::from_blob(const_cast<float*>(v.data()), shape).clone();
+  };
+  const torch::Tensor adv = GaeTensor(tensor(rewards, {T, n64}), tensor(values, {T, n64}),
+                                      tensor(done, {T, n64}), tensor(last_value, {n64}), gamma,
+                                      lambda)
+                                .contiguous();
+  return std::vector<float>(adv.data_ptr<float>(), adv.data_ptr<float>() + adv.numel());
+}
+
+void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run) {
+  const PpoConfig& c = config.ppo;
+  std::ostream* log = run.progress;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto wall = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  torch::manual_seed(config.env.seed);
+  SetTorchThreads(c.torch_threads);
+  SetBlasThreads(c.blas_threads);
+  VecEnv env(config.env, vehicle);
+  const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size()), T = c.n_steps;
+  if (log) *log << "train teacher: " << N << " environments, observation " << config.env.observation
+                << " (" << D << " values), pool ready in " << wall() << " s\n";
+  ActorCritic net(static_cast<int>(D), c);
+  torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
+  nets::RunningNorm norm(D);
+
+  std::ofstream curve;
+  if (!run.curve_csv.empty()) {
+    curve.open(run.curve_csv);
+    if (!curve) throw InputError(run.curve_csv + ": cannot write the learning curve");
+    curve << "iteration,steps,wall_s,steps_per_s,episodes,mean_return,train_success,"
+             "goal,contact,out_of_bounds,timeout,mean_progress_m,approx_kl,clip_fraction,"
+             "value_loss,std,env_s,net_s,update_s,validation_success,validation_speed\n";
+  }
+  auto obs_buf = torch::zeros({T, N, D});
+  auto act_buf = torch::zeros({T, N, 4});
+  auto logp_buf = torch::zeros({T, N});
+  auto val_buf = torch::zeros({T, N});
+  auto rew_buf = torch::zeros({T, N});
+  auto done_buf = torch::zeros({T, N});
+  double steps = 0;
+  int iteration = 0;
+  int best_successes = -1;
+  double best_speed = 0;
+  int selected_iteration = -1;
+  ValidationResult selected;
+  const std::string tmp_policy = run.out + ".validating.pt";
+  auto metadata = [&](int it, const ValidationResult& v) {
+    std::ostringstream m;
+    m.precision(10);
+    m << "{\"format\": \"dodgebench-policy/1\", \"name\": \"dodgebench teacher (PPO, "
+      << config.env.observation << ")\", \"action\": \"ctbr\", \"control_hz\": 50, "
+      << "\"recurrent\": false, \"observation\": " << nets::JsonString(config.env.observation)
+      << ", \"obs_dim\": " << D << ", \"action_delay_steps\": " << config.env.action_delay_steps
+      << ", \"vehicle_assumed\": {\"name\": " << nets::JsonString(vehicle.name())
+      << ", \"mass_kg\": " << vehicle.dynamics().mass << "}, \"training\": {\"method\": \"ppo\", "
+      << "\"git_commit\": " << nets::JsonString(run.git_commit) << ", \"steps\": " << steps
+      << ", \"wall_time_s\": " << wall() << ", \"iteration\": " << it
+      << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
+      << ", \"environment\": " << nets::JsonString(config.validation.environment)
+      << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
+      << ", \"average_speed\": " << v.average_speed << "}, \"config_file\": "
+      << nets::JsonString(config.source) << ", \"config\": " << nets::JsonString(config.text)
+      << "}}";
+    return m.str();
+  };
+
+  double last_print = -1e9;
+  while (steps < c.total_steps && !(c.max_wall_s > 0 && wall() > c.max_wall_s)) {
+    const auto it_start = std::chrono::steady_clock::now();
+    double env_s = 0;
+    net.eval();
+    SetBlasThreads(1);  // OpenBLAS's idle threads would spin against the environment threads
+    {
+      torch::NoGradGuard no_grad;
+      for (int64_t t = 0; t < T; ++t) {
+        const torch::Tensor raw =
+            torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
+        norm.Update(raw);
+        const torch::Tensor x = norm.Apply(raw);
+        const torch::Tensor mu = net.actor->forward(x);
+        const torch::Tensor v = net.critic->forward(x).squeeze(-1);
+        const torch::Tensor a = (mu + torch::exp(net.log_std) * torch::randn_like(mu)).contiguous();
+        obs_buf[t] = x;
+        act_buf[t] = a;
+        logp_buf[t] = LogProb(mu, net.log_std, a);
+        val_buf[t] = v;
+        const auto env_start = std::chrono::steady_clock::now();
+        env.Step(a.data_ptr<float>(), steps);
+        env_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - env_start).count();
+        steps += static_cast<double>(N);
+        torch::Tensor r = torch::from_blob(const_cast<float*>(env.rewards().data()), {N}).clone();
+        torch::Tensor done = torch::zeros({N});
+        std::vector<int64_t> trunc;
+        for (int64_t i = 0; i < N; ++i) {
+          if (env.terminated()[static_cast<size_t>(i)] || env.truncated()[static_cast<size_t>(i)])
+            done[i] = 1.0f;
+          if (env.truncated()[static_cast<size_t>(i)]) trunc.push_back(i);
+        }
+        if (!trunc.empty()) {
+          // Time limits are not failures: bootstrap from the value of the state reached.
+          const torch::Tensor all =
+              torch::from_blob(const_cast<float*>(env.truncated_obs().data()), {N, D});
+          const torch::Tensor idx = torch::tensor(trunc, torch::kInt64);
+          const torch::Tensor vt =
+              net.critic->forward(norm.Apply(all.index_select(0, idx))).squeeze(-1);
+          r.index_add_(0, idx, static_cast<float>(c.gamma) * vt);
+        }
+        rew_buf[t] = r;
+        done_buf[t] = done;
+      }
+    }
+    torch::Tensor last_v;
+    {
+      torch::NoGradGuard no_grad;
+      const torch::Tensor raw =
+          torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
+      last_v = net.critic->forward(norm.Apply(raw)).squeeze(-1);
+    }
+    const double rollout_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - it_start).count();
+    const torch::Tensor adv = GaeTensor(rew_buf, val_buf, done_buf, last_v, c.gamma, c.gae_lambda);
+    const torch::Tensor ret = (adv + val_buf).reshape({T * N});
+    const torch::Tensor fx = obs_buf.reshape({T * N, D}), fa = act_buf.reshape({T * N, 4});
+    const torch::Tensor flp = logp_buf.reshape({T * N}), fadv = adv.reshape({T * N});
+    const double lr = c.learning_rate * std::max(0.0, 1.0 - steps / c.total_steps);
+    for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
+    net.train();
+    SetBlasThreads(c.blas_threads);
+    double kl_sum = 0, clip_sum = 0, vloss_sum = 0;
+    int batches = 0;
+    const int64_t B = T * N, M = std::min<int64_t>(c.minibatch, B);
+    for (int e = 0; e < c.epochs; ++e) {
+      const torch::Tensor perm = torch::randperm(B, torch::kInt64);
+      for (int64_t s = 0; s + M <= B; s += M) {
+        const torch::Tensor idx = perm.slice(0, s, s + M);
+        const torch::Tensor x = fx.index_select(0, idx), a = fa.index_select(0, idx);
+        torch::Tensor A = fadv.index_select(0, idx);
+        A = (A - A.mean()) / (A.std() + 1e-8);
+        const torch::Tensor mu = net.actor->forward(x);
+        const torch::Tensor lp = LogProb(mu, net.log_std, a);
+        const torch::Tensor log_ratio = lp - flp.index_select(0, idx);
+        const torch::Tensor ratio = torch::exp(log_ratio);
+        const torch::Tensor pg =
+            -torch::min(ratio * A, torch::clamp(ratio, 1 - c.clip_range, 1 + c.clip_range) * A)
+                 .mean();
+        const torch::Tensor v = net.critic->forward(x).squeeze(-1);
+        const torch::Tensor vloss = (v - ret.index_select(0, idx)).pow(2).mean();
+        const torch::Tensor entropy = (net.log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
+        const torch::Tensor loss = pg + c.vf_coef * vloss - c.ent_coef * entropy;
+        opt.zero_grad();
+        loss.backward();
+        torch::nn::utils::clip_grad_norm_(net.parameters(), c.max_grad_norm);
+        opt.step();
+        {
+          torch::NoGradGuard no_grad;
+          kl_sum += ((ratio - 1) - log_ratio).mean().item<double>();
+          clip_sum += (torch::abs(ratio - 1) > c.clip_range).to(torch::kFloat32).mean().item<double>();
+          vloss_sum += vloss.item<double>();
+        }
+        ++batches;
+      }
+    }
+    ++iteration;
+    const double it_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - it_start).count();
+    const auto finished = env.TakeFinished();
+    std::map<EpisodeEnd, int> ends;
+    double ret_sum = 0, prog_sum = 0;
+    int succ = 0;
+    for (const auto& f : finished) {
+      ++ends[f.end];
+      ret_sum += f.reward;
+      prog_sum += f.progress;
+      succ += f.success ? 1 : 0;
+    }
+    const double nf = static_cast<double>(std::max<size_t>(1, finished.size()));
+    ValidationResult v;
+    bool validated = false;
+    if (iteration % config.validation.every == 0 || steps >= c.total_steps ||
+        (c.max_wall_s > 0 && wall() > c.max_wall_s)) {
+      SaveTeacher(net, norm, env.action_map(), metadata(iteration, v), tmp_policy);
+      v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
+      validated = true;
+      if (v.successes > best_successes ||
+          (v.successes == best_successes && v.average_speed > best_speed)) {
+        best_successes = v.successes;
+        best_speed = v.average_speed;
+        selected_iteration = iteration;
+        selected = v;
+        SaveTeacher(net, norm, env.action_map(), metadata(iteration, v), run.out);
+      }
+      std::filesystem::remove(tmp_policy);
+    }
+    const double std_mean = torch::exp(net.log_std).mean().item<double>();
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "it %4d  steps %9.0f  %6.0f steps/s  return %7.2f  train success %5.1f %%  "
+                  "goal/contact/oob/timeout %d/%d/%d/%d  progress %5.1f m  kl %.4f  std %.3f  "
+                  "[env %.2f s, net %.2f s, update %.2f s]",
+                  iteration, steps, static_cast<double>(T * N) / it_s, ret_sum / nf,
+                  100.0 * succ / nf, ends[EpisodeEnd::kGoal], ends[EpisodeEnd::kContact],
+                  ends[EpisodeEnd::kOutOfBounds], ends[EpisodeEnd::kTimeout], prog_sum / nf,
+                  kl_sum / batches, std_mean, env_s, rollout_s - env_s, it_s - rollout_s);
+    if (log && (validated || wall() - last_print > 10.0)) {
+      *log << line;
+      if (validated)
+        *log << "  | validation " << config.validation.level << ": " << v.successes << "/"
+             << v.episodes << " at " << v.average_speed << " m/s, reaches " << v.progress << " m";
+      *log << "\n" << std::flush;
+      last_print = wall();
+    }
+    if (curve.is_open()) {
+      curve << iteration << "," << steps << "," << wall() << "," << static_cast<double>(T * N) / it_s
+            << "," << finished.size() << "," << ret_sum / nf << "," << succ / nf << ","
+            << ends[EpisodeEnd::kGoal] << "," << ends[EpisodeEnd::kContact] << ","
+            << ends[EpisodeEnd::kOutOfBounds] << "," << ends[EpisodeEnd::kTimeout] << ","
+            << prog_sum / nf << "," << kl_sum / batches << "," << clip_sum / batches << ","
+            << vloss_sum / batches << "," << std_mean << "," << env_s << "," << rollout_s - env_s
+            << "," << it_s - rollout_s << ",";
+      if (validated)
+        curve << static_cast<double>(v.successes) / v.episodes << "," << v.average_speed;
+      else
+        curve << ",";
+      curve << "\n" << std::flush;
+    }
+  }
+  if (log)
+    *log << "train teacher: " << steps << " steps in " << wall() << " s; " << run.out
+         << " is iteration " << selected_iteration << " (validation " << selected.successes << "/"
+         << selected.episodes << ")\n";
+}
+
+}  // namespace dodge
