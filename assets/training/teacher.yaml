@@ -48,7 +48,7 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   vf_coef: 0.3
   max_grad_norm: 0.5
   hidden: [256, 256]
-  init_log_std: -0.7
+  init_log_std: -1.2                # std 0.3 of the action range (SB3: 1.0; too noisy to fly)
   torch_threads: 1                  # LibTorch intra-op threads (OpenMP spins against the envs)
   blas_threads: 2                   # OpenBLAS threads during the update (1 during rollouts)
 validation:

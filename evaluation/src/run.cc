@@ -163,7 +163,9 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
       << p.policy->spec().observation.name << " (" << p.policy->spec().observation.Size()
       << " values), " << FormatDouble(p.policy->spec().control_hz) << " Hz, action delay "
       << p.action_delay_steps << " steps"
-      << (p.latency > 0 ? " + " + FormatDouble(p.latency * 1e6) + " us" : std::string()) << "\n";
+      << (p.latency > 0 ? " + " + FormatDouble(p.latency * 1e6) + " us" : std::string())
+      << (p.policy->spec().runtime.empty() ? std::string() : ", " + p.policy->spec().runtime)
+      << "\n";
   }
   for (const Suite& s : config.suites)
     h << "# suite " << s.name << " version " << s.version << ": " << s.size() << " scenarios\n";

@@ -3,6 +3,10 @@
 // forward(obs, state list) -> (command, state list), batch at index 1 of each state tensor).
 #include <torch/script.h>
 
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "builtin.h"
@@ -16,6 +20,84 @@ namespace {
 struct TorchEpisode final : PolicyState {
   std::vector<torch::Tensor> state;
   torch::Tensor input;
+  Eigen::VectorXf h, c;  // the fast path's LSTM memory
+};
+
+// The archives `dodgebench train` writes (modules DodgebenchTeacher / DodgebenchStudent) are
+// small MLPs (and an LSTM cell): the same arithmetic in Eigen, float32, without the TorchScript
+// interpreter's ~50-100 us per call. Used only when, at load time, it agrees with forward().
+class FastNet {
+ public:
+  static std::unique_ptr<FastNet> From(const torch::jit::Module& m) {
+    const std::string type = m.type()->name() ? m.type()->name()->name() : "";
+    if (type != "DodgebenchTeacher" && type != "DodgebenchStudent") return nullptr;
+    auto f = std::make_unique<FastNet>();
+    const std::string prefix = type == "DodgebenchTeacher" ? "pi" : "mlp";
+    f->recurrent_ = type == "DodgebenchStudent";
+    f->mean_ = Vec(m, "obs_mean");
+    f->std_ = Vec(m, "obs_std");
+    f->thrust_hover_ = Vec(m, "thrust_hover")(0);
+    f->thrust_scale_ = Vec(m, "thrust_scale")(0);
+    f->rate_scale_ = Vec(m, "rate_scale");
+    for (int k = 0; m.hasattr(prefix + std::to_string(k) + "_w"); ++k) {
+      f->w_.push_back(Mat(m, prefix + std::to_string(k) + "_w"));
+      f->b_.push_back(Vec(m, prefix + std::to_string(k) + "_b"));
+    }
+    if (f->recurrent_) {
+      f->w_ih_ = Mat(m, "w_ih");
+      f->w_hh_ = Mat(m, "w_hh");
+      f->b_ih_ = Vec(m, "b_ih");
+      f->b_hh_ = Vec(m, "b_hh");
+      f->head_w_ = Mat(m, "head_w");
+      f->head_b_ = Vec(m, "head_b");
+    }
+    return f;
+  }
+  int hidden() const { return static_cast<int>(w_hh_.cols()); }
+  // obs (N) -> command (4); h, c updated when recurrent.
+  Eigen::Vector4f Forward(const double* obs, Eigen::VectorXf* h, Eigen::VectorXf* c) const {
+    Eigen::VectorXf x(mean_.size());
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+      x(i) = std::clamp((static_cast<float>(obs[i]) - mean_(i)) / std_(i), -10.0f, 10.0f);
+    for (size_t k = 0; k < w_.size(); ++k) {
+      Eigen::VectorXf y = w_[k] * x + b_[k];
+      if (k + 1 < w_.size() || recurrent_) y = y.array().tanh();
+      x = std::move(y);
+    }
+    if (recurrent_) {
+      const Eigen::Index H = w_hh_.cols();
+      const Eigen::VectorXf g = w_ih_ * x + b_ih_ + w_hh_ * *h + b_hh_;
+      auto sigmoid = [](const auto& v) { return (1.0f + (-v.array()).exp()).inverse(); };
+      const Eigen::VectorXf c2 = sigmoid(g.segment(H, H)).array() * c->array() +
+                                 sigmoid(g.segment(0, H)).array() *
+                                     g.segment(2 * H, H).array().tanh();
+      *h = sigmoid(g.segment(3 * H, H)).array() * c2.array().tanh();
+      *c = c2;
+      x = head_w_ * *h + head_b_;
+    }
+    Eigen::Vector4f out;
+    const float a0 = std::clamp(x(0), -1.0f, 1.0f);
+    out(0) = std::max(a0 * thrust_scale_ + thrust_hover_, 0.0f);
+    for (int k = 0; k < 3; ++k) out(k + 1) = std::clamp(x(k + 1), -1.0f, 1.0f) * rate_scale_(k);
+    return out;
+  }
+
+ private:
+  using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  static Eigen::VectorXf Vec(const torch::jit::Module& m, const std::string& name) {
+    const torch::Tensor t = m.attr(name).toTensor().to(torch::kFloat32).contiguous();
+    return Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.numel());
+  }
+  static RowMat Mat(const torch::jit::Module& m, const std::string& name) {
+    const torch::Tensor t = m.attr(name).toTensor().to(torch::kFloat32).contiguous();
+    return Eigen::Map<const RowMat>(t.data_ptr<float>(), t.size(0), t.size(1));
+  }
+  bool recurrent_ = false;
+  Eigen::VectorXf mean_, std_, rate_scale_, b_ih_, b_hh_, head_b_;
+  float thrust_hover_ = 0, thrust_scale_ = 0;
+  std::vector<RowMat> w_;
+  std::vector<Eigen::VectorXf> b_;
+  RowMat w_ih_, w_hh_, head_w_;
 };
 
 std::string Shape(const torch::Tensor& t) {
@@ -31,6 +113,34 @@ class TorchScriptPolicy final : public Policy {
       : module_(std::move(module)), spec_(std::move(spec)), state_shapes_(std::move(state_shapes)) {
     module_.eval();
   }
+  // Turns the fast path on when it reproduces forward() on test inputs (a few steps, so that a
+  // recurrent state is exercised too); returns whether it did.
+  bool EnableFastPath() {
+    std::unique_ptr<FastNet> fast = FastNet::From(module_);
+    if (!fast) return false;
+    if (spec_.recurrent && (state_shapes_.size() != 2 || state_shapes_[0].back() != fast->hidden()))
+      return false;
+    auto slow_state = NewEpisode();
+    auto fast_state = NewEpisode();
+    std::vector<double> obs(spec_.observation.Size());
+    for (int step = 0; step < 4; ++step) {
+      for (size_t i = 0; i < obs.size(); ++i)
+        obs[i] = 3.0 * std::sin(0.7 * static_cast<double>(i) + 1.3 * step);
+      const Command<double> slow = Act(obs.data(), slow_state.get());
+      fast_ = fast.get();
+      const Command<double> quick = Act(obs.data(), fast_state.get());
+      fast_ = nullptr;
+      const double tol = 1e-4;
+      if (std::abs(slow.collective_thrust - quick.collective_thrust) >
+              tol * (1 + std::abs(slow.collective_thrust)) ||
+          (slow.w_cmd_B - quick.w_cmd_B).cwiseAbs().maxCoeff() > tol * (1 + slow.w_cmd_B.norm()))
+        return false;
+    }
+    fast_owned_ = std::move(fast);
+    fast_ = fast_owned_.get();
+    spec_.runtime = "eigen fast path";
+    return true;
+  }
   const PolicySpec& spec() const override { return spec_; }
   std::unique_ptr<PolicyState> NewEpisode() const override {
     auto e = std::make_unique<TorchEpisode>();
@@ -41,6 +151,14 @@ class TorchScriptPolicy final : public Policy {
   }
   Command<double> Act(const double* obs, PolicyState* state) const override {
     auto* e = static_cast<TorchEpisode*>(state);
+    if (fast_ != nullptr) {
+      if (spec_.recurrent && e->h.size() == 0) {
+        e->h = Eigen::VectorXf::Zero(fast_->hidden());
+        e->c = Eigen::VectorXf::Zero(fast_->hidden());
+      }
+      const Eigen::Vector4f out = fast_->Forward(obs, &e->h, &e->c);
+      return Command<double>::Ctbr(out(0), Eigen::Vector3d(out(1), out(2), out(3)));
+    }
     torch::NoGradGuard no_grad;
     float* in = e->input.data_ptr<float>();
     for (size_t i = 0; i < spec_.observation.Size(); ++i) in[i] = static_cast<float>(obs[i]);
@@ -65,6 +183,8 @@ class TorchScriptPolicy final : public Policy {
   mutable torch::jit::Module module_;
   PolicySpec spec_;
   std::vector<std::vector<int64_t>> state_shapes_;
+  std::unique_ptr<FastNet> fast_owned_;
+  const FastNet* fast_ = nullptr;
 };
 
 }  // namespace
@@ -112,6 +232,8 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
                      policy->spec().observation.name +
                      "): " + std::string(e.what()).substr(0, 400));
   }
+  const char* only = std::getenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  if (only == nullptr || std::string(only) != "1") policy->EnableFastPath();
   return policy;
 }
 

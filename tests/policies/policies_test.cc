@@ -145,6 +145,28 @@ def forward(self, obs, state: List[Tensor]):
   EXPECT_EQ(p->Act(obs.data(), b.get()).w_cmd_B.x(), 1.0);
 }
 
+TEST(TorchScript, FastPathOnlyWhenItAgreesWithForward) {
+  // A module that looks like a trained teacher (its type name and buffers) but whose forward
+  // computes something else: the load-time comparison keeps the TorchScript interpreter.
+  testing::TempDir dir;
+  torch::jit::Module m("DodgebenchTeacher");
+  m.register_buffer("obs_mean", torch::zeros({6}));
+  m.register_buffer("obs_std", torch::ones({6}));
+  m.register_buffer("thrust_hover", torch::tensor({9.8f}));
+  m.register_buffer("thrust_scale", torch::tensor({30.0f}));
+  m.register_buffer("rate_scale", torch::tensor({6.0f, 6.0f, 2.0f}));
+  m.register_buffer("pi0_w", torch::ones({4, 6}));
+  m.register_buffer("pi0_b", torch::zeros({4}));
+  m.define("\ndef forward(self, obs):\n    return torch.cat([obs[:, 0:1] * 0.0 + 9.0, obs[:, 0:3]], 1)\n");
+  torch::jit::ExtraFilesMap extra{{"dodgebench.json", Meta("lookalike")}};
+  m.save(dir.File("lookalike.pt"), extra);
+  const auto p = LoadPolicy(dir.File("lookalike.pt"), Drone());
+  EXPECT_EQ(p->spec().runtime, "");
+  const std::vector<double> obs = {1, 2, 3, 4, 5, 6};
+  auto state = p->NewEpisode();
+  EXPECT_EQ(p->Act(obs.data(), state.get()).collective_thrust, 9.0);
+}
+
 TEST(TorchScript, MismatchesFailAtLoadTime) {
   testing::TempDir dir;
   const std::string code = "\ndef forward(self, obs):\n    return obs[:, 0:4]\n";

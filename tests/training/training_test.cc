@@ -270,6 +270,21 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
     EXPECT_GE(ca.collective_thrust, 0.0);
     EXPECT_LE(std::abs(ca.w_cmd_B.x()), Drone().dynamics().body_rate_limit.x() + 1e-6);
   }
+  // The evaluator runs these archives on its Eigen fast path; it computes what the TorchScript
+  // interpreter computes (DODGEBENCH_TORCHSCRIPT_ONLY=1 turns the fast path off).
+  EXPECT_EQ(a->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto a_slow = LoadPolicy(run.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  EXPECT_EQ(a_slow->spec().runtime, "");
+  for (int k = 0; k < 20; ++k) {
+    for (size_t i = 0; i < obs.size(); ++i) obs[i] = 4 * std::cos(static_cast<double>(i) * 0.3 + k);
+    auto s1 = a->NewEpisode(), s2 = a_slow->NewEpisode();
+    const Command<double> fast = a->Act(obs.data(), s1.get());
+    const Command<double> slow = a_slow->Act(obs.data(), s2.get());
+    EXPECT_NEAR(fast.collective_thrust, slow.collective_thrust, 1e-5);
+    EXPECT_NEAR((fast.w_cmd_B - slow.w_cmd_B).norm(), 0.0, 1e-5);
+  }
   std::ifstream curve(run.curve_csv);
   std::string header, row;
   std::getline(curve, header);
@@ -294,6 +309,18 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   EXPECT_NE(first.w_cmd_B, second.w_cmd_B);
   auto fresh = s->NewEpisode();
   EXPECT_EQ(s->Act(sobs.data(), fresh.get()).w_cmd_B, first.w_cmd_B);
+  EXPECT_EQ(s->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto s_slow = LoadPolicy(srun.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  auto fast_state = s->NewEpisode(), slow_state = s_slow->NewEpisode();
+  for (int k = 0; k < 30; ++k) {  // a sequence: the memory must agree too
+    for (size_t i = 0; i < sobs.size(); ++i) sobs[i] = 2 * std::sin(static_cast<double>(i) + 0.4 * k);
+    const Command<double> fast = s->Act(sobs.data(), fast_state.get());
+    const Command<double> slow = s_slow->Act(sobs.data(), slow_state.get());
+    EXPECT_NEAR(fast.collective_thrust, slow.collective_thrust, 1e-4) << k;
+    EXPECT_NEAR((fast.w_cmd_B - slow.w_cmd_B).norm(), 0.0, 1e-4) << k;
+  }
   // A student configuration given to `train teacher` is refused by the command; here: the
   // teacher must not be recurrent.
   TrainRun bad = srun;

@@ -88,6 +88,7 @@ struct PolicySpec {
   std::optional<int> action_delay_steps;  // what it was trained with, when it says
   std::optional<double> vehicle_mass;     // kg, from `vehicle_assumed`, when it says
   std::string vehicle_assumed;            // free text, for warnings
+  std::string runtime;  // how it is computed, when that is worth saying ("eigen fast path")
 };
 
 class PolicyState {

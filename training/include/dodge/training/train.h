@@ -25,7 +25,7 @@ struct PpoConfig {
   double gamma = 0.99, gae_lambda = 0.95, clip_range = 0.2;
   double ent_coef = 0.0, vf_coef = 0.3, max_grad_norm = 0.5;
   std::vector<int> hidden = {256, 256};
-  double init_log_std = -0.7;
+  double init_log_std = -1.2;
   int torch_threads = 1;  // LibTorch's intra-op threads
   int blas_threads = 2;   // OpenBLAS's threads (matrix products)
   double max_wall_s = 0;  // > 0: stop (and save) after this much wall time
