@@ -14,7 +14,7 @@ environment:
   action_delay_steps: 1
   start: {position_min: [-1, -2, 1], position_max: [0.5, 2, 3], motors: hover}
   curriculum:
-    - levels: [{level: easy, weight: 0.1}, {level: medium, weight: 0.5}, {level: hard, weight: 0.4}]
+    - levels: [{level: easy, weight: 0.5}, {level: medium, weight: 0.5}]   # the teacher's last stage
 dagger:
   iterations: 10
   episodes_per_iteration: 64
@@ -27,7 +27,7 @@ dagger:
   hidden: [256, 256]
   lstm: 256
   torch_threads: 1
-validation:
-  level: medium
+validation:                         # selects the archive written (the best validation)
+  level: easy
   episodes: 32
   first_seed: 900000

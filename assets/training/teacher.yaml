@@ -1,6 +1,7 @@
-# The teacher: PPO with privileged obstacle velocities (observation teacher-v1), trained on
-# training-split scenarios of the open-field levels with a curriculum. Every setting that
-# `dodgebench train teacher` uses is here; README "train" lists what differs from the thesis.
+# The teacher: PPO from scratch with privileged obstacle velocities (observation teacher-v1) on
+# training-split scenarios of the open-field levels, curriculum easy -> easy + medium. Every
+# setting that `dodgebench train teacher` uses is here; README "train" lists what differs from
+# the thesis. results/training/attempts/ holds two earlier, abandoned configurations.
 format: dodgebench-train/1
 kind: teacher
 environment:
@@ -12,11 +13,9 @@ environment:
   action_delay_steps: 1             # as in the evaluation
   start: {position_min: [-1, -2, 1], position_max: [0.5, 2, 3], motors: hover}
   curriculum:
-    - until_steps: 3000000
+    - until_steps: 6000000
       levels: [{level: easy}]
-    - until_steps: 9000000
-      levels: [{level: easy, weight: 0.3}, {level: medium, weight: 0.7}]
-    - levels: [{level: easy, weight: 0.1}, {level: medium, weight: 0.5}, {level: hard, weight: 0.4}]
+    - levels: [{level: easy, weight: 0.5}, {level: medium, weight: 0.5}]
   reward:
     progress: 0.1                   # per metre toward the goal (ours; the thesis rewards p_x)
     position: 0.0                   # thesis eq. 3 (k_position p_x)
@@ -36,7 +35,7 @@ environment:
     crash: -10.0
     out_of_bounds: -10.0
 ppo:                                # thesis Table 4.2 where it says, else ours
-  total_steps: 24000000
+  total_steps: 12000000
   n_steps: 150
   epochs: 5
   minibatch: 2400
@@ -51,8 +50,8 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   init_log_std: -1.2                # std 0.3 of the action range (SB3: 1.0; too noisy to fly)
   torch_threads: 1                  # LibTorch intra-op threads (OpenMP spins against the envs)
   blas_threads: 2                   # OpenBLAS threads during the update (1 during rollouts)
-validation:
-  level: medium
+validation:                         # selects the archive written (the best validation)
+  level: easy
   episodes: 32
   first_seed: 900000
   every: 20

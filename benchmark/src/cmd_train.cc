@@ -15,7 +15,7 @@ namespace {
 
 struct TrainArgs {
   std::string config, out, curve, vehicle = "dodgedrone", teacher;
-  double steps = 0, max_wall = 0;
+  double steps = 0, max_wall = 0, stop_steps = 0;
   int envs = 0, iterations = 0;
 };
 
@@ -25,6 +25,7 @@ void Train(const TrainArgs& a, const std::string& kind) {
     throw InputError(a.config + ": a '" + config.kind + "' configuration; this is 'train " + kind +
                      "'");
   if (a.steps > 0) config.ppo.total_steps = a.steps;
+  if (a.stop_steps > 0) config.ppo.stop_steps = a.stop_steps;
   if (a.max_wall > 0) config.ppo.max_wall_s = config.dagger.max_wall_s = a.max_wall;
   if (a.envs > 0) config.env.num_envs = a.envs;
   if (a.iterations > 0) config.dagger.iterations = a.iterations;
@@ -62,10 +63,12 @@ void AddTrain(CLI::App* app) {
     s->add_option("--max-wall", a->max_wall, "Stop after this many seconds (and save)");
     if (kind == "teacher") {
       s->add_option("--steps", a->steps, "Override the total environment steps");
+      s->add_option("--stop-steps", a->stop_steps,
+                    "Stop after this many steps (the learning-rate schedule keeps its length)");
     } else {
-      s->add_option("--teacher", a->teacher, "The teacher's archive")
-          ->required()
-          ->check(CLI::ExistingFile);
+      s->add_option("--teacher", a->teacher,
+                    "The teacher: any policy run --policy takes (a .pt archive, builtin:reactive)")
+          ->required();
       s->add_option("--iterations", a->iterations, "Override the DAgger iterations");
     }
     s->callback([a, kind] { Train(*a, kind); });

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "../evaluation/test_files.h"
@@ -234,7 +235,8 @@ std::string TinyConfig(const testing::TempDir& dir, const std::string& kind) {
                            "\n  scenarios_per_level: 2\n"
                            "  curriculum: [{levels: [{level: easy}]}]\n"
                            "ppo: {total_steps: 256, n_steps: 32, epochs: 2, minibatch: 64, "
-                           "hidden: [16, 16]}\n"
+                           "hidden: [16, 16], warm_start: {expert: 'builtin:straight', "
+                           "iterations: 2, episodes: 4, epochs: 2, critic_iterations: 1}}\n"
                            "dagger: {iterations: 2, episodes_per_iteration: 4, chunk: 8, batch: 2, "
                            "hidden: [16], lstm: 8}\n"
                            "validation: {level: easy, episodes: 2, every: 1}\n";
@@ -321,13 +323,13 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
     EXPECT_NEAR(fast.collective_thrust, slow.collective_thrust, 1e-4) << k;
     EXPECT_NEAR((fast.w_cmd_B - slow.w_cmd_B).norm(), 0.0, 1e-4) << k;
   }
-  // A student configuration given to `train teacher` is refused by the command; here: the
-  // teacher must not be recurrent.
+  // A teacher that cannot be loaded stops the run before anything is written.
   TrainRun bad = srun;
-  bad.teacher = srun.out;
+  bad.teacher = dir.File("missing.pt");
   bad.out = dir.File("x.pt");
   EXPECT_THROW(TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), bad),
                InputError);
+  EXPECT_FALSE(std::filesystem::exists(bad.out));
 }
 
 TEST(Train, ConfigErrorsNameTheField) {

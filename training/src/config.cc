@@ -66,6 +66,18 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.blas_threads = Positive(p, "blas_threads", o.blas_threads);
     o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
+    if (p.Has("warm_start")) {
+      YamlFields w = p.Map("warm_start");
+      WarmStartConfig& ws = o.warm_start;
+      ws.expert = w.String("expert");
+      ws.iterations = Positive(w, "iterations", ws.iterations);
+      ws.episodes = Positive(w, "episodes", ws.episodes);
+      ws.epochs = Positive(w, "epochs", ws.epochs);
+      ws.minibatch = Positive(w, "minibatch", ws.minibatch);
+      ws.learning_rate = w.Number("learning_rate", ws.learning_rate);
+      ws.critic_iterations = static_cast<int>(w.Number("critic_iterations", ws.critic_iterations));
+      w.Finish();
+    }
     p.Finish();
   }
   if (f.Has("dagger")) {

@@ -91,29 +91,23 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   torch::manual_seed(config.env.seed);
   SetTorchThreads(c.torch_threads);
   SetBlasThreads(2);
-  // The teacher: its archive and the observation it declares.
-  torch::jit::ExtraFilesMap extra{{"dodgebench.json", ""}};
-  torch::jit::Module teacher;
-  try {
-    teacher = torch::jit::load(run.teacher, torch::kCPU, extra);
-  } catch (const std::exception& e) {
-    throw InputError(run.teacher + ": not a TorchScript archive: " +
-                     std::string(e.what()).substr(0, 200));
-  }
-  teacher.eval();
-  const PolicySpec tspec = ParsePolicyMetadata(extra["dodgebench.json"], run.teacher);
-  if (tspec.recurrent) throw InputError(run.teacher + ": the teacher must not be recurrent");
-  if (tspec.observation.name == "custom")
-    throw InputError(run.teacher + ": the teacher's observation must be a preset");
+  // The teacher: any policy the evaluator can load (a trained archive, a built-in planner),
+  // asked for its command on every state visited, in its own observation layout.
+  const std::shared_ptr<const Policy> teacher = LoadPolicy(run.teacher, vehicle);
+  const PolicySpec& tspec = teacher->spec();
+  if (std::abs(tspec.control_hz - 50.0) > 1e-9)
+    throw InputError(run.teacher + ": the teacher runs at " + std::to_string(tspec.control_hz) +
+                     " Hz; training runs at 50 Hz");
   EnvConfig ec = config.env;
-  ec.label_observation = tspec.observation.name;
+  ec.label_layout = tspec.observation;
   VecEnv env(ec, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
   const int64_t DL = static_cast<int64_t>(env.label_obs_size());
   const ActionMap& map = env.action_map();
   if (log)
     *log << "train student: " << N << " environments, observation " << config.env.observation
-         << " (" << D << "), teacher " << run.teacher << " (" << tspec.observation.name << ")\n";
+         << " (" << D << "), teacher " << run.teacher << " (" << tspec.name << ", "
+         << tspec.observation.name << ")\n";
   Student net(static_cast<int>(D), c);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate));
   nets::RunningNorm norm(D);
@@ -128,6 +122,9 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   std::vector<Sequence> data;
   std::vector<Sequence> current(static_cast<size_t>(N));
   std::vector<uint8_t> teacher_flies(static_cast<size_t>(N), 1);
+  std::vector<std::unique_ptr<PolicyState>> teacher_states;
+  for (int64_t i = 0; i < N; ++i) teacher_states.push_back(teacher->NewEpisode());
+  std::vector<double> teacher_obs(static_cast<size_t>(DL));
   torch::Tensor h = torch::zeros({N, net.hidden}), cs = torch::zeros({N, net.hidden});
   double env_steps = 0;
   int best = -1;
@@ -164,18 +161,16 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       torch::NoGradGuard no_grad;
       const torch::Tensor raw =
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
-      const torch::Tensor lab_obs =
-          torch::from_blob(const_cast<float*>(env.label_observations().data()), {N, DL}).clone();
       if (it == 0) norm.Update(raw);
-      const torch::Tensor cmd = teacher.forward({lab_obs}).toTensor().to(torch::kFloat64).contiguous();
-      const double* tc = cmd.data_ptr<double>();
+      const float* lp = env.label_observations().data();
       const torch::Tensor sa = net.Step(norm.Apply(raw), &h, &cs).contiguous();
       const float* sp = sa.data_ptr<float>();
       std::vector<float> actions(static_cast<size_t>(4 * N));
       const float* rp = raw.data_ptr<float>();
       for (int64_t i = 0; i < N; ++i) {
+        std::copy(lp + i * DL, lp + (i + 1) * DL, teacher_obs.begin());
         const auto label = map.FromCommand(
-            Command<double>::Ctbr(tc[4 * i], Eigen::Vector3d(tc[4 * i + 1], tc[4 * i + 2], tc[4 * i + 3])));
+            teacher->Act(teacher_obs.data(), teacher_states[static_cast<size_t>(i)].get()));
         Sequence& seq = current[static_cast<size_t>(i)];
         seq.obs.insert(seq.obs.end(), rp + i * D, rp + (i + 1) * D);
         seq.labels.insert(seq.labels.end(), label.begin(), label.end());
@@ -201,6 +196,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
         teacher_flies[static_cast<size_t>(i)] = rng.Uniform01() < beta ? 1 : 0;
         h[i].zero_();
         cs[i].zero_();
+        teacher_states[static_cast<size_t>(i)] = teacher->NewEpisode();
         ++finished;
       }
     }

@@ -206,8 +206,8 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
   if (config_.curriculum.empty()) throw InputError("the curriculum lists no stage");
   layout_ = ObservationPreset(config_.observation);
   obs_size_ = layout_.Size();
-  if (!config_.label_observation.empty()) {
-    label_layout_ = ObservationPreset(config_.label_observation);
+  if (config_.label_layout) {
+    label_layout_ = *config_.label_layout;
     label_size_ = label_layout_.Size();
   }
   std::vector<LevelWeight> all;

@@ -10,6 +10,8 @@
 #include <ostream>
 
 #include "dodge/physics/errors.h"
+#include "dodge/evaluation/random.h"
+#include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
 #include "dodge/training/train.h"
 #include "nets.h"
@@ -67,6 +69,89 @@ void SaveTeacher(const ActorCritic& net, const nets::RunningNorm& norm, const Ac
   std::filesystem::rename(tmp, file);
 }
 
+// Imitation of an expert into the actor's mean (see WarmStartConfig); updates `norm` with every
+// observation it sees. Returns the number of environment steps it took.
+double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorCritic& net,
+                 nets::RunningNorm& norm, std::ostream* log) {
+  const WarmStartConfig& w = config.ppo.warm_start;
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::shared_ptr<const Policy> expert = LoadPolicy(w.expert, vehicle);
+  EnvConfig ec = config.env;
+  ec.label_layout = expert->spec().observation;
+  ec.seed = DeriveSeed(config.env.seed, 99);  // other episodes than PPO's
+  VecEnv env(ec, vehicle);
+  const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
+  const size_t DL = env.label_obs_size();
+  std::vector<std::unique_ptr<PolicyState>> states;
+  for (int64_t i = 0; i < N; ++i) states.push_back(expert->NewEpisode());
+  std::vector<double> eobs(DL);
+  std::vector<float> obs_data, label_data;
+  torch::optim::Adam opt(net.actor->parameters(), torch::optim::AdamOptions(w.learning_rate));
+  double steps = 0;
+  for (int it = 0; it < w.iterations; ++it) {
+    int finished = 0, actor_success = 0;
+    net.eval();
+    while (finished < w.episodes) {
+      torch::NoGradGuard no_grad;
+      const torch::Tensor raw =
+          torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
+      if (it == 0) norm.Update(raw);
+      const torch::Tensor mu = net.actor->forward(norm.Apply(raw)).contiguous();
+      std::vector<float> actions(static_cast<size_t>(4 * N));
+      for (int64_t i = 0; i < N; ++i) {
+        const float* lp = env.label_observations().data() + static_cast<size_t>(i) * DL;
+        std::copy(lp, lp + DL, eobs.begin());
+        const auto label = env.action_map().FromCommand(
+            expert->Act(eobs.data(), states[static_cast<size_t>(i)].get()));
+        obs_data.insert(obs_data.end(), raw.data_ptr<float>() + i * D,
+                        raw.data_ptr<float>() + (i + 1) * D);
+        label_data.insert(label_data.end(), label.begin(), label.end());
+        for (int k = 0; k < 4; ++k)
+          actions[static_cast<size_t>(4 * i + k)] =
+              it == 0 ? label[static_cast<size_t>(k)] : mu.data_ptr<float>()[4 * i + k];
+      }
+      env.Step(actions.data(), 1e300);
+      steps += static_cast<double>(N);
+      for (const auto& f : env.TakeFinished()) {
+        ++finished;
+        actor_success += f.success ? 1 : 0;
+      }
+      for (int64_t i = 0; i < N; ++i)
+        if (env.terminated()[static_cast<size_t>(i)] || env.truncated()[static_cast<size_t>(i)])
+          states[static_cast<size_t>(i)] = expert->NewEpisode();
+    }
+    // Regress the actor's mean on the labels (all data so far).
+    net.train();
+    const int64_t B = static_cast<int64_t>(label_data.size() / 4);
+    const torch::Tensor X = norm.Apply(torch::from_blob(obs_data.data(), {B, D}));
+    const torch::Tensor Y = torch::from_blob(label_data.data(), {B, 4});
+    double loss_sum = 0;
+    int n = 0;
+    for (int e = 0; e < w.epochs; ++e) {
+      const torch::Tensor perm = torch::randperm(B, torch::kInt64);
+      for (int64_t s = 0; s < B; s += w.minibatch) {
+        const torch::Tensor idx = perm.slice(0, s, std::min(B, s + w.minibatch));
+        const torch::Tensor loss =
+            (net.actor->forward(X.index_select(0, idx)) - Y.index_select(0, idx)).pow(2).mean();
+        opt.zero_grad();
+        loss.backward();
+        opt.step();
+        loss_sum += loss.item<double>();
+        ++n;
+      }
+    }
+    if (log)
+      *log << "warm start it " << it << ": " << (it == 0 ? "expert" : "actor") << " flew "
+           << finished << " episodes" << (it == 0 ? "" : " (success " +
+                                                        std::to_string(actor_success) + ")")
+           << ", " << B << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
+           << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
+           << " s\n"
+           << std::flush;
+  }
+  return steps;
+}
+
 }  // namespace
 
 std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<float>& values,
@@ -104,6 +189,8 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   ActorCritic net(static_cast<int>(D), c);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   nets::RunningNorm norm(D);
+  double warm_steps = 0;
+  if (!c.warm_start.expert.empty()) warm_steps = WarmStart(config, vehicle, net, norm, log);
 
   std::ofstream curve;
   if (!run.curve_csv.empty()) {
@@ -136,7 +223,8 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       << ", \"vehicle_assumed\": {\"name\": " << nets::JsonString(vehicle.name())
       << ", \"mass_kg\": " << vehicle.dynamics().mass << "}, \"training\": {\"method\": \"ppo\", "
       << "\"git_commit\": " << nets::JsonString(run.git_commit) << ", \"steps\": " << steps
-      << ", \"wall_time_s\": " << wall() << ", \"iteration\": " << it
+      << ", \"warm_start_steps\": " << warm_steps << ", \"wall_time_s\": " << wall()
+      << ", \"iteration\": " << it
       << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
       << ", \"environment\": " << nets::JsonString(config.validation.environment)
       << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
@@ -147,7 +235,11 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   };
 
   double last_print = -1e9;
-  while (steps < c.total_steps && !(c.max_wall_s > 0 && wall() > c.max_wall_s)) {
+  auto stop = [&] {
+    return steps >= c.total_steps || (c.stop_steps > 0 && steps >= c.stop_steps) ||
+           (c.max_wall_s > 0 && wall() > c.max_wall_s);
+  };
+  while (!stop()) {
     const auto it_start = std::chrono::steady_clock::now();
     double env_s = 0;
     net.eval();
@@ -228,7 +320,11 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         const torch::Tensor v = net.critic->forward(x).squeeze(-1);
         const torch::Tensor vloss = (v - ret.index_select(0, idx)).pow(2).mean();
         const torch::Tensor entropy = (net.log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
-        const torch::Tensor loss = pg + c.vf_coef * vloss - c.ent_coef * entropy;
+        // After a warm start the critic learns alone first (the actor keeps what it imitated).
+        const bool critic_only =
+            !c.warm_start.expert.empty() && iteration < c.warm_start.critic_iterations;
+        const torch::Tensor loss =
+            critic_only ? c.vf_coef * vloss : pg + c.vf_coef * vloss - c.ent_coef * entropy;
         opt.zero_grad();
         loss.backward();
         torch::nn::utils::clip_grad_norm_(net.parameters(), c.max_grad_norm);
@@ -258,8 +354,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     const double nf = static_cast<double>(std::max<size_t>(1, finished.size()));
     ValidationResult v;
     bool validated = false;
-    if (iteration % config.validation.every == 0 || steps >= c.total_steps ||
-        (c.max_wall_s > 0 && wall() > c.max_wall_s)) {
+    if (iteration % config.validation.every == 0 || stop()) {
       SaveTeacher(net, norm, env.action_map(), metadata(iteration, v), tmp_policy);
       v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
       validated = true;

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -94,8 +95,8 @@ struct EnvConfig {
   int threads = 2;
   uint64_t seed = 1;
   std::string observation = "teacher-v1";  // a preset name
-  // A second observation of the same states (a teacher's, to label a student's): "" for none.
-  std::string label_observation;
+  // A second observation of the same states (a teacher's, to label a student's), if any.
+  std::optional<ObservationLayout> label_layout;
   std::vector<CurriculumStage> curriculum;
   size_t scenarios_per_level = 200;  // a pool of training-seed scenarios per level x environment
   StartSpec start;                   // replaces the scenarios' start

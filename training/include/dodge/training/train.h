@@ -16,6 +16,20 @@
 
 namespace dodge {
 
+// Optional warm start of the teacher's actor by imitation (DAgger) of an expert policy before
+// PPO: iteration 0 the expert flies, later iterations the actor flies and the expert labels;
+// the actor's mean is regressed on the labels. PPO then trains the critic alone for
+// `critic_iterations` rollouts before the actor moves.
+struct WarmStartConfig {
+  std::string expert;  // a policy as `run --policy` takes it; "" = no warm start
+  int iterations = 4;
+  int episodes = 128;  // per iteration
+  int epochs = 10;
+  int minibatch = 2048;
+  double learning_rate = 1e-3;
+  int critic_iterations = 10;
+};
+
 struct PpoConfig {
   double total_steps = 20e6;  // environment steps
   int n_steps = 150;          // per environment per rollout
@@ -29,6 +43,8 @@ struct PpoConfig {
   int torch_threads = 1;  // LibTorch's intra-op threads
   int blas_threads = 2;   // OpenBLAS's threads (matrix products)
   double max_wall_s = 0;  // > 0: stop (and save) after this much wall time
+  double stop_steps = 0;  // > 0: stop after this many steps; the schedule still spans total_steps
+  WarmStartConfig warm_start;
 };
 
 struct DaggerConfig {
