@@ -104,6 +104,28 @@ TEST(Reward, ProximityCountsObstaclesClosingInOnly) {
   EXPECT_EQ(ProximityAfterHoverStep(Eigen::Vector3d(3, 0, 0), &oracle_term), 0.0);
 }
 
+TEST(Reward, GoalErrorVelocityForm) {
+  const Scenario s = OneSphere(Eigen::Vector3d(30, 5, 5), Eigen::Vector3d::Zero(), 0.5);
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig ec;
+  ec.action_delay_steps = 0;
+  EpisodeStepper ep(s, world, Drone(), ObservationPreset("student-v1"), 50.0, ec, 0);
+  RewardConfig rc = RewardConfig::FromYaml(
+      YAML::Load("{velocity: -0.05, velocity_form: goal_error, goal_velocity: [5, 1, 0]}"), "r");
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 10; ++k) {  // pitch forward to get some velocity
+    const double x0 = ep.state().p_WB.x();
+    ep.Step(Command<double>::Ctbr(12.0, Eigen::Vector3d(0, 1.0, 0)));
+    const RewardTerms t = StepReward(rc, ep, x0, &accel);
+    const Eigen::Vector3d e = (ep.state().v_WB - Eigen::Vector3d(5, 1, 0)).cwiseAbs();
+    const Eigen::Vector3d lr(std::log1p(std::min(10.0, e.x())), std::log1p(std::min(10.0, e.y())),
+                             std::log1p(std::min(10.0, e.z())));
+    EXPECT_NEAR(t.velocity, -0.05 * lr.cwiseProduct(rc.velocity_mask).norm(), 1e-15);
+    EXPECT_LT(t.velocity, 0.0);
+  }
+  EXPECT_GT(ep.state().v_WB.x(), 0.1);
+}
+
 TEST(Reward, TerminalTermsAndStrictConfig) {
   // Fly into a sphere right ahead: the step that touches it ends the episode with `crash`.
   const Scenario s = OneSphere(Eigen::Vector3d(0.9, 0, 1), Eigen::Vector3d(-20, 0, 0), 0.5);

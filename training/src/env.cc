@@ -47,6 +47,12 @@ RewardConfig RewardConfig::FromYaml(const YAML::Node& node, const std::string& w
   c.progress = f.Number("progress", c.progress);
   c.position = f.Number("position", c.position);
   c.velocity = f.Number("velocity", c.velocity);
+  const std::string form = f.String("velocity_form", "speed");
+  if (form == "goal_error")
+    c.velocity_form = RewardConfig::VelocityForm::kGoalError;
+  else if (form != "speed")
+    f.Fail("velocity_form", "speed or goal_error", form);
+  c.goal_velocity = f.Vector<3>("goal_velocity", c.goal_velocity);
   c.velocity_mask = f.Vector<3>("velocity_mask", c.velocity_mask);
   c.velocity_cap = f.Number("velocity_cap", c.velocity_cap);
   c.acceleration = f.Number("acceleration", c.acceleration);
@@ -73,6 +79,9 @@ std::string RewardConfig::ToYaml() const {
   std::ostringstream o;
   o.precision(17);
   o << "{progress: " << progress << ", position: " << position << ", velocity: " << velocity
+    << ", velocity_form: " << (velocity_form == VelocityForm::kGoalError ? "goal_error" : "speed")
+    << ", goal_velocity: [" << goal_velocity.x() << ", " << goal_velocity.y() << ", "
+    << goal_velocity.z() << "]"
     << ", velocity_mask: [" << velocity_mask.x() << ", " << velocity_mask.y() << ", "
     << velocity_mask.z() << "], velocity_cap: " << velocity_cap
     << ", acceleration: " << acceleration << ", jerk: " << jerk << ", body_rate: " << body_rate
@@ -90,8 +99,10 @@ RewardTerms StepReward(const RewardConfig& c, const EpisodeStepper& ep, double x
   const QuadState<double>& s = ep.state();
   r.progress = c.progress * (s.p_WB.x() - x_before);
   r.position = c.position * s.p_WB.x();
-  const Eigen::Vector3d speed(std::max(s.v_WB.x(), 0.0), std::abs(s.v_WB.y()),
-                              std::abs(s.v_WB.z()));
+  const Eigen::Vector3d speed =
+      c.velocity_form == RewardConfig::VelocityForm::kGoalError
+          ? Eigen::Vector3d((s.v_WB - c.goal_velocity).cwiseAbs())
+          : Eigen::Vector3d(std::max(s.v_WB.x(), 0.0), std::abs(s.v_WB.y()), std::abs(s.v_WB.z()));
   Eigen::Vector3d v_rew;
   for (int i = 0; i < 3; ++i) v_rew(i) = std::log1p(std::min(c.velocity_cap, speed(i)));
   r.velocity = c.velocity * v_rew.cwiseProduct(c.velocity_mask).norm();

@@ -37,7 +37,8 @@ struct ActionMap {
 // The thesis' reward (its equations 2-15), every coefficient a field; `docs/training.md`-style
 // notes are in the README ("Training"). Per control step:
 //   progress * dx  +  position * p_x
-//   + velocity * || mask (.) log(1 + min(cap, |v_i|)) ||   (x: forward speed only, max(v_x, 0))
+//   + velocity * || mask (.) log(1 + min(cap, |v_i|)) ||   (x: forward speed only, max(v_x, 0);
+//     with velocity_form goal_error: |v_i - goal_velocity_i| instead)
 //   + acceleration * log(1 + |a|) + jerk * log(1 + |j|) + body_rate * |w|
 //   + proximity * sum over the nearest `proximity_count` obstacles that the drone is closing
 //     in on of exp(-(d - proximity_margin) / proximity_scale), d = body-to-surface distance
@@ -48,6 +49,10 @@ struct RewardConfig {
   double progress = 0.1;
   double position = 0.0;
   double velocity = 0.02;
+  // speed: the thesis' eq. 5 (reward the speed); goal_error: its eq. 4 (the error to
+  // goal_velocity, with a negative coefficient a penalty), per component, log-scaled as eq. 6.
+  enum class VelocityForm { kSpeed, kGoalError } velocity_form = VelocityForm::kSpeed;
+  Eigen::Vector3d goal_velocity{5.0, 0.0, 0.0};
   Eigen::Vector3d velocity_mask{0.95, 0.35, 0.35};
   double velocity_cap = 10.0;  // m/s
   double acceleration = 0.0;
