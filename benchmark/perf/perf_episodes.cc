@@ -1,13 +1,17 @@
 // Episode throughput on the dodgedrone-hard test suite, one core: builtin:straight (the goal:
-// at least 1000x real time) and DodgeDrone's own TorchScript MLP baseline (55 -> 256 -> 256 -> 4).
+// at least 1000x real time) and DodgeDrone's own TorchScript MLP baseline (55 -> 256 -> 256 -> 4);
+// and the cost of one control step of the shipped policies (assets/policies/), on the Eigen fast
+// path and through the TorchScript interpreter.
 // Each iteration flies one episode of the next scenario; `x_realtime` is simulated seconds per
 // wall second, `steps_per_s` control steps per second. The README quotes the medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cstdlib>
 
 #include "dodge/evaluation/episode.h"
+#include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
@@ -64,6 +68,40 @@ void BM_EpisodeTorchScriptMlpHard(benchmark::State& state) {
 BENCHMARK(BM_EpisodeStraightHard)->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK(BM_EpisodeReactiveHard)->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK(BM_EpisodeTorchScriptMlpHard)->Unit(benchmark::kMillisecond)->Iterations(40);
+
+// One Act call on the observation of the first medium test scenario's start.
+void Act(benchmark::State& state, const std::string& file, bool torchscript_only) {
+  dodge::SetTorchThreads(1);
+  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  if (torchscript_only) setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  std::shared_ptr<const dodge::Policy> policy;
+  try {
+    policy = dodge::LoadPolicy(std::string(DODGE_SOURCE_DIR) + "/assets/policies/" + file, vehicle);
+  } catch (const std::exception& e) {
+    unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+    state.SkipWithError(e.what());
+    return;
+  }
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const dodge::Scenario scenario =
+      dodge::SuiteScenario(dodge::LoadSuiteByName("dodgedrone-medium"), 0).scenario;
+  const dodge::CollisionWorld world(dodge::WorldObjects(scenario), vehicle);
+  dodge::ObservationBuilder builder(policy->spec().observation, scenario, world);
+  dodge::QuadState<double> s;
+  s.p_WB = dodge::SampleStart(scenario.start, 0).p_WB;
+  std::vector<double> obs(builder.size());
+  builder.Build(s, 0.0, obs.data());
+  auto episode = policy->NewEpisode();
+  for (auto _ : state) benchmark::DoNotOptimize(policy->Act(obs.data(), episode.get()));
+}
+void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
+void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
+void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
+void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
+BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
