@@ -196,8 +196,7 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
                          const VehicleParams& vehicle, const Policy& policy,
                          const EpisodeConfig& config, uint64_t seed) {
   const PolicySpec& spec = policy.spec();
-  EpisodeStepper episode(scenario, world, vehicle, spec.observation, spec.control_hz, config,
-                         seed);
+  EpisodeStepper episode(scenario, world, vehicle, spec.observation, spec.control_hz, config, seed);
   std::vector<double> obs(episode.observation_size());
   std::unique_ptr<PolicyState> policy_state = policy.NewEpisode();
   std::vector<double> latencies;

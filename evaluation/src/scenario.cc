@@ -344,7 +344,6 @@ StartSpec ReadStart(YamlFields* parent, const AxisBox& bounds) {
   return start;
 }
 
-
 const std::vector<std::string>& BuiltinEnvironments() {
   static const std::vector<std::string> names = {"warehouse", "street", "forest", "wasteland"};
   return names;

@@ -30,6 +30,7 @@ bool SetBlasThreads(int threads) {
 std::string BlasName() {
   using Fn = char* (*)();
   auto fn = reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
-  return fn != nullptr ? std::string("OpenBLAS ") + fn() : std::string("not OpenBLAS (reference or ATLAS)");
+  return fn != nullptr ? std::string("OpenBLAS ") + fn()
+                       : std::string("not OpenBLAS (reference or ATLAS)");
 }
 }  // namespace dodge

@@ -68,9 +68,9 @@ class FastNet {
       const Eigen::Index H = w_hh_.cols();
       const Eigen::VectorXf g = w_ih_ * x + b_ih_ + w_hh_ * *h + b_hh_;
       auto sigmoid = [](const auto& v) { return (1.0f + (-v.array()).exp()).inverse(); };
-      const Eigen::VectorXf c2 = sigmoid(g.segment(H, H)).array() * c->array() +
-                                 sigmoid(g.segment(0, H)).array() *
-                                     g.segment(2 * H, H).array().tanh();
+      const Eigen::VectorXf c2 =
+          sigmoid(g.segment(H, H)).array() * c->array() +
+          sigmoid(g.segment(0, H)).array() * g.segment(2 * H, H).array().tanh();
       *h = sigmoid(g.segment(3 * H, H)).array() * c2.array().tanh();
       *c = c2;
       x = head_w_ * *h + head_b_;

@@ -157,7 +157,9 @@ TEST(TorchScript, FastPathOnlyWhenItAgreesWithForward) {
   m.register_buffer("rate_scale", torch::tensor({6.0f, 6.0f, 2.0f}));
   m.register_buffer("pi0_w", torch::ones({4, 6}));
   m.register_buffer("pi0_b", torch::zeros({4}));
-  m.define("\ndef forward(self, obs):\n    return torch.cat([obs[:, 0:1] * 0.0 + 9.0, obs[:, 0:3]], 1)\n");
+  m.define(
+      "\ndef forward(self, obs):\n    return torch.cat([obs[:, 0:1] * 0.0 + 9.0, obs[:, 0:3]], "
+      "1)\n");
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", Meta("lookalike")}};
   m.save(dir.File("lookalike.pt"), extra);
   const auto p = LoadPolicy(dir.File("lookalike.pt"), Drone());

@@ -339,7 +339,8 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
   auto fast_state = s->NewEpisode(), slow_state = s_slow->NewEpisode();
   for (int k = 0; k < 30; ++k) {  // a sequence: the memory must agree too
-    for (size_t i = 0; i < sobs.size(); ++i) sobs[i] = 2 * std::sin(static_cast<double>(i) + 0.4 * k);
+    for (size_t i = 0; i < sobs.size(); ++i)
+      sobs[i] = 2 * std::sin(static_cast<double>(i) + 0.4 * k);
     const Command<double> fast = s->Act(sobs.data(), fast_state.get());
     const Command<double> slow = s_slow->Act(sobs.data(), slow_state.get());
     EXPECT_NEAR(fast.collective_thrust, slow.collective_thrust, 1e-4) << k;
@@ -349,8 +350,7 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   TrainRun bad = srun;
   bad.teacher = dir.File("missing.pt");
   bad.out = dir.File("x.pt");
-  EXPECT_THROW(TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), bad),
-               InputError);
+  EXPECT_THROW(TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), bad), InputError);
   EXPECT_FALSE(std::filesystem::exists(bad.out));
 }
 

@@ -58,8 +58,9 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
   code += nets::kNormalise;
   code += nets::RegisterMlp(m, net.mlp, "mlp", "x", "z", true);
   code += "    h = state[0][0]\n    c = state[1][0]\n";
-  code += "    g = torch.matmul(z, self.w_ih.t()) + self.b_ih + torch.matmul(h, self.w_hh.t()) + "
-          "self.b_hh\n";
+  code +=
+      "    g = torch.matmul(z, self.w_ih.t()) + self.b_ih + torch.matmul(h, self.w_hh.t()) + "
+      "self.b_hh\n";
   code += "    c2 = torch.sigmoid(g[:, " + H + ":" + H2 + "]) * c + torch.sigmoid(g[:, 0:" + H +
           "]) * torch.tanh(g[:, " + H2 + ":" + H3 + "])\n";
   code += "    h2 = torch.sigmoid(g[:, " + H3 + ":" + H4 + "]) * torch.tanh(c2)\n";
@@ -146,9 +147,9 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       << ", \"wall_time_s\": " << wall() << ", \"iteration\": " << it
       << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
       << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
-      << ", \"average_speed\": " << v.average_speed << "}, \"config_file\": "
-      << nets::JsonString(config.source) << ", \"config\": " << nets::JsonString(config.text)
-      << "}}";
+      << ", \"average_speed\": " << v.average_speed
+      << "}, \"config_file\": " << nets::JsonString(config.source)
+      << ", \"config\": " << nets::JsonString(config.text) << "}}";
     return m.str();
   };
 
@@ -235,10 +236,10 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
           }
           x = norm.Apply(x);
           std::vector<torch::Tensor> outs;
-          for (size_t t = 0; t < L; ++t) outs.push_back(net.Step(x[static_cast<int64_t>(t)], &bh, &bc));
+          for (size_t t = 0; t < L; ++t)
+            outs.push_back(net.Step(x[static_cast<int64_t>(t)], &bh, &bc));
           const torch::Tensor out = torch::stack(outs);
-          const torch::Tensor loss =
-              ((out - y).pow(2) * mask).sum() / (mask.sum() * 4.0 + 1e-8);
+          const torch::Tensor loss = ((out - y).pow(2) * mask).sum() / (mask.sum() * 4.0 + 1e-8);
           opt.zero_grad();
           loss.backward();
           torch::nn::utils::clip_grad_norm_(net.parameters(), 1.0);
@@ -261,20 +262,21 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       selected_iteration = it;
       SaveStudent(net, norm, map, metadata(it, v), run.out);
     }
-    const double sflown = student_episodes ? static_cast<double>(student_successes) / student_episodes : 0.0;
+    const double sflown =
+        student_episodes ? static_cast<double>(student_successes) / student_episodes : 0.0;
     if (log) {
       char line[400];
       std::snprintf(line, sizeof line,
                     "dagger it %2d  beta %.3f  %zu episodes / %zu steps  loss %.5f  "
                     "student-flown success %.1f %% (%d)  validation %s %d/%d at %.2f m/s  %.0f s\n",
                     it, beta, data.size(), total_steps, loss_sum / std::max(1, loss_n),
-                    100.0 * sflown, student_episodes, config.validation.level.c_str(),
-                    v.successes, v.episodes, v.average_speed, wall());
+                    100.0 * sflown, student_episodes, config.validation.level.c_str(), v.successes,
+                    v.episodes, v.average_speed, wall());
       *log << line << std::flush;
     }
     if (curve.is_open())
-      curve << it << "," << beta << "," << data.size() << "," << total_steps << "," << wall()
-            << "," << loss_sum / std::max(1, loss_n) << "," << sflown << ","
+      curve << it << "," << beta << "," << data.size() << "," << total_steps << "," << wall() << ","
+            << loss_sum / std::max(1, loss_n) << "," << sflown << ","
             << static_cast<double>(v.successes) / v.episodes << "," << v.average_speed << "\n"
             << std::flush;
   }

@@ -64,7 +64,8 @@ RewardConfig RewardConfig::FromYaml(const YAML::Node& node, const std::string& w
   c.proximity_scale = f.Number("proximity_scale", c.proximity_scale);
   if (c.proximity_scale <= 0) f.Fail("proximity_scale", "a positive length (m)", "<= 0");
   if (c.proximity_count < 0) f.Fail("proximity_count", "a count >= 0", "a negative number");
-  const std::string ahead = f.String("proximity_ahead_only", c.proximity_ahead_only ? "true" : "false");
+  const std::string ahead =
+      f.String("proximity_ahead_only", c.proximity_ahead_only ? "true" : "false");
   if (ahead != "true" && ahead != "false") f.Fail("proximity_ahead_only", "true or false", ahead);
   c.proximity_ahead_only = ahead == "true";
   c.survive = f.Number("survive", c.survive);
@@ -226,8 +227,8 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
     if (stage.levels.empty()) throw InputError("a curriculum stage lists no level");
     all.insert(all.end(), stage.levels.begin(), stage.levels.end());
   }
-  pool_ = std::make_unique<ScenarioPool>(all, config_.scenarios_per_level, config_.start, vehicle, 0,
-                                         config_.threads);
+  pool_ = std::make_unique<ScenarioPool>(all, config_.scenarios_per_level, config_.start, vehicle,
+                                         0, config_.threads);
   const size_t n = static_cast<size_t>(config_.num_envs);
   obs_.assign(n * obs_size_, 0.0f);
   label_obs_.assign(n * label_size_, 0.0f);
@@ -271,10 +272,10 @@ void VecEnv::Reset(int i, double total_steps) {
   EpisodeConfig ec;
   ec.mode = CollisionMode::kSwept;
   ec.action_delay_steps = config_.action_delay_steps;
-  s.episode = std::make_unique<EpisodeStepper>(s.entry->scenario, *s.entry->world, vehicle_,
-                                               layout_, 50.0, ec,
-                                               DeriveSeed(DeriveSeed(config_.seed, (uint64_t{1} << 20) + static_cast<uint64_t>(i)),
-                                                          s.episodes++));
+  s.episode = std::make_unique<EpisodeStepper>(
+      s.entry->scenario, *s.entry->world, vehicle_, layout_, 50.0, ec,
+      DeriveSeed(DeriveSeed(config_.seed, (uint64_t{1} << 20) + static_cast<uint64_t>(i)),
+                 s.episodes++));
   s.accel_prev.setZero();
   s.reward = 0.0;
   s.x_start = s.episode->state().p_WB.x();
@@ -287,7 +288,8 @@ void VecEnv::Reset(int i, double total_steps) {
 void VecEnv::Observe(int i) {
   Slot& s = *slots_[static_cast<size_t>(i)];
   s.episode->Observe(s.obs.data());
-  std::copy(s.obs.begin(), s.obs.end(), obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
+  std::copy(s.obs.begin(), s.obs.end(),
+            obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
   if (label_size_ > 0) {
     s.label_builder->Build(s.episode->state(), s.episode->time(), s.label.data());
     std::copy(s.label.begin(), s.label.end(),
@@ -366,8 +368,8 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
   c.seed = static_cast<uint64_t>(f.Number("seed", static_cast<double>(c.seed)));
   c.observation = f.String("observation", c.observation);
   ObservationPreset(c.observation);  // checks the name
-  c.scenarios_per_level =
-      static_cast<size_t>(f.Number("scenarios_per_level", static_cast<double>(c.scenarios_per_level)));
+  c.scenarios_per_level = static_cast<size_t>(
+      f.Number("scenarios_per_level", static_cast<double>(c.scenarios_per_level)));
   c.action_delay_steps = static_cast<int>(f.Number("action_delay_steps", c.action_delay_steps));
   c.start = DodgeDroneEvaluationStart();
   if (f.Has("start"))

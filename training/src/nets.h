@@ -64,11 +64,20 @@ inline std::string JsonString(const std::string& s) {
   std::string o = "\"";
   for (char c : s) {
     switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': break;
+      case '"':
+        o += "\\\"";
+        break;
+      case '\\':
+        o += "\\\\";
+        break;
+      case '\n':
+        o += "\\n";
+        break;
+      case '\t':
+        o += "\\t";
+        break;
+      case '\r':
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) continue;
         o += c;
@@ -114,10 +123,9 @@ inline void RegisterInputAndAction(torch::jit::Module& m, const RunningNorm& nor
   m.register_buffer("obs_std", norm.Std().clone());
   m.register_buffer("thrust_hover", torch::tensor({static_cast<float>(map.thrust_hover)}));
   m.register_buffer("thrust_scale", torch::tensor({static_cast<float>(map.thrust_scale)}));
-  m.register_buffer("rate_scale",
-                    torch::tensor({static_cast<float>(map.rate_scale.x()),
-                                   static_cast<float>(map.rate_scale.y()),
-                                   static_cast<float>(map.rate_scale.z())}));
+  m.register_buffer("rate_scale", torch::tensor({static_cast<float>(map.rate_scale.x()),
+                                                 static_cast<float>(map.rate_scale.y()),
+                                                 static_cast<float>(map.rate_scale.z())}));
 }
 
 inline const char* kNormalise =

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <stdexcept>
 #include <ostream>
+#include <stdexcept>
 
-#include "dodge/physics/errors.h"
 #include "dodge/evaluation/random.h"
+#include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
 #include "dodge/training/train.h"
@@ -142,11 +142,10 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     }
     if (log)
       *log << "warm start it " << it << ": " << (it == 0 ? "expert" : "actor") << " flew "
-           << finished << " episodes" << (it == 0 ? "" : " (success " +
-                                                        std::to_string(actor_success) + ")")
-           << ", " << B << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
-           << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()
-           << " s\n"
+           << finished << " episodes"
+           << (it == 0 ? "" : " (success " + std::to_string(actor_success) + ")") << ", " << B
+           << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
+           << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n"
            << std::flush;
   }
   return steps;
@@ -155,8 +154,8 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
 }  // namespace
 
 std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<float>& values,
-                       const std::vector<float>& done, const std::vector<float>& last_value,
-                       int n, double gamma, double lambda) {
+                       const std::vector<float>& done, const std::vector<float>& last_value, int n,
+                       double gamma, double lambda) {
   const size_t N = static_cast<size_t>(n);
   if (N == 0 || rewards.size() % N != 0 || values.size() != rewards.size() ||
       done.size() != rewards.size() || last_value.size() != N)
@@ -165,10 +164,10 @@ std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<floa
   auto tensor = [&](const std::vector<float>& v, std::vector<int64_t> shape) {
     return torch::from_blob(const_cast<float*>(v.data()), shape).clone();
   };
-  const torch::Tensor adv = GaeTensor(tensor(rewards, {T, n64}), tensor(values, {T, n64}),
-                                      tensor(done, {T, n64}), tensor(last_value, {n64}), gamma,
-                                      lambda)
-                                .contiguous();
+  const torch::Tensor adv =
+      GaeTensor(tensor(rewards, {T, n64}), tensor(values, {T, n64}), tensor(done, {T, n64}),
+                tensor(last_value, {n64}), gamma, lambda)
+          .contiguous();
   return std::vector<float>(adv.data_ptr<float>(), adv.data_ptr<float>() + adv.numel());
 }
 
@@ -184,8 +183,9 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   SetBlasThreads(c.blas_threads);
   VecEnv env(config.env, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size()), T = c.n_steps;
-  if (log) *log << "train teacher: " << N << " environments, observation " << config.env.observation
-                << " (" << D << " values), pool ready in " << wall() << " s\n";
+  if (log)
+    *log << "train teacher: " << N << " environments, observation " << config.env.observation
+         << " (" << D << " values), pool ready in " << wall() << " s\n";
   ActorCritic net(static_cast<int>(D), c);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   nets::RunningNorm norm(D);
@@ -228,9 +228,9 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
       << ", \"environment\": " << nets::JsonString(config.validation.environment)
       << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
-      << ", \"average_speed\": " << v.average_speed << "}, \"config_file\": "
-      << nets::JsonString(config.source) << ", \"config\": " << nets::JsonString(config.text)
-      << "}}";
+      << ", \"average_speed\": " << v.average_speed
+      << "}, \"config_file\": " << nets::JsonString(config.source)
+      << ", \"config\": " << nets::JsonString(config.text) << "}}";
     return m.str();
   };
 
@@ -260,7 +260,8 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         val_buf[t] = v;
         const auto env_start = std::chrono::steady_clock::now();
         env.Step(a.data_ptr<float>(), steps);
-        env_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - env_start).count();
+        env_s +=
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - env_start).count();
         steps += static_cast<double>(N);
         torch::Tensor r = torch::from_blob(const_cast<float*>(env.rewards().data()), {N}).clone();
         torch::Tensor done = torch::zeros({N});
@@ -332,7 +333,8 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         {
           torch::NoGradGuard no_grad;
           kl_sum += ((ratio - 1) - log_ratio).mean().item<double>();
-          clip_sum += (torch::abs(ratio - 1) > c.clip_range).to(torch::kFloat32).mean().item<double>();
+          clip_sum +=
+              (torch::abs(ratio - 1) > c.clip_range).to(torch::kFloat32).mean().item<double>();
           vloss_sum += vloss.item<double>();
         }
         ++batches;
@@ -387,13 +389,13 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       last_print = wall();
     }
     if (curve.is_open()) {
-      curve << iteration << "," << steps << "," << wall() << "," << static_cast<double>(T * N) / it_s
-            << "," << finished.size() << "," << ret_sum / nf << "," << succ / nf << ","
-            << ends[EpisodeEnd::kGoal] << "," << ends[EpisodeEnd::kContact] << ","
-            << ends[EpisodeEnd::kOutOfBounds] << "," << ends[EpisodeEnd::kTimeout] << ","
-            << prog_sum / nf << "," << kl_sum / batches << "," << clip_sum / batches << ","
-            << vloss_sum / batches << "," << std_mean << "," << env_s << "," << rollout_s - env_s
-            << "," << it_s - rollout_s << ",";
+      curve << iteration << "," << steps << "," << wall() << ","
+            << static_cast<double>(T * N) / it_s << "," << finished.size() << "," << ret_sum / nf
+            << "," << succ / nf << "," << ends[EpisodeEnd::kGoal] << ","
+            << ends[EpisodeEnd::kContact] << "," << ends[EpisodeEnd::kOutOfBounds] << ","
+            << ends[EpisodeEnd::kTimeout] << "," << prog_sum / nf << "," << kl_sum / batches << ","
+            << clip_sum / batches << "," << vloss_sum / batches << "," << std_mean << "," << env_s
+            << "," << rollout_s - env_s << "," << it_s - rollout_s << ",";
       if (validated)
         curve << static_cast<double>(v.successes) / v.episodes << "," << v.average_speed;
       else

@@ -4,7 +4,6 @@
 
 #include <string>
 
-
 namespace dodge {
 
 struct TorchRuntime {

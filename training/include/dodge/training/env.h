@@ -23,8 +23,8 @@
 namespace dodge {
 
 struct ActionMap {
-  double thrust_hover = 9.80665;  // m/s^2, a0 = 0
-  double thrust_scale = 1.0;      // m/s^2 per unit of a0
+  double thrust_hover = 9.80665;                         // m/s^2, a0 = 0
+  double thrust_scale = 1.0;                             // m/s^2 per unit of a0
   Eigen::Vector3d rate_scale = Eigen::Vector3d::Ones();  // rad/s per unit
 
   static ActionMap ForVehicle(const VehicleParams& vehicle);
@@ -85,7 +85,7 @@ RewardTerms StepReward(const RewardConfig& config, const EpisodeStepper& episode
 
 // One training level with its share of episodes.
 struct LevelWeight {
-  std::string level;                   // easy | medium | hard | a level file
+  std::string level;  // easy | medium | hard | a level file
   std::string environment = "none";
   double weight = 1.0;
 };

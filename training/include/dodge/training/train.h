@@ -93,10 +93,10 @@ ValidationResult Validate(const std::string& policy_file, const ValidationConfig
                           const VehicleParams& vehicle, int threads);
 
 struct TrainRun {
-  std::string out;          // the policy archive to write
-  std::string curve_csv;    // learning curve (one row per iteration); "" for none
-  std::string git_commit;   // for the metadata
-  std::string teacher;      // student: the teacher's archive
+  std::string out;         // the policy archive to write
+  std::string curve_csv;   // learning curve (one row per iteration); "" for none
+  std::string git_commit;  // for the metadata
+  std::string teacher;     // student: the teacher's archive
   std::ostream* progress = nullptr;
 };
 
@@ -105,8 +105,8 @@ struct TrainRun {
 // (nothing is carried across it; time-limit bootstraps are already in the reward),
 // `last_value` the values of the states after the last step. Returns the advantages.
 std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<float>& values,
-                       const std::vector<float>& done, const std::vector<float>& last_value,
-                       int n, double gamma, double lambda);
+                       const std::vector<float>& done, const std::vector<float>& last_value, int n,
+                       double gamma, double lambda);
 
 void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run);
 void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run);
