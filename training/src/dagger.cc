@@ -133,24 +133,18 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   int selected_iteration = -1;
   const std::string tmp_policy = run.out + ".validating.pt";
   auto metadata = [&](int it, const ValidationResult& v) {
-    std::ostringstream m;
-    m.precision(10);
-    m << "{\"format\": \"dodgebench-policy/1\", \"name\": \"dodgebench student (DAgger LSTM, "
-      << config.env.observation << ")\", \"action\": \"ctbr\", \"control_hz\": 50, "
-      << "\"recurrent\": true, \"state_shapes\": [[1, 1, " << net.hidden << "], [1, 1, "
-      << net.hidden << "]], \"observation\": " << nets::JsonString(config.env.observation)
-      << ", \"obs_dim\": " << D << ", \"action_delay_steps\": " << config.env.action_delay_steps
-      << ", \"vehicle_assumed\": {\"name\": " << nets::JsonString(vehicle.name())
-      << ", \"mass_kg\": " << vehicle.dynamics().mass
-      << "}, \"training\": {\"method\": \"dagger\", \"teacher\": " << nets::JsonString(run.teacher)
-      << ", \"git_commit\": " << nets::JsonString(run.git_commit) << ", \"steps\": " << env_steps
-      << ", \"wall_time_s\": " << wall() << ", \"iteration\": " << it
-      << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
-      << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
-      << ", \"average_speed\": " << v.average_speed
-      << "}, \"config_file\": " << nets::JsonString(config.source)
-      << ", \"config\": " << nets::JsonString(config.text) << "}}";
-    return m.str();
+    nets::ArchiveInfo info;
+    info.name = "dodgebench student (DAgger LSTM, " + config.env.observation + ")";
+    info.observation = config.env.observation;
+    info.obs_dim = D;
+    info.lstm = net.hidden;
+    info.action_delay_steps = config.env.action_delay_steps;
+    info.training_fields = "\"method\": \"dagger\", \"teacher\": " + nets::JsonString(run.teacher);
+    info.git_commit = run.git_commit;
+    info.steps = env_steps;
+    info.wall_time_s = wall();
+    info.iteration = it;
+    return nets::ArchiveMetadata(info, vehicle, config, v);
   };
 
   for (int it = 0; it < c.iterations && !(c.max_wall_s > 0 && wall() > c.max_wall_s); ++it) {

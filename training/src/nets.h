@@ -6,10 +6,12 @@
 #include <torch/script.h>
 #include <torch/torch.h>
 
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "dodge/training/env.h"
+#include "dodge/training/train.h"
 
 namespace dodge::nets {
 
@@ -134,5 +136,41 @@ inline const char* kToCommand =
     "    a = torch.clamp(a, -1.0, 1.0)\n"
     "    thrust = torch.clamp(a[:, 0:1] * self.thrust_scale + self.thrust_hover, min=0.0)\n"
     "    rates = a[:, 1:4] * self.rate_scale\n";
+
+// The dodgebench-policy/1 metadata of an archive written by training. `lstm` > 0 makes it
+// recurrent with state shapes [[1, 1, lstm], [1, 1, lstm]]; `training_fields` are the
+// method's own fields of the "training" object (`"method": ..., ...`), written first.
+struct ArchiveInfo {
+  std::string name, observation;
+  int64_t obs_dim = 0;
+  int lstm = 0;
+  int action_delay_steps = 1;
+  std::string training_fields;
+  std::string git_commit;
+  double steps = 0, wall_time_s = 0;
+  int iteration = 0;
+};
+inline std::string ArchiveMetadata(const ArchiveInfo& a, const VehicleParams& vehicle,
+                                   const TrainConfig& config, const ValidationResult& v) {
+  std::ostringstream m;
+  m.precision(10);
+  m << "{\"format\": \"dodgebench-policy/1\", \"name\": " << JsonString(a.name)
+    << ", \"action\": \"ctbr\", \"control_hz\": 50, \"recurrent\": "
+    << (a.lstm > 0 ? "true" : "false");
+  if (a.lstm > 0) m << ", \"state_shapes\": [[1, 1, " << a.lstm << "], [1, 1, " << a.lstm << "]]";
+  m << ", \"observation\": " << JsonString(a.observation) << ", \"obs_dim\": " << a.obs_dim
+    << ", \"action_delay_steps\": " << a.action_delay_steps
+    << ", \"vehicle_assumed\": {\"name\": " << JsonString(vehicle.name())
+    << ", \"mass_kg\": " << vehicle.dynamics().mass << "}, \"training\": {" << a.training_fields
+    << ", \"git_commit\": " << JsonString(a.git_commit) << ", \"steps\": " << a.steps
+    << ", \"wall_time_s\": " << a.wall_time_s << ", \"iteration\": " << a.iteration
+    << ", \"validation\": {\"level\": " << JsonString(config.validation.level)
+    << ", \"environment\": " << JsonString(config.validation.environment)
+    << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
+    << ", \"average_speed\": " << v.average_speed
+    << "}, \"config_file\": " << JsonString(config.source)
+    << ", \"config\": " << JsonString(config.text) << "}}";
+  return m.str();
+}
 
 }  // namespace dodge::nets

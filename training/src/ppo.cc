@@ -214,24 +214,20 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   ValidationResult selected;
   const std::string tmp_policy = run.out + ".validating.pt";
   auto metadata = [&](int it, const ValidationResult& v) {
-    std::ostringstream m;
-    m.precision(10);
-    m << "{\"format\": \"dodgebench-policy/1\", \"name\": \"dodgebench teacher (PPO, "
-      << config.env.observation << ")\", \"action\": \"ctbr\", \"control_hz\": 50, "
-      << "\"recurrent\": false, \"observation\": " << nets::JsonString(config.env.observation)
-      << ", \"obs_dim\": " << D << ", \"action_delay_steps\": " << config.env.action_delay_steps
-      << ", \"vehicle_assumed\": {\"name\": " << nets::JsonString(vehicle.name())
-      << ", \"mass_kg\": " << vehicle.dynamics().mass << "}, \"training\": {\"method\": \"ppo\", "
-      << "\"git_commit\": " << nets::JsonString(run.git_commit) << ", \"steps\": " << steps
-      << ", \"warm_start_steps\": " << warm_steps << ", \"wall_time_s\": " << wall()
-      << ", \"iteration\": " << it
-      << ", \"validation\": {\"level\": " << nets::JsonString(config.validation.level)
-      << ", \"environment\": " << nets::JsonString(config.validation.environment)
-      << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
-      << ", \"average_speed\": " << v.average_speed
-      << "}, \"config_file\": " << nets::JsonString(config.source)
-      << ", \"config\": " << nets::JsonString(config.text) << "}}";
-    return m.str();
+    nets::ArchiveInfo info;
+    info.name = "dodgebench teacher (PPO, " + config.env.observation + ")";
+    info.observation = config.env.observation;
+    info.obs_dim = D;
+    info.action_delay_steps = config.env.action_delay_steps;
+    std::ostringstream fields;
+    fields.precision(10);
+    fields << "\"method\": \"ppo\", \"warm_start_steps\": " << warm_steps;
+    info.training_fields = fields.str();
+    info.git_commit = run.git_commit;
+    info.steps = steps;
+    info.wall_time_s = wall();
+    info.iteration = it;
+    return nets::ArchiveMetadata(info, vehicle, config, v);
   };
 
   double last_print = -1e9;
