@@ -63,7 +63,6 @@ EpisodeStepper::EpisodeStepper(const Scenario& scenario, const CollisionWorld& w
     r_.min_clearance = n[0].distance;
     r_.min_clearance_object = world.object(n[0].object).id;
   }
-  last_clearance_ = r_.min_clearance;
   v_prev_ = s_.v_WB;
   r_.end = EpisodeEnd::kTimeout;
   if (max_steps_ <= 0) Finish();
@@ -92,7 +91,6 @@ void EpisodeStepper::Finish() {
 bool EpisodeStepper::Step(const Command<double>& cmd) {
   DODGE_CHECK(!done_, "the episode has ended");
   ++r_.policy_calls;
-  contact_last_ = false;
   if (!std::isfinite(cmd.collective_thrust) || !cmd.w_cmd_B.allFinite()) {
     r_.end = EpisodeEnd::kPolicyError;
     r_.error = "the policy returned a non-finite command";
@@ -154,7 +152,6 @@ bool EpisodeStepper::Step(const Command<double>& cmd) {
   const size_t nearest = n.empty() ? 0 : n[0].object;
   double clearance = d;
   if (contact) clearance = std::min(clearance, contact->distance);
-  last_clearance_ = clearance;
   if (clearance < r_.min_clearance) {
     r_.min_clearance = clearance;
     r_.min_clearance_object =
@@ -167,7 +164,6 @@ bool EpisodeStepper::Step(const Command<double>& cmd) {
   t_ = t1;
   r_.duration = t_;
   if (contact) {
-    contact_last_ = true;
     if (!r_.contact_time) {
       r_.contact_time = contact->t;
       r_.contact_object = world_.object(contact->object).id;

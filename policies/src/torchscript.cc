@@ -51,9 +51,28 @@ class FastNet {
       f->head_w_ = Mat(m, "head_w");
       f->head_b_ = Vec(m, "head_b");
     }
-    return f;
+    return f->ShapesFit() ? std::move(f) : nullptr;
+  }
+  // Every product is defined and the output has 4 values (Eigen does not check in release).
+  bool ShapesFit() const {
+    if (w_.empty() || mean_.size() != std_.size() || rate_scale_.size() != 3) return false;
+    Eigen::Index width = mean_.size();
+    for (size_t k = 0; k < w_.size(); ++k) {
+      if (w_[k].cols() != width || b_[k].size() != w_[k].rows()) return false;
+      width = w_[k].rows();
+    }
+    if (recurrent_) {
+      const Eigen::Index H = w_hh_.cols();
+      if (w_ih_.cols() != width || w_ih_.rows() != 4 * H || w_hh_.rows() != 4 * H ||
+          b_ih_.size() != 4 * H || b_hh_.size() != 4 * H || head_w_.cols() != H ||
+          head_b_.size() != head_w_.rows())
+        return false;
+      width = head_w_.rows();
+    }
+    return width == 4;
   }
   int hidden() const { return static_cast<int>(w_hh_.cols()); }
+  Eigen::Index inputs() const { return mean_.size(); }
   // obs (N) -> command (4); h, c updated when recurrent.
   Eigen::Vector4f Forward(const double* obs, Eigen::VectorXf* h, Eigen::VectorXf* c) const {
     Eigen::VectorXf x(mean_.size());
@@ -120,24 +139,23 @@ class TorchScriptPolicy final : public Policy {
     if (!fast) return false;
     if (spec_.recurrent && (state_shapes_.size() != 2 || state_shapes_[0].back() != fast->hidden()))
       return false;
+    if (static_cast<size_t>(fast->inputs()) != spec_.observation.Size()) return false;
     auto slow_state = NewEpisode();
-    auto fast_state = NewEpisode();
+    Eigen::VectorXf h = Eigen::VectorXf::Zero(fast->hidden()), c = h;
     std::vector<double> obs(spec_.observation.Size());
     for (int step = 0; step < 4; ++step) {
       for (size_t i = 0; i < obs.size(); ++i)
         obs[i] = 3.0 * std::sin(0.7 * static_cast<double>(i) + 1.3 * step);
       const Command<double> slow = Act(obs.data(), slow_state.get());
-      fast_ = fast.get();
-      const Command<double> quick = Act(obs.data(), fast_state.get());
-      fast_ = nullptr;
+      const Eigen::Vector4f quick = fast->Forward(obs.data(), &h, &c);
       const double tol = 1e-4;
-      if (std::abs(slow.collective_thrust - quick.collective_thrust) >
+      if (std::abs(slow.collective_thrust - static_cast<double>(quick(0))) >
               tol * (1 + std::abs(slow.collective_thrust)) ||
-          (slow.w_cmd_B - quick.w_cmd_B).cwiseAbs().maxCoeff() > tol * (1 + slow.w_cmd_B.norm()))
+          (slow.w_cmd_B - quick.tail<3>().cast<double>()).cwiseAbs().maxCoeff() >
+              tol * (1 + slow.w_cmd_B.norm()))
         return false;
     }
-    fast_owned_ = std::move(fast);
-    fast_ = fast_owned_.get();
+    fast_ = std::move(fast);
     spec_.runtime = "eigen fast path";
     return true;
   }
@@ -183,8 +201,7 @@ class TorchScriptPolicy final : public Policy {
   mutable torch::jit::Module module_;
   PolicySpec spec_;
   std::vector<std::vector<int64_t>> state_shapes_;
-  std::unique_ptr<FastNet> fast_owned_;
-  const FastNet* fast_ = nullptr;
+  std::unique_ptr<const FastNet> fast_;  // the Eigen fast path, when it matched forward()
 };
 
 }  // namespace
@@ -233,7 +250,13 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
                      "): " + std::string(e.what()).substr(0, 400));
   }
   const char* only = std::getenv("DODGEBENCH_TORCHSCRIPT_ONLY");
-  if (only == nullptr || std::string(only) != "1") policy->EnableFastPath();
+  if (only == nullptr || std::string(only) != "1") {
+    try {
+      policy->EnableFastPath();
+    } catch (const std::exception&) {
+      // A module named like ours without our buffers: the interpreter runs it.
+    }
+  }
   return policy;
 }
 

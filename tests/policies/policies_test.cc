@@ -167,6 +167,17 @@ TEST(TorchScript, FastPathOnlyWhenItAgreesWithForward) {
   const std::vector<double> obs = {1, 2, 3, 4, 5, 6};
   auto state = p->NewEpisode();
   EXPECT_EQ(p->Act(obs.data(), state.get()).collective_thrust, 9.0);
+  // Wrong shapes (a 5-input layer for 6 observations) or missing buffers: still loads, on the
+  // interpreter, instead of running mismatched products.
+  m.register_buffer("pi0_w", torch::ones({4, 5}));
+  m.save(dir.File("shapes.pt"), extra);
+  EXPECT_EQ(LoadPolicy(dir.File("shapes.pt"), Drone())->spec().runtime, "");
+  torch::jit::Module bare("DodgebenchStudent");
+  bare.define(
+      "\ndef forward(self, obs):\n    return torch.cat([obs[:, 0:1] * 0.0 + 9.0, obs[:, 0:3]], "
+      "1)\n");
+  bare.save(dir.File("bare.pt"), extra);
+  EXPECT_EQ(LoadPolicy(dir.File("bare.pt"), Drone())->spec().runtime, "");
 }
 
 TEST(TorchScript, MismatchesFailAtLoadTime) {

@@ -96,9 +96,9 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   // asked for its command on every state visited, in its own observation layout.
   const std::shared_ptr<const Policy> teacher = LoadPolicy(run.teacher, vehicle);
   const PolicySpec& tspec = teacher->spec();
-  if (std::abs(tspec.control_hz - 50.0) > 1e-9)
+  if (std::abs(tspec.control_hz - kTrainingControlHz) > 1e-9)
     throw InputError(run.teacher + ": the teacher runs at " + std::to_string(tspec.control_hz) +
-                     " Hz; training runs at 50 Hz");
+                     " Hz; training runs at " + std::to_string(kTrainingControlHz) + " Hz");
   EnvConfig ec = config.env;
   ec.label_layout = tspec.observation;
   VecEnv env(ec, vehicle);

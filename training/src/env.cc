@@ -273,7 +273,7 @@ void VecEnv::Reset(int i, double total_steps) {
   ec.mode = CollisionMode::kSwept;
   ec.action_delay_steps = config_.action_delay_steps;
   s.episode = std::make_unique<EpisodeStepper>(
-      s.entry->scenario, *s.entry->world, vehicle_, layout_, 50.0, ec,
+      s.entry->scenario, *s.entry->world, vehicle_, layout_, kTrainingControlHz, ec,
       DeriveSeed(DeriveSeed(config_.seed, (uint64_t{1} << 20) + static_cast<uint64_t>(i)),
                  s.episodes++));
   s.accel_prev.setZero();

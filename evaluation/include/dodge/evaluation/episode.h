@@ -98,11 +98,6 @@ class EpisodeStepper {
   const QuadState<double>& state() const { return s_; }
   // Velocity at the start of the last step (for acceleration terms).
   const Eigen::Vector3d& previous_velocity() const { return v_prev_; }
-  // The contact found in the last step (swept or the run's mode), if any.
-  bool contact_in_last_step() const { return contact_last_; }
-  // Clearance (signed, m) at the end of the last step, the contact's when there was one.
-  double last_clearance() const { return last_clearance_; }
-  const Scenario& scenario() const { return scenario_; }
   const CollisionWorld& world() const { return world_; }
   // Metrics so far; final once done().
   const EpisodeResult& result() const { return r_; }
@@ -123,8 +118,7 @@ class EpisodeStepper {
   std::vector<DroneKeyframe> keyframes_, tail_;
   double dt_ = 0.02, t_ = 0.0;
   int steps_ = 0, max_steps_ = 0;
-  bool done_ = false, in_near_miss_ = false, contact_last_ = false;
-  double last_clearance_ = 1e9;
+  bool done_ = false, in_near_miss_ = false;
   Eigen::Vector3d prev_accel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_prev_ = Eigen::Vector3d::Zero();
   double jerk_sum_ = 0.0;

@@ -22,6 +22,9 @@
 
 namespace dodge {
 
+// Training runs at the evaluation's control rate (every policy so far declares 50 Hz).
+constexpr double kTrainingControlHz = 50.0;
+
 struct ActionMap {
   double thrust_hover = 9.80665;                         // m/s^2, a0 = 0
   double thrust_scale = 1.0;                             // m/s^2 per unit of a0
