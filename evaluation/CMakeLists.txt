@@ -8,6 +8,7 @@ add_library(dodge_evaluation
   src/generator.cc
   src/observation.cc
   src/random.cc
+  src/report.cc
   src/run.cc
   src/scenario.cc
   src/suite.cc

@@ -10,6 +10,7 @@ void AddCompareModes(CLI::App* app);
 void AddDodgeDrone(CLI::App* app);
 void AddFit(CLI::App* app);
 void AddGenerate(CLI::App* app);
+void AddReport(CLI::App* app);
 void AddRun(CLI::App* app);
 void AddScenario(CLI::App* app);
 void AddSimulate(CLI::App* app);

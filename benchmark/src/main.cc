@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   dodge::cli::AddGenerate(&app);
   dodge::cli::AddScenario(&app);
   dodge::cli::AddRun(&app);
+  dodge::cli::AddReport(&app);
   dodge::cli::AddTrain(&app);
   dodge::cli::AddVersion(&app);
   try {

@@ -53,46 +53,11 @@ std::string Csv(const std::string& text) {
 
 std::string Opt(const std::optional<double>& v) { return v ? FormatDouble(*v) : ""; }
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  bool quoted = false;
-  for (size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cell += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cell += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.push_back(cell);
-      cell.clear();
-    } else {
-      cell += c;
-    }
-  }
-  out.push_back(cell);
-  return out;
-}
-
 struct Key {
   size_t policy, suite, scenario;
   int episode;
   auto operator<=>(const Key&) const = default;
 };
-
-std::string SafeName(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '.' ? c : '_';
-  return out;
-}
 
 double Percentile(std::vector<double> v, double q) {
   if (v.empty()) return 0.0;
@@ -188,10 +153,10 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
   };
   if (config.resume) {
     for (const std::string& row : ReadRows(episodes_file, episodes_header)) {
-      if (auto k = key_of(SplitCsv(row), false)) done[*k] = row;
+      if (auto k = key_of(SplitCsvLine(row), false)) done[*k] = row;
     }
     for (const std::string& row : ReadRows(latency_file, latency_header)) {
-      if (auto k = key_of(SplitCsv(row), true)) done_latency[*k] = row;
+      if (auto k = key_of(SplitCsvLine(row), true)) done_latency[*k] = row;
     }
   } else if (fs::exists(episodes_file)) {
     throw InputError(episodes_file +
@@ -255,6 +220,18 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
         if (all_done) continue;
         const SuiteItem item = SuiteScenario(suite, job.scenario);
         const CollisionWorld world(WorldObjects(item.scenario), vehicle);
+        // A recording is replayed against its scenario (`dodgebench report`): keep a copy, so
+        // that the replay does not depend on the suite files or the generator staying as they
+        // are. One job per scenario, so no two threads write the same file.
+        if (config.episode.record) {
+          const fs::path scenario_file = fs::path(config.out_dir) / "scenarios" /
+                                         SafeFileName(suite.name) /
+                                         (std::to_string(job.scenario) + ".yaml");
+          if (!fs::exists(scenario_file)) {
+            fs::create_directories(scenario_file.parent_path());
+            SaveScenario(item.scenario, scenario_file.string());
+          }
+        }
         // Episode seeds come from the scenario's content (so the same scenario in two suites
         // gets the same starts); its fingerprint reads the environment file: once per scenario.
         const uint64_t scenario_seed =
@@ -300,7 +277,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
                 << FormatDouble(Percentile(r.latencies_us, 0.99)) << ',' << FormatDouble(maximum);
             if (ec.record) {
               const fs::path dir = fs::path(config.out_dir) / "recordings" /
-                                   SafeName(policies[p].label) / SafeName(suite.name);
+                                   SafeFileName(policies[p].label) / SafeFileName(suite.name);
               fs::create_directories(dir);
               AtomicFileWriter w(
                   (dir / (std::to_string(job.scenario) + "_" + std::to_string(e) + ".csv"))
@@ -348,21 +325,21 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
   // Canonical order: every row re-read and sorted by (policy, suite, scenario, episode).
   std::map<Key, std::string> rows, latency_rows;
   for (const std::string& row : ReadRows(episodes_file, episodes_header))
-    if (auto k = key_of(SplitCsv(row), false)) rows[*k] = row;
+    if (auto k = key_of(SplitCsvLine(row), false)) rows[*k] = row;
   for (const std::string& row : ReadRows(latency_file, latency_header))
-    if (auto k = key_of(SplitCsv(row), true)) latency_rows[*k] = row;
+    if (auto k = key_of(SplitCsvLine(row), true)) latency_rows[*k] = row;
   rewrite(episodes_file, episodes_header, rows);
   rewrite(latency_file, latency_header, latency_rows);
 
   // Summary per policy x suite.
-  const std::vector<std::string> columns = SplitCsv(kEpisodeColumns);
+  const std::vector<std::string> columns = SplitCsvLine(kEpisodeColumns);
   auto col = [&](const char* name) {
     return static_cast<size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
   };
   // Groups: policy x suite x (level, environment), in the order scenarios first show them.
   std::map<Key, std::pair<std::string, std::string>> group_of;
   for (const auto& [k, row] : rows) {
-    const auto c = SplitCsv(row);
+    const auto c = SplitCsvLine(row);
     group_of[k] = {c[col("level")], c[col("environment")]};
   }
   std::vector<SummaryRow> summary;
@@ -385,7 +362,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
         std::map<std::string, int> ends;
         for (const auto& [k, row] : rows) {
           if (k.policy != p || k.suite != si || group_of[k] != group) continue;
-          const auto c = SplitCsv(row);
+          const auto c = SplitCsvLine(row);
           ++s.episodes;
           const bool ok = c[col("success")] == "1";
           s.successes += ok;
@@ -398,7 +375,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
         for (const auto& [k, row] : latency_rows) {
           if (k.policy != p || k.suite != si || !group_of.count(k) || group_of[k] != group)
             continue;
-          const auto c = SplitCsv(row);
+          const auto c = SplitCsvLine(row);
           latencies.push_back(std::stod(c[5]));
           p99s.push_back(std::stod(c[6]));
         }

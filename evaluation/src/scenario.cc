@@ -541,14 +541,6 @@ std::string RelativeTo(const std::string& file, const std::string& dir) {
   return rel.empty() ? p.string() : rel.string();
 }
 
-std::string SafeFileName(const std::string& id) {
-  std::string out;
-  for (char c : id)
-    out +=
-        (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
-  return out;
-}
-
 std::string Quoted(const std::string& text) {
   std::string out = "\"";
   for (char c : text) {

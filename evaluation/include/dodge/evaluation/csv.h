@@ -22,6 +22,13 @@ struct NumericTable {
 NumericTable ReadNumericCsv(const std::string& file,
                             const std::vector<std::string>& expected_header = {});
 
+// One line of a text CSV split into cells: commas separate, double quotes quote, "" is a quote.
+std::vector<std::string> SplitCsvLine(const std::string& line);
+
+// `s` with every character but letters, digits, '-' and '.' replaced by '_' (file names of
+// recordings: "builtin:straight" -> "builtin_straight").
+std::string SafeFileName(const std::string& s);
+
 // The shortest text that reads back as exactly `x` (std::to_chars).
 std::string FormatDouble(double x);
 

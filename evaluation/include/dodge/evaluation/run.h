@@ -8,6 +8,7 @@
 //                    clearance, failure-reason counts (deterministic)
 // OUT/latency.csv    wall time of the policy calls per episode (measured: not deterministic)
 // OUT/recordings/    with `record`: one CSV per episode, one row per control step
+// OUT/scenarios/     with `record`: each recorded scenario as a scenario file (for replays)
 #pragma once
 
 #include <cstdint>
