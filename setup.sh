@@ -34,13 +34,19 @@ case "$preset" in
 esac
 
 # Build tools and the libraries: Bullet, FCL, Eigen, LibTorch, assimp, Ceres, GoogleTest, plus
-# yaml-cpp, CLI11 and Google Benchmark. This list is the single source of truth.
+# yaml-cpp, CLI11 and Google Benchmark; for `dodgebench report`'s tests and PNG charts, Chromium
+# and matplotlib. This list is the single source of truth.
 packages=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libbullet-dev libfcl-dev libassimp-dev libceres-dev zlib1g-dev
   libtorch-dev libopenblas0-pthread libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium python3-matplotlib
 )
+# `dodgebench report` bundles its browser code with npm (web/); Node.js may already come from
+# elsewhere (NodeSource's nodejs carries its own npm), so Debian's are installed only if absent.
+command -v node >/dev/null 2>&1 || packages+=(nodejs)
+command -v npm >/dev/null 2>&1 || packages+=(npm)
 
 missing=()
 for p in "${packages[@]}"; do
@@ -56,6 +62,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
 else
   echo "setup.sh: all ${#packages[@]} Debian packages present"
+fi
+# The report's JavaScript libraries (three.js, Observable Plot, d3, esbuild, playwright-core),
+# pinned by web/package-lock.json; fetched again only when the lock file changed.
+lock_sum=$(sha256sum web/package-lock.json | cut -d' ' -f1)
+if [ "$(cat web/node_modules/.dodgebench-lock 2>/dev/null)" != "$lock_sum" ]; then
+  echo "setup.sh: npm ci in web/"
+  (cd web && npm ci --no-audit --no-fund --loglevel=error)
+  echo "$lock_sum" > web/node_modules/.dodgebench-lock
 fi
 [ "$deps_only" -eq 1 ] && exit 0
 

@@ -24,6 +24,7 @@ dodge_test(test_evaluation
           evaluation/dodgedrone_test.cc evaluation/generator_test.cc
           evaluation/suite_test.cc evaluation/environments_test.cc
           evaluation/observation_test.cc evaluation/episode_test.cc
+          evaluation/report_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc policies/policies_test.cc
@@ -46,3 +47,11 @@ add_test(NAME Environments.AreReproducible
 dodge_test(test_training
   SOURCES training/training_test.cc
   LIBS dodge::training dodge::policies)
+
+# The report in a real browser (web/tests/, playwright-core driving Debian's chromium), and its
+# PNG script through matplotlib.
+add_test(NAME Report.Browser
+  COMMAND ${DODGE_NODE} --test ${PROJECT_SOURCE_DIR}/web/tests/
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
+set_tests_properties(Report.Browser PROPERTIES
+  ENVIRONMENT "DODGEBENCH=$<TARGET_FILE:dodgebench>" TIMEOUT 300)

@@ -56,7 +56,7 @@ def success_chart(board, out):
     ax.set_xlabel("success (%), 95 % Wilson interval")
     ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    fig.savefig(out, dpi=150, bbox_inches="tight")
     plt.close(fig)
     return out
 
@@ -77,7 +77,7 @@ def distribution(episodes, column, xlabel, out, only_success=False):
     ax.set_xlabel(xlabel)
     ax.grid(axis="x", alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    fig.savefig(out, dpi=150, bbox_inches="tight")
     plt.close(fig)
     return out
 
@@ -97,7 +97,7 @@ def clearance(episodes, out):
     ax.set_ylabel("episodes")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    fig.savefig(out, dpi=150, bbox_inches="tight")
     plt.close(fig)
     return out
 
@@ -120,7 +120,7 @@ def top_view(ep, title, out):
     segs = [[pts[k - 1], pts[k]] for k in range(1, len(pts))]
     lc = LineCollection(segs, array=ep["speed"][1:], cmap="viridis", linewidths=2)
     ax.add_collection(lc)
-    fig.colorbar(lc, ax=ax, label="speed (m/s)", pad=0.01)
+    fig.colorbar(lc, ax=ax, label="speed (m/s)", pad=0.01, shrink=0.8)
     ax.plot(xs[0], ys[0], "ko", markersize=4)
     if ep.get("contact") and ep["contact"]["point"][0] is not None:
         p = ep["contact"]["point"]
@@ -132,7 +132,7 @@ def top_view(ep, title, out):
     ax.set_ylabel("y (m)")
     ax.set_title(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(out, dpi=150)
+    fig.savefig(out, dpi=150, bbox_inches="tight")
     plt.close(fig)
     return out
 

@@ -118,9 +118,10 @@ test('the report opens from disk with no console errors and shows the numbers of
       assert.ok(Math.abs(Number(await cell('time_to_finish_median_s')) - Number(r.time_to_finish_median_s)) <= 0.0005 + 1e-9);
     assert.equal(await cell('ends_contact'), r.ends_contact);
   }
-  // The charts are drawn (one SVG each) and the problems box is empty for a complete folder.
+  // The charts are drawn (one SVG each); a complete folder has one note only: the replay limit.
   assert.ok(await page.locator('.chart svg').count() >= 4);
-  assert.equal((await page.locator('#problems').textContent()).trim(), '');
+  assert.deepEqual(await page.locator('#problems li').allTextContents(),
+    ['200 recordings; the first 6 are replayed (raise --max-recordings for more)']);
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -187,4 +188,19 @@ test('a damaged folder gives a report that says what is missing', async () => {
   assert.ok(await page.locator('#leaderboard tbody tr').count() === 2, 'the leaderboard is still shown');
   assert.deepEqual(errors, []);
   await page.close();
+});
+
+test('--png writes the key charts and top views as PNG files', () => {
+  const out = path.join(work, 'png-report');
+  const log = sh(['report', runDir, '--out', out, '--max-recordings', '2', '--png', '--png-episodes', '2']);
+  for (const name of ['success', 'times', 'speeds', 'clearance', 'top-0', 'top-1']) {
+    const file = path.join(out, 'png', `${name}.png`);
+    assert.ok(log.includes(file), `the command names ${file}`);
+    const bytes = fs.readFileSync(file);
+    assert.ok(bytes.subarray(0, 8).equals(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a])), `${name}: a PNG`);
+    const width = bytes.readUInt32BE(16), height = bytes.readUInt32BE(20);
+    assert.ok(width >= 600 && height >= 150, `${name}: ${width} x ${height}`);
+    // A blank or near-blank picture of this size compresses to a few kB.
+    assert.ok(bytes.length > 15000, `${name}: ${bytes.length} bytes`);
+  }
 });

@@ -1,0 +1,187 @@
+// `dodgebench report`'s data: obstacle poses in a replay against the closed-form motion, outlines
+// against the shape, and what a damaged results folder produces.
+#include "dodge/evaluation/report.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/run.h"
+#include "dodge/physics/errors.h"
+#include "test_files.h"
+
+namespace dodge {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::Contains;
+using ::testing::HasSubstr;
+
+const char* kScenario = R"(format: dodgebench-scenario/1
+name: wave-scene
+environment: none
+bounds: {min: [-5, -10, 0], max: [65, 10, 10]}
+start: {position: [0, 0, 1]}
+goal: {x: 60}
+time_limit_s: 30
+obstacles:
+  - id: post
+    shape: {type: box, size: [1, 2, 3]}
+    pose: {position: [10, 1, 1.5]}
+    motion: {type: static}
+  - id: wave
+    shape: {type: sphere, radius: 0.4}
+    pose: {position: [20, 0, 2]}
+    motion: {type: periodic, path: sine, amplitude: [0, 3, 0], frequency_hz: 0.5}
+)";
+
+const char* kEpisodeColumns =
+    "policy,suite,scenario_index,scenario,level,environment,episode,seed,collision_mode,success,"
+    "end_reason,time_to_finish_s,min_clearance_m,contact_time_s,contact_object,contact_x_m,"
+    "contact_y_m,contact_z_m";
+
+void WriteFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+std::string ReadFile(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The numbers of the JSON array that follows `key` after the first occurrence of `anchor`.
+std::vector<double> ArrayAfter(const std::string& text, const std::string& anchor,
+                               const std::string& key) {
+  const size_t a = text.find(anchor);
+  EXPECT_NE(a, std::string::npos) << anchor;
+  const size_t k = text.find("\"" + key + "\":[", a);
+  EXPECT_NE(k, std::string::npos) << key;
+  // To the matching bracket; nested arrays ([[x, y], ...]) are flattened.
+  size_t end = text.find('[', k);
+  std::string flat;
+  for (int depth = 0; end < text.size(); ++end) {
+    const char c = text[end];
+    if (c == '[') ++depth;
+    if (c == ']' && --depth == 0) break;
+    flat += c == '[' || c == ']' ? ' ' : c;
+  }
+  std::vector<double> out;
+  std::stringstream cells(flat);
+  std::string cell;
+  while (std::getline(cells, cell, ','))
+    if (cell.find_first_not_of(' ') != std::string::npos) out.push_back(std::stod(cell));
+  return out;
+}
+
+// A results folder as `dodgebench run --record` leaves it: one episode of one policy, flown
+// along x at 5 m/s for 4 s, with its scenario kept beside.
+struct Folder {
+  testing::TempDir dir;
+  fs::path root() const { return fs::path(dir.File("")); }
+  Folder() {
+    WriteFile(root() / "scenarios" / "mine" / "0.yaml", kScenario);
+    std::ostringstream rec;
+    rec << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,thrust_cmd,wx_cmd,wy_cmd,wz_cmd,clearance_m\n";
+    for (int k = 0; k <= 200; ++k) {
+      const double t = 0.02 * k;
+      rec << t << "," << 5 * t << ",0,1,1,0,0,0,5,0,0,0,0,0,9.81,0,0,0,1\n";
+    }
+    WriteFile(root() / "recordings" / "builtin_straight" / "mine" / "0_0.csv", rec.str());
+    WriteFile(root() / "episodes.csv",
+              std::string("# dodgebench test\n# vehicle: dodgedrone (preset dodgedrone)\n") +
+                  kEpisodeColumns +
+                  "\nbuiltin:straight,mine,0,wave-scene,-,none,0,12345678901234567890,swept,0,"
+                  "contact,,-0.01,2.5,wave,20,0.4,2\n");
+  }
+};
+
+TEST(Report, ConvexHullKeepsTheCornersCounterClockwise) {
+  const auto hull = ConvexHull2d({{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 0}, {0, 0}});
+  const std::vector<std::pair<double, double>> expected = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  EXPECT_EQ(hull, expected);
+}
+
+TEST(Report, ReplayPosesFollowTheScenarioMotionInClosedForm) {
+  Folder f;
+  const fs::path out = f.root() / "report";
+  const ReportDataSummary s = WriteReportData(f.root().string(), out.string(), {});
+  EXPECT_EQ(s.recordings, 1);
+  EXPECT_EQ(s.episodes, 1);
+  const std::string ep = ReadFile(out / "data" / "episode-0.js");
+  const std::vector<double> t = ArrayAfter(ep, "{\"t\"", "t");
+  ASSERT_EQ(t.size(), 201u);
+  // The wave: y = 3 sin(2 pi 0.5 t), written every recorded instant, rounded to 0.1 mm.
+  const std::vector<double> p = ArrayAfter(ep, "\"id\":\"wave\"", "p");
+  ASSERT_EQ(p.size(), 3 * t.size());
+  for (size_t k = 0; k < t.size(); ++k) {
+    EXPECT_NEAR(p[3 * k], 20.0, 1e-9);
+    EXPECT_NEAR(p[3 * k + 1], 3.0 * std::sin(M_PI * t[k]), 5.1e-5) << "t = " << t[k];
+    EXPECT_NEAR(p[3 * k + 2], 2.0, 1e-9);
+  }
+  // The wave was hit: its top outline is drawn at the contact time (2.5 s: y = 3 sin(2.5 pi)
+  // = 3), a circle of radius 0.4 about (20, 3).
+  const std::vector<double> top = ArrayAfter(ep, "\"id\":\"wave\"", "top");
+  ASSERT_GE(top.size(), 16u);
+  double r_min = 1e9, r_max = 0;
+  for (size_t i = 0; i + 1 < top.size(); i += 2) {
+    const double r = std::hypot(top[i] - 20.0, top[i + 1] - 3.0);
+    r_min = std::min(r_min, r), r_max = std::max(r_max, r);
+  }
+  EXPECT_NEAR(r_max, 0.4, 1e-3);
+  EXPECT_GT(r_min, 0.4 * std::cos(M_PI / 24) - 1e-3);  // a 24-gon inscribed in the circle
+  // The static box: its top outline is the 1 x 2 rectangle about (10, 1).
+  const std::vector<double> box = ArrayAfter(ep, "\"id\":\"post\"", "top");
+  EXPECT_EQ(box, (std::vector<double>{9.5, 0, 10.5, 0, 10.5, 2, 9.5, 2}));
+  EXPECT_THAT(ep, HasSubstr("\"contact\":{\"t\":2.5,\"object\":\"wave\",\"point\":[20,0.4,2]}"));
+  // The table keeps the seed as text (beyond a double's exact integers).
+  EXPECT_THAT(ReadFile(out / "data" / "results.js"), HasSubstr("\"12345678901234567890\""));
+}
+
+TEST(Report, DamagedFoldersAreReportedNotGuessed) {
+  Folder f;
+  // A second row cut by a kill, no summary.csv, a recording without a row, a recording of a
+  // scenario that was not kept and is in no built-in suite.
+  {
+    std::ofstream(f.root() / "episodes.csv", std::ios::app)
+        << "builtin:straight,mine,1,other,-,none,0,1,swept,1,go";
+  }
+  WriteFile(f.root() / "recordings" / "builtin_hover" / "mine" / "0_0.csv",
+            ReadFile(f.root() / "recordings" / "builtin_straight" / "mine" / "0_0.csv"));
+  const ReportDataSummary s =
+      WriteReportData(f.root().string(), (f.root() / "report").string(), {});
+  EXPECT_EQ(s.episodes, 1);
+  EXPECT_EQ(s.recordings, 1);
+  EXPECT_THAT(s.problems, Contains(HasSubstr("episodes.csv line 5: 11 cells, expected 18 (the "
+                                             "file ends inside this row")));
+  EXPECT_THAT(s.problems, Contains(HasSubstr("summary.csv: missing")));
+  EXPECT_THAT(s.problems, Contains(HasSubstr("recomputed from episodes.csv")));
+  EXPECT_THAT(s.problems, Contains(HasSubstr("recording recordings/builtin_hover/mine/0_0.csv has no row")));
+  // The recomputed leaderboard: 0 of 1 with the Wilson interval.
+  const auto [lo, hi] = WilsonInterval(0, 1);
+  const std::string results = ReadFile(f.root() / "report" / "data" / "results.js");
+  EXPECT_THAT(results, HasSubstr("[\"builtin:straight\",\"mine\",\"-\",\"none\",1,0,0," +
+                                 FormatDouble(lo) + "," + FormatDouble(hi) + "]"));
+
+  // Without its kept scenario the replay shows the flight only, and says so.
+  fs::remove(f.root() / "scenarios" / "mine" / "0.yaml");
+  const ReportDataSummary s2 =
+      WriteReportData(f.root().string(), (f.root() / "report2").string(), {});
+  EXPECT_THAT(s2.problems, Contains(HasSubstr("scenario 0 of suite mine (wave-scene) is not in the "
+                                              "folder")));
+  EXPECT_THAT(ReadFile(f.root() / "report2" / "data" / "episode-0.js"),
+              HasSubstr("\"scene\":null"));
+  EXPECT_THROW(WriteReportData((f.root() / "nope").string(), (f.root() / "r3").string(), {}),
+               InputError);
+}
+
+}  // namespace
+}  // namespace dodge
