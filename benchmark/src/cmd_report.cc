@@ -49,6 +49,8 @@ void RunReport(const ReportArgs& args) {
   ReportOptions options;
   options.max_recordings = args.max_recordings;
   options.generated_by = "dodgebench " DODGE_VERSION " (commit " DODGE_GIT_COMMIT ")";
+  if (!fs::is_directory(args.results))
+    throw InputError(args.results + ": not a folder (expected the --out folder of dodgebench run)");
   fs::create_directories(out);
   const ReportDataSummary s = WriteReportData(args.results, out.string(), options);
   Write(out / "index.html", ReportIndexHtml());

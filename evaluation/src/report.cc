@@ -605,6 +605,11 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
   const fs::path in(results_dir);
   if (!fs::is_directory(in))
     throw InputError(results_dir + ": not a folder (expected the --out folder of dodgebench run)");
+  if (!fs::exists(in / "episodes.csv") && !fs::exists(in / "summary.csv") &&
+      !fs::exists(in / "recordings"))
+    throw InputError(results_dir +
+                     ": no episodes.csv, summary.csv or recordings/ (not a results folder of "
+                     "dodgebench run)");
   ReportDataSummary summary;
   std::vector<std::string>& problems = summary.problems;
   const fs::path data = fs::path(out_dir) / "data";

@@ -449,6 +449,19 @@ TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
   EXPECT_THAT(episodes, HasSubstr("builtin:reactive,tiny,1,easy-seed4,easy,none,0,"));
   EXPECT_THAT(ReadFile(dir.File("out/summary.csv")), HasSubstr("success_ci95_low"));
   EXPECT_TRUE(std::filesystem::exists(dir.File("out/recordings/builtin_straight/tiny/1_0.csv")));
+  // Recording keeps each scenario for its replay; `report` replays all six recordings.
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/scenarios/tiny/1.yaml")));
+  EXPECT_TRUE(std::filesystem::exists(dir.File("out/scenarios/scenarios/0.yaml")));
+  const Result report = Dodgebench("report " + dir.File("out") + " --out " + dir.File("report"));
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  EXPECT_THAT(report.output, HasSubstr("[report] 6 episodes, 4 leaderboard rows, 6 recordings"));
+  EXPECT_THAT(report.output, HasSubstr("index.html"));
+  EXPECT_THAT(ReadFile(dir.File("report/index.html")), HasSubstr("dodgebench-report.js"));
+  EXPECT_GT(std::filesystem::file_size(dir.File("report/dodgebench-report.js")), 100000u);
+  EXPECT_TRUE(std::filesystem::exists(dir.File("report/data/episode-5.js")));
+  const Result no_folder = Dodgebench("report " + dir.File("missing"));
+  EXPECT_EQ(no_folder.exit_code, 1);
+  EXPECT_THAT(no_folder.output, HasSubstr("missing: not a folder"));
   // Resuming a finished run changes nothing; a second run into the same folder is refused.
   const Result again = Dodgebench(args + dir.File("out") + " --resume");
   ASSERT_EQ(again.exit_code, 0) << again.output;
