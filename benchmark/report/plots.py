@@ -46,8 +46,9 @@ def success_chart(board, out):
     fig, ax = plt.subplots(figsize=(8, 0.6 + 0.32 * len(rows)))
     ys = range(len(rows))
     rate = [100 * r["success_rate"] for r in rows]
-    lo = [100 * (r["success_rate"] - r["success_ci95_low"]) for r in rows]
-    hi = [100 * (r["success_ci95_high"] - r["success_rate"]) for r in rows]
+    # Clamped at 0: the Wilson bound of 0 successes is 0 up to rounding (3e-18).
+    lo = [max(0.0, 100 * (r["success_rate"] - r["success_ci95_low"])) for r in rows]
+    hi = [max(0.0, 100 * (r["success_ci95_high"] - r["success_rate"])) for r in rows]
     ax.barh(ys, rate, color="#9ecae1")
     ax.errorbar(rate, ys, xerr=[lo, hi], fmt="o", color="black", capsize=3, markersize=3)
     ax.set_yticks(list(ys), [label(r) + (f" {r['level']}/{r['environment']}" if r.get("level") not in (None, "-") and r["level"] not in r["suite"] else "") for r in rows])

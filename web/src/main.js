@@ -195,6 +195,9 @@ function main() {
   header();
   leaderboard(board);
   charts(board, episodes);
+  const overview = el('section', { id: 'overview' });
+  overview.append(...app.childNodes);
+  app.append(overview);
   recordedEpisodes(episodes);
   document.body.dataset.ready = '1';
 }

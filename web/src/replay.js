@@ -119,7 +119,7 @@ export class Replay {
     this.buildWorld(lead);
     this.drones = tracks.map((tr) => this.buildTrack(tr));
     const p0 = this.dronePosition(0);
-    camera.position.set(p0.x - 6, p0.y - 5, p0.z + 3.5);
+    camera.position.set(p0.x - 3, p0.y - 1.8, p0.z + 1.5);
     this.controls.target.copy(p0);
     this.resize();
     this.onResize = () => this.resize();
@@ -167,8 +167,10 @@ export class Replay {
     const contactId = ep.contact ? ep.contact.object : null;
     for (const o of s.objects) {
       if (!o.shape) continue;  // an environment node drawn by the GLB
+      // See-through obstacles: in a dense field the drone is behind one most of the time.
       const material = new THREE.MeshStandardMaterial({
-        color: o.env ? 0xa89f91 : o.static ? 0x8d96a3 : 0x9b7fc0, roughness: 0.8, transparent: !o.env, opacity: o.env ? 1 : 0.9,
+        color: o.env ? 0xa89f91 : o.static ? 0x8d96a3 : 0x9b7fc0, roughness: 0.8, transparent: !o.env, opacity: o.env ? 1 : 0.45,
+        depthWrite: !!o.env,
       });
       const mesh = shapeMesh(o.shape, material);
       if (!mesh) continue;
@@ -181,7 +183,9 @@ export class Replay {
       if (o.static) { holder.position.set(...o.p); holder.quaternion.set(o.q[1], o.q[2], o.q[3], o.q[0]); }
     }
     if (ep.contact && ep.contact.point[0] != null) {
-      const marker = new THREE.Mesh(new THREE.SphereGeometry(0.08, 16, 12), new THREE.MeshBasicMaterial({ color: 0xff0000 }));
+      // Drawn over everything: the contact point is inside the obstacle's outline by definition.
+      const marker = new THREE.Mesh(new THREE.SphereGeometry(0.12, 16, 12), new THREE.MeshBasicMaterial({ color: 0xff0000, depthTest: false }));
+      marker.renderOrder = 10;
       marker.position.set(...ep.contact.point);
       marker.visible = false;
       scene.add(marker);
@@ -204,6 +208,8 @@ export class Replay {
     geo.setAttribute('color', new THREE.BufferAttribute(col, 3));
     this.scene.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ vertexColors: true })));
     const model = droneModel(ep.body, tr.color);
+    // The drones are drawn over the obstacles too, so that each stays in sight.
+    model.traverse((m) => { if (m.material) { m.material.depthTest = false; m.material.transparent = true; m.renderOrder = 5; } });
     this.scene.add(model);
     return { ep, model };
   }
