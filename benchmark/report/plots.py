@@ -12,6 +12,7 @@ to restyle a figure.
 """
 import argparse
 import json
+import math
 import os
 import re
 import sys
@@ -111,9 +112,13 @@ def top_view(ep, title, out):
         polys, colors = [], []
         hit = ep["contact"]["object"] if ep.get("contact") else None
         for o in scene["objects"]:
-            if len(o["top"]) < 3:
+            if "top_c" in o:  # a sphere: its outline is a circle
+                cx, cy = o["top_c"]
+                polys.append([(cx + o["r"] * math.cos(a), cy + o["r"] * math.sin(a)) for a in (2 * math.pi * i / 48 for i in range(48))])
+            elif len(o["top"]) >= 3:
+                polys.append(o["top"])
+            else:
                 continue
-            polys.append(o["top"])
             colors.append("#ff9896" if o["id"] == hit else "#eef0e8" if o["flat"] else "#b8b2a6" if o["env"] else "#9aa3b0" if o["static"] else "#c5b0d5")
         ax.add_collection(PolyCollection(polys, facecolors=colors, edgecolors="#5a6474", linewidths=0.3))
         ax.axvline(scene["goal_x"], color="#2ca02c", linestyle="--", linewidth=1)

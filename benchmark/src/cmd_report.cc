@@ -3,6 +3,7 @@
 // charts and top views as PNG files through matplotlib.
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -49,6 +50,14 @@ void RunReport(const ReportArgs& args) {
   ReportOptions options;
   options.max_recordings = args.max_recordings;
   options.generated_by = "dodgebench " DODGE_VERSION " (commit " DODGE_GIT_COMMIT ")";
+  const auto begin = std::chrono::steady_clock::now();
+  double last = 0;
+  options.progress = [&](int done, int total) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    if (t - last < 5.0 && done < total) return;
+    last = t;
+    std::fprintf(stderr, "[report] %d/%d recordings, %.0f s\n", done, total, t);
+  };
   if (!fs::is_directory(args.results))
     throw InputError(args.results + ": not a folder (expected the --out folder of dodgebench run)");
   fs::create_directories(out);

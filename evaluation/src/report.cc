@@ -427,8 +427,16 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
     o << ",\"environment\":null";
   }
 
+  // Obstacle poses every second recorded instant (25 Hz at the usual 50 Hz control) and at
+  // the last: the replay interpolates linearly between them, which is within a millimetre for
+  // these motions, and the file is half the size.
+  std::vector<size_t> ks;
+  for (size_t k = 0; k < n; k += 2) ks.push_back(k);
+  if (ks.back() != n - 1) ks.push_back(n - 1);
+  o << ",\"obstacle_t\":" << JsonArray(ks, [&](size_t k) { return JsonRounded(rec.t[k], 4); });
+
   // Every world object: the environment's nodes (static; drawn from the GLB in 3D when there is
-  // one) and the obstacles with their poses at every recorded instant.
+  // one) and the obstacles with their poses over time.
   o << ",\"objects\":[";
   bool first = true;
   for (const WorldObject& obj : WorldObjects(s)) {
@@ -455,7 +463,16 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
     if (!first) o << ",\n";
     first = false;
     o << "{\"id\":" << JsonString(obj.id) << ",\"env\":" << (env ? "true" : "false")
-      << ",\"view_t\":" << JsonRounded(rec.t[k_view], 4) << "," << JsonOutlines(world_pts);
+      << ",\"view_t\":" << JsonRounded(rec.t[k_view], 4) << ",";
+    const bool sphere = obj.shape.type() == Shape::Type::kSphere;
+    if (sphere) {  // outlines are circles, exactly
+      const Eigen::Vector3d& c = at_view.p_WO;
+      o << "\"r\":" << JsonRounded(obj.shape.radius(), 4) << ",\"top_c\":[" << JsonRounded(c.x(), 4)
+        << "," << JsonRounded(c.y(), 4) << "],\"side_c\":[" << JsonRounded(c.x(), 4) << ","
+        << JsonRounded(c.z(), 4) << "]";
+    } else {
+      o << JsonOutlines(world_pts);
+    }
     const double z_extent = [&] {
       double lo = 1e300, hi = -1e300;
       for (const auto& p : world_pts) lo = std::min(lo, p.z()), hi = std::max(hi, p.z());
@@ -470,17 +487,17 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
         << JsonRounded(st.q_WO.y(), 6) << "," << JsonRounded(st.q_WO.z(), 6) << "]";
     } else {
       std::vector<ObstacleState> states;
-      states.reserve(n);
+      states.reserve(ks.size());
       bool turns = false, vanishes = false;
-      for (size_t k = 0; k < n; ++k) {
+      for (const size_t k : ks) {
         states.push_back(obj.motion->At(rec.t[k]));
-        turns = turns || !states.back().q_WO.isApprox(states.front().q_WO, 1e-9);
+        turns = turns || (!sphere && !states.back().q_WO.isApprox(states.front().q_WO, 1e-9));
         vanishes = vanishes || !states.back().present;
       }
-      // Positions as x, y, z per instant; orientations only when they change (spheres drawn
-      // without them would look the same anyway, but a spinning box would not).
+      // Positions as x, y, z per instant; orientations only when they change and matter (a
+      // turning sphere looks the same, a spinning box does not).
       o << ",\"static\":false,\"p\":[";
-      for (size_t k = 0; k < n; ++k)
+      for (size_t k = 0; k < states.size(); ++k)
         o << (k ? "," : "") << JsonRounded(states[k].p_WO.x(), 4) << ","
           << JsonRounded(states[k].p_WO.y(), 4) << "," << JsonRounded(states[k].p_WO.z(), 4);
       o << "]";
@@ -490,7 +507,7 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
           << JsonRounded(q0.y(), 6) << "," << JsonRounded(q0.z(), 6) << "]";
       } else {
         o << ",\"q_series\":[";
-        for (size_t k = 0; k < n; ++k) {
+        for (size_t k = 0; k < states.size(); ++k) {
           const auto& q = states[k].q_WO;
           o << (k ? "," : "") << JsonRounded(q.w(), 5) << "," << JsonRounded(q.x(), 5) << ","
             << JsonRounded(q.y(), 5) << "," << JsonRounded(q.z(), 5);
@@ -499,7 +516,8 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
       }
       if (vanishes) {
         o << ",\"present\":[";
-        for (size_t k = 0; k < n; ++k) o << (k ? "," : "") << (states[k].present ? 1 : 0);
+        for (size_t k = 0; k < states.size(); ++k)
+          o << (k ? "," : "") << (states[k].present ? 1 : 0);
         o << "]";
       }
     }
@@ -614,6 +632,13 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
   std::vector<std::string>& problems = summary.problems;
   const fs::path data = fs::path(out_dir) / "data";
   fs::create_directories(data);
+  // A report written again into the same folder must not keep replays of the last one.
+  for (const auto& f : fs::directory_iterator(data)) {
+    const std::string name = f.path().filename().string();
+    if (f.path().extension() == ".js" &&
+        (name.rfind("episode-", 0) == 0 || name.rfind("env-", 0) == 0 || name == "results.js"))
+      fs::remove(f.path());
+  }
 
   const TextTable episodes = ReadTextCsv(in / "episodes.csv", &problems);
   TextTable board = ReadTextCsv(in / "summary.csv", &problems);
@@ -701,6 +726,9 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
   std::map<std::pair<std::string, long>, std::optional<Scenario>> scenarios;
   std::map<std::string, std::optional<Suite>> suites;
   auto scenario_of = [&](const RecordingRef& r) -> const std::optional<Scenario>& {
+    // Recordings come scenario by scenario: keep only the current one (a hard scene's sampled
+    // motions take tens of MB).
+    if (!scenarios.count({r.suite_dir, r.scenario_index})) scenarios.clear();
     auto [it, inserted] = scenarios.try_emplace({r.suite_dir, r.scenario_index});
     if (!inserted) return it->second;
     const fs::path kept =
@@ -765,6 +793,7 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
          << JsonString(fs::relative(r.file, in).string()) << ",\"steps\":" << rec.t.size()
          << ",\"scene\":" << (scenario ? "true" : "false") << "}";
     ++k;
+    if (options.progress) options.progress(k, static_cast<int>(matched.size()));
   }
   summary.recordings = k;
 

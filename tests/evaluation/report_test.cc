@@ -120,24 +120,22 @@ TEST(Report, ReplayPosesFollowTheScenarioMotionInClosedForm) {
   const std::vector<double> t = ArrayAfter(ep, "{\"t\"", "t");
   ASSERT_EQ(t.size(), 201u);
   // The wave: y = 3 sin(2 pi 0.5 t), written every recorded instant, rounded to 0.1 mm.
+  // Obstacle poses every second instant and at the last one.
+  const std::vector<double> ot = ArrayAfter(ep, "\"obstacle_t\"", "obstacle_t");
+  ASSERT_EQ(ot.size(), 101u);
+  EXPECT_EQ(ot.back(), t.back());
   const std::vector<double> p = ArrayAfter(ep, "\"id\":\"wave\"", "p");
-  ASSERT_EQ(p.size(), 3 * t.size());
-  for (size_t k = 0; k < t.size(); ++k) {
+  ASSERT_EQ(p.size(), 3 * ot.size());
+  for (size_t k = 0; k < ot.size(); ++k) {
     EXPECT_NEAR(p[3 * k], 20.0, 1e-9);
-    EXPECT_NEAR(p[3 * k + 1], 3.0 * std::sin(M_PI * t[k]), 5.1e-5) << "t = " << t[k];
+    EXPECT_NEAR(p[3 * k + 1], 3.0 * std::sin(M_PI * ot[k]), 5.1e-5) << "t = " << ot[k];
     EXPECT_NEAR(p[3 * k + 2], 2.0, 1e-9);
   }
   // The wave was hit: its top outline is drawn at the contact time (2.5 s: y = 3 sin(2.5 pi)
   // = 3), a circle of radius 0.4 about (20, 3).
-  const std::vector<double> top = ArrayAfter(ep, "\"id\":\"wave\"", "top");
-  ASSERT_GE(top.size(), 16u);
-  double r_min = 1e9, r_max = 0;
-  for (size_t i = 0; i + 1 < top.size(); i += 2) {
-    const double r = std::hypot(top[i] - 20.0, top[i + 1] - 3.0);
-    r_min = std::min(r_min, r), r_max = std::max(r_max, r);
-  }
-  EXPECT_NEAR(r_max, 0.4, 1e-3);
-  EXPECT_GT(r_min, 0.4 * std::cos(M_PI / 24) - 1e-3);  // a 24-gon inscribed in the circle
+  EXPECT_EQ(ArrayAfter(ep, "\"id\":\"wave\"", "top_c"), (std::vector<double>{20, 3}));
+  EXPECT_EQ(ArrayAfter(ep, "\"id\":\"wave\"", "side_c"), (std::vector<double>{20, 2}));
+  EXPECT_THAT(ep, HasSubstr("\"id\":\"wave\",\"env\":false,\"view_t\":2.5,\"r\":0.4,"));
   // The static box: its top outline is the 1 x 2 rectangle about (10, 1).
   const std::vector<double> box = ArrayAfter(ep, "\"id\":\"post\"", "top");
   EXPECT_EQ(box, (std::vector<double>{9.5, 0, 10.5, 0, 10.5, 2, 9.5, 2}));

@@ -245,8 +245,9 @@ export class Replay {
       d.model.visible = true;
     }
     const lead = this.drones[0].ep;
-    const [k, f] = locate(lead.t, this.time);
-    const j = Math.min(k + 1, lead.t.length - 1);
+    const ot = lead.scene ? lead.scene.obstacle_t : lead.t;
+    const [k, f] = locate(ot, this.time);
+    const j = Math.min(k + 1, ot.length - 1);
     for (const { o, holder } of this.objects) {
       if (o.static) continue;
       const p = o.p;

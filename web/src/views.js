@@ -26,10 +26,13 @@ function view(ep, axis, width) {
   const g = svg.append('g').attr('clip-path', `url(#${clip})`);
   const line = d3.line().x((p) => sx(p[0])).y((p) => sy(p[1]));
   for (const o of objects) {
-    const poly = o[axis];
-    if (!poly || poly.length < 3) continue;
+    const poly = o[axis], centre = o[`${axis}_c`];
+    if (!centre && (!poly || poly.length < 3)) continue;
     const hit = ep.contact && o.id === ep.contact.object;
-    g.append('path').attr('d', line(poly) + 'Z')
+    const shape = centre
+      ? g.append('circle').attr('cx', sx(centre[0])).attr('cy', sy(centre[1])).attr('r', o.r * scale)
+      : g.append('path').attr('d', line(poly) + 'Z');
+    shape
       .attr('fill', hit ? '#ff9896' : o.flat ? '#eef0e8' : o.env ? '#b8b2a6' : o.static ? '#9aa3b0' : '#c5b0d5')
       .attr('stroke', hit ? '#d62728' : '#5a6474').attr('stroke-width', hit ? 1.5 : 0.4).attr('fill-opacity', o.flat ? 0.5 : 0.85)
       .append('title').text(`${o.id}${o.static ? '' : ` (at t = ${o.view_t} s)`}`);

@@ -17,6 +17,7 @@
 // command) and the rest is still reported; no number is made up to fill a gap.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ namespace dodge {
 struct ReportOptions {
   int max_recordings = 100;    // recorded episodes replayed (the first ones, in file order)
   std::string generated_by;    // "dodgebench 0.1.0 (commit ...)", written into the data
+  std::function<void(int done, int total)> progress;  // after each recording, when set
 };
 
 struct ReportDataSummary {
