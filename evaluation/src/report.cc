@@ -709,6 +709,30 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
     r.row = it->second;
     matched.push_back(r);
   }
+  // `run --record` records every episode: when some recordings are there, name the ones that
+  // are not (a run stopped between its results row and its recording, files deleted).
+  if (!refs.empty()) {
+    std::set<int> recorded;
+    for (const RecordingRef& r : matched) recorded.insert(r.row);
+    std::map<std::pair<std::string, std::string>, std::pair<int, std::string>> missing;
+    std::map<std::pair<std::string, std::string>, int> total;
+    for (const auto& [key, row] : row_of) {
+      const auto group = std::make_pair(Cell(episodes, row, "policy"), Cell(episodes, row, "suite"));
+      ++total[group];
+      if (recorded.count(row)) continue;
+      auto& m = missing[group];
+      if (m.first++ == 0)
+        m.second = (fs::path("recordings") / std::get<0>(key) / std::get<1>(key) /
+                    (std::to_string(std::get<2>(key)) + "_" + std::to_string(std::get<3>(key)) +
+                     ".csv"))
+                       .string();
+    }
+    for (const auto& [group, m] : missing)
+      problems.push_back(group.first + " on " + group.second + ": " + std::to_string(m.first) +
+                         " of " + std::to_string(total[group]) +
+                         " episodes have no recording (the first: " + m.second + ")");
+  }
+
   // Scenario by scenario, and within one all its policies and episodes: the first recordings
   // kept then include every policy's flight of the same scenarios, to compare side by side.
   std::stable_sort(matched.begin(), matched.end(), [&](const RecordingRef& a, const RecordingRef& b) {

@@ -150,23 +150,27 @@ TEST(Report, DamagedFoldersAreReportedNotGuessed) {
   // scenario that was not kept and is in no built-in suite.
   {
     std::ofstream(f.root() / "episodes.csv", std::ios::app)
+        << "builtin:straight,mine,2,third,-,none,0,1,swept,1,goal,9,0.5,,,,,\n"
         << "builtin:straight,mine,1,other,-,none,0,1,swept,1,go";
   }
   WriteFile(f.root() / "recordings" / "builtin_hover" / "mine" / "0_0.csv",
             ReadFile(f.root() / "recordings" / "builtin_straight" / "mine" / "0_0.csv"));
   const ReportDataSummary s =
       WriteReportData(f.root().string(), (f.root() / "report").string(), {});
-  EXPECT_EQ(s.episodes, 1);
+  EXPECT_EQ(s.episodes, 2);
   EXPECT_EQ(s.recordings, 1);
-  EXPECT_THAT(s.problems, Contains(HasSubstr("episodes.csv line 5: 11 cells, expected 18 (the "
+  EXPECT_THAT(s.problems, Contains(HasSubstr("builtin:straight on mine: 1 of 2 episodes have no "
+                                             "recording (the first: "
+                                             "recordings/builtin_straight/mine/2_0.csv)")));
+  EXPECT_THAT(s.problems, Contains(HasSubstr("episodes.csv line 6: 11 cells, expected 18 (the "
                                              "file ends inside this row")));
   EXPECT_THAT(s.problems, Contains(HasSubstr("summary.csv: missing")));
   EXPECT_THAT(s.problems, Contains(HasSubstr("recomputed from episodes.csv")));
   EXPECT_THAT(s.problems, Contains(HasSubstr("recording recordings/builtin_hover/mine/0_0.csv has no row")));
-  // The recomputed leaderboard: 0 of 1 with the Wilson interval.
-  const auto [lo, hi] = WilsonInterval(0, 1);
+  // The recomputed leaderboard: 1 of 2 with the Wilson interval.
+  const auto [lo, hi] = WilsonInterval(1, 2);
   const std::string results = ReadFile(f.root() / "report" / "data" / "results.js");
-  EXPECT_THAT(results, HasSubstr("[\"builtin:straight\",\"mine\",\"-\",\"none\",1,0,0," +
+  EXPECT_THAT(results, HasSubstr("[\"builtin:straight\",\"mine\",\"-\",\"none\",2,1,0.5," +
                                  FormatDouble(lo) + "," + FormatDouble(hi) + "]"));
 
   // Without its kept scenario the replay shows the flight only, and says so.
