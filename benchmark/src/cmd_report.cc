@@ -53,7 +53,8 @@ void RunReport(const ReportArgs& args) {
   const auto begin = std::chrono::steady_clock::now();
   double last = 0;
   options.progress = [&](int done, int total) {
-    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    const double t =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     if (t - last < 5.0 && done < total) return;
     last = t;
     std::fprintf(stderr, "[report] %d/%d recordings, %.0f s\n", done, total, t);
@@ -92,8 +93,7 @@ void AddReport(CLI::App* app) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* sub = app->add_subcommand(
       "report", "Write a static HTML report (tables, charts, 3D replay) of a results folder");
-  sub->add_option("results", args->results, "The --out folder of `dodgebench run`")
-      ->required();
+  sub->add_option("results", args->results, "The --out folder of `dodgebench run`")->required();
   sub->add_option("--out", args->out, "Report folder (default RESULTS/report)");
   sub->add_flag("--png", args->png, "Also write PNG charts and top views (matplotlib)");
   sub->add_option("--max-recordings", args->max_recordings,

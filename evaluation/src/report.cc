@@ -29,11 +29,21 @@ std::string JsonString(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
         if (static_cast<unsigned char>(c) < 0x20) {
           char buf[8];
@@ -198,7 +208,9 @@ std::vector<Eigen::Vector3d> OutlinePoints(const Shape& shape) {
     }
   };
   switch (shape.type()) {
-    case Shape::Type::kSphere: ball(shape.radius(), 0); break;
+    case Shape::Type::kSphere:
+      ball(shape.radius(), 0);
+      break;
     case Shape::Type::kBox:
       for (int i = 0; i < 8; ++i)
         pts.push_back(0.5 * shape.size().cwiseProduct(
@@ -212,7 +224,9 @@ std::vector<Eigen::Vector3d> OutlinePoints(const Shape& shape) {
       ring(shape.radius(), -0.5 * shape.length());
       ring(shape.radius(), 0.5 * shape.length());
       break;
-    case Shape::Type::kMesh: pts = shape.mesh()->vertices; break;
+    case Shape::Type::kMesh:
+      pts = shape.mesh()->vertices;
+      break;
   }
   return pts;
 }
@@ -235,8 +249,12 @@ std::string JsonOutlines(const std::vector<Eigen::Vector3d>& pts) {
 std::string JsonShape(const Shape& shape) {
   std::string out = "{\"type\":" + JsonString(shape.type_name());
   switch (shape.type()) {
-    case Shape::Type::kSphere: out += ",\"radius\":" + JsonRounded(shape.radius(), 5); break;
-    case Shape::Type::kBox: out += ",\"size\":" + JsonVector(shape.size(), 5); break;
+    case Shape::Type::kSphere:
+      out += ",\"radius\":" + JsonRounded(shape.radius(), 5);
+      break;
+    case Shape::Type::kBox:
+      out += ",\"size\":" + JsonVector(shape.size(), 5);
+      break;
     case Shape::Type::kCapsule:
     case Shape::Type::kCylinder:
       out += ",\"radius\":" + JsonRounded(shape.radius(), 5) +
@@ -366,7 +384,8 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
   };
   o << "{\"t\":" << series([&](size_t k) { return rec.t[k]; }, 4);
   for (int a = 0; a < 3; ++a)
-    o << ",\"p" << "xyz"[a] << "\":" << series([&](size_t k) { return rec.p[k][a]; }, 4);
+    o << ",\"p"
+      << "xyz"[a] << "\":" << series([&](size_t k) { return rec.p[k][a]; }, 4);
   o << ",\"qw\":" << series([&](size_t k) { return rec.q[k].w(); }, 5)
     << ",\"qx\":" << series([&](size_t k) { return rec.q[k].x(); }, 5)
     << ",\"qy\":" << series([&](size_t k) { return rec.q[k].y(); }, 5)
@@ -446,8 +465,8 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
     // else when the drone passed it (closest in x).
     size_t k_view = 0;
     if (contact_t && obj.id == contact_object) {
-      k_view = static_cast<size_t>(
-          std::lower_bound(rec.t.begin(), rec.t.end(), *contact_t) - rec.t.begin());
+      k_view = static_cast<size_t>(std::lower_bound(rec.t.begin(), rec.t.end(), *contact_t) -
+                                   rec.t.begin());
       k_view = std::min(k_view, n - 1);
     } else if (!obj.motion->IsStatic()) {
       double best = 1e300;
@@ -536,8 +555,7 @@ void WriteText(const fs::path& file, const std::string& text) {
 unsigned Byte(char c) { return static_cast<unsigned char>(c); }
 
 std::string Base64(const std::string& bytes) {
-  static const char* kAlphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   size_t i = 0;
@@ -562,8 +580,8 @@ std::string Base64(const std::string& bytes) {
 TextTable SummaryFromEpisodes(const TextTable& episodes) {
   TextTable t;
   t.present = true;
-  t.columns = {"policy",      "suite",           "level",           "environment",
-               "episodes",    "successes",       "success_rate",    "success_ci95_low",
+  t.columns = {"policy",           "suite",     "level",        "environment",
+               "episodes",         "successes", "success_rate", "success_ci95_low",
                "success_ci95_high"};
   const int cp = Column(episodes, "policy"), cs = Column(episodes, "suite"),
             cl = Column(episodes, "level"), ce = Column(episodes, "environment"),
@@ -661,16 +679,14 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
               cn = Column(board, "episodes");
     if (cp >= 0 && cs >= 0 && cl >= 0 && ce >= 0 && cn >= 0) {
       for (const auto& r : board.rows) {
-        const auto key = std::vector<std::string>{r[static_cast<size_t>(cp)],
-                                                  r[static_cast<size_t>(cs)],
-                                                  r[static_cast<size_t>(cl)],
-                                                  r[static_cast<size_t>(ce)]};
+        const auto key =
+            std::vector<std::string>{r[static_cast<size_t>(cp)], r[static_cast<size_t>(cs)],
+                                     r[static_cast<size_t>(cl)], r[static_cast<size_t>(ce)]};
         const auto it = counts.find(key);
         const std::string have = it == counts.end() ? "0" : it->second;
         if (have != r[static_cast<size_t>(cn)])
-          problems.push_back("summary.csv counts " + r[static_cast<size_t>(cn)] +
-                             " episodes of " + key[0] + " on " + key[1] +
-                             " but episodes.csv holds " + have +
+          problems.push_back("summary.csv counts " + r[static_cast<size_t>(cn)] + " episodes of " +
+                             key[0] + " on " + key[1] + " but episodes.csv holds " + have +
                              " (files of different runs, or an interrupted one)");
       }
     }
@@ -717,15 +733,16 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
     std::map<std::pair<std::string, std::string>, std::pair<int, std::string>> missing;
     std::map<std::pair<std::string, std::string>, int> total;
     for (const auto& [key, row] : row_of) {
-      const auto group = std::make_pair(Cell(episodes, row, "policy"), Cell(episodes, row, "suite"));
+      const auto group =
+          std::make_pair(Cell(episodes, row, "policy"), Cell(episodes, row, "suite"));
       ++total[group];
       if (recorded.count(row)) continue;
       auto& m = missing[group];
       if (m.first++ == 0)
-        m.second = (fs::path("recordings") / std::get<0>(key) / std::get<1>(key) /
-                    (std::to_string(std::get<2>(key)) + "_" + std::to_string(std::get<3>(key)) +
-                     ".csv"))
-                       .string();
+        m.second =
+            (fs::path("recordings") / std::get<0>(key) / std::get<1>(key) /
+             (std::to_string(std::get<2>(key)) + "_" + std::to_string(std::get<3>(key)) + ".csv"))
+                .string();
     }
     for (const auto& [group, m] : missing)
       problems.push_back(group.first + " on " + group.second + ": " + std::to_string(m.first) +
@@ -735,10 +752,11 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
 
   // Scenario by scenario, and within one all its policies and episodes: the first recordings
   // kept then include every policy's flight of the same scenarios, to compare side by side.
-  std::stable_sort(matched.begin(), matched.end(), [&](const RecordingRef& a, const RecordingRef& b) {
-    return std::tie(a.suite_dir, a.scenario_index, a.episode, a.row) <
-           std::tie(b.suite_dir, b.scenario_index, b.episode, b.row);
-  });
+  std::stable_sort(matched.begin(), matched.end(),
+                   [&](const RecordingRef& a, const RecordingRef& b) {
+                     return std::tie(a.suite_dir, a.scenario_index, a.episode, a.row) <
+                            std::tie(b.suite_dir, b.scenario_index, b.episode, b.row);
+                   });
   if (static_cast<int>(matched.size()) > options.max_recordings) {
     problems.push_back(std::to_string(matched.size()) + " recordings; the first " +
                        std::to_string(options.max_recordings) +
@@ -771,8 +789,7 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
         }
         if (!it->second)
           problems.push_back("scenario " + std::to_string(r.scenario_index) + " of suite " +
-                             suite_name + " (" + name + ") is not in the folder (" +
-                             kept.string() +
+                             suite_name + " (" + name + ") is not in the folder (" + kept.string() +
                              ") nor in a built-in suite; its replays show the flight only");
       }
     } catch (const std::exception& e) {
@@ -807,15 +824,15 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
       }
     }
     const std::string file = "episode-" + std::to_string(k) + ".js";
-    WriteText(data / file, "window.DODGE_EPISODES = window.DODGE_EPISODES || {};\n"
-                           "window.DODGE_EPISODES[" +
-                               std::to_string(k) + "] = " +
-                               EpisodeJson(rec, scenario, vehicle, episodes, r.row, env_files) +
-                               ";\n");
+    WriteText(data / file,
+              "window.DODGE_EPISODES = window.DODGE_EPISODES || {};\n"
+              "window.DODGE_EPISODES[" +
+                  std::to_string(k) +
+                  "] = " + EpisodeJson(rec, scenario, vehicle, episodes, r.row, env_files) + ";\n");
     list << (k ? ",\n" : "") << "{\"index\":" << k << ",\"file\":" << JsonString("data/" + file)
-         << ",\"row\":" << r.row << ",\"recording\":"
-         << JsonString(fs::relative(r.file, in).string()) << ",\"steps\":" << rec.t.size()
-         << ",\"scene\":" << (scenario ? "true" : "false") << "}";
+         << ",\"row\":" << r.row
+         << ",\"recording\":" << JsonString(fs::relative(r.file, in).string())
+         << ",\"steps\":" << rec.t.size() << ",\"scene\":" << (scenario ? "true" : "false") << "}";
     ++k;
     if (options.progress) options.progress(k, static_cast<int>(matched.size()));
   }

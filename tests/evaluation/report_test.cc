@@ -166,7 +166,8 @@ TEST(Report, DamagedFoldersAreReportedNotGuessed) {
                                              "file ends inside this row")));
   EXPECT_THAT(s.problems, Contains(HasSubstr("summary.csv: missing")));
   EXPECT_THAT(s.problems, Contains(HasSubstr("recomputed from episodes.csv")));
-  EXPECT_THAT(s.problems, Contains(HasSubstr("recording recordings/builtin_hover/mine/0_0.csv has no row")));
+  EXPECT_THAT(s.problems,
+              Contains(HasSubstr("recording recordings/builtin_hover/mine/0_0.csv has no row")));
   // The recomputed leaderboard: 1 of 2 with the Wilson interval.
   const auto [lo, hi] = WilsonInterval(1, 2);
   const std::string results = ReadFile(f.root() / "report" / "data" / "results.js");

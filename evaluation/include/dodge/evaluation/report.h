@@ -24,15 +24,15 @@
 namespace dodge {
 
 struct ReportOptions {
-  int max_recordings = 100;    // recorded episodes replayed (the first ones, in file order)
-  std::string generated_by;    // "dodgebench 0.1.0 (commit ...)", written into the data
+  int max_recordings = 100;  // recorded episodes replayed (the first ones, in file order)
+  std::string generated_by;  // "dodgebench 0.1.0 (commit ...)", written into the data
   std::function<void(int done, int total)> progress;  // after each recording, when set
 };
 
 struct ReportDataSummary {
-  int episodes = 0;            // rows of episodes.csv read
-  int summary_rows = 0;        // rows of the leaderboard
-  int recordings = 0;          // episode files written
+  int episodes = 0;      // rows of episodes.csv read
+  int summary_rows = 0;  // rows of the leaderboard
+  int recordings = 0;    // episode files written
   std::vector<std::string> problems;
 };
 
