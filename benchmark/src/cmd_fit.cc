@@ -27,6 +27,7 @@ namespace {
 struct FitArgs {
   std::vector<std::string> logs;
   std::vector<std::string> fix;
+  std::vector<std::string> also;
   double holdout = 0.2;
   int window = 25;
   std::string thrust_stand;
@@ -115,19 +116,62 @@ void RunLogFit(const FitArgs& args) {
     }
     free.erase(it);
   }
+  std::vector<SysIdParameter> requested;  // --also: fitted, or refused, never dropped
+  for (const std::string& name : args.also) {
+    const std::vector<SysIdParameter> extra = ExtraSysIdParameters();
+    const auto it = std::find_if(extra.begin(), extra.end(),
+                                 [&](SysIdParameter p) { return name == ToString(p); });
+    if (it == extra.end()) {
+      std::string known;
+      for (const SysIdParameter p : extra) known += (known.empty() ? "" : ", ") + std::string(ToString(p));
+      throw InputError("--also: unknown parameter '" + name + "' (" + known + ")");
+    }
+    requested.push_back(*it);
+  }
   // Each log: the first (1 - holdout) for the fit, the rest for validation.
   std::vector<std::vector<LogSample>> fit_part, check_part;
   size_t rows = 0;
-  for (const std::string& file : args.logs) {
-    const std::vector<LogSample> log = ReadFlightLog(file);
+  LogSignals signals;
+  for (size_t i = 0; i < args.logs.size(); ++i) {
+    const std::string& file = args.logs[i];
+    LogSignals these;
+    const std::vector<LogSample> log = ReadFlightLog(file, &these);
+    if (i == 0) signals = these;
+    if (!(these == signals))
+      throw InputError(file + ": carries " + these.Describe() + ", but " + args.logs[0] +
+                       " carries " + signals.Describe() + " (one fit needs logs with the same "
+                       "signals)");
+    if (!log.empty() && !fit_part.empty() && !fit_part[0].empty() &&
+        log.front().command.kind != fit_part[0].front().command.kind)
+      throw InputError(file + ": its command columns differ from " + args.logs[0] + "'s");
     rows += log.size();
     const size_t cut =
         static_cast<size_t>(std::lround(static_cast<double>(log.size()) * (1.0 - args.holdout)));
     fit_part.emplace_back(log.begin(), log.begin() + static_cast<long>(cut));
     check_part.emplace_back(log.begin() + static_cast<long>(cut), log.end());
   }
+  // What these signals can determine: of the default parameters, those they cannot are kept at
+  // their initial values, and said so; those asked for with --also are fitted or refused.
+  const Command<double>::Kind kind = fit_part.empty() || fit_part[0].empty()
+                                         ? Command<double>::Kind::kCollectiveThrustBodyRates
+                                         : fit_part[0].front().command.kind;
+  std::string kept_note;
+  for (auto it = free.begin(); it != free.end();) {
+    const std::string why = SignalsCannotDetermine(*it, signals, kind);
+    if (why.empty()) {
+      ++it;
+      continue;
+    }
+    kept_note += std::string("- ") + ToString(*it) + ": kept at the initial value; it " + why + "\n";
+    it = free.erase(it);
+  }
+  free.insert(free.end(), requested.begin(), requested.end());
+  std::printf("logs carry: %s; %s commands\n", signals.Describe().c_str(),
+              kind == Command<double>::Kind::kRotorThrusts ? "rotor-thrust" : "collective-thrust + body-rate");
+  if (!kept_note.empty()) std::printf("%s", kept_note.c_str());
   SysIdOptions options;
   options.window_steps = args.window;
+  options.signals = signals;
   const auto started = std::chrono::steady_clock::now();
   // The command delay: given, or the one whose fit explains the logs best (weighted residuals).
   std::vector<int> delays;
@@ -165,7 +209,8 @@ void RunLogFit(const FitArgs& args) {
       cost = sq(fit->rms_position / options.position_sigma) +
              sq(fit->rms_velocity / options.velocity_sigma) +
              sq(fit->rms_body_rate / options.body_rate_sigma) +
-             sq(fit->rms_motor_speed / options.motor_speed_sigma);
+             sq(fit->rms_motor_speed / options.motor_speed_sigma) +
+             sq(fit->rms_accelerometer / options.accelerometer_sigma);
     } catch (const InputError& e) {
       if (delays.size() == 1) throw;
       note = std::string(" (no fit: ") + e.what() + ")";
@@ -206,6 +251,7 @@ void RunLogFit(const FitArgs& args) {
   changes["yaw_torque_coefficient"] = FormatDouble(r.dynamics.yaw_torque_coefficient);
   changes["inertia"] = list(Eigen::Vector3d(r.dynamics.inertia.diagonal()));
   changes["drag_linear"] = list(r.dynamics.drag_linear);
+  changes["drag_cubic"] = list(r.dynamics.drag_cubic);
   changes["rate_controller_gain"] = list(r.dynamics.rate_gain);
   std::string inputs;
   for (const auto& f : args.logs) inputs += (inputs.empty() ? "" : ", ") + f;
@@ -221,7 +267,8 @@ void RunLogFit(const FitArgs& args) {
          << (delays.size() > 1 ? "the best of 0 to " + std::to_string(args.max_delay) +
                                      "; run with --action-delay " + std::to_string(delay)
                                : std::string("given"))
-         << ")\n\n";
+         << ")\n- signals: " << signals.Describe() << "\n\n";
+  if (!kept_note.empty()) report << "Not determined by these signals:\n\n" << kept_note << "\n";
   if (delays.size() > 1)
     report << "| command delay (steps) | weighted residual |\n|---|---|\n" << delay_table << "\n";
   report << "| parameter | initial | fitted | standard error |\n|---|---|---|---|\n";
@@ -229,12 +276,35 @@ void RunLogFit(const FitArgs& args) {
     report << "| " << ToString(e.parameter) << " | " << Sci(e.initial) << " | "
            << Sci(e.fitted.value) << " | " << Sci(e.fitted.standard_error) << " |\n";
   }
-  report << "\nResidual RMS (one window step ahead and beyond): position " << Sci(r.rms_position)
-         << " m, velocity " << Sci(r.rms_velocity) << " m/s, body rates " << Sci(r.rms_body_rate)
-         << " rad/s, motor speeds " << Sci(r.rms_motor_speed) << " rad/s.\n\n"
-         << "Validation on the held-out segments (mean open-loop position error):\n\n"
-         << "| horizon | initial vehicle | fitted vehicle |\n|---|---|---|\n";
+  std::string rms;
+  const auto add_rms = [&](bool on, const char* name, double value, const char* unit) {
+    if (on) rms += (rms.empty() ? "" : ", ") + std::string(name) + " " + Sci(value) + " " + unit;
+  };
+  add_rms(signals.position, "position", r.rms_position, "m");
+  add_rms(signals.velocity, "velocity", r.rms_velocity, "m/s");
+  add_rms(signals.body_rates, "body rates", r.rms_body_rate, "rad/s");
+  add_rms(signals.motor_speeds, "motor speeds", r.rms_motor_speed, "rad/s");
+  add_rms(signals.accelerometer, "accelerometer", r.rms_accelerometer, "m/s^2");
+  report << "\nResidual RMS (one window step ahead and beyond): " << rms << ".\n\n";
+  // Motor speed limits are not fitted: a log shows them only where it saturates.
+  if (signals.motor_speeds) {
+    double highest = 0;
+    for (const auto& part : fit_part)
+      for (const LogSample& s : part) highest = std::max(highest, s.state.motor_speeds.maxCoeff());
+    report << "Motor speed limits are not fitted (a log shows them only where it saturates): the "
+              "highest logged speed is "
+           << Sci(highest) << " rad/s, the vehicle's limit " << Sci(initial.dynamics().motor_speed_max)
+           << " rad/s.\n\n";
+  }
+  if (!signals.position) {
+    report << "Validation (open-loop position error on the held-out segments): not possible, the "
+              "logs carry no position.\n";
+  } else {
+    report << "Validation on the held-out segments (mean open-loop position error):\n\n"
+           << "| horizon | initial vehicle | fitted vehicle |\n|---|---|---|\n";
+  }
   for (const double horizon : {0.5, 2.0}) {
+    if (!signals.position) break;
     double before = 0, after = 0;
     int n = 0;
     for (const auto& part : check_part) {
@@ -322,6 +392,10 @@ void AddFit(CLI::App* app) {
   CLI::App* sub = app->add_subcommand(
       "fit", "Fit vehicle parameters to flight logs or to a thrust-stand table");
   sub->add_option("--log", args->logs, "Flight log CSV (repeatable); see README for the columns");
+  sub->add_option("--also", args->also,
+                  "Also fit these (comma-separated): c1, c2, drag_cubic_x, drag_cubic_y, "
+                  "drag_cubic_z")
+      ->delimiter(',');
   sub->add_option("--fix", args->fix, "Parameters to keep (comma-separated; mass is always kept)")
       ->delimiter(',');
   sub->add_option("--holdout", args->holdout, "Share of each log held out for validation")

@@ -33,6 +33,8 @@ struct SimulateArgs {
   bool continue_after_contact = false;
   std::string log_out;
   std::vector<double> log_noise = {0.0, 0.0, 0.0, 0.0};
+  std::vector<std::string> log_columns = {"position", "attitude", "velocity", "body_rates",
+                                          "motor_speeds"};
   uint64_t seed = 1;
 };
 
@@ -193,10 +195,25 @@ void RunSimulate(const SimulateArgs& args) {
   if (!args.log_out.empty()) {
     // A log records the commands as sent: with --delay-steps they act later, as on a real drone
     // (dodgebench fit --command-delay identifies that delay).
-    WriteFlightLog(
-        args.log_out, states, commands, args.dt,
-        LogNoise{args.log_noise[0], args.log_noise[1], args.log_noise[2], args.log_noise[3]},
-        args.seed);
+    LogSignals columns{false, false, false, false, false, false};
+    for (const std::string& c : args.log_columns) {
+      bool* flag = c == "position"       ? &columns.position
+                   : c == "attitude"     ? &columns.attitude
+                   : c == "velocity"     ? &columns.velocity
+                   : c == "body_rates"   ? &columns.body_rates
+                   : c == "motor_speeds" ? &columns.motor_speeds
+                   : c == "accelerometer" ? &columns.accelerometer
+                                          : nullptr;
+      if (flag == nullptr)
+        throw InputError("--log-columns: unknown group '" + c +
+                         "' (position, attitude, velocity, body_rates, motor_speeds, "
+                         "accelerometer)");
+      *flag = true;
+    }
+    WriteFlightLog(args.log_out, states, commands, args.dt,
+                   LogNoise{args.log_noise[0], args.log_noise[1], args.log_noise[2],
+                            args.log_noise[3], args.log_noise.size() > 4 ? args.log_noise[4] : 0.0},
+                   args.seed, columns, &vehicle.dynamics());
   }
   if (!args.summary.empty()) WriteSummary(args.summary, *scenario, vehicle, *world, mode, flight);
 
@@ -286,9 +303,14 @@ void AddSimulate(CLI::App* app) {
       "--log-out", args->log_out,
       "Also write a flight log (state + the command sent at each row) for dodgebench fit");
   sub->add_option("--log-noise", args->log_noise,
-                  "Sensor noise std devs in the log: position,velocity,body_rates,motor_speeds")
+                  "Sensor noise std devs in the log: position,velocity,body_rates,motor_speeds"
+                  "[,accelerometer]")
       ->delimiter(',')
-      ->expected(4);
+      ->expected(4, 5);
+  sub->add_option("--log-columns", args->log_columns,
+                  "Signal groups in the log (default position,attitude,velocity,body_rates,"
+                  "motor_speeds; also accelerometer)")
+      ->delimiter(',');
   sub->add_option("--seed", args->seed, "Seed of the log noise")->capture_default_str();
   sub->add_flag("--continue-after-contact", args->continue_after_contact,
                 "Fly every command even after the first contact (default: stop there)");

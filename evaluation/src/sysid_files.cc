@@ -40,18 +40,49 @@ std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file) {
   return out;
 }
 
-std::vector<LogSample> ReadFlightLog(const std::string& file) {
+namespace {
+
+// The signal groups of a flight log and their columns.
+struct SignalGroup {
+  const char* name;
+  std::vector<std::string> columns;
+  bool LogSignals::*flag;
+};
+const std::vector<SignalGroup>& SignalGroups() {
+  static const std::vector<SignalGroup> groups = {
+      {"position", {"px", "py", "pz"}, &LogSignals::position},
+      {"attitude", {"qw", "qx", "qy", "qz"}, &LogSignals::attitude},
+      {"velocity", {"vx", "vy", "vz"}, &LogSignals::velocity},
+      {"body rates", {"wx", "wy", "wz"}, &LogSignals::body_rates},
+      {"motor speeds", {"motor_speed_0", "motor_speed_1", "motor_speed_2", "motor_speed_3"},
+       &LogSignals::motor_speeds},
+      {"accelerometer", {"ax", "ay", "az"}, &LogSignals::accelerometer},
+  };
+  return groups;
+}
+
+}  // namespace
+
+std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signals_out) {
   const NumericTable table = ReadNumericCsv(file);
   std::map<std::string, size_t> column;
   for (size_t i = 0; i < table.header.size(); ++i) column[table.header[i]] = i;
-  // The state columns are those `simulate` writes, up to the motor speeds.
-  const std::vector<std::string>& trajectory = TrajectoryHeader();
-  const std::vector<std::string> state(
-      trajectory.begin(), std::find(trajectory.begin(), trajectory.end(), "motor_speed_3") + 1);
+  // Each signal group is there whole or not at all.
+  LogSignals signals;
   std::string missing;
-  for (const auto& name : state) {
-    if (column.count(name) == 0) missing += (missing.empty() ? "" : ", ") + name;
+  for (const SignalGroup& g : SignalGroups()) {
+    size_t present = 0;
+    std::string lacking;
+    for (const auto& name : g.columns) {
+      if (column.count(name)) ++present;
+      else lacking += (lacking.empty() ? "" : ", ") + name;
+    }
+    signals.*g.flag = present == g.columns.size();
+    if (present > 0 && present < g.columns.size())
+      missing += (missing.empty() ? "" : "; ") + std::string(g.name) + " is incomplete, missing " +
+                 lacking;
   }
+  if (column.count("t") == 0) missing += std::string(missing.empty() ? "" : "; ") + "t";
   const std::vector<std::string> ctbr = {"cmd_thrust", "cmd_wx", "cmd_wy", "cmd_wz"};
   const std::vector<std::string> rotor = {"cmd_rotor_thrust_0", "cmd_rotor_thrust_1",
                                           "cmd_rotor_thrust_2", "cmd_rotor_thrust_3"};
@@ -61,13 +92,17 @@ std::vector<LogSample> ReadFlightLog(const std::string& file) {
   };
   const bool use_ctbr = has_all(ctbr);
   if (!use_ctbr && !has_all(rotor)) {
-    missing += std::string(missing.empty() ? "" : ", ") +
-               "cmd_thrust,cmd_wx,cmd_wy,cmd_wz (or cmd_rotor_thrust_0..3)";
+    missing += std::string(missing.empty() ? "" : "; ") +
+               "the commands cmd_thrust,cmd_wx,cmd_wy,cmd_wz (or cmd_rotor_thrust_0..3)";
   }
-  if (!missing.empty()) {
-    throw InputError(file + ": missing columns: " + missing +
-                     " (today the log fit needs the full state, motor speeds and the commands)");
-  }
+  if (missing.empty() && signals == LogSignals{false, false, false, false, false, false})
+    missing = "every signal: position (px,py,pz), attitude (qw..qz), velocity (vx..vz), body "
+              "rates (wx..wz), motor speeds (motor_speed_0..3) or the accelerometer (ax,ay,az)";
+  if (!missing.empty()) throw InputError(file + ": missing columns: " + missing);
+  if ((signals.position || signals.velocity) && !signals.attitude)
+    throw InputError(file +
+                     ": missing columns: qw,qx,qy,qz (position and velocity are world-frame: "
+                     "the fit needs the attitude with them)");
   const auto at = [&](size_t r, const std::string& name) { return table.rows[r][column[name]]; };
   std::vector<LogSample> log;
   for (size_t r = 0; r < table.rows.size(); ++r) {
@@ -78,16 +113,20 @@ std::vector<LogSample> ReadFlightLog(const std::string& file) {
       throw InputError(where + "'t': time must increase, " + FormatDouble(s.t) + " after " +
                        FormatDouble(log.back().t));
     }
-    s.state.p_WB = Eigen::Vector3d(at(r, "px"), at(r, "py"), at(r, "pz"));
-    const Eigen::Vector4d q(at(r, "qw"), at(r, "qx"), at(r, "qy"), at(r, "qz"));
-    if (std::abs(q.norm() - 1.0) > 1e-3) {
-      throw InputError(where + "'qw'..'qz': expected a unit quaternion, length " +
-                       FormatDouble(q.norm()));
+    if (signals.position) s.state.p_WB = Eigen::Vector3d(at(r, "px"), at(r, "py"), at(r, "pz"));
+    if (signals.attitude) {
+      const Eigen::Vector4d q(at(r, "qw"), at(r, "qx"), at(r, "qy"), at(r, "qz"));
+      if (std::abs(q.norm() - 1.0) > 1e-3) {
+        throw InputError(where + "'qw'..'qz': expected a unit quaternion, length " +
+                         FormatDouble(q.norm()));
+      }
+      s.state.q_WB = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized();
     }
-    s.state.q_WB = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized();
-    s.state.v_WB = Eigen::Vector3d(at(r, "vx"), at(r, "vy"), at(r, "vz"));
-    s.state.w_WB_B = Eigen::Vector3d(at(r, "wx"), at(r, "wy"), at(r, "wz"));
-    for (int i = 0; i < 4; ++i) {
+    if (signals.velocity) s.state.v_WB = Eigen::Vector3d(at(r, "vx"), at(r, "vy"), at(r, "vz"));
+    if (signals.body_rates)
+      s.state.w_WB_B = Eigen::Vector3d(at(r, "wx"), at(r, "wy"), at(r, "wz"));
+    if (signals.accelerometer) s.accel_B = Eigen::Vector3d(at(r, "ax"), at(r, "ay"), at(r, "az"));
+    for (int i = 0; i < 4 && signals.motor_speeds; ++i) {
       const std::string name = "motor_speed_" + std::to_string(i);
       s.state.motor_speeds(i) = at(r, name);
       if (s.state.motor_speeds(i) > 20000.0) {
@@ -104,6 +143,18 @@ std::vector<LogSample> ReadFlightLog(const std::string& file) {
     }
     log.push_back(s);
   }
+  if (signals.accelerometer && !log.empty()) {
+    // A flying or resting drone's accelerometer reads about g in magnitude on average; a log in
+    // units of g reads about 1.
+    std::vector<double> norms;
+    for (const LogSample& s : log) norms.push_back(s.accel_B.norm());
+    std::nth_element(norms.begin(), norms.begin() + static_cast<long>(norms.size() / 2),
+                     norms.end());
+    const double median = norms[norms.size() / 2];
+    if (median < 3.0)
+      throw InputError(file + ": columns 'ax'..'az': median magnitude " + FormatDouble(median) +
+                       " m/s^2, far below gravity's 9.81 (in g? multiply by 9.80665)");
+  }
   if (log.size() >= 3) {
     std::vector<double> steps;
     for (size_t r = 1; r < log.size(); ++r) steps.push_back(log[r].t - log[r - 1].t);
@@ -119,20 +170,27 @@ std::vector<LogSample> ReadFlightLog(const std::string& file) {
       }
     }
   }
+  if (signals_out) *signals_out = signals;
   return log;
 }
 
 void WriteFlightLog(const std::string& file, const std::vector<QuadState<double>>& states,
                     const std::vector<Command<double>>& commands, double dt, const LogNoise& noise,
-                    uint64_t seed) {
+                    uint64_t seed, const LogSignals& signals,
+                    const DynamicsParams<double>* dynamics) {
+  if (signals.accelerometer && dynamics == nullptr)
+    throw InputError("a log with the accelerometer needs the vehicle's model");
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> n(0.0, 1.0);
   const bool ctbr = commands.empty() ||
                     commands.front().kind == Command<double>::Kind::kCollectiveThrustBodyRates;
   AtomicFileWriter writer(file);
   std::ofstream& out = writer.stream();
-  out << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,motor_speed_0,motor_speed_1,motor_speed_2,"
-         "motor_speed_3,"
+  out << "t";
+  for (const SignalGroup& g : SignalGroups())
+    if (signals.*g.flag)
+      for (const auto& c : g.columns) out << "," << c;
+  out << ","
       << (ctbr ? "cmd_thrust,cmd_wx,cmd_wy,cmd_wz"
                : "cmd_rotor_thrust_0,cmd_rotor_thrust_1,cmd_rotor_thrust_2,cmd_rotor_thrust_3")
       << "\n";
@@ -140,12 +198,25 @@ void WriteFlightLog(const std::string& file, const std::vector<QuadState<double>
     const QuadState<double>& s = states[k];
     const Command<double>& c =
         commands.empty() ? Command<double>{} : commands[std::min(k, commands.size() - 1)];
+    // The noise draws are the same whichever columns are written, so that a log with fewer
+    // columns has the same numbers in those it keeps.
     std::vector<double> v = {static_cast<double>(k) * dt};
-    for (int i = 0; i < 3; ++i) v.push_back(s.p_WB(i) + noise.position * n(rng));
-    v.insert(v.end(), {s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z()});
-    for (int i = 0; i < 3; ++i) v.push_back(s.v_WB(i) + noise.velocity * n(rng));
-    for (int i = 0; i < 3; ++i) v.push_back(s.w_WB_B(i) + noise.body_rate * n(rng));
-    for (int i = 0; i < 4; ++i) v.push_back(s.motor_speeds(i) + noise.motor_speed * n(rng));
+    Eigen::Vector3d p, vel, w, a;
+    Eigen::Vector4d m;
+    for (int i = 0; i < 3; ++i) p(i) = s.p_WB(i) + noise.position * n(rng);
+    for (int i = 0; i < 3; ++i) vel(i) = s.v_WB(i) + noise.velocity * n(rng);
+    for (int i = 0; i < 3; ++i) w(i) = s.w_WB_B(i) + noise.body_rate * n(rng);
+    for (int i = 0; i < 4; ++i) m(i) = s.motor_speeds(i) + noise.motor_speed * n(rng);
+    if (signals.accelerometer) {
+      const Eigen::Vector3d f = SpecificForce_B(*dynamics, s);
+      for (int i = 0; i < 3; ++i) a(i) = f(i) + noise.accelerometer * n(rng);
+    }
+    if (signals.position) v.insert(v.end(), {p.x(), p.y(), p.z()});
+    if (signals.attitude) v.insert(v.end(), {s.q_WB.w(), s.q_WB.x(), s.q_WB.y(), s.q_WB.z()});
+    if (signals.velocity) v.insert(v.end(), {vel.x(), vel.y(), vel.z()});
+    if (signals.body_rates) v.insert(v.end(), {w.x(), w.y(), w.z()});
+    if (signals.motor_speeds) v.insert(v.end(), {m(0), m(1), m(2), m(3)});
+    if (signals.accelerometer) v.insert(v.end(), {a.x(), a.y(), a.z()});
     if (ctbr) {
       v.insert(v.end(), {c.collective_thrust, c.w_cmd_B.x(), c.w_cmd_B.y(), c.w_cmd_B.z()});
     } else {

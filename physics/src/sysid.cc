@@ -14,7 +14,7 @@ namespace dodge {
 
 namespace {
 
-constexpr int kResidualsPerRow = 13;  // p (3), v (3), w (3), motor speeds (4)
+constexpr int kResidualsPerRow = 16;  // p (3), v (3), w (3), motor speeds (4), accelerometer (3)
 
 template <typename T>
 T& ParameterRef(DynamicsParams<T>* p, SysIdParameter which) {
@@ -43,6 +43,16 @@ T& ParameterRef(DynamicsParams<T>* p, SysIdParameter which) {
       return p->rate_gain(1);
     case SysIdParameter::kRateGainZ:
       return p->rate_gain(2);
+    case SysIdParameter::kC1:
+      return p->thrust_map(1);
+    case SysIdParameter::kC2:
+      return p->thrust_map(2);
+    case SysIdParameter::kDragCubicX:
+      return p->drag_cubic(0);
+    case SysIdParameter::kDragCubicY:
+      return p->drag_cubic(1);
+    case SysIdParameter::kDragCubicZ:
+      return p->drag_cubic(2);
   }
   return p->thrust_map(0);
 }
@@ -55,15 +65,30 @@ T ParameterValue(const DynamicsParams<T>& p, SysIdParameter which) {
 // Each unknown is value = initial + unit (x - 1) with x starting at 1: a scale factor
 // (unit = initial) for parameters that start non-zero, an offset on a typical size for those
 // that may start at zero (drag: 10 % of the mass per m/s).
+// c1 and c2 always take an offset on a typical size (they may be zero or change sign): a tenth
+// of the hover thrust per rotor, over the hover speed for c1. Cubic drag: a tenth of the mass
+// per (10 m/s)^2 per m/s.
+bool IsThrustOffset(SysIdParameter which) {
+  return which == SysIdParameter::kC1 || which == SysIdParameter::kC2;
+}
+
 double Unit(const DynamicsParams<double>& p, SysIdParameter which) {
   const double initial = ParameterValue(p, which);
+  const double hover_thrust = p.mass * p.gravity / kNumRotors;
+  const double hover_speed = std::sqrt(hover_thrust / p.thrust_map(0));
+  if (which == SysIdParameter::kC1) return 0.1 * hover_thrust / hover_speed;
+  if (which == SysIdParameter::kC2) return 0.1 * hover_thrust;
   if (initial != 0.0) return std::abs(initial);
+  if (which == SysIdParameter::kDragCubicX || which == SysIdParameter::kDragCubicY ||
+      which == SysIdParameter::kDragCubicZ)
+    return 0.001 * p.mass;
   return 0.1 * p.mass;
 }
 
 bool IsDrag(SysIdParameter which) {
   return which == SysIdParameter::kDragX || which == SysIdParameter::kDragY ||
-         which == SysIdParameter::kDragZ;
+         which == SysIdParameter::kDragZ || which == SysIdParameter::kDragCubicX ||
+         which == SysIdParameter::kDragCubicY || which == SysIdParameter::kDragCubicZ;
 }
 
 template <typename T>
@@ -106,7 +131,13 @@ QuadState<T> StartState(const QuadState<double>& measured, const T* x) {
   return s;
 }
 
-std::vector<double> MeasuredStart(const QuadState<double>& m) {
+std::vector<double> MeasuredStart(const QuadState<double>& m, const LogSignals& signals,
+                                  const Vector4<double>& hover_speeds) {
+  if (!signals.motor_speeds) {
+    QuadState<double> with = m;
+    with.motor_speeds = hover_speeds;
+    return MeasuredStart(with, LogSignals{}, hover_speeds);
+  }
   return {m.p_WB.x(),
           m.p_WB.y(),
           m.p_WB.z(),
@@ -165,13 +196,24 @@ struct Window {
       const LogSample& next = (*log)[start + j + 1];
       Step(p, CastCommand<T>(now.command), next.t - now.t, options->dynamics, &s);
       T* r = residuals + j * kResidualsPerRow;
+      const LogSignals& has = options->signals;
+      for (int i = 0; i < kResidualsPerRow; ++i) r[i] = T(0);  // signals the log lacks
       for (int i = 0; i < 3; ++i) {
-        r[i] = (s.p_WB(i) - next.state.p_WB(i)) / options->position_sigma;
-        r[3 + i] = (s.v_WB(i) - next.state.v_WB(i)) / options->velocity_sigma;
-        r[6 + i] = (s.w_WB_B(i) - next.state.w_WB_B(i)) / options->body_rate_sigma;
+        if (has.position) r[i] = (s.p_WB(i) - next.state.p_WB(i)) / options->position_sigma;
+        if (has.velocity) r[3 + i] = (s.v_WB(i) - next.state.v_WB(i)) / options->velocity_sigma;
+        if (has.body_rates)
+          r[6 + i] = (s.w_WB_B(i) - next.state.w_WB_B(i)) / options->body_rate_sigma;
       }
-      for (int i = 0; i < 4; ++i) {
-        r[9 + i] = (s.motor_speeds(i) - next.state.motor_speeds(i)) / options->motor_speed_sigma;
+      if (has.motor_speeds) {
+        for (int i = 0; i < 4; ++i) {
+          r[9 + i] =
+              (s.motor_speeds(i) - next.state.motor_speeds(i)) / options->motor_speed_sigma;
+        }
+      }
+      if (has.accelerometer) {
+        const Vector3<T> f_B = SpecificForce_B(p, s);
+        for (int i = 0; i < 3; ++i)
+          r[13 + i] = (f_B(i) - next.accel_B(i)) / options->accelerometer_sigma;
       }
     }
     return true;
@@ -206,8 +248,87 @@ const char* ToString(SysIdParameter p) {
       return "rate_gain_y";
     case SysIdParameter::kRateGainZ:
       return "rate_gain_z";
+    case SysIdParameter::kC1:
+      return "c1";
+    case SysIdParameter::kC2:
+      return "c2";
+    case SysIdParameter::kDragCubicX:
+      return "drag_cubic_x";
+    case SysIdParameter::kDragCubicY:
+      return "drag_cubic_y";
+    case SysIdParameter::kDragCubicZ:
+      return "drag_cubic_z";
   }
   return "?";
+}
+
+std::string LogSignals::Describe() const {
+  std::string out;
+  auto add = [&](bool on, const char* name) {
+    if (on) out += (out.empty() ? "" : ", ") + std::string(name);
+  };
+  add(position, "position");
+  add(attitude, "attitude");
+  add(velocity, "velocity");
+  add(body_rates, "body rates");
+  add(motor_speeds, "motor speeds");
+  add(accelerometer, "accelerometer");
+  return out.empty() ? "none" : out;
+}
+
+std::vector<SysIdParameter> ExtraSysIdParameters() {
+  return {SysIdParameter::kC1, SysIdParameter::kC2, SysIdParameter::kDragCubicX,
+          SysIdParameter::kDragCubicY, SysIdParameter::kDragCubicZ};
+}
+
+std::string SignalsCannotDetermine(SysIdParameter p, const LogSignals& s,
+                                   Command<double>::Kind commands) {
+  const bool translation = s.position || s.velocity || s.accelerometer;
+  const bool rotation = s.body_rates || s.attitude;
+  const bool rotor_commands = commands == Command<double>::Kind::kRotorThrusts;
+  switch (p) {
+    case SysIdParameter::kC0:
+    case SysIdParameter::kC1:
+    case SysIdParameter::kC2:
+      // Commands reach the rotors through the inverse of the same thrust map: without a
+      // measured motor speed the map cancels out. And mass is given: thrust is only known
+      // relative to it, through the translational motion.
+      if (!s.motor_speeds)
+        return "needs measured motor speeds (commands pass through the inverse of the same "
+               "thrust map, which cancels it)";
+      if (!translation) return "needs position, velocity or the accelerometer";
+      return "";
+    case SysIdParameter::kMotorTimeConstant:
+      if (!s.motor_speeds && !translation && !rotation) return "needs any measured motion";
+      return "";
+    case SysIdParameter::kYawTorqueCoefficient:
+    case SysIdParameter::kJxx:
+    case SysIdParameter::kJyy:
+    case SysIdParameter::kJzz:
+      if (!rotation) return "needs body rates or attitude";
+      // A collective-thrust + body-rate command is allocated with the same inertia and yaw
+      // coefficient the rotors then act with: they cancel unless the motor speeds are seen.
+      if (!s.motor_speeds && !rotor_commands)
+        return "needs measured motor speeds (or per-rotor thrust commands): with body-rate "
+               "commands the controller's own inertia and torque map cancel it";
+      return "";
+    case SysIdParameter::kDragX:
+    case SysIdParameter::kDragY:
+    case SysIdParameter::kDragZ:
+    case SysIdParameter::kDragCubicX:
+    case SysIdParameter::kDragCubicY:
+    case SysIdParameter::kDragCubicZ:
+      if (!(s.position || s.velocity) || !s.attitude)
+        return "needs the velocity through the air: position or velocity, and attitude";
+      return "";
+    case SysIdParameter::kRateGainX:
+    case SysIdParameter::kRateGainY:
+    case SysIdParameter::kRateGainZ:
+      if (rotor_commands) return "needs body-rate commands (the log commands rotor thrusts)";
+      if (!rotation) return "needs body rates or attitude";
+      return "";
+  }
+  return "";
 }
 
 std::vector<SysIdParameter> AllSysIdParameters() {
@@ -255,7 +376,28 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   const size_t w = static_cast<size_t>(options.window_steps);
   if (free.empty()) throw InputError("log fit: no parameter to fit");
   if (options.window_steps < 1) throw InputError("log fit: windows need at least one step");
+  const LogSignals& has = options.signals;
+  if ((has.position || has.velocity) && !has.attitude)
+    throw InputError("log fit: position or velocity without the attitude (qw..qz): world-frame "
+                     "signals need it to turn the thrust; add the attitude columns");
+  if (!has.position && !has.velocity && !has.body_rates && !has.attitude && !has.motor_speeds &&
+      !has.accelerometer)
+    throw InputError("log fit: the logs carry no measured signal");
+  const Command<double>::Kind command_kind =
+      logs.empty() || logs.front().empty() ? Command<double>::Kind::kCollectiveThrustBodyRates
+                                           : logs.front().front().command.kind;
+  {
+    std::string cannot;
+    for (const SysIdParameter p : free) {
+      const std::string why = SignalsCannotDetermine(p, has, command_kind);
+      if (!why.empty()) cannot += (cannot.empty() ? "" : "; ") + std::string(ToString(p)) + " " + why;
+    }
+    if (!cannot.empty())
+      throw InputError("log fit: logs with " + has.Describe() + " cannot determine " + cannot +
+                       "; keep them at their initial values (--fix, or leave them out of --also)");
+  }
   const DynamicsParams<double> nominal = initial.dynamics();
+  const Vector4<double> hover_speeds = initial.HoverMotorSpeeds();
   std::vector<double> scales(free.size(), 1.0);
   ceres::Problem problem;
   SysIdResult result;
@@ -267,6 +409,25 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     sigma[static_cast<size_t>(13 + i)] = options.attitude_sigma;
   }
   for (int i = 0; i < 4; ++i) sigma[static_cast<size_t>(9 + i)] = options.motor_speed_sigma;
+  // Start-state components no signal measures: the motor speeds stay unknowns with a wide
+  // prior about hover (the motion determines them), body rates seen through the attitude only
+  // likewise; what no residual depends on (p without position, v without position or
+  // velocity, the attitude without its columns, rates without rates or attitude) is held.
+  std::vector<int> held;
+  for (int i = 0; i < 4; ++i)
+    if (!has.motor_speeds) sigma[static_cast<size_t>(9 + i)] = 1e4;
+  for (int i = 0; i < 3; ++i) {
+    if (!has.body_rates) sigma[static_cast<size_t>(6 + i)] = 1e3;
+    if (!has.position) held.push_back(i);
+    if (!has.position && !has.velocity) held.push_back(3 + i);
+    if (!has.body_rates && !has.attitude) held.push_back(6 + i);
+    if (!has.attitude) held.push_back(13 + i);
+  }
+  std::sort(held.begin(), held.end());
+  // Residuals that measure something, per row (the others are identically zero).
+  const int observed_per_row = 3 * (has.position + has.velocity + has.body_rates +
+                                    has.accelerometer) +
+                               4 * has.motor_speeds;
   size_t windows = 0;
   for (const auto& log : logs) {
     for (size_t start = 0; start + w < log.size(); start += w) ++windows;
@@ -277,7 +438,7 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   const bool fits_drag = std::any_of(free.begin(), free.end(), IsDrag);
   for (const auto& log : logs) {
     for (size_t start = 0; start + w < log.size(); start += w) {
-      starts.push_back(MeasuredStart(log[start].state));
+      starts.push_back(MeasuredStart(log[start].state, has, hover_speeds));
       double* x0 = starts.back().data();
       auto* cost = new ceres::DynamicAutoDiffCostFunction<Window, 4>(
           new Window{&nominal, &free, &log, &options, start, w, fits_drag});
@@ -290,6 +451,7 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
           new ceres::AutoDiffCostFunction<StartPrior, kStartStateSize, kStartStateSize>(
               new StartPrior{starts.back(), sigma}),
           nullptr, x0);
+      if (!held.empty()) problem.SetManifold(x0, new ceres::SubsetManifold(kStartStateSize, held));
       ++result.windows;
     }
   }
@@ -299,9 +461,12 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   for (size_t k = 0; k < free.size(); ++k) {
     // Scales between 0.2x and 5x; drag offsets from 0 (no negative drag) to 10x the unit.
     const bool zero_start = ParameterValue(nominal, free[k]) == 0.0;
+    // c1 and c2 are offsets of +-10 typical sizes (either sign).
+    const bool offset = IsThrustOffset(free[k]);
     problem.SetParameterLowerBound(scales.data(), static_cast<int>(k),
-                                   zero_start && IsDrag(free[k]) ? 1.0 : 0.2);
-    problem.SetParameterUpperBound(scales.data(), static_cast<int>(k), zero_start ? 11.0 : 5.0);
+                                   offset ? -9.0 : zero_start && IsDrag(free[k]) ? 1.0 : 0.2);
+    problem.SetParameterUpperBound(scales.data(), static_cast<int>(k),
+                                   offset || zero_start ? 11.0 : 5.0);
   }
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::DENSE_SCHUR;  // start states eliminated per window
@@ -316,7 +481,7 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   // Residual statistics per signal at the solution (unweighted, SI units).
   const size_t n = result.windows * w;
   {
-    double sp = 0, sv = 0, sw = 0, sm = 0;
+    double sp = 0, sv = 0, sw = 0, sm = 0, sa = 0;
     std::vector<double> residuals, all;
     ceres::Problem::EvaluateOptions eval;
     eval.apply_loss_function = false;
@@ -331,17 +496,20 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
         sw += r[6 + i] * r[6 + i];
       }
       for (int i = 0; i < 4; ++i) sm += r[9 + i] * r[9 + i];
+      for (int i = 0; i < 3; ++i) sa += r[13 + i] * r[13 + i];
     }
     const double rows = static_cast<double>(n);
     result.rms_position = std::sqrt(sp / (3 * rows)) * options.position_sigma;
     result.rms_velocity = std::sqrt(sv / (3 * rows)) * options.velocity_sigma;
     result.rms_body_rate = std::sqrt(sw / (3 * rows)) * options.body_rate_sigma;
     result.rms_motor_speed = std::sqrt(sm / (4 * rows)) * options.motor_speed_sigma;
+    result.rms_accelerometer = std::sqrt(sa / (3 * rows)) * options.accelerometer_sigma;
     // Covariance of the scales, scaled by the reduced chi-square of the weighted residuals.
     double ssr = 0;
     for (double r : all) ssr += r * r;
-    const double dof = static_cast<double>(all.size()) - static_cast<double>(free.size()) -
-                       static_cast<double>(windows * kStartStateSize);
+    // Degrees of freedom: the residuals that measure something, plus one prior per free
+    // start-state component, less the unknowns (the parameters and those components).
+    const double dof = static_cast<double>(n) * observed_per_row - static_cast<double>(free.size());
     ceres::Covariance::Options cov_options;
     cov_options.algorithm_type = ceres::SPARSE_QR;
     ceres::Covariance covariance(cov_options);

@@ -16,7 +16,7 @@ namespace dodge {
 namespace {
 
 std::vector<LogSample> NoisyLog(const VehicleParams& truth, double seconds, uint64_t seed) {
-  std::mt19937_64 rng(seed);
+  std::mt19937_64 rng(seed), accel_rng(seed + 1000);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::normal_distribution<double> n(0.0, 1.0);
   const double dt = 0.02;
@@ -40,6 +40,9 @@ std::vector<LogSample> NoisyLog(const VehicleParams& truth, double seconds, uint
     row.state.v_WB += 0.01 * Eigen::Vector3d(n(rng), n(rng), n(rng));
     row.state.w_WB_B += 0.01 * Eigen::Vector3d(n(rng), n(rng), n(rng));
     row.state.motor_speeds += 2.0 * Eigen::Vector4d(n(rng), n(rng), n(rng), n(rng));
+    // The accelerometer, with its own noise stream (the other signals stay as they were).
+    row.accel_B = SpecificForce_B(truth.dynamics(), s) +
+                  0.05 * Eigen::Vector3d(n(accel_rng), n(accel_rng), n(accel_rng));
     row.command = Command<double>::Ctbr(thrust, command);
     log.push_back(row);
     Step(truth.dynamics(), row.command, dt, DynamicsOptions{}, &s);
@@ -121,6 +124,77 @@ TEST(SysId, RecoversDragAndRateGainsStartingFromNone) {
   ExpectRecovered(r,
                   {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043, 0.05, 0.08, 0.12, 20, 20, 40},
                   {0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.05, 0.05, 0.05, 0.01, 0.01, 0.01});
+}
+
+// The table's vehicle with the six table parameters 10-20 % off.
+VehicleParams TableGuess() {
+  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
+  doc["thrust_map"] = YAML::Load("[1.72e-6, 0, 0]");
+  doc["inertia"] = YAML::Load("[0.0022, 0.0024, 0.0049]");
+  doc["motor_time_constant"] = 0.028;
+  doc["yaw_torque_coefficient"] = 0.026;
+  std::ostringstream text;
+  text << doc;
+  return VehicleParams::FromYaml(text.str(), "initial");
+}
+
+TEST(SysId, AnImuLogWithMotorSpeedsRecoversTheTable) {
+  // No motion capture: gyroscope, accelerometer and motor speeds only (mass given).
+  const VehicleParams truth = VehicleParams::Preset("dodgedrone");
+  const auto log = NoisyLog(truth, 12.0, 5);
+  SysIdOptions options = MatchingNoise();
+  options.accelerometer_sigma = 0.05;
+  options.signals = LogSignals{false, false, false, true, true, true};
+  const std::vector<SysIdParameter> free = {SysIdParameter::kC0,
+                                            SysIdParameter::kMotorTimeConstant,
+                                            SysIdParameter::kYawTorqueCoefficient,
+                                            SysIdParameter::kJxx,
+                                            SysIdParameter::kJyy,
+                                            SysIdParameter::kJzz};
+  const SysIdResult r = FitFlightLog(log, TableGuess(), free, options);
+  ExpectRecovered(r, {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043},
+                  std::vector<double>(6, 0.01));
+  EXPECT_NEAR(r.rms_accelerometer, 0.05 * std::sqrt(2.0), 0.03);
+  EXPECT_EQ(r.rms_position, 0.0);  // not logged
+  // Drag needs the velocity through the air, which an IMU does not give.
+  try {
+    FitFlightLog(log, TableGuess(), {SysIdParameter::kDragX}, options);
+    ADD_FAILURE() << "drag fitted from an IMU log";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("logs with body rates, motor speeds, accelerometer "
+                                         "cannot determine drag_linear_x needs the velocity"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SysId, WithoutMotorSpeedsTheThrustMapIsRefusedAndTheLagAndGainsAreFound) {
+  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
+  doc["motor_time_constant"] = 0.028;
+  doc["rate_controller_gain"] = YAML::Load("[17, 23, 35]");
+  std::ostringstream text;
+  text << doc;
+  const VehicleParams guess = VehicleParams::FromYaml(text.str(), "guess");
+  const auto log = NoisyLog(VehicleParams::Preset("dodgedrone"), 12.0, 7);
+  SysIdOptions options = MatchingNoise();
+  options.signals = LogSignals{true, true, true, true, false, false};
+  for (const SysIdParameter p : {SysIdParameter::kC0, SysIdParameter::kJxx}) {
+    EXPECT_NE(SignalsCannotDetermine(p, options.signals,
+                                     Command<double>::Kind::kCollectiveThrustBodyRates),
+              "");
+    EXPECT_THROW(FitFlightLog(log, guess, {p}, options), InputError) << ToString(p);
+  }
+  // With per-rotor thrust commands the inertia is seen again.
+  EXPECT_EQ(SignalsCannotDetermine(SysIdParameter::kJxx, options.signals,
+                                   Command<double>::Kind::kRotorThrusts),
+            "");
+  const SysIdResult r =
+      FitFlightLog(log, guess,
+                   {SysIdParameter::kMotorTimeConstant, SysIdParameter::kRateGainX,
+                    SysIdParameter::kRateGainY, SysIdParameter::kRateGainZ},
+                   options);
+  ExpectRecovered(r, {0.033, 20, 20, 40}, {0.03, 0.01, 0.01, 0.01});
+  EXPECT_EQ(r.rms_motor_speed, 0.0);
 }
 
 TEST(SysId, RefusesWhatTheLogDoesNotDetermine) {

@@ -16,21 +16,27 @@ namespace dodge {
 // load cell's tare drift gives them near zero speed.
 std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file);
 
-// Flight logs: CSV with `t` (s, strictly increasing, no gaps over 5x the median step), the
-// state `px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,motor_speed_0..3` (as `simulate` writes it)
-// and the command applied from each row to the next, either `cmd_thrust,cmd_wx,cmd_wy,cmd_wz`
-// or `cmd_rotor_thrust_0..3`. Extra columns are ignored. Throws InputError naming the file, row
-// and column.
-std::vector<LogSample> ReadFlightLog(const std::string& file);
+// Flight logs: CSV with `t` (s, strictly increasing, no gaps over 5x the median step), any of
+// the signal groups position `px,py,pz`, attitude `qw,qx,qy,qz`, velocity `vx,vy,vz` (world),
+// body rates `wx,wy,wz` (gyroscope), motor speeds `motor_speed_0..3` (rad/s) and accelerometer
+// `ax,ay,az` (specific force, body axes, m/s^2), each whole or absent, and the command applied
+// from each row to the next, either `cmd_thrust,cmd_wx,cmd_wy,cmd_wz` or `cmd_rotor_thrust_0..3`.
+// Extra columns are ignored. `signals` receives which groups the log has. Throws InputError
+// naming the file, row and column (an incomplete group, position or velocity without attitude,
+// rpm for rad/s, an accelerometer in g).
+std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signals = nullptr);
 
 // Writes a log of a simulated flight (states[k] with commands[k] applied after it; the last
 // state has no command and repeats the previous one), with Gaussian sensor noise of the given
-// standard deviations drawn from `seed`.
+// standard deviations drawn from `seed`, and the signal groups `signals` (the accelerometer
+// needs the model that flew: `dynamics`).
 struct LogNoise {
   double position = 0.0, velocity = 0.0, body_rate = 0.0, motor_speed = 0.0;
+  double accelerometer = 0.0;
 };
 void WriteFlightLog(const std::string& file, const std::vector<QuadState<double>>& states,
                     const std::vector<Command<double>>& commands, double dt, const LogNoise& noise,
-                    uint64_t seed);
+                    uint64_t seed, const LogSignals& signals = {},
+                    const DynamicsParams<double>* dynamics = nullptr);
 
 }  // namespace dodge

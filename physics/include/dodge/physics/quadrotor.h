@@ -132,6 +132,17 @@ inline Vector4<T> DesiredRotorThrusts(const DynamicsParams<T>& p, const Command<
   return thrusts;
 }
 
+// The force on the body in body axes (N): the rotors' collective thrust along z_B and the
+// linear and cubic drag of the body-frame velocity v_B.
+template <typename T>
+inline Vector3<T> BodyForce(const DynamicsParams<T>& p, const T& collective_thrust,
+                            const Vector3<T>& v_B) {
+  Vector3<T> force_B = -(p.drag_linear.cwiseProduct(v_B) +
+                         p.drag_cubic.cwiseProduct(v_B.cwiseProduct(v_B.cwiseProduct(v_B))));
+  force_B(2) += collective_thrust;
+  return force_B;
+}
+
 // Attitude and body rates as one vector for RK4: q as w, x, y, z (0..3), then w_B (4..6).
 template <typename T>
 using AttitudeVector = Eigen::Matrix<T, 7, 1>;
@@ -168,12 +179,7 @@ inline void SubStep(const DynamicsParams<T>& p, const Command<T>& cmd, const T& 
   Vector3<T> a_W;
   if (p.has_drag) {
     const Matrix3<T> R_WB = s->q_WB.toRotationMatrix();
-    const Vector3<T> v_B = R_WB.transpose() * s->v_WB;
-    const Vector3<T> drag_B = p.drag_linear.cwiseProduct(v_B) +
-                              p.drag_cubic.cwiseProduct(v_B.cwiseProduct(v_B.cwiseProduct(v_B)));
-    Vector3<T> force_B = -drag_B;
-    force_B(2) += wrench(0);
-    a_W = R_WB * force_B / p.mass;
+    a_W = R_WB * BodyForce(p, wrench(0), Vector3<T>(R_WB.transpose() * s->v_WB)) / p.mass;
   } else {
     // Without drag only z_B, the third column of R(q), is needed.
     const T qw = s->q_WB.w(), qx = s->q_WB.x(), qy = s->q_WB.y(), qz = s->q_WB.z();
@@ -250,6 +256,17 @@ Vector4<T> MotorThrusts(const DynamicsParams<T>& p, const QuadState<T>& s) {
   Vector4<T> out;
   for (int i = 0; i < kNumRotors; ++i) out(i) = model::RotorThrust(p, s.motor_speeds(i));
   return out;
+}
+
+// What an ideal accelerometer at the centre of mass reads in state `s` (m/s^2, body axes): the
+// specific force, thrust and drag over mass (gravity is not felt). The thrust comes from the
+// state's motor speeds, as in the dynamics.
+template <typename T>
+Vector3<T> SpecificForce_B(const DynamicsParams<T>& p, const QuadState<T>& s) {
+  T collective(0);
+  for (int i = 0; i < kNumRotors; ++i) collective += model::RotorThrust(p, s.motor_speeds(i));
+  const Vector3<T> v_B = s.q_WB.conjugate() * s.v_WB;
+  return model::BodyForce(p, collective, v_B) / p.mass;
 }
 
 extern template void Step<double>(const DynamicsParams<double>&, const Command<double>&, double,

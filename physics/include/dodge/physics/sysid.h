@@ -15,10 +15,22 @@
 namespace dodge {
 
 // One log row: the measured state at time t and the command applied from t to the next row.
+// Only the signals the log carries (LogSignals) are meaningful; the others are zero.
 struct LogSample {
   double t = 0.0;
   QuadState<double> state;
+  Eigen::Vector3d accel_B = Eigen::Vector3d::Zero();  // accelerometer: specific force, body axes
   Command<double> command;
+};
+
+// Which signals a log carries (the same for every row): position and attitude (motion capture),
+// world velocity, body rates (gyroscope), motor speeds, and the accelerometer (specific force
+// in body axes, m/s^2; gravity is not felt). What a fit can determine follows from these.
+struct LogSignals {
+  bool position = true, attitude = true, velocity = true, body_rates = true;
+  bool motor_speeds = true, accelerometer = false;
+  std::string Describe() const;  // "position, attitude, ..."
+  bool operator==(const LogSignals&) const = default;
 };
 
 // Parameters a log fit can estimate (mass is always given).
@@ -35,10 +47,23 @@ enum class SysIdParameter {
   kRateGainX,  // body-rate controller gain per axis, 1/s
   kRateGainY,
   kRateGainZ,
+  kC1,  // thrust map T = c0 w^2 + c1 w + c2: the linear and constant terms
+  kC2,
+  kDragCubicX,  // cubic body drag per axis, N/(m/s)^3
+  kDragCubicY,
+  kDragCubicZ,
 };
 const char* ToString(SysIdParameter p);
-// Every parameter a log fit can estimate, in a fixed order.
+// The parameters a log fit estimates by default, in a fixed order.
 std::vector<SysIdParameter> AllSysIdParameters();
+// Those fitted only on request (`fit --also`): on a typical log c1 and c2 trade off against c0,
+// and cubic drag against linear drag, within the noise.
+std::vector<SysIdParameter> ExtraSysIdParameters();
+
+// Why logs with these signals and this command kind cannot determine `p` (whatever their
+// excitation), or "" when they can in principle; the fit then still checks the numbers.
+std::string SignalsCannotDetermine(SysIdParameter p, const LogSignals& signals,
+                                   Command<double>::Kind commands);
 
 struct SysIdOptions {
   int window_steps = 25;  // rows per shooting window
@@ -47,11 +72,13 @@ struct SysIdOptions {
   double velocity_sigma = 0.02;    // m/s
   double body_rate_sigma = 0.02;   // rad/s
   double motor_speed_sigma = 5.0;  // rad/s
+  double accelerometer_sigma = 0.1;  // m/s^2
   double attitude_sigma = 0.005;   // rad, for the window start states
   // A parameter whose standard error exceeds this share of its value is not determined by
   // the logs: the fit refuses it (InputError) instead of returning it.
   double max_relative_error = 0.1;
   DynamicsOptions dynamics;
+  LogSignals signals;  // what the logs carry (every log alike)
 };
 
 struct SysIdEstimate {
@@ -63,7 +90,9 @@ struct SysIdEstimate {
 struct SysIdResult {
   std::vector<SysIdEstimate> estimates;
   DynamicsParams<double> dynamics;  // the initial vehicle's model with the fitted values
+  // Residual RMS per signal (0 for the signals the logs do not carry).
   double rms_position = 0.0, rms_velocity = 0.0, rms_body_rate = 0.0, rms_motor_speed = 0.0;
+  double rms_accelerometer = 0.0;
   int iterations = 0;
   size_t windows = 0;
 };
