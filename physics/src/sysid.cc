@@ -66,8 +66,8 @@ T ParameterValue(const DynamicsParams<T>& p, SysIdParameter which) {
 // (unit = initial) for parameters that start non-zero, an offset on a typical size for those
 // that may start at zero (drag: 10 % of the mass per m/s).
 // c1 and c2 always take an offset on a typical size (they may be zero or change sign): a tenth
-// of the hover thrust per rotor, over the hover speed for c1. Cubic drag: a tenth of the mass
-// per (10 m/s)^2 per m/s.
+// of the hover thrust per rotor, over the hover speed for c1. Cubic drag: a hundredth of the
+// mass (1 N of drag per kg at 10 m/s), searched up to ten times that.
 bool IsThrustOffset(SysIdParameter which) {
   return which == SysIdParameter::kC1 || which == SysIdParameter::kC2;
 }
@@ -81,7 +81,7 @@ double Unit(const DynamicsParams<double>& p, SysIdParameter which) {
   if (initial != 0.0) return std::abs(initial);
   if (which == SysIdParameter::kDragCubicX || which == SysIdParameter::kDragCubicY ||
       which == SysIdParameter::kDragCubicZ)
-    return 0.001 * p.mass;
+    return 0.01 * p.mass;
   return 0.1 * p.mass;
 }
 
@@ -561,6 +561,20 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     }
     result.dynamics.UpdateDerived();
   }
+  // A parameter stopped by the upper end of its search range is not a fit: say so.
+  std::string at_limit;
+  for (size_t k = 0; k < free.size(); ++k) {
+    const double upper = problem.GetParameterUpperBound(scales.data(), static_cast<int>(k));
+    if (scales[k] >= upper - 1e-6) {
+      const double value = ParameterValue(nominal, free[k]) + Unit(nominal, free[k]) * (upper - 1.0);
+      at_limit += (at_limit.empty() ? "" : ", ") + std::string(ToString(free[k])) + " (" +
+                  std::to_string(value) + ")";
+    }
+  }
+  if (!at_limit.empty())
+    throw InputError("log fit: " + at_limit +
+                     " reached the upper end of the search range; start from an initial vehicle "
+                     "closer to the truth");
   // Refuse what the logs do not determine, rather than return a number that means nothing.
   std::string undetermined;
   for (const SysIdEstimate& e : result.estimates) {

@@ -276,7 +276,51 @@ TEST(Cli, FitLogRecoversTheTableFromASimulatedNoisyLog) {
   EXPECT_THAT(
       Dodgebench("fit --log " + missing + " --vehicle dodgedrone --out " + dir.File("x.yaml"))
           .output,
-      HasSubstr("missing columns: py, pz"));
+      HasSubstr("missing columns: position is incomplete, missing py, pz; the commands"));
+}
+
+TEST(Cli, FitAnImuLogSaysWhatItsColumnsCannotDetermine) {
+  testing::TempDir dir;
+  const std::string commands = dir.Write("excite.csv", Excitation(600));
+  const Result sim = Dodgebench(
+      "simulate --vehicle dodgedrone --initial " + kExamples + "/hover_start.yaml --commands " +
+      commands + " --out " + dir.File("t.csv") + " --log-out " + dir.File("imu.csv") +
+      " --log-noise 0.002,0.01,0.01,2,0.05 --log-columns body_rates,motor_speeds,accelerometer "
+      "--seed 3");
+  ASSERT_EQ(sim.exit_code, 0) << sim.output;
+  EXPECT_THAT(ReadFile(dir.File("imu.csv")),
+              HasSubstr("t,wx,wy,wz,motor_speed_0,motor_speed_1,motor_speed_2,motor_speed_3,ax,ay,"
+                        "az,cmd_thrust"));
+  const Result fit = Dodgebench("fit --log " + dir.File("imu.csv") + " --vehicle " + kExamples +
+                                "/dodgedrone_guess.yaml --out " + dir.File("fit.yaml"));
+  ASSERT_EQ(fit.exit_code, 0) << fit.output;
+  EXPECT_THAT(fit.output, HasSubstr("logs carry: body rates, motor speeds, accelerometer"));
+  EXPECT_THAT(fit.output, HasSubstr("drag_linear_x: kept at the initial value; it needs the "
+                                    "velocity through the air"));
+  EXPECT_THAT(fit.output, HasSubstr("not possible, the logs carry no position"));
+  const auto& d = VehicleParams::FromFile(dir.File("fit.yaml")).dynamics();
+  EXPECT_NEAR(d.thrust_map(0), 1.562522e-6, 0.01 * 1.562522e-6);
+  EXPECT_NEAR(d.inertia(2, 2), 0.0043, 0.01 * 0.0043);
+  // Asking for what the columns cannot give is refused; an accelerometer in g is caught.
+  const Result refused = Dodgebench("fit --log " + dir.File("imu.csv") + " --vehicle " +
+                                    kExamples + "/dodgedrone_guess.yaml --also drag_cubic_x --out " +
+                                    dir.File("x.yaml"));
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_THAT(refused.output, HasSubstr("cannot determine drag_cubic_x needs the velocity"));
+  const std::string in_g =
+      dir.Write("g.csv", "t,ax,ay,az,cmd_thrust,cmd_wx,cmd_wy,cmd_wz\n0,0,0,1,9.8,0,0,0\n"
+                         "0.01,0,0,1.01,9.8,0,0,0\n0.02,0,0,0.99,9.8,0,0,0\n");
+  EXPECT_THAT(
+      Dodgebench("fit --log " + in_g + " --vehicle dodgedrone --out " + dir.File("x.yaml")).output,
+      HasSubstr("g.csv: columns 'ax'..'az': median magnitude 1 m/s^2, far below gravity's 9.81 "
+                "(in g? multiply by 9.80665)"));
+  const std::string no_attitude =
+      dir.Write("na.csv", "t,px,py,pz,cmd_thrust,cmd_wx,cmd_wy,cmd_wz\n0,0,0,1,9.8,0,0,0\n");
+  EXPECT_THAT(Dodgebench("fit --log " + no_attitude + " --vehicle dodgedrone --out " +
+                         dir.File("x.yaml"))
+                  .output,
+              HasSubstr("missing columns: qw,qx,qy,qz (position and velocity are world-frame"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("x.yaml")));
 }
 
 TEST(Cli, FitFindsTheCommandDelayOfALog) {

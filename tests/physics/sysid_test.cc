@@ -197,6 +197,41 @@ TEST(SysId, WithoutMotorSpeedsTheThrustMapIsRefusedAndTheLagAndGainsAreFound) {
   EXPECT_EQ(r.rms_motor_speed, 0.0);
 }
 
+TEST(SysId, CubicDragAndTheWholeThrustMapOnRequest) {
+  // A vehicle with cubic drag and linear and constant thrust terms; the guess has none.
+  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
+  doc["drag_cubic"] = YAML::Load("[0.004, 0.006, 0.01]");
+  doc["thrust_map"] = YAML::Load("[1.4e-6, 1.5e-4, -0.02]");
+  std::ostringstream truth_text;
+  truth_text << doc;
+  const VehicleParams truth = VehicleParams::FromYaml(truth_text.str(), "truth");
+  doc["drag_cubic"] = YAML::Load("[0, 0, 0]");
+  doc["thrust_map"] = YAML::Load("[1.5e-6, 0, 0]");
+  std::ostringstream guess_text;
+  guess_text << doc;
+  const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
+  const std::vector<SysIdParameter> free = {
+      SysIdParameter::kC0,         SysIdParameter::kC1,         SysIdParameter::kC2,
+      SysIdParameter::kDragCubicX, SysIdParameter::kDragCubicY, SysIdParameter::kDragCubicZ};
+  const SysIdResult r = FitFlightLog(NoisyLog(truth, 8.0, 11), guess, free, MatchingNoise());
+  ExpectRecovered(r, {1.4e-6, 1.5e-4, -0.02, 0.004, 0.006, 0.01},
+                  {0.01, 0.1, 0.2, 0.1, 0.05, 0.01});
+  // A truth beyond the search range (cubic drag 0.2 against a range up to 0.075 from zero) is
+  // reported as such, not returned as the range's end.
+  doc["drag_cubic"] = YAML::Load("[0, 0, 0.2]");
+  doc["thrust_map"] = YAML::Load("[1.4e-6, 1.5e-4, -0.02]");
+  std::ostringstream far_text;
+  far_text << doc;
+  try {
+    FitFlightLog(NoisyLog(VehicleParams::FromYaml(far_text.str(), "far"), 8.0, 11), guess,
+                 {SysIdParameter::kDragCubicZ}, MatchingNoise());
+    ADD_FAILURE() << "a fit stopped at its range's end was returned";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("drag_cubic_z (0.075"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("reached the upper end"), std::string::npos);
+  }
+}
+
 TEST(SysId, RefusesWhatTheLogDoesNotDetermine) {
   // Hover with no yaw excitation at all: the yaw torque coefficient and Jzz are not observable.
   const VehicleParams v = VehicleParams::Preset("dodgedrone");
