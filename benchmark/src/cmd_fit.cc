@@ -123,7 +123,8 @@ void RunLogFit(const FitArgs& args) {
                                  [&](SysIdParameter p) { return name == ToString(p); });
     if (it == extra.end()) {
       std::string known;
-      for (const SysIdParameter p : extra) known += (known.empty() ? "" : ", ") + std::string(ToString(p));
+      for (const SysIdParameter p : extra)
+        known += (known.empty() ? "" : ", ") + std::string(ToString(p));
       throw InputError("--also: unknown parameter '" + name + "' (" + known + ")");
     }
     requested.push_back(*it);
@@ -139,7 +140,8 @@ void RunLogFit(const FitArgs& args) {
     if (i == 0) signals = these;
     if (!(these == signals))
       throw InputError(file + ": carries " + these.Describe() + ", but " + args.logs[0] +
-                       " carries " + signals.Describe() + " (one fit needs logs with the same "
+                       " carries " + signals.Describe() +
+                       " (one fit needs logs with the same "
                        "signals)");
     if (!log.empty() && !fit_part.empty() && !fit_part[0].empty() &&
         log.front().command.kind != fit_part[0].front().command.kind)
@@ -162,12 +164,14 @@ void RunLogFit(const FitArgs& args) {
       ++it;
       continue;
     }
-    kept_note += std::string("- ") + ToString(*it) + ": kept at the initial value; it " + why + "\n";
+    kept_note +=
+        std::string("- ") + ToString(*it) + ": kept at the initial value; it " + why + "\n";
     it = free.erase(it);
   }
   free.insert(free.end(), requested.begin(), requested.end());
   std::printf("logs carry: %s; %s commands\n", signals.Describe().c_str(),
-              kind == Command<double>::Kind::kRotorThrusts ? "rotor-thrust" : "collective-thrust + body-rate");
+              kind == Command<double>::Kind::kRotorThrusts ? "rotor-thrust"
+                                                           : "collective-thrust + body-rate");
   if (!kept_note.empty()) std::printf("%s", kept_note.c_str());
   SysIdOptions options;
   options.window_steps = args.window;
@@ -252,6 +256,8 @@ void RunLogFit(const FitArgs& args) {
   changes["inertia"] = list(Eigen::Vector3d(r.dynamics.inertia.diagonal()));
   changes["drag_linear"] = list(r.dynamics.drag_linear);
   changes["drag_cubic"] = list(r.dynamics.drag_cubic);
+  changes["motor_speed_range"] =
+      list(Eigen::Vector2d(r.dynamics.motor_speed_min, r.dynamics.motor_speed_max));
   changes["rate_controller_gain"] = list(r.dynamics.rate_gain);
   std::string inputs;
   for (const auto& f : args.logs) inputs += (inputs.empty() ? "" : ", ") + f;
@@ -286,15 +292,22 @@ void RunLogFit(const FitArgs& args) {
   add_rms(signals.motor_speeds, "motor speeds", r.rms_motor_speed, "rad/s");
   add_rms(signals.accelerometer, "accelerometer", r.rms_accelerometer, "m/s^2");
   report << "\nResidual RMS (one window step ahead and beyond): " << rms << ".\n\n";
-  // Motor speed limits are not fitted: a log shows them only where it saturates.
-  if (signals.motor_speeds) {
-    double highest = 0;
+  // The motor speed limits show only where a log reaches them.
+  const bool fits_limits = std::any_of(free.begin(), free.end(), [](SysIdParameter p) {
+    return p == SysIdParameter::kMotorSpeedMin || p == SysIdParameter::kMotorSpeedMax;
+  });
+  if (signals.motor_speeds && !fits_limits) {
+    double lowest = 1e300, highest = 0;
     for (const auto& part : fit_part)
-      for (const LogSample& s : part) highest = std::max(highest, s.state.motor_speeds.maxCoeff());
-    report << "Motor speed limits are not fitted (a log shows them only where it saturates): the "
-              "highest logged speed is "
-           << Sci(highest) << " rad/s, the vehicle's limit " << Sci(initial.dynamics().motor_speed_max)
-           << " rad/s.\n\n";
+      for (const LogSample& s : part) {
+        highest = std::max(highest, s.state.motor_speeds.maxCoeff());
+        lowest = std::min(lowest, s.state.motor_speeds.minCoeff());
+      }
+    report << "Motor speed limits are kept (fit them with --also motor_speed_min,motor_speed_max "
+              "when the log reaches them): logged speeds "
+           << Sci(lowest) << " to " << Sci(highest) << " rad/s, the vehicle's range "
+           << Sci(initial.dynamics().motor_speed_min) << " to "
+           << Sci(initial.dynamics().motor_speed_max) << " rad/s.\n\n";
   }
   if (!signals.position) {
     report << "Validation (open-loop position error on the held-out segments): not possible, the "
@@ -394,7 +407,7 @@ void AddFit(CLI::App* app) {
   sub->add_option("--log", args->logs, "Flight log CSV (repeatable); see README for the columns");
   sub->add_option("--also", args->also,
                   "Also fit these (comma-separated): c1, c2, drag_cubic_x, drag_cubic_y, "
-                  "drag_cubic_z")
+                  "drag_cubic_z, motor_speed_min, motor_speed_max")
       ->delimiter(',');
   sub->add_option("--fix", args->fix, "Parameters to keep (comma-separated; mass is always kept)")
       ->delimiter(',');

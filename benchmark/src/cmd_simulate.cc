@@ -197,11 +197,11 @@ void RunSimulate(const SimulateArgs& args) {
     // (dodgebench fit --command-delay identifies that delay).
     LogSignals columns{false, false, false, false, false, false};
     for (const std::string& c : args.log_columns) {
-      bool* flag = c == "position"       ? &columns.position
-                   : c == "attitude"     ? &columns.attitude
-                   : c == "velocity"     ? &columns.velocity
-                   : c == "body_rates"   ? &columns.body_rates
-                   : c == "motor_speeds" ? &columns.motor_speeds
+      bool* flag = c == "position"        ? &columns.position
+                   : c == "attitude"      ? &columns.attitude
+                   : c == "velocity"      ? &columns.velocity
+                   : c == "body_rates"    ? &columns.body_rates
+                   : c == "motor_speeds"  ? &columns.motor_speeds
                    : c == "accelerometer" ? &columns.accelerometer
                                           : nullptr;
       if (flag == nullptr)

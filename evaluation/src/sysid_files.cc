@@ -54,7 +54,8 @@ const std::vector<SignalGroup>& SignalGroups() {
       {"attitude", {"qw", "qx", "qy", "qz"}, &LogSignals::attitude},
       {"velocity", {"vx", "vy", "vz"}, &LogSignals::velocity},
       {"body rates", {"wx", "wy", "wz"}, &LogSignals::body_rates},
-      {"motor speeds", {"motor_speed_0", "motor_speed_1", "motor_speed_2", "motor_speed_3"},
+      {"motor speeds",
+       {"motor_speed_0", "motor_speed_1", "motor_speed_2", "motor_speed_3"},
        &LogSignals::motor_speeds},
       {"accelerometer", {"ax", "ay", "az"}, &LogSignals::accelerometer},
   };
@@ -74,8 +75,10 @@ std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signal
     size_t present = 0;
     std::string lacking;
     for (const auto& name : g.columns) {
-      if (column.count(name)) ++present;
-      else lacking += (lacking.empty() ? "" : ", ") + name;
+      if (column.count(name))
+        ++present;
+      else
+        lacking += (lacking.empty() ? "" : ", ") + name;
     }
     signals.*g.flag = present == g.columns.size();
     if (present > 0 && present < g.columns.size())
@@ -96,8 +99,9 @@ std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signal
                "the commands cmd_thrust,cmd_wx,cmd_wy,cmd_wz (or cmd_rotor_thrust_0..3)";
   }
   if (missing.empty() && signals == LogSignals{false, false, false, false, false, false})
-    missing = "every signal: position (px,py,pz), attitude (qw..qz), velocity (vx..vz), body "
-              "rates (wx..wz), motor speeds (motor_speed_0..3) or the accelerometer (ax,ay,az)";
+    missing =
+        "every signal: position (px,py,pz), attitude (qw..qz), velocity (vx..vz), body "
+        "rates (wx..wz), motor speeds (motor_speed_0..3) or the accelerometer (ax,ay,az)";
   if (!missing.empty()) throw InputError(file + ": missing columns: " + missing);
   if ((signals.position || signals.velocity) && !signals.attitude)
     throw InputError(file +
@@ -123,8 +127,7 @@ std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signal
       s.state.q_WB = Eigen::Quaterniond(q(0), q(1), q(2), q(3)).normalized();
     }
     if (signals.velocity) s.state.v_WB = Eigen::Vector3d(at(r, "vx"), at(r, "vy"), at(r, "vz"));
-    if (signals.body_rates)
-      s.state.w_WB_B = Eigen::Vector3d(at(r, "wx"), at(r, "wy"), at(r, "wz"));
+    if (signals.body_rates) s.state.w_WB_B = Eigen::Vector3d(at(r, "wx"), at(r, "wy"), at(r, "wz"));
     if (signals.accelerometer) s.accel_B = Eigen::Vector3d(at(r, "ax"), at(r, "ay"), at(r, "az"));
     for (int i = 0; i < 4 && signals.motor_speeds; ++i) {
       const std::string name = "motor_speed_" + std::to_string(i);

@@ -53,6 +53,10 @@ T& ParameterRef(DynamicsParams<T>* p, SysIdParameter which) {
       return p->drag_cubic(1);
     case SysIdParameter::kDragCubicZ:
       return p->drag_cubic(2);
+    case SysIdParameter::kMotorSpeedMin:
+      return p->motor_speed_min;
+    case SysIdParameter::kMotorSpeedMax:
+      return p->motor_speed_max;
   }
   return p->thrust_map(0);
 }
@@ -79,6 +83,7 @@ double Unit(const DynamicsParams<double>& p, SysIdParameter which) {
   if (which == SysIdParameter::kC1) return 0.1 * hover_thrust / hover_speed;
   if (which == SysIdParameter::kC2) return 0.1 * hover_thrust;
   if (initial != 0.0) return std::abs(initial);
+  if (which == SysIdParameter::kMotorSpeedMin) return 0.1 * hover_speed;
   if (which == SysIdParameter::kDragCubicX || which == SysIdParameter::kDragCubicY ||
       which == SysIdParameter::kDragCubicZ)
     return 0.01 * p.mass;
@@ -206,8 +211,7 @@ struct Window {
       }
       if (has.motor_speeds) {
         for (int i = 0; i < 4; ++i) {
-          r[9 + i] =
-              (s.motor_speeds(i) - next.state.motor_speeds(i)) / options->motor_speed_sigma;
+          r[9 + i] = (s.motor_speeds(i) - next.state.motor_speeds(i)) / options->motor_speed_sigma;
         }
       }
       if (has.accelerometer) {
@@ -258,6 +262,10 @@ const char* ToString(SysIdParameter p) {
       return "drag_cubic_y";
     case SysIdParameter::kDragCubicZ:
       return "drag_cubic_z";
+    case SysIdParameter::kMotorSpeedMin:
+      return "motor_speed_min";
+    case SysIdParameter::kMotorSpeedMax:
+      return "motor_speed_max";
   }
   return "?";
 }
@@ -277,8 +285,10 @@ std::string LogSignals::Describe() const {
 }
 
 std::vector<SysIdParameter> ExtraSysIdParameters() {
-  return {SysIdParameter::kC1, SysIdParameter::kC2, SysIdParameter::kDragCubicX,
-          SysIdParameter::kDragCubicY, SysIdParameter::kDragCubicZ};
+  return {SysIdParameter::kC1,           SysIdParameter::kC2,
+          SysIdParameter::kDragCubicX,   SysIdParameter::kDragCubicY,
+          SysIdParameter::kDragCubicZ,   SysIdParameter::kMotorSpeedMin,
+          SysIdParameter::kMotorSpeedMax};
 }
 
 std::string SignalsCannotDetermine(SysIdParameter p, const LogSignals& s,
@@ -300,6 +310,10 @@ std::string SignalsCannotDetermine(SysIdParameter p, const LogSignals& s,
       return "";
     case SysIdParameter::kMotorTimeConstant:
       if (!s.motor_speeds && !translation && !rotation) return "needs any measured motion";
+      return "";
+    case SysIdParameter::kMotorSpeedMin:
+    case SysIdParameter::kMotorSpeedMax:
+      if (!s.motor_speeds) return "needs measured motor speeds";
       return "";
     case SysIdParameter::kYawTorqueCoefficient:
     case SysIdParameter::kJxx:
@@ -378,19 +392,21 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   if (options.window_steps < 1) throw InputError("log fit: windows need at least one step");
   const LogSignals& has = options.signals;
   if ((has.position || has.velocity) && !has.attitude)
-    throw InputError("log fit: position or velocity without the attitude (qw..qz): world-frame "
-                     "signals need it to turn the thrust; add the attitude columns");
+    throw InputError(
+        "log fit: position or velocity without the attitude (qw..qz): world-frame "
+        "signals need it to turn the thrust; add the attitude columns");
   if (!has.position && !has.velocity && !has.body_rates && !has.attitude && !has.motor_speeds &&
       !has.accelerometer)
     throw InputError("log fit: the logs carry no measured signal");
-  const Command<double>::Kind command_kind =
-      logs.empty() || logs.front().empty() ? Command<double>::Kind::kCollectiveThrustBodyRates
-                                           : logs.front().front().command.kind;
+  const Command<double>::Kind command_kind = logs.empty() || logs.front().empty()
+                                                 ? Command<double>::Kind::kCollectiveThrustBodyRates
+                                                 : logs.front().front().command.kind;
   {
     std::string cannot;
     for (const SysIdParameter p : free) {
       const std::string why = SignalsCannotDetermine(p, has, command_kind);
-      if (!why.empty()) cannot += (cannot.empty() ? "" : "; ") + std::string(ToString(p)) + " " + why;
+      if (!why.empty())
+        cannot += (cannot.empty() ? "" : "; ") + std::string(ToString(p)) + " " + why;
     }
     if (!cannot.empty())
       throw InputError("log fit: logs with " + has.Describe() + " cannot determine " + cannot +
@@ -425,9 +441,8 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   }
   std::sort(held.begin(), held.end());
   // Residuals that measure something, per row (the others are identically zero).
-  const int observed_per_row = 3 * (has.position + has.velocity + has.body_rates +
-                                    has.accelerometer) +
-                               4 * has.motor_speeds;
+  const int observed_per_row =
+      3 * (has.position + has.velocity + has.body_rates + has.accelerometer) + 4 * has.motor_speeds;
   size_t windows = 0;
   for (const auto& log : logs) {
     for (size_t start = 0; start + w < log.size(); start += w) ++windows;
@@ -464,7 +479,9 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
     // c1 and c2 are offsets of +-10 typical sizes (either sign).
     const bool offset = IsThrustOffset(free[k]);
     problem.SetParameterLowerBound(scales.data(), static_cast<int>(k),
-                                   offset ? -9.0 : zero_start && IsDrag(free[k]) ? 1.0 : 0.2);
+                                   offset                          ? -9.0
+                                   : zero_start && IsDrag(free[k]) ? 1.0
+                                                                   : 0.2);
     problem.SetParameterUpperBound(scales.data(), static_cast<int>(k),
                                    offset || zero_start ? 11.0 : 5.0);
   }
@@ -566,7 +583,8 @@ SysIdResult FitFlightLogs(const std::vector<std::vector<LogSample>>& logs,
   for (size_t k = 0; k < free.size(); ++k) {
     const double upper = problem.GetParameterUpperBound(scales.data(), static_cast<int>(k));
     if (scales[k] >= upper - 1e-6) {
-      const double value = ParameterValue(nominal, free[k]) + Unit(nominal, free[k]) * (upper - 1.0);
+      const double value =
+          ParameterValue(nominal, free[k]) + Unit(nominal, free[k]) * (upper - 1.0);
       at_limit += (at_limit.empty() ? "" : ", ") + std::string(ToString(free[k])) + " (" +
                   std::to_string(value) + ")";
     }

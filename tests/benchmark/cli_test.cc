@@ -302,24 +302,25 @@ TEST(Cli, FitAnImuLogSaysWhatItsColumnsCannotDetermine) {
   EXPECT_NEAR(d.thrust_map(0), 1.562522e-6, 0.01 * 1.562522e-6);
   EXPECT_NEAR(d.inertia(2, 2), 0.0043, 0.01 * 0.0043);
   // Asking for what the columns cannot give is refused; an accelerometer in g is caught.
-  const Result refused = Dodgebench("fit --log " + dir.File("imu.csv") + " --vehicle " +
-                                    kExamples + "/dodgedrone_guess.yaml --also drag_cubic_x --out " +
-                                    dir.File("x.yaml"));
+  const Result refused =
+      Dodgebench("fit --log " + dir.File("imu.csv") + " --vehicle " + kExamples +
+                 "/dodgedrone_guess.yaml --also drag_cubic_x --out " + dir.File("x.yaml"));
   EXPECT_EQ(refused.exit_code, 1);
   EXPECT_THAT(refused.output, HasSubstr("cannot determine drag_cubic_x needs the velocity"));
   const std::string in_g =
-      dir.Write("g.csv", "t,ax,ay,az,cmd_thrust,cmd_wx,cmd_wy,cmd_wz\n0,0,0,1,9.8,0,0,0\n"
-                         "0.01,0,0,1.01,9.8,0,0,0\n0.02,0,0,0.99,9.8,0,0,0\n");
+      dir.Write("g.csv",
+                "t,ax,ay,az,cmd_thrust,cmd_wx,cmd_wy,cmd_wz\n0,0,0,1,9.8,0,0,0\n"
+                "0.01,0,0,1.01,9.8,0,0,0\n0.02,0,0,0.99,9.8,0,0,0\n");
   EXPECT_THAT(
       Dodgebench("fit --log " + in_g + " --vehicle dodgedrone --out " + dir.File("x.yaml")).output,
       HasSubstr("g.csv: columns 'ax'..'az': median magnitude 1 m/s^2, far below gravity's 9.81 "
                 "(in g? multiply by 9.80665)"));
   const std::string no_attitude =
       dir.Write("na.csv", "t,px,py,pz,cmd_thrust,cmd_wx,cmd_wy,cmd_wz\n0,0,0,1,9.8,0,0,0\n");
-  EXPECT_THAT(Dodgebench("fit --log " + no_attitude + " --vehicle dodgedrone --out " +
-                         dir.File("x.yaml"))
-                  .output,
-              HasSubstr("missing columns: qw,qx,qy,qz (position and velocity are world-frame"));
+  EXPECT_THAT(
+      Dodgebench("fit --log " + no_attitude + " --vehicle dodgedrone --out " + dir.File("x.yaml"))
+          .output,
+      HasSubstr("missing columns: qw,qx,qy,qz (position and velocity are world-frame"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("x.yaml")));
 }
 

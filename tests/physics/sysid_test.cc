@@ -232,6 +232,54 @@ TEST(SysId, CubicDragAndTheWholeThrustMapOnRequest) {
   }
 }
 
+TEST(SysId, MotorSpeedLimitsOnlyWhereTheLogReachesThem) {
+  // A vehicle whose motors top out at 1250 rad/s (hover: 1085): the log's thrust peaks saturate.
+  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
+  doc["motor_speed_range"] = YAML::Load("[0, 1250]");
+  std::ostringstream truth_text;
+  truth_text << doc;
+  const auto log = NoisyLog(VehicleParams::FromYaml(truth_text.str(), "truth"), 8.0, 5);
+  doc["motor_speed_range"] = YAML::Load("[0, 1500]");
+  std::ostringstream guess_text;
+  guess_text << doc;
+  const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
+  const SysIdResult r = FitFlightLog(
+      log, guess, {SysIdParameter::kC0, SysIdParameter::kMotorSpeedMax}, MatchingNoise());
+  ExpectRecovered(r, {1.562522e-6, 1250}, {0.01, 0.001});
+  // The preset's motors (2800 rad/s) never saturate in this flight: nothing to fit.
+  try {
+    FitFlightLog(NoisyLog(VehicleParams::Preset("dodgedrone"), 8.0, 5),
+                 VehicleParams::Preset("dodgedrone"), {SysIdParameter::kMotorSpeedMax},
+                 MatchingNoise());
+    ADD_FAILURE() << "a limit the log never reaches was fitted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("do not determine motor_speed_max (no effect"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(SysId, NothingAssumesTheDodgedronesSize) {
+  // A Crazyflie-sized vehicle (27 g, 46 mm arms, ~2000 rad/s motors), 10-20 % off.
+  const VehicleParams truth = VehicleParams::FromFile(std::string(DODGE_SOURCE_DIR) +
+                                                      "/assets/examples/crazyflie21_initial.yaml");
+  YAML::Node doc = YAML::Load(truth.ToYaml());
+  doc["thrust_map"] = YAML::Load("[2.3e-8, 0, 0]");
+  doc["inertia"] = YAML::Load("[14e-6, 19e-6, 34e-6]");
+  doc["motor_time_constant"] = 0.025;
+  doc["yaw_torque_coefficient"] = 0.007;
+  std::ostringstream text;
+  text << doc;
+  const auto log = NoisyLog(truth, 12.0, 9);
+  const SysIdResult r = FitFlightLog(log, VehicleParams::FromYaml(text.str(), "guess"),
+                                     {SysIdParameter::kC0, SysIdParameter::kMotorTimeConstant,
+                                      SysIdParameter::kYawTorqueCoefficient, SysIdParameter::kJxx,
+                                      SysIdParameter::kJyy, SysIdParameter::kJzz},
+                                     MatchingNoise());
+  ExpectRecovered(r, {2.0e-8, 0.03, 0.006, 16.57e-6, 16.66e-6, 29.26e-6},
+                  std::vector<double>(6, 0.02));
+}
+
 TEST(SysId, RefusesWhatTheLogDoesNotDetermine) {
   // Hover with no yaw excitation at all: the yaw torque coefficient and Jzz are not observable.
   const VehicleParams v = VehicleParams::Preset("dodgedrone");

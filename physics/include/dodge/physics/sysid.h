@@ -52,12 +52,15 @@ enum class SysIdParameter {
   kDragCubicX,  // cubic body drag per axis, N/(m/s)^3
   kDragCubicY,
   kDragCubicZ,
+  kMotorSpeedMin,  // rad/s: seen only where the log reaches idle
+  kMotorSpeedMax,  // rad/s: seen only where the log saturates
 };
 const char* ToString(SysIdParameter p);
 // The parameters a log fit estimates by default, in a fixed order.
 std::vector<SysIdParameter> AllSysIdParameters();
 // Those fitted only on request (`fit --also`): on a typical log c1 and c2 trade off against c0,
-// and cubic drag against linear drag, within the noise.
+// and cubic drag against linear drag, within the noise; the motor speed limits show only where
+// a log reaches them.
 std::vector<SysIdParameter> ExtraSysIdParameters();
 
 // Why logs with these signals and this command kind cannot determine `p` (whatever their
@@ -68,12 +71,12 @@ std::string SignalsCannotDetermine(SysIdParameter p, const LogSignals& signals,
 struct SysIdOptions {
   int window_steps = 25;  // rows per shooting window
   // Measurement noise standard deviations that weight the residuals.
-  double position_sigma = 0.005;   // m
-  double velocity_sigma = 0.02;    // m/s
-  double body_rate_sigma = 0.02;   // rad/s
-  double motor_speed_sigma = 5.0;  // rad/s
+  double position_sigma = 0.005;     // m
+  double velocity_sigma = 0.02;      // m/s
+  double body_rate_sigma = 0.02;     // rad/s
+  double motor_speed_sigma = 5.0;    // rad/s
   double accelerometer_sigma = 0.1;  // m/s^2
-  double attitude_sigma = 0.005;   // rad, for the window start states
+  double attitude_sigma = 0.005;     // rad, for the window start states
   // A parameter whose standard error exceeds this share of its value is not determined by
   // the logs: the fit refuses it (InputError) instead of returning it.
   double max_relative_error = 0.1;
