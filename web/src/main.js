@@ -24,12 +24,14 @@ const episodeCache = new Map();
 async function loadEpisode(index) {
   if (!episodeCache.has(index)) {
     const rec = data.recordings[index];
-    episodeCache.set(index, loadScript(rec.file).then(() => {
+    const pending = loadScript(rec.file).then(() => {
       const ep = window.DODGE_EPISODES[index];
       const env = ep.scene && ep.scene.environment;
       if (env && env.glb && !(window.DODGE_ENV && window.DODGE_ENV[env.glb])) return loadScript(env.glb).then(() => ep);
       return ep;
-    }));
+    });
+    pending.catch(() => episodeCache.delete(index));  // try again on the next click
+    episodeCache.set(index, pending);
   }
   return episodeCache.get(index);
 }
@@ -136,6 +138,15 @@ function recordedEpisodes(episodes) {
   let replay = null;
 
   async function select(index) {
+    try {
+      await show(index);
+    } catch (e) {
+      // A replay file deleted or cut after the report was written: say so in the page.
+      panel.replaceChildren(el('p', { class: 'note', id: 'episode-error' }, `Recording ${index} cannot be shown: ${e.message}`));
+    }
+  }
+
+  async function show(index) {
     rows.forEach((r) => r.classList.toggle('selected', Number(r.dataset.index) === index));
     const rec = data.recordings[index];
     const row = episodes[rec.row];
@@ -165,7 +176,7 @@ function recordedEpisodes(episodes) {
       box.addEventListener('change', async () => {
         if (box.checked) chosen.add(r.index); else chosen.delete(r.index);
         if (!chosen.size) { chosen.add(index); box.checked = r.index === index; }
-        await show();
+        await fly();
       });
       tracks.append(el('label', {}, box, el('span', { class: 'swatch', style: `background:${palette[i % palette.length]}` }),
         `${o.policy} ep ${o.episode} (${o.end_reason})`));
@@ -173,14 +184,14 @@ function recordedEpisodes(episodes) {
     if (same.length > 1) panel.append(el('div', { class: 'note' }, 'Other recordings of this scenario, flown in the same replay:'), tracks);
     const host = el('div', { class: 'replay' });
     panel.append(host);
-    async function show() {
+    async function fly() {
       const list = [];
       for (const r of same) if (chosen.has(r.index)) list.push({ ep: await loadEpisode(r.index), color: palette[same.indexOf(r) % palette.length], label: episodes[r.row].policy });
       if (replay) replay.dispose();
       replay = new Replay(host, list);
       window.dodgeReplay = replay;
     }
-    await show();
+    await fly();
   }
   select(data.recordings[0].index);
 }

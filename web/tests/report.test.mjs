@@ -187,6 +187,11 @@ test('a damaged folder gives a report that says what is missing', async () => {
   assert.match(problems, /summary\.csv counts 100 episodes of builtin:reactive on dodgedrone-easy but episodes\.csv holds 99/);
   assert.ok(await page.locator('#leaderboard tbody tr').count() === 2, 'the leaderboard is still shown');
   assert.deepEqual(errors, []);
+  // A replay file lost after the report was written: the page says so when it is picked.
+  fs.rmSync(path.join(brokenDir, 'report', 'data', 'episode-1.js'));
+  await page.click('#episodes-table tbody tr[data-index="1"]');
+  await page.waitForSelector('#episode-error');
+  assert.match(await page.locator('#episode-error').textContent(), /Recording 1 cannot be shown: cannot load data\/episode-1\.js/);
   await page.close();
 });
 
