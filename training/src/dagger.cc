@@ -103,7 +103,6 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   ec.label_layout = tspec.observation;
   VecEnv env(ec, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
-  const int64_t DL = static_cast<int64_t>(env.label_obs_size());
   const ActionMap& map = env.action_map();
   if (log)
     *log << "train student: " << N << " environments, observation " << config.env.observation
@@ -123,9 +122,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   std::vector<Sequence> data;
   std::vector<Sequence> current(static_cast<size_t>(N));
   std::vector<uint8_t> teacher_flies(static_cast<size_t>(N), 1);
-  std::vector<std::unique_ptr<PolicyState>> teacher_states;
-  for (int64_t i = 0; i < N; ++i) teacher_states.push_back(teacher->NewEpisode());
-  std::vector<double> teacher_obs(static_cast<size_t>(DL));
+  ExpertLabeler labeler(teacher, env);
   torch::Tensor h = torch::zeros({N, net.hidden}), cs = torch::zeros({N, net.hidden});
   double env_steps = 0;
   int best = -1;
@@ -157,21 +154,19 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       const torch::Tensor raw =
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
       if (it == 0) norm.Update(raw);
-      const float* lp = env.label_observations().data();
       const torch::Tensor sa = net.Step(norm.Apply(raw), &h, &cs).contiguous();
       const float* sp = sa.data_ptr<float>();
       std::vector<float> actions(static_cast<size_t>(4 * N));
       const float* rp = raw.data_ptr<float>();
+      const std::vector<float>& labels = labeler.Label(env);
       for (int64_t i = 0; i < N; ++i) {
-        std::copy(lp + i * DL, lp + (i + 1) * DL, teacher_obs.begin());
-        const auto label = map.FromCommand(
-            teacher->Act(teacher_obs.data(), teacher_states[static_cast<size_t>(i)].get()));
         Sequence& seq = current[static_cast<size_t>(i)];
         seq.obs.insert(seq.obs.end(), rp + i * D, rp + (i + 1) * D);
-        seq.labels.insert(seq.labels.end(), label.begin(), label.end());
+        seq.labels.insert(seq.labels.end(), labels.begin() + 4 * i, labels.begin() + 4 * (i + 1));
         for (int k = 0; k < 4; ++k)
-          actions[static_cast<size_t>(4 * i + k)] =
-              teacher_flies[static_cast<size_t>(i)] ? label[static_cast<size_t>(k)] : sp[4 * i + k];
+          actions[static_cast<size_t>(4 * i + k)] = teacher_flies[static_cast<size_t>(i)]
+                                                        ? labels[static_cast<size_t>(4 * i + k)]
+                                                        : sp[4 * i + k];
       }
       env.Step(actions.data(), 1e300);
       env_steps += static_cast<double>(N);
@@ -191,7 +186,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
         teacher_flies[static_cast<size_t>(i)] = rng.Uniform01() < beta ? 1 : 0;
         h[i].zero_();
         cs[i].zero_();
-        teacher_states[static_cast<size_t>(i)] = teacher->NewEpisode();
+        labeler.EpisodeEnded(static_cast<size_t>(i));
         ++finished;
       }
     }

@@ -394,4 +394,28 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
   return c;
 }
 
+ExpertLabeler::ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env)
+    : expert_(std::move(expert)),
+      obs_(env.label_obs_size()),
+      labels_(4 * static_cast<size_t>(env.num_envs())) {
+  DODGE_CHECK(env.label_obs_size() == expert_->spec().observation.Size(),
+              "the VecEnv's label layout is the expert's observation");
+  for (int i = 0; i < env.num_envs(); ++i) states_.push_back(expert_->NewEpisode());
+}
+
+const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
+  const size_t DL = env.label_obs_size();
+  const float* lp = env.label_observations().data();
+  for (size_t i = 0; i < states_.size(); ++i) {
+    std::copy(lp + i * DL, lp + (i + 1) * DL, obs_.begin());
+    const auto label = env.action_map().FromCommand(expert_->Act(obs_.data(), states_[i].get()));
+    std::copy(label.begin(), label.end(), labels_.begin() + static_cast<long>(4 * i));
+  }
+  return labels_;
+}
+
+void ExpertLabeler::EpisodeEnded(size_t env_index) {
+  states_.at(env_index) = expert_->NewEpisode();
+}
+
 }  // namespace dodge

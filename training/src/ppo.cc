@@ -81,10 +81,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
   ec.seed = DeriveSeed(config.env.seed, 99);  // other episodes than PPO's
   VecEnv env(ec, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
-  const size_t DL = env.label_obs_size();
-  std::vector<std::unique_ptr<PolicyState>> states;
-  for (int64_t i = 0; i < N; ++i) states.push_back(expert->NewEpisode());
-  std::vector<double> eobs(DL);
+  ExpertLabeler labeler(expert, env);
   std::vector<float> obs_data, label_data;
   torch::optim::Adam opt(net.actor->parameters(), torch::optim::AdamOptions(w.learning_rate));
   double steps = 0;
@@ -98,17 +95,14 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
       if (it == 0) norm.Update(raw);
       const torch::Tensor mu = net.actor->forward(norm.Apply(raw)).contiguous();
       std::vector<float> actions(static_cast<size_t>(4 * N));
+      const std::vector<float>& labels = labeler.Label(env);
       for (int64_t i = 0; i < N; ++i) {
-        const float* lp = env.label_observations().data() + static_cast<size_t>(i) * DL;
-        std::copy(lp, lp + DL, eobs.begin());
-        const auto label = env.action_map().FromCommand(
-            expert->Act(eobs.data(), states[static_cast<size_t>(i)].get()));
         obs_data.insert(obs_data.end(), raw.data_ptr<float>() + i * D,
                         raw.data_ptr<float>() + (i + 1) * D);
-        label_data.insert(label_data.end(), label.begin(), label.end());
+        label_data.insert(label_data.end(), labels.begin() + 4 * i, labels.begin() + 4 * (i + 1));
         for (int k = 0; k < 4; ++k)
           actions[static_cast<size_t>(4 * i + k)] =
-              it == 0 ? label[static_cast<size_t>(k)] : mu.data_ptr<float>()[4 * i + k];
+              it == 0 ? labels[static_cast<size_t>(4 * i + k)] : mu.data_ptr<float>()[4 * i + k];
       }
       env.Step(actions.data(), 1e300);
       steps += static_cast<double>(N);
@@ -118,7 +112,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
       }
       for (int64_t i = 0; i < N; ++i)
         if (env.terminated()[static_cast<size_t>(i)] || env.truncated()[static_cast<size_t>(i)])
-          states[static_cast<size_t>(i)] = expert->NewEpisode();
+          labeler.EpisodeEnded(static_cast<size_t>(i));
     }
     // Regress the actor's mean on the labels (all data so far).
     net.train();

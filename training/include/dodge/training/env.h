@@ -184,4 +184,22 @@ class VecEnv {
 
 EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where);
 
+// An expert policy's actions for every environment of a VecEnv (configured with the expert's
+// observation as its label layout), in the VecEnv's normalised action space; it keeps the
+// expert's per-episode state. Imitation (PPO's warm start, DAgger) labels every visited state
+// with it: Label() before each Step(), EpisodeEnded(i) for every environment that finished.
+class ExpertLabeler {
+ public:
+  ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env);
+  // 4 values per environment, in environment order (the expert is asked in that order).
+  const std::vector<float>& Label(const VecEnv& env);
+  void EpisodeEnded(size_t env_index);
+
+ private:
+  std::shared_ptr<const Policy> expert_;
+  std::vector<std::unique_ptr<PolicyState>> states_;
+  std::vector<double> obs_;
+  std::vector<float> labels_;
+};
+
 }  // namespace dodge
