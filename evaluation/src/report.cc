@@ -25,38 +25,6 @@ namespace fs = std::filesystem;
 
 // ---- JSON output ------------------------------------------------------------------------------
 
-std::string JsonString(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
 // Exact (shortest round-trip) numbers for the tables, so the report shows what the CSV holds.
 std::string JsonNumber(double x) { return std::isfinite(x) ? FormatDouble(x) : "null"; }
 
@@ -463,16 +431,23 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
     const std::vector<Eigen::Vector3d> local = OutlinePoints(obj.shape);
     // The instant it is drawn at in the top and side views: the contact for the object hit,
     // else when the drone passed it (closest in x).
+    // A moving obstacle's poses at the replay's instants, computed once: the replay writes them
+    // and the passing instant is searched among them.
+    std::vector<ObstacleState> states;
+    if (!obj.motion->IsStatic()) {
+      states.reserve(ks.size());
+      for (const size_t k : ks) states.push_back(obj.motion->At(rec.t[k]));
+    }
     size_t k_view = 0;
     if (contact_t && obj.id == contact_object) {
       k_view = static_cast<size_t>(std::lower_bound(rec.t.begin(), rec.t.end(), *contact_t) -
                                    rec.t.begin());
       k_view = std::min(k_view, n - 1);
-    } else if (!obj.motion->IsStatic()) {
+    } else if (!states.empty()) {
       double best = 1e300;
-      for (size_t k = 0; k < n; ++k) {
-        const double dx = std::abs(rec.p[k].x() - obj.motion->At(rec.t[k]).p_WO.x());
-        if (dx < best) best = dx, k_view = k;
+      for (size_t j = 0; j < ks.size(); ++j) {
+        const double dx = std::abs(rec.p[ks[j]].x() - states[j].p_WO.x());
+        if (dx < best) best = dx, k_view = ks[j];
       }
     }
     const ObstacleState at_view = obj.motion->At(obj.motion->IsStatic() ? 0.0 : rec.t[k_view]);
@@ -505,13 +480,10 @@ std::string EpisodeJson(const Recording& rec, const std::optional<Scenario>& sce
         << JsonRounded(st.q_WO.w(), 6) << "," << JsonRounded(st.q_WO.x(), 6) << ","
         << JsonRounded(st.q_WO.y(), 6) << "," << JsonRounded(st.q_WO.z(), 6) << "]";
     } else {
-      std::vector<ObstacleState> states;
-      states.reserve(ks.size());
       bool turns = false, vanishes = false;
-      for (const size_t k : ks) {
-        states.push_back(obj.motion->At(rec.t[k]));
-        turns = turns || (!sphere && !states.back().q_WO.isApprox(states.front().q_WO, 1e-9));
-        vanishes = vanishes || !states.back().present;
+      for (const ObstacleState& st : states) {
+        turns = turns || (!sphere && !st.q_WO.isApprox(states.front().q_WO, 1e-9));
+        vanishes = vanishes || !st.present;
       }
       // Positions as x, y, z per instant; orientations only when they change and matter (a
       // turning sphere looks the same, a spinning box does not).

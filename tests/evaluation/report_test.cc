@@ -140,6 +140,11 @@ TEST(Report, ReplayPosesFollowTheScenarioMotionInClosedForm) {
   const std::vector<double> box = ArrayAfter(ep, "\"id\":\"post\"", "top");
   EXPECT_EQ(box, (std::vector<double>{9.5, 0, 10.5, 0, 10.5, 2, 9.5, 2}));
   EXPECT_THAT(ep, HasSubstr("\"contact\":{\"t\":2.5,\"object\":\"wave\",\"point\":[20,0.4,2]}"));
+  // Reporting again into the same folder leaves no replay of the last report behind.
+  WriteFile(out / "data" / "episode-7.js", "stale");
+  WriteReportData(f.root().string(), out.string(), {});
+  EXPECT_FALSE(fs::exists(out / "data" / "episode-7.js"));
+  EXPECT_TRUE(fs::exists(out / "data" / "episode-0.js"));
   // The table keeps the seed as text (beyond a double's exact integers).
   EXPECT_THAT(ReadFile(out / "data" / "results.js"), HasSubstr("\"12345678901234567890\""));
 }

@@ -50,6 +50,23 @@ std::vector<LogSample> NoisyLog(const VehicleParams& truth, double seconds, uint
   return log;
 }
 
+// A vehicle from an edited preset document.
+VehicleParams FromDoc(const YAML::Node& doc, const std::string& name) {
+  std::ostringstream text;
+  text << doc;
+  return VehicleParams::FromYaml(text.str(), name);
+}
+
+// The table's vehicle with the six table parameters 10-20 % off.
+VehicleParams TableGuess() {
+  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
+  doc["thrust_map"] = YAML::Load("[1.72e-6, 0, 0]");
+  doc["inertia"] = YAML::Load("[0.0022, 0.0024, 0.0049]");
+  doc["motor_time_constant"] = 0.028;
+  doc["yaw_torque_coefficient"] = 0.026;
+  return FromDoc(doc, "initial");
+}
+
 // Residual weights equal to the noise NoisyLog adds.
 SysIdOptions MatchingNoise() {
   SysIdOptions options;
@@ -78,15 +95,7 @@ void ExpectRecovered(const SysIdResult& r, const std::vector<double>& truths,
 
 TEST(SysId, RecoversTheDynamicsTableFromANoisyLog) {
   const VehicleParams truth = VehicleParams::Preset("dodgedrone");
-  // Start 10-20 % off on every fitted parameter.
-  YAML::Node doc = YAML::Load(truth.ToYaml());
-  doc["thrust_map"] = YAML::Load("[1.72e-6, 0, 0]");
-  doc["inertia"] = YAML::Load("[0.0022, 0.0024, 0.0049]");
-  doc["motor_time_constant"] = 0.028;
-  doc["yaw_torque_coefficient"] = 0.026;
-  std::ostringstream text;
-  text << doc;
-  const VehicleParams initial = VehicleParams::FromYaml(text.str(), "initial");
+  const VehicleParams initial = TableGuess();  // 10-20 % off on every fitted parameter
   const auto log = NoisyLog(truth, 12.0, 5);
   const SysIdOptions options = MatchingNoise();
   const std::vector<SysIdParameter> free = {SysIdParameter::kC0,
@@ -109,14 +118,10 @@ TEST(SysId, RecoversDragAndRateGainsStartingFromNone) {
   // A vehicle with body drag; the guess has no drag at all and rate gains 10-15 % off.
   YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
   doc["drag_linear"] = YAML::Load("[0.05, 0.08, 0.12]");
-  std::ostringstream truth_text;
-  truth_text << doc;
-  const VehicleParams truth = VehicleParams::FromYaml(truth_text.str(), "truth");
+  const VehicleParams truth = FromDoc(doc, "truth");
   doc["drag_linear"] = YAML::Load("[0, 0, 0]");
   doc["rate_controller_gain"] = YAML::Load("[17, 23, 35]");
-  std::ostringstream guess_text;
-  guess_text << doc;
-  const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
+  const VehicleParams guess = FromDoc(doc, "guess");
   const auto log = NoisyLog(truth, 12.0, 7);
   const SysIdOptions options = MatchingNoise();
   const SysIdResult r = FitFlightLog(log, guess, AllSysIdParameters(), options);
@@ -124,18 +129,6 @@ TEST(SysId, RecoversDragAndRateGainsStartingFromNone) {
   ExpectRecovered(r,
                   {1.562522e-6, 0.033, 0.022, 0.0025, 0.0021, 0.0043, 0.05, 0.08, 0.12, 20, 20, 40},
                   {0.01, 0.01, 0.01, 0.01, 0.01, 0.01, 0.05, 0.05, 0.05, 0.01, 0.01, 0.01});
-}
-
-// The table's vehicle with the six table parameters 10-20 % off.
-VehicleParams TableGuess() {
-  YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
-  doc["thrust_map"] = YAML::Load("[1.72e-6, 0, 0]");
-  doc["inertia"] = YAML::Load("[0.0022, 0.0024, 0.0049]");
-  doc["motor_time_constant"] = 0.028;
-  doc["yaw_torque_coefficient"] = 0.026;
-  std::ostringstream text;
-  text << doc;
-  return VehicleParams::FromYaml(text.str(), "initial");
 }
 
 TEST(SysId, AnImuLogWithMotorSpeedsRecoversTheTable) {
@@ -172,9 +165,7 @@ TEST(SysId, WithoutMotorSpeedsTheThrustMapIsRefusedAndTheLagAndGainsAreFound) {
   YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
   doc["motor_time_constant"] = 0.028;
   doc["rate_controller_gain"] = YAML::Load("[17, 23, 35]");
-  std::ostringstream text;
-  text << doc;
-  const VehicleParams guess = VehicleParams::FromYaml(text.str(), "guess");
+  const VehicleParams guess = FromDoc(doc, "guess");
   const auto log = NoisyLog(VehicleParams::Preset("dodgedrone"), 12.0, 7);
   SysIdOptions options = MatchingNoise();
   options.signals = LogSignals{true, true, true, true, false, false};
@@ -202,14 +193,10 @@ TEST(SysId, CubicDragAndTheWholeThrustMapOnRequest) {
   YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
   doc["drag_cubic"] = YAML::Load("[0.004, 0.006, 0.01]");
   doc["thrust_map"] = YAML::Load("[1.4e-6, 1.5e-4, -0.02]");
-  std::ostringstream truth_text;
-  truth_text << doc;
-  const VehicleParams truth = VehicleParams::FromYaml(truth_text.str(), "truth");
+  const VehicleParams truth = FromDoc(doc, "truth");
   doc["drag_cubic"] = YAML::Load("[0, 0, 0]");
   doc["thrust_map"] = YAML::Load("[1.5e-6, 0, 0]");
-  std::ostringstream guess_text;
-  guess_text << doc;
-  const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
+  const VehicleParams guess = FromDoc(doc, "guess");
   const std::vector<SysIdParameter> free = {
       SysIdParameter::kC0,         SysIdParameter::kC1,         SysIdParameter::kC2,
       SysIdParameter::kDragCubicX, SysIdParameter::kDragCubicY, SysIdParameter::kDragCubicZ};
@@ -220,11 +207,9 @@ TEST(SysId, CubicDragAndTheWholeThrustMapOnRequest) {
   // reported as such, not returned as the range's end.
   doc["drag_cubic"] = YAML::Load("[0, 0, 0.2]");
   doc["thrust_map"] = YAML::Load("[1.4e-6, 1.5e-4, -0.02]");
-  std::ostringstream far_text;
-  far_text << doc;
   try {
-    FitFlightLog(NoisyLog(VehicleParams::FromYaml(far_text.str(), "far"), 8.0, 11), guess,
-                 {SysIdParameter::kDragCubicZ}, MatchingNoise());
+    FitFlightLog(NoisyLog(FromDoc(doc, "far"), 8.0, 11), guess, {SysIdParameter::kDragCubicZ},
+                 MatchingNoise());
     ADD_FAILURE() << "a fit stopped at its range's end was returned";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("drag_cubic_z (0.075"), std::string::npos) << e.what();
@@ -236,13 +221,9 @@ TEST(SysId, MotorSpeedLimitsOnlyWhereTheLogReachesThem) {
   // A vehicle whose motors top out at 1250 rad/s (hover: 1085): the log's thrust peaks saturate.
   YAML::Node doc = YAML::Load(VehicleParams::Preset("dodgedrone").ToYaml());
   doc["motor_speed_range"] = YAML::Load("[0, 1250]");
-  std::ostringstream truth_text;
-  truth_text << doc;
-  const auto log = NoisyLog(VehicleParams::FromYaml(truth_text.str(), "truth"), 8.0, 5);
+  const auto log = NoisyLog(FromDoc(doc, "truth"), 8.0, 5);
   doc["motor_speed_range"] = YAML::Load("[0, 1500]");
-  std::ostringstream guess_text;
-  guess_text << doc;
-  const VehicleParams guess = VehicleParams::FromYaml(guess_text.str(), "guess");
+  const VehicleParams guess = FromDoc(doc, "guess");
   const SysIdResult r = FitFlightLog(
       log, guess, {SysIdParameter::kC0, SysIdParameter::kMotorSpeedMax}, MatchingNoise());
   ExpectRecovered(r, {1.562522e-6, 1250}, {0.01, 0.001});
@@ -268,10 +249,8 @@ TEST(SysId, NothingAssumesTheDodgedronesSize) {
   doc["inertia"] = YAML::Load("[14e-6, 19e-6, 34e-6]");
   doc["motor_time_constant"] = 0.025;
   doc["yaw_torque_coefficient"] = 0.007;
-  std::ostringstream text;
-  text << doc;
   const auto log = NoisyLog(truth, 12.0, 9);
-  const SysIdResult r = FitFlightLog(log, VehicleParams::FromYaml(text.str(), "guess"),
+  const SysIdResult r = FitFlightLog(log, FromDoc(doc, "guess"),
                                      {SysIdParameter::kC0, SysIdParameter::kMotorTimeConstant,
                                       SysIdParameter::kYawTorqueCoefficient, SysIdParameter::kJxx,
                                       SysIdParameter::kJyy, SysIdParameter::kJzz},

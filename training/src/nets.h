@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "dodge/evaluation/csv.h"
 #include "dodge/training/env.h"
 #include "dodge/training/train.h"
 
@@ -61,32 +62,8 @@ struct RunningNorm {
   double count = 1e-4;
 };
 
-// JSON text for a string.
-inline std::string JsonString(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        o += "\\\"";
-        break;
-      case '\\':
-        o += "\\\\";
-        break;
-      case '\n':
-        o += "\\n";
-        break;
-      case '\t':
-        o += "\\t";
-        break;
-      case '\r':
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) continue;
-        o += c;
-    }
-  }
-  return o + "\"";
-}
+// JSON text for a string (one definition, with the other file formats).
+using dodge::JsonString;
 
 // The Linear layers of a Sequential, in order.
 inline std::vector<torch::nn::Linear> Linears(const torch::nn::Sequential& s) {

@@ -240,9 +240,7 @@ export class Replay {
       d.model.position.set(lerp(ep.px), lerp(ep.py), lerp(ep.pz));
       tmpQa.set(ep.qx[k], ep.qy[k], ep.qz[k], ep.qw[k]);
       tmpQb.set(ep.qx[j], ep.qy[j], ep.qz[j], ep.qw[j]);
-      d.model.quaternion.slerpQuaternions(tmpQa, tmpQb, f);
-      // A drone stays where its episode ended.
-      d.model.visible = true;
+      d.model.quaternion.slerpQuaternions(tmpQa, tmpQb, f);  // held at its last pose after the end
     }
     const lead = this.drones[0].ep;
     const ot = lead.scene ? lead.scene.obstacle_t : lead.t;

@@ -29,6 +29,9 @@ std::vector<std::string> SplitCsvLine(const std::string& line);
 // recordings: "builtin:straight" -> "builtin_straight").
 std::string SafeFileName(const std::string& s);
 
+// `s` as a JSON string literal, quotes included: ", \ and control characters escaped.
+std::string JsonString(const std::string& s);
+
 // The shortest text that reads back as exactly `x` (std::to_chars).
 std::string FormatDouble(double x);
 
