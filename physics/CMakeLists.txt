@@ -24,6 +24,7 @@ add_library(dodge_physics
   src/simulation.cc
   src/sysid.cc
   src/thrust_stand.cc
+  src/tracking.cc
   src/vehicle.cc
   src/yaml_reader.cc
   ${CMAKE_CURRENT_BINARY_DIR}/vehicle_presets.cc)

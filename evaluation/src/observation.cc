@@ -240,6 +240,71 @@ std::string Text(const YAML::Node& n, const std::string& key, const std::string&
 
 }  // namespace
 
+std::string ObservationLayoutJson(const ObservationLayout& layout) {
+  const std::vector<std::string> presets = ObservationPresetNames();
+  if (std::find(presets.begin(), presets.end(), layout.name) != presets.end())
+    return JsonString(layout.name);
+  auto numbers = [](const std::vector<double>& v) {
+    std::string s = "[";
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + FormatDouble(v[i]);
+    return s + "]";
+  };
+  std::string out = "[";
+  for (size_t k = 0; k < layout.components.size(); ++k) {
+    const ObservationComponent& c = layout.components[k];
+    std::string e;
+    switch (c.kind) {
+      case Kind::kGoalVelocity:
+        e = "\"component\": \"goal_velocity\", \"value\": " +
+            numbers({c.value.x(), c.value.y(), c.value.z()});
+        break;
+      case Kind::kRotationMatrix:
+        e = std::string("\"component\": \"rotation_matrix\", \"order\": ") +
+            (c.column_major ? "\"column_major\"" : "\"row_major\"");
+        break;
+      case Kind::kPosition:
+        e = "\"component\": \"position\"";
+        break;
+      case Kind::kVelocity:
+        e = std::string("\"component\": \"velocity\", \"frame\": ") +
+            (c.body_frame ? "\"body\"" : "\"world\"");
+        break;
+      case Kind::kBodyRates:
+        e = "\"component\": \"body_rates\"";
+        break;
+      case Kind::kWorldBoxDistance: {
+        e = "\"component\": \"world_box_distance\", \"faces\": [";
+        for (size_t i = 0; i < c.faces.size(); ++i)
+          e += std::string(i ? ", " : "") + "\"" + kFaces[c.faces[i]] + "\"";
+        e += "]";
+        break;
+      }
+      case Kind::kObstacles: {
+        e = "\"component\": \"obstacles\", \"count\": " + std::to_string(c.count) +
+            ", \"fields\": [";
+        for (size_t i = 0; i < c.fields.size(); ++i) {
+          const std::string name = std::string("\"") + FieldName(c.fields[i]) + "\"";
+          const bool clamp =
+              c.fields[i] == ObstacleField::kVelocityDirection && c.clamp_velocity_direction;
+          e += (i ? ", " : "") + (clamp ? "{" + name + ": {\"clamp\": true}}" : name);
+        }
+        e += "], \"sort\": ";
+        e += c.sort == ObservationComponent::Sort::kSurfaceDistance ? "\"surface_distance\""
+                                                                    : "\"clipped_centre_distance\"";
+        e += ", \"clip_range\": " + FormatDouble(c.clip_range) + ", \"tie_order\": ";
+        e += c.tie_order == ObservationComponent::TieOrder::kSceneList ? "\"scene_list\""
+                                                                       : "\"dynamic_first\"";
+        e += std::string(", \"beyond_range\": ") +
+             (c.pad_beyond_range ? "\"pad\"" : "\"true_value\"") +
+             ", \"padding\": " + numbers(c.padding);
+        break;
+      }
+    }
+    out += std::string(k ? ", " : "") + "{" + e + ", \"size\": " + std::to_string(c.Size()) + "}";
+  }
+  return out + "]";
+}
+
 ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::string& where) {
   if (node.IsScalar()) return ObservationPreset(node.Scalar());
   if (!node.IsSequence()) Bad(where, "expected a preset name or a list of components");
@@ -413,8 +478,9 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
     for (size_t k = 0; k < nearest.size(); ++k)
       scratch_.push_back({nearest[k].distance, k, nearest[k].object});
   } else {
-    const std::vector<size_t>* order =
-        c.tie_order == ObservationComponent::TieOrder::kDynamicFirst ? &dynamic_first_ : &scene_order_;
+    const std::vector<size_t>* order = c.tie_order == ObservationComponent::TieOrder::kDynamicFirst
+                                           ? &dynamic_first_
+                                           : &scene_order_;
     for (size_t k = 0; k < order->size(); ++k) {
       const size_t i = (*order)[k];
       const WorldObject& o = world_.object(i);

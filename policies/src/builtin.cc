@@ -8,6 +8,7 @@
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
+#include "dodge/physics/tracking.h"
 
 namespace dodge {
 
@@ -39,27 +40,10 @@ struct StateView {
   }
 };
 
-// Collective thrust and body rates that produce the world acceleration `a_cmd` (gravity
-// compensated here) with heading `yaw_des`: thrust along the current body z, rates turning body
-// z toward the needed direction.
+// The acceleration tracker (physics/tracking.h) from the observed state.
 Command<double> TrackAcceleration(const VehicleParams& vehicle, const StateView& s,
-                                  Eigen::Vector3d a_cmd, double yaw_des) {
-  const auto& d = vehicle.dynamics();
-  const double a_max = 0.8 * d.collective_thrust_max;
-  Eigen::Vector3d a_des = a_cmd + Eigen::Vector3d(0, 0, d.gravity);
-  // Keep a minimum upward component so the drone never tries to fly upside down.
-  a_des.z() = std::max(a_des.z(), 0.3 * d.gravity);
-  if (a_des.norm() > a_max) a_des *= a_max / a_des.norm();
-  const Eigen::Vector3d z_b = s.R.col(2);
-  const Eigen::Vector3d z_des = a_des.normalized();
-  const double thrust = std::clamp(a_des.dot(z_b), 0.0, d.collective_thrust_max);
-  const Eigen::Vector3d err_B = s.R.transpose() * z_b.cross(z_des);
-  constexpr double kAttitude = 9.0;  // 1/s
-  const double yaw = std::atan2(s.R(1, 0), s.R(0, 0));
-  const double yaw_err = std::remainder(yaw_des - yaw, 2.0 * M_PI);
-  Eigen::Vector3d w(kAttitude * err_B.x(), kAttitude * err_B.y(), 2.0 * yaw_err);
-  w = w.cwiseMax(-d.body_rate_limit).cwiseMin(d.body_rate_limit);
-  return Command<double>::Ctbr(thrust, w);
+                                  const Eigen::Vector3d& a_cmd, double yaw_des) {
+  return dodge::TrackAcceleration(vehicle.dynamics(), s.R, a_cmd, yaw_des);
 }
 
 struct AnchorState final : PolicyState {

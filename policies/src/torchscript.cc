@@ -11,6 +11,7 @@
 
 #include "builtin.h"
 #include "dodge/physics/errors.h"
+#include "dodge/physics/tracking.h"
 #include "dodge/policies/load.h"
 
 namespace dodge {
@@ -39,6 +40,29 @@ class FastNet {
     f->thrust_hover_ = Vec(m, "thrust_hover")(0);
     f->thrust_scale_ = Vec(m, "thrust_scale")(0);
     f->rate_scale_ = Vec(m, "rate_scale");
+    if (m.hasattr("velocity_gain")) {  // a velocity action flown by the tracker
+      using G = TrackingGains;
+      const Eigen::VectorXf gains = Vec(m, "tracker_gains");
+      const Eigen::VectorXf inputs = Vec(m, "tracker_inputs");
+      if (gains.size() != 4 || inputs.size() != 2 || Vec(m, "velocity_centre").size() != 3 ||
+          Vec(m, "velocity_scale").size() != 3 || f->rate_scale_.size() != 3)
+        return nullptr;
+      // The tracker here is this build's: use it only for archives made with the same gains.
+      const float ours[4] = {static_cast<float>(G::kThrustFraction),
+                             static_cast<float>(G::kMinUpward), static_cast<float>(G::kAttitude),
+                             static_cast<float>(G::kYaw)};
+      for (int k = 0; k < 4; ++k)
+        if (gains(k) != ours[k]) return nullptr;
+      f->velocity_ = true;
+      f->velocity_centre_ = Vec(m, "velocity_centre");
+      f->velocity_scale_ = Vec(m, "velocity_scale");
+      f->velocity_gain_ = Vec(m, "velocity_gain")(0);
+      f->tracker_.gravity = Vec(m, "gravity")(0);
+      f->tracker_.collective_thrust_max = Vec(m, "thrust_max")(0);
+      f->tracker_.body_rate_limit = f->rate_scale_.cast<double>();
+      f->rotation_ = static_cast<Eigen::Index>(inputs(0));
+      f->velocity_at_ = static_cast<Eigen::Index>(inputs(1));
+    }
     for (int k = 0; m.hasattr(prefix + std::to_string(k) + "_w"); ++k) {
       f->w_.push_back(Mat(m, prefix + std::to_string(k) + "_w"));
       f->b_.push_back(Vec(m, prefix + std::to_string(k) + "_b"));
@@ -53,9 +77,13 @@ class FastNet {
     }
     return f->ShapesFit() ? std::move(f) : nullptr;
   }
-  // Every product is defined and the output has 4 values (Eigen does not check in release).
+  // Every product is defined and the output has 4 values (3 for a velocity action), and the
+  // tracker's inputs lie in the observation (Eigen does not check in release).
   bool ShapesFit() const {
     if (w_.empty() || mean_.size() != std_.size() || rate_scale_.size() != 3) return false;
+    if (velocity_ && (rotation_ < 0 || rotation_ + 9 > mean_.size() || velocity_at_ < 0 ||
+                      velocity_at_ + 3 > mean_.size()))
+      return false;
     Eigen::Index width = mean_.size();
     for (size_t k = 0; k < w_.size(); ++k) {
       if (w_[k].cols() != width || b_[k].size() != w_[k].rows()) return false;
@@ -69,7 +97,7 @@ class FastNet {
         return false;
       width = head_w_.rows();
     }
-    return width == 4;
+    return width == (velocity_ ? 3 : 4);
   }
   int hidden() const { return static_cast<int>(w_hh_.cols()); }
   Eigen::Index inputs() const { return mean_.size(); }
@@ -95,6 +123,18 @@ class FastNet {
       x = head_w_ * *h + head_b_;
     }
     Eigen::Vector4f out;
+    if (velocity_) {
+      Eigen::Vector3d acc;
+      Eigen::Matrix3d R_WB;
+      for (int k = 0; k < 3; ++k)
+        acc(k) = velocity_gain_ *
+                 (velocity_centre_(k) + std::clamp(x(k), -1.0f, 1.0f) * velocity_scale_(k) -
+                  static_cast<float>(obs[velocity_at_ + k]));
+      for (int k = 0; k < 9; ++k) R_WB(k % 3, k / 3) = obs[rotation_ + k];
+      const Command<double> cmd = TrackAcceleration(tracker_, R_WB, acc, 0.0);
+      out << static_cast<float>(cmd.collective_thrust), cmd.w_cmd_B.cast<float>();
+      return out;
+    }
     const float a0 = std::clamp(x(0), -1.0f, 1.0f);
     out(0) = std::max(a0 * thrust_scale_ + thrust_hover_, 0.0f);
     for (int k = 0; k < 3; ++k) out(k + 1) = std::clamp(x(k + 1), -1.0f, 1.0f) * rate_scale_(k);
@@ -113,6 +153,11 @@ class FastNet {
   }
   bool recurrent_ = false;
   Eigen::VectorXf mean_, std_, rate_scale_, b_ih_, b_hh_, head_b_;
+  bool velocity_ = false;  // velocity action: the tracker after the network
+  Eigen::VectorXf velocity_centre_, velocity_scale_;
+  float velocity_gain_ = 0;
+  DynamicsParams<double> tracker_;  // gravity, thrust limit and rate limits: all it reads
+  Eigen::Index rotation_ = 0, velocity_at_ = 0;
   float thrust_hover_ = 0, thrust_scale_ = 0;
   std::vector<RowMat> w_;
   std::vector<Eigen::VectorXf> b_;

@@ -143,5 +143,45 @@ TEST(Observation, MetadataLayoutsAreChecked) {
   EXPECT_THAT(error("nonsense-v9"), HasSubstr("observation preset 'nonsense-v9'"));
 }
 
+// Training archives with a custom layout write it as JSON: it reads back as the same layout.
+TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
+  EXPECT_EQ(ObservationLayoutJson(ObservationPreset("teacher-v1")), "\"teacher-v1\"");
+  // teacher-v1's components, written out by hand (the preset's own definition is not used).
+  const YAML::Node list = YAML::Load(R"([
+    {component: goal_velocity, value: [3, 0, 0]},
+    {component: rotation_matrix, order: column_major},
+    {component: position},
+    {component: velocity, frame: world},
+    {component: body_rates},
+    {component: world_box_distance, faces: [y_min, y_max, z_min, z_max]},
+    {component: obstacles, count: 10,
+     fields: [closest_point_body, surface_distance, radius, relative_velocity_body],
+     sort: surface_distance, clip_range: 10, beyond_range: pad, padding: [10, 0, 0, 10, 0, 0, 0, 0]}])");
+  const ObservationLayout custom = ParseObservationLayout(list, "t.yaml");
+  EXPECT_EQ(custom.Describe(), ObservationPreset("teacher-v1").Describe());
+  // Every component kind and option, through JSON and back.
+  ObservationLayout odd = custom;
+  odd.name = "custom";
+  odd.components[0].value = Eigen::Vector3d(0.1, -2.5, 1e-3);
+  odd.components[1].column_major = false;
+  odd.components[3].body_frame = true;
+  ObservationComponent dd = ObservationPreset("dodgedrone-v1").components[3];
+  dd.tie_order = ObservationComponent::TieOrder::kSceneList;
+  odd.components.push_back(dd);
+  ObservationComponent dir = odd.components[6];
+  dir.fields = {ObstacleField::kVelocityDirection, ObstacleField::kDiameter,
+                ObstacleField::kRelativePositionBody, ObstacleField::kClosestPointWorld,
+                ObstacleField::kVelocityWorld};
+  dir.clamp_velocity_direction = true;
+  dir.padding = std::vector<double>(dir.SlotSize(), 0.25);
+  dir.count = 3;
+  odd.components.push_back(dir);
+  const std::string json = ObservationLayoutJson(odd);
+  const ObservationLayout back = ParseObservationLayout(YAML::Load(json), "json");
+  EXPECT_EQ(back.Describe(), odd.Describe()) << json;
+  EXPECT_EQ(back.Size(), odd.Size());
+  EXPECT_EQ(ObservationLayoutJson(back), json);
+}
+
 }  // namespace
 }  // namespace dodge

@@ -59,6 +59,45 @@ Scenario OneSphere(const Eigen::Vector3d& centre, const Eigen::Vector3d& velocit
   return s;
 }
 
+// The velocity action against the physics: the commanded velocity is what the drone reaches.
+TEST(ActionMap, VelocityActionFliesTheWantedVelocity) {
+  ActionConfig ac;
+  ac.mode = ActionConfig::Mode::kVelocity;
+  ac.velocity_centre = Eigen::Vector3d(6, 0, 0);
+  ac.velocity_scale = Eigen::Vector3d(6, 6, 3);
+  const ActionMap m = ActionMap::ForVehicle(Drone(), ac);
+  EXPECT_EQ(m.size(), 3);
+  QuadState<double> rest;
+  const double g = Drone().dynamics().gravity;
+  // v* = 0 at rest, upright: hover thrust, no rates.
+  const float stop[3] = {-1, 0, 0};
+  const Command<double> hover = m.ToCommand(stop, rest);
+  EXPECT_NEAR(hover.collective_thrust, g, 1e-12);
+  EXPECT_NEAR(hover.w_cmd_B.norm(), 0.0, 1e-12);
+  // v* = (6, 0, 0): nose down (positive pitch rate tilts body z toward +x), no roll.
+  const float ahead[3] = {0, 0, 0};
+  const Command<double> go = m.ToCommand(ahead, rest);
+  EXPECT_GT(go.w_cmd_B.y(), 0.5);
+  EXPECT_NEAR(go.w_cmd_B.x(), 0.0, 1e-12);
+  EXPECT_GT(go.collective_thrust, 0.0);
+  EXPECT_LE(go.collective_thrust, g + 1e-12);
+  // Closed loop through the evaluator's episode (1-step delay): the velocity settles at v*.
+  Scenario s = OneSphere(Eigen::Vector3d(50, 8, 8), Eigen::Vector3d::Zero(), 0.1);
+  s.start.position_min = s.start.position_max = Eigen::Vector3d(0, 0, 3);
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig ec;
+  ec.action_delay_steps = 1;
+  EpisodeStepper ep(s, world, Drone(), ObservationPreset("teacher-v1"), 50.0, ec, 0);
+  const Eigen::Vector3d v_want(3.0, 1.5, 0.6);  // a = (v* - centre) / scale
+  const float a[3] = {-0.5f, 0.25f, 0.2f};
+  for (int k = 0; k < 150 && !ep.done(); ++k) ep.Step(m.ToCommand(a, ep.state()));
+  ASSERT_FALSE(ep.done());
+  EXPECT_LT((ep.state().v_WB - v_want).norm(), 0.1) << ep.state().v_WB.transpose();
+  const double yaw = std::atan2(ep.state().q_WB.toRotationMatrix()(1, 0),
+                                ep.state().q_WB.toRotationMatrix()(0, 0));
+  EXPECT_NEAR(yaw, 0.0, 0.01);
+}
+
 // One hover step toward (or away from) a sphere; the proximity term against the analytic
 // body-to-sphere distance of the test oracle (no Bullet or FCL).
 double ProximityAfterHoverStep(const Eigen::Vector3d& ball_velocity, double* oracle_term) {
@@ -159,7 +198,7 @@ EnvConfig SmallEnv(int threads) {
   c.num_envs = 5;
   c.threads = threads;
   c.seed = 3;
-  c.observation = "teacher-v1";
+  c.observation = ObservationPreset("teacher-v1");
   c.scenarios_per_level = 2;
   c.start.position_min = Eigen::Vector3d(-1, -1, 1);
   c.start.position_max = Eigen::Vector3d(0, 1, 2);
@@ -352,6 +391,68 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   bad.out = dir.File("x.pt");
   EXPECT_THROW(TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), bad), InputError);
   EXPECT_FALSE(std::filesystem::exists(bad.out));
+}
+
+// A teacher with the velocity action: its archive runs the tracker after the network, on the
+// fast path (the C++ tracker) and in TorchScript (the same steps written in nets.h) alike.
+TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
+  testing::TempDir dir;
+  std::ofstream(dir.File("v.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: velocity, velocity_centre: [5, 0, 0], velocity_scale: [5, 4, 2]}\n"
+         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16]}\n"
+         "validation: {level: easy, episodes: 2, every: 1}\n";
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("v.pt");
+  TrainTeacher(LoadTrainConfig(dir.File("v.yaml")), Drone(), run);
+  const auto fast = LoadPolicy(run.out, Drone());
+  EXPECT_EQ(fast->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto slow = LoadPolicy(run.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  // teacher-v1: goal velocity (0-2), R_WB column-major (3-11), position, velocity (15-17), ...
+  std::vector<double> obs(105);
+  for (int k = 0; k < 20; ++k) {
+    for (size_t i = 0; i < obs.size(); ++i) obs[i] = 3 * std::cos(static_cast<double>(i) * 0.3 + k);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.3 * k, Eigen::Vector3d(std::sin(k), 1.0, 0.5 * k).normalized())
+            .toRotationMatrix();
+    for (int c = 0; c < 9; ++c) obs[3 + static_cast<size_t>(c)] = R(c % 3, c / 3);
+    auto s1 = fast->NewEpisode(), s2 = slow->NewEpisode();
+    const Command<double> f = fast->Act(obs.data(), s1.get());
+    const Command<double> w = slow->Act(obs.data(), s2.get());
+    EXPECT_NEAR(f.collective_thrust, w.collective_thrust, 1e-4) << k;
+    EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
+    EXPECT_LE(f.collective_thrust, Drone().dynamics().collective_thrust_max + 1e-6);
+  }
+  // Imitation labels are CTBR: a student or a warm start with the velocity action is refused.
+  std::ofstream(dir.File("s.yaml"))
+      << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+         "  observation: student-v1\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: velocity}\n";
+  try {
+    LoadTrainConfig(dir.File("s.yaml"));
+    ADD_FAILURE() << "accepted a velocity-action student";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("environment.action"));
+  }
+  std::ofstream(dir.File("w.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: velocity}\n"
+         "ppo: {warm_start: {expert: 'builtin:straight'}}\n";
+  EXPECT_THROW(LoadTrainConfig(dir.File("w.yaml")), InputError);
+  std::ofstream(dir.File("m.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n";
+  try {
+    LoadTrainConfig(dir.File("m.yaml"));
+    ADD_FAILURE() << "accepted action mode rpm";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("ctbr or velocity"));
+  }
 }
 
 TEST(Train, ConfigErrorsNameTheField) {

@@ -45,7 +45,7 @@ struct Student : torch::nn::Module {
 void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& map,
                  const std::string& metadata, const std::string& file) {
   torch::jit::Module m("DodgebenchStudent");
-  nets::RegisterInputAndAction(m, norm, map);
+  nets::RegisterInputAndAction(m, norm, map, ObservationLayout{});  // ctbr
   m.register_buffer("w_ih", net.cell->weight_ih.detach().clone());
   m.register_buffer("w_hh", net.cell->weight_hh.detach().clone());
   m.register_buffer("b_ih", net.cell->bias_ih.detach().clone());
@@ -65,7 +65,7 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
           "]) * torch.tanh(g[:, " + H2 + ":" + H3 + "])\n";
   code += "    h2 = torch.sigmoid(g[:, " + H3 + ":" + H4 + "]) * torch.tanh(c2)\n";
   code += "    a = torch.matmul(h2, self.head_w.t()) + self.head_b\n";
-  code += nets::kToCommand;
+  code += nets::ToCommandCode(map, ObservationLayout{});  // ctbr: no observation read
   code += "    return torch.cat([thrust, rates], 1), [h2.unsqueeze(0), c2.unsqueeze(0)]\n";
   m.define(code);
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", metadata}};
@@ -105,7 +105,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
   const ActionMap& map = env.action_map();
   if (log)
-    *log << "train student: " << N << " environments, observation " << config.env.observation
+    *log << "train student: " << N << " environments, observation " << config.env.observation.name
          << " (" << D << "), teacher " << run.teacher << " (" << tspec.name << ", "
          << tspec.observation.name << ")\n";
   Student net(static_cast<int>(D), c);
@@ -131,7 +131,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   const std::string tmp_policy = run.out + ".validating.pt";
   auto metadata = [&](int it, const ValidationResult& v) {
     nets::ArchiveInfo info;
-    info.name = "dodgebench student (DAgger LSTM, " + config.env.observation + ")";
+    info.name = "dodgebench student (DAgger LSTM, " + config.env.observation.name + ")";
     info.observation = config.env.observation;
     info.obs_dim = D;
     info.lstm = net.hidden;

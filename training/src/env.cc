@@ -12,21 +12,59 @@
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/check.h"
 #include "dodge/physics/errors.h"
+#include "dodge/physics/tracking.h"
 #include "dodge/physics/yaml_reader.h"
 
 namespace dodge {
 
-ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle) {
+ActionConfig ActionConfig::FromYaml(const YAML::Node& node, const std::string& where) {
+  YamlFields f(node, where, "environment.action");
+  ActionConfig c;
+  const std::string mode = f.String("mode", c.ModeName());
+  if (mode == "velocity")
+    c.mode = Mode::kVelocity;
+  else if (mode != "ctbr")
+    f.Fail("mode", "ctbr or velocity", mode);
+  c.velocity_centre = f.Vector<3>("velocity_centre", c.velocity_centre);
+  c.velocity_scale = f.Vector<3>("velocity_scale", c.velocity_scale);
+  c.velocity_gain = f.Number("velocity_gain", c.velocity_gain);
+  if (!(c.velocity_scale.minCoeff() > 0))
+    f.Fail("velocity_scale", "three positive speeds (m/s)", "a value <= 0");
+  if (!(c.velocity_gain > 0)) f.Fail("velocity_gain", "a positive gain (1/s)", "<= 0");
+  f.Finish();
+  return c;
+}
+
+TrackerInputs FindTrackerInputs(const ObservationLayout& layout) {
+  using Kind = ObservationComponent::Kind;
+  std::optional<size_t> rotation, velocity;
+  size_t at = 0;
+  for (const auto& c : layout.components) {
+    if (c.kind == Kind::kRotationMatrix && c.column_major && !rotation) rotation = at;
+    if (c.kind == Kind::kVelocity && !c.body_frame && !velocity) velocity = at;
+    at += c.Size();
+  }
+  if (!rotation || !velocity)
+    throw InputError("observation '" + layout.name +
+                     "': the velocity action needs rotation_matrix (column-major) and velocity "
+                     "(world axes) in the observation");
+  return {*rotation, *velocity};
+}
+
+ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle, const ActionConfig& config) {
   const DynamicsParams<double>& d = vehicle.dynamics();
   ActionMap m;
+  m.config = config;
   m.thrust_hover = d.gravity;
   m.thrust_scale = d.collective_thrust_max - d.gravity;
   DODGE_CHECK(m.thrust_scale > 0, "the vehicle cannot lift itself");
   m.rate_scale = d.body_rate_limit;
+  m.dynamics = d;
   return m;
 }
 
 Command<double> ActionMap::ToCommand(const float* a) const {
+  DODGE_CHECK(config.mode == ActionConfig::Mode::kCtbr, "a velocity action needs the state");
   auto clip = [](float v) { return std::clamp(static_cast<double>(v), -1.0, 1.0); };
   const double thrust = std::max(0.0, thrust_hover + clip(a[0]) * thrust_scale);
   return Command<double>::Ctbr(
@@ -34,7 +72,18 @@ Command<double> ActionMap::ToCommand(const float* a) const {
                               clip(a[3]) * rate_scale.z()));
 }
 
+Command<double> ActionMap::ToCommand(const float* a, const QuadState<double>& s) const {
+  if (config.mode == ActionConfig::Mode::kCtbr) return ToCommand(a);
+  Eigen::Vector3d v_des;
+  for (int k = 0; k < 3; ++k)
+    v_des(k) = config.velocity_centre(k) +
+               std::clamp(static_cast<double>(a[k]), -1.0, 1.0) * config.velocity_scale(k);
+  return TrackAcceleration(dynamics, s.q_WB.toRotationMatrix(),
+                           config.velocity_gain * (v_des - s.v_WB), 0.0);
+}
+
 std::array<float, 4> ActionMap::FromCommand(const Command<double>& c) const {
+  DODGE_CHECK(config.mode == ActionConfig::Mode::kCtbr, "FromCommand is for ctbr actions");
   auto clip = [](double v) { return static_cast<float>(std::clamp(v, -1.0, 1.0)); };
   return {clip((c.collective_thrust - thrust_hover) / thrust_scale),
           clip(c.w_cmd_B.x() / rate_scale.x()), clip(c.w_cmd_B.y() / rate_scale.y()),
@@ -213,11 +262,12 @@ struct VecEnv::Slot {
 };
 
 VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
-    : config_(config), vehicle_(vehicle), map_(ActionMap::ForVehicle(vehicle)) {
+    : config_(config), vehicle_(vehicle), map_(ActionMap::ForVehicle(vehicle, config.action)) {
   if (config_.num_envs <= 0) throw InputError("num_envs must be positive");
   if (config_.curriculum.empty()) throw InputError("the curriculum lists no stage");
-  layout_ = ObservationPreset(config_.observation);
+  layout_ = config_.observation;
   obs_size_ = layout_.Size();
+  if (map_.config.mode == ActionConfig::Mode::kVelocity) FindTrackerInputs(layout_);
   if (config_.label_layout) {
     label_layout_ = *config_.label_layout;
     label_size_ = label_layout_.Size();
@@ -302,7 +352,7 @@ void VecEnv::StepRange(int begin, int end, const float* actions, double total_st
     Slot& s = *slots_[static_cast<size_t>(i)];
     const size_t row = static_cast<size_t>(i) * obs_size_;
     const double x_before = s.episode->state().p_WB.x();
-    s.episode->Step(map_.ToCommand(actions + 4 * i));
+    s.episode->Step(map_.ToCommand(actions + map_.size() * i, s.episode->state()));
     const RewardTerms r = StepReward(config_.reward, *s.episode, x_before, &s.accel_prev);
     rewards_[static_cast<size_t>(i)] = static_cast<float>(r.total);
     s.reward += r.total;
@@ -366,8 +416,9 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
   c.num_envs = static_cast<int>(f.Number("num_envs", c.num_envs));
   c.threads = static_cast<int>(f.Number("threads", c.threads));
   c.seed = static_cast<uint64_t>(f.Number("seed", static_cast<double>(c.seed)));
-  c.observation = f.String("observation", c.observation);
-  ObservationPreset(c.observation);  // checks the name
+  if (f.Has("observation"))
+    c.observation =
+        ParseObservationLayout(f.Raw("observation"), where + ": environment.observation");
   c.scenarios_per_level = static_cast<size_t>(
       f.Number("scenarios_per_level", static_cast<double>(c.scenarios_per_level)));
   c.action_delay_steps = static_cast<int>(f.Number("action_delay_steps", c.action_delay_steps));
@@ -389,6 +440,7 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
     st.Finish();
     c.curriculum.push_back(stage);
   }
+  if (f.Has("action")) c.action = ActionConfig::FromYaml(f.Raw("action"), where);
   if (f.Has("reward")) c.reward = RewardConfig::FromYaml(f.Raw("reward"), where);
   f.Finish();
   return c;

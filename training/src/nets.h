@@ -1,6 +1,6 @@
 // Networks and TorchScript export shared by the PPO teacher and the DAgger student (private).
 // The exported modules compute exactly what the training networks compute (float32), then map
-// the normalised action to a command with ActionMap's constants.
+// the normalised action to a command as ActionMap does (its constants are buffers).
 #pragma once
 
 #include <torch/script.h>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "dodge/evaluation/csv.h"
+#include "dodge/physics/tracking.h"
 #include "dodge/training/env.h"
 #include "dodge/training/train.h"
 
@@ -96,29 +97,86 @@ inline std::string RegisterMlp(torch::jit::Module& m, const torch::nn::Sequentia
   return code;
 }
 
+// Registers the observation normalisation and the action's constants as buffers of `m`
+// (`layout` locates a velocity action's tracker inputs).
 inline void RegisterInputAndAction(torch::jit::Module& m, const RunningNorm& norm,
-                                   const ActionMap& map) {
+                                   const ActionMap& map, const ObservationLayout& layout) {
+  auto vec3 = [](const Eigen::Vector3d& v) {
+    return torch::tensor(
+        {static_cast<float>(v.x()), static_cast<float>(v.y()), static_cast<float>(v.z())});
+  };
+  auto scalar = [](double v) { return torch::tensor({static_cast<float>(v)}); };
   m.register_buffer("obs_mean", norm.mean.to(torch::kFloat32).clone());
   m.register_buffer("obs_std", norm.Std().clone());
-  m.register_buffer("thrust_hover", torch::tensor({static_cast<float>(map.thrust_hover)}));
-  m.register_buffer("thrust_scale", torch::tensor({static_cast<float>(map.thrust_scale)}));
-  m.register_buffer("rate_scale", torch::tensor({static_cast<float>(map.rate_scale.x()),
-                                                 static_cast<float>(map.rate_scale.y()),
-                                                 static_cast<float>(map.rate_scale.z())}));
+  m.register_buffer("thrust_hover", scalar(map.thrust_hover));
+  m.register_buffer("thrust_scale", scalar(map.thrust_scale));
+  m.register_buffer("rate_scale", vec3(map.rate_scale));
+  if (map.config.mode == ActionConfig::Mode::kVelocity) {
+    const DynamicsParams<double>& d = map.dynamics;
+    using G = TrackingGains;
+    const TrackerInputs in = FindTrackerInputs(layout);
+    m.register_buffer("tracker_inputs", torch::tensor({static_cast<float>(in.rotation),
+                                                       static_cast<float>(in.velocity)}));
+    m.register_buffer("velocity_centre", vec3(map.config.velocity_centre));
+    m.register_buffer("velocity_scale", vec3(map.config.velocity_scale));
+    m.register_buffer("velocity_gain", scalar(map.config.velocity_gain));
+    m.register_buffer("gravity", scalar(d.gravity));
+    m.register_buffer("thrust_max", scalar(d.collective_thrust_max));
+    m.register_buffer(
+        "tracker_gains",
+        torch::tensor({static_cast<float>(G::kThrustFraction), static_cast<float>(G::kMinUpward),
+                       static_cast<float>(G::kAttitude), static_cast<float>(G::kYaw)}));
+  }
 }
 
 inline const char* kNormalise =
     "    x = torch.clamp((obs - self.obs_mean) / self.obs_std, -10.0, 10.0)\n";
-inline const char* kToCommand =
-    "    a = torch.clamp(a, -1.0, 1.0)\n"
-    "    thrust = torch.clamp(a[:, 0:1] * self.thrust_scale + self.thrust_hover, min=0.0)\n"
-    "    rates = a[:, 1:4] * self.rate_scale\n";
+
+// TorchScript lines mapping the network's output `a` (raw observation `obs`) to `thrust` [B, 1]
+// and `rates` [B, 3]: ActionMap::ToCommand, and in velocity mode TrackAcceleration
+// (physics/tracking.cc) step by step, in float32.
+inline std::string ToCommandCode(const ActionMap& map, const ObservationLayout& layout) {
+  if (map.config.mode == ActionConfig::Mode::kCtbr)
+    return "    a = torch.clamp(a, -1.0, 1.0)\n"
+           "    thrust = torch.clamp(a[:, 0:1] * self.thrust_scale + self.thrust_hover, "
+           "min=0.0)\n"
+           "    rates = a[:, 1:4] * self.rate_scale\n";
+  const TrackerInputs in = FindTrackerInputs(layout);
+  auto cols = [](size_t from, size_t n) {
+    return "obs[:, " + std::to_string(from) + ":" + std::to_string(from + n) + "]";
+  };
+  std::string c;
+  c += "    a = torch.clamp(a, -1.0, 1.0)\n";
+  c += "    v = " + cols(in.velocity, 3) + "\n";
+  c += "    bx = " + cols(in.rotation, 3) + "\n";  // body axes in W: R_WB's columns
+  c += "    by = " + cols(in.rotation + 3, 3) + "\n";
+  c += "    bz = " + cols(in.rotation + 6, 3) + "\n";
+  c += "    g = self.gravity\n";
+  c += "    k = self.tracker_gains\n";
+  c += "    acc = self.velocity_gain * (self.velocity_centre + a * self.velocity_scale - v)\n";
+  c += "    ad = torch.cat([acc[:, 0:2], torch.max(acc[:, 2:3] + g, k[1] * g)], 1)\n";
+  c += "    a_max = k[0] * self.thrust_max\n";
+  c += "    n = torch.sqrt((ad * ad).sum(1, keepdim=True))\n";
+  c += "    ad = torch.where(n > a_max, ad * (a_max / n), ad)\n";
+  c += "    zd = ad / torch.sqrt((ad * ad).sum(1, keepdim=True))\n";
+  c += "    thrust = torch.min(torch.clamp((ad * bz).sum(1, keepdim=True), min=0.0), "
+       "self.thrust_max)\n";
+  c += "    e = torch.cross(bz, zd, dim=1)\n";
+  c += "    yaw = torch.atan2(bx[:, 1:2], bx[:, 0:1])\n";
+  c += "    yaw_err = torch.remainder(3.141592653589793 - yaw, 6.283185307179586) - "
+       "3.141592653589793\n";
+  c += "    rates = torch.cat([k[2] * (bx * e).sum(1, keepdim=True), k[2] * (by * e).sum(1, "
+       "keepdim=True), k[3] * yaw_err], 1)\n";
+  c += "    rates = torch.max(torch.min(rates, self.rate_scale), -self.rate_scale)\n";
+  return c;
+}
 
 // The dodgebench-policy/1 metadata of an archive written by training. `lstm` > 0 makes it
 // recurrent with state shapes [[1, 1, lstm], [1, 1, lstm]]; `training_fields` are the
 // method's own fields of the "training" object (`"method": ..., ...`), written first.
 struct ArchiveInfo {
-  std::string name, observation;
+  std::string name;
+  ObservationLayout observation;
   int64_t obs_dim = 0;
   int lstm = 0;
   int action_delay_steps = 1;
@@ -135,8 +193,8 @@ inline std::string ArchiveMetadata(const ArchiveInfo& a, const VehicleParams& ve
     << ", \"action\": \"ctbr\", \"control_hz\": 50, \"recurrent\": "
     << (a.lstm > 0 ? "true" : "false");
   if (a.lstm > 0) m << ", \"state_shapes\": [[1, 1, " << a.lstm << "], [1, 1, " << a.lstm << "]]";
-  m << ", \"observation\": " << JsonString(a.observation) << ", \"obs_dim\": " << a.obs_dim
-    << ", \"action_delay_steps\": " << a.action_delay_steps
+  m << ", \"observation\": " << ObservationLayoutJson(a.observation)
+    << ", \"obs_dim\": " << a.obs_dim << ", \"action_delay_steps\": " << a.action_delay_steps
     << ", \"vehicle_assumed\": {\"name\": " << JsonString(vehicle.name())
     << ", \"mass_kg\": " << vehicle.dynamics().mass << "}, \"training\": {" << a.training_fields
     << ", \"git_commit\": " << JsonString(a.git_commit) << ", \"steps\": " << a.steps

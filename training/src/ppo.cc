@@ -21,10 +21,10 @@ namespace dodge {
 namespace {
 
 struct ActorCritic : torch::nn::Module {
-  ActorCritic(int obs, const PpoConfig& c) {
-    actor = register_module("actor", nets::Mlp(obs, c.hidden, 4, 0.01));
+  ActorCritic(int obs, int actions, const PpoConfig& c) {
+    actor = register_module("actor", nets::Mlp(obs, c.hidden, actions, 0.01));
     critic = register_module("critic", nets::Mlp(obs, c.hidden, 1, 1.0));
-    log_std = register_parameter("log_std", torch::full({4}, c.init_log_std));
+    log_std = register_parameter("log_std", torch::full({actions}, c.init_log_std));
   }
   torch::nn::Sequential actor{nullptr}, critic{nullptr};
   torch::Tensor log_std;
@@ -54,13 +54,14 @@ torch::Tensor GaeTensor(const torch::Tensor& rew, const torch::Tensor& val,
 }
 
 void SaveTeacher(const ActorCritic& net, const nets::RunningNorm& norm, const ActionMap& map,
-                 const std::string& metadata, const std::string& file) {
+                 const ObservationLayout& layout, const std::string& metadata,
+                 const std::string& file) {
   torch::jit::Module m("DodgebenchTeacher");
-  nets::RegisterInputAndAction(m, norm, map);
+  nets::RegisterInputAndAction(m, norm, map, layout);
   std::string code = "\ndef forward(self, obs):\n";
   code += nets::kNormalise;
   code += nets::RegisterMlp(m, net.actor, "pi", "x", "a", false);
-  code += nets::kToCommand;
+  code += nets::ToCommandCode(map, layout);
   code += "    return torch.cat([thrust, rates], 1)\n";
   m.define(code);
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", metadata}};
@@ -178,9 +179,10 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   VecEnv env(config.env, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size()), T = c.n_steps;
   if (log)
-    *log << "train teacher: " << N << " environments, observation " << config.env.observation
+    *log << "train teacher: " << N << " environments, observation " << config.env.observation.name
          << " (" << D << " values), pool ready in " << wall() << " s\n";
-  ActorCritic net(static_cast<int>(D), c);
+  const int64_t A = env.action_map().size();
+  ActorCritic net(static_cast<int>(D), static_cast<int>(A), c);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   nets::RunningNorm norm(D);
   double warm_steps = 0;
@@ -195,7 +197,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
              "value_loss,std,env_s,net_s,update_s,validation_success,validation_speed\n";
   }
   auto obs_buf = torch::zeros({T, N, D});
-  auto act_buf = torch::zeros({T, N, 4});
+  auto act_buf = torch::zeros({T, N, A});
   auto logp_buf = torch::zeros({T, N});
   auto val_buf = torch::zeros({T, N});
   auto rew_buf = torch::zeros({T, N});
@@ -209,13 +211,14 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   const std::string tmp_policy = run.out + ".validating.pt";
   auto metadata = [&](int it, const ValidationResult& v) {
     nets::ArchiveInfo info;
-    info.name = "dodgebench teacher (PPO, " + config.env.observation + ")";
+    info.name = "dodgebench teacher (PPO, " + config.env.observation.name + ")";
     info.observation = config.env.observation;
     info.obs_dim = D;
     info.action_delay_steps = config.env.action_delay_steps;
     std::ostringstream fields;
     fields.precision(10);
-    fields << "\"method\": \"ppo\", \"warm_start_steps\": " << warm_steps;
+    fields << "\"method\": \"ppo\", \"network_action\": \"" << env.action_map().config.ModeName()
+           << "\", \"warm_start_steps\": " << warm_steps;
     info.training_fields = fields.str();
     info.git_commit = run.git_commit;
     info.steps = steps;
@@ -285,7 +288,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         std::chrono::duration<double>(std::chrono::steady_clock::now() - it_start).count();
     const torch::Tensor adv = GaeTensor(rew_buf, val_buf, done_buf, last_v, c.gamma, c.gae_lambda);
     const torch::Tensor ret = (adv + val_buf).reshape({T * N});
-    const torch::Tensor fx = obs_buf.reshape({T * N, D}), fa = act_buf.reshape({T * N, 4});
+    const torch::Tensor fx = obs_buf.reshape({T * N, D}), fa = act_buf.reshape({T * N, A});
     const torch::Tensor flp = logp_buf.reshape({T * N}), fadv = adv.reshape({T * N});
     const double lr = c.learning_rate * std::max(0.0, 1.0 - steps / c.total_steps);
     for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
@@ -299,14 +302,15 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       for (int64_t s = 0; s + M <= B; s += M) {
         const torch::Tensor idx = perm.slice(0, s, s + M);
         const torch::Tensor x = fx.index_select(0, idx), a = fa.index_select(0, idx);
-        torch::Tensor A = fadv.index_select(0, idx);
-        A = (A - A.mean()) / (A.std() + 1e-8);
+        torch::Tensor adv_b = fadv.index_select(0, idx);
+        adv_b = (adv_b - adv_b.mean()) / (adv_b.std() + 1e-8);
         const torch::Tensor mu = net.actor->forward(x);
         const torch::Tensor lp = LogProb(mu, net.log_std, a);
         const torch::Tensor log_ratio = lp - flp.index_select(0, idx);
         const torch::Tensor ratio = torch::exp(log_ratio);
         const torch::Tensor pg =
-            -torch::min(ratio * A, torch::clamp(ratio, 1 - c.clip_range, 1 + c.clip_range) * A)
+            -torch::min(ratio * adv_b,
+                        torch::clamp(ratio, 1 - c.clip_range, 1 + c.clip_range) * adv_b)
                  .mean();
         const torch::Tensor v = net.critic->forward(x).squeeze(-1);
         const torch::Tensor vloss = (v - ret.index_select(0, idx)).pow(2).mean();
@@ -347,7 +351,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     ValidationResult v;
     bool validated = false;
     if (iteration % config.validation.every == 0 || stop()) {
-      SaveTeacher(net, norm, env.action_map(), metadata(iteration, v), tmp_policy);
+      SaveTeacher(net, norm, env.action_map(), env.layout(), metadata(iteration, v), tmp_policy);
       v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
       validated = true;
       if (v.successes > best_successes ||
@@ -356,7 +360,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         best_speed = v.average_speed;
         selected_iteration = iteration;
         selected = v;
-        SaveTeacher(net, norm, env.action_map(), metadata(iteration, v), run.out);
+        SaveTeacher(net, norm, env.action_map(), env.layout(), metadata(iteration, v), run.out);
       }
       std::filesystem::remove(tmp_policy);
     }

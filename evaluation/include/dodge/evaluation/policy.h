@@ -78,6 +78,9 @@ std::vector<std::string> ObservationPresetNames();
 // A preset name (scalar) or a component list, as in a policy's metadata. Sizes stated in the
 // metadata (`size` per component) are checked. Unknown keys are ignored.
 ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::string& where);
+// The layout as ParseObservationLayout reads it, in JSON: a preset's name, or the component
+// list (with each component's `size`) for any other layout.
+std::string ObservationLayoutJson(const ObservationLayout& layout);
 
 struct PolicySpec {
   std::string name;

@@ -3,8 +3,13 @@
 // observation, contact (swept, first contact ends the episode), goal and bounds are the
 // evaluator's own code.
 //
-// Actions are normalised, a in [-1, 1]^4 (clipped), and map to a CTBR command by ActionMap:
-// collective thrust = max(0, g + a0 * (T_max - g)), body rates = a1..3 * the rate limits.
+// Actions are normalised (clipped to [-1, 1]) and map to a CTBR command by ActionMap, in one of
+// two modes (`environment.action.mode`):
+// - ctbr (the thesis'): a in [-1, 1]^4, collective thrust = max(0, g + a0 * (T_max - g)), body
+//   rates = a1..3 * the rate limits;
+// - velocity (ours): a in [-1, 1]^3 is a wanted world velocity v* = centre + a (.) scale, flown by
+//   the acceleration tracker (physics/tracking.h) with a_cmd = gain * (v* - v) and heading 0.
+//   The exported module runs the same tracker, so the archive still emits CTBR.
 #pragma once
 
 #include <Eigen/Core>
@@ -25,17 +30,41 @@ namespace dodge {
 // Training runs at the evaluation's control rate (every policy so far declares 50 Hz).
 constexpr double kTrainingControlHz = 50.0;
 
+struct ActionConfig {
+  enum class Mode { kCtbr, kVelocity } mode = Mode::kCtbr;
+  Eigen::Vector3d velocity_centre{6.0, 0.0, 0.0};  // m/s, v* at a = 0
+  Eigen::Vector3d velocity_scale{6.0, 6.0, 3.0};   // m/s per unit of a
+  double velocity_gain = 3.0;                      // 1/s
+
+  static ActionConfig FromYaml(const YAML::Node& node, const std::string& where);
+  const char* ModeName() const { return mode == Mode::kCtbr ? "ctbr" : "velocity"; }
+};
+
 struct ActionMap {
+  ActionConfig config;
   double thrust_hover = 9.80665;                         // m/s^2, a0 = 0
   double thrust_scale = 1.0;                             // m/s^2 per unit of a0
   Eigen::Vector3d rate_scale = Eigen::Vector3d::Ones();  // rad/s per unit
+  DynamicsParams<double> dynamics;                       // the tracker's vehicle (velocity mode)
 
-  static ActionMap ForVehicle(const VehicleParams& vehicle);
+  static ActionMap ForVehicle(const VehicleParams& vehicle, const ActionConfig& config = {});
+  // Values per action: 4 (ctbr) or 3 (velocity).
+  int size() const { return config.mode == ActionConfig::Mode::kCtbr ? 4 : 3; }
+  // The command for action `a` (size() values) in `state` (velocity mode tracks from it).
+  Command<double> ToCommand(const float* a, const QuadState<double>& state) const;
+  // ctbr mode only: the command does not depend on the state.
   Command<double> ToCommand(const float* a) const;
-  // The normalised action that ToCommand maps to `command` (a0 may lie below -1 when the
-  // thrust is 0; it is clipped to [-1, 1]).
+  // ctbr mode only: the normalised action that ToCommand maps to `command` (a0 may lie below -1
+  // when the thrust is 0; it is clipped to [-1, 1]).
   std::array<float, 4> FromCommand(const Command<double>& command) const;
 };
+
+// Where the velocity action's tracker reads its inputs in an observation of `layout`: R_WB (9
+// values, column-major) and the world velocity (3). Throws InputError when the layout lacks them.
+struct TrackerInputs {
+  size_t rotation = 0, velocity = 0;
+};
+TrackerInputs FindTrackerInputs(const ObservationLayout& layout);
 
 // The thesis' reward (its equations 2-15), every coefficient a field; `docs/training.md`-style
 // notes are in the README ("Training"). Per control step:
@@ -102,13 +131,15 @@ struct EnvConfig {
   int num_envs = 64;
   int threads = 2;
   uint64_t seed = 1;
-  std::string observation = "teacher-v1";  // a preset name
+  // A preset name or a component list (`observation:` takes what a policy's metadata takes).
+  ObservationLayout observation = ObservationPreset("teacher-v1");
   // A second observation of the same states (a teacher's, to label a student's), if any.
   std::optional<ObservationLayout> label_layout;
   std::vector<CurriculumStage> curriculum;
   size_t scenarios_per_level = 200;  // a pool of training-seed scenarios per level x environment
   StartSpec start;                   // replaces the scenarios' start
   int action_delay_steps = 1;
+  ActionConfig action;
   RewardConfig reward;
 };
 
@@ -152,7 +183,8 @@ class VecEnv {
   // The label observation of the same states, num_envs x label_obs_size() (when configured).
   const std::vector<float>& label_observations() const { return label_obs_; }
   size_t label_obs_size() const { return label_size_; }
-  // Steps every environment with its action (num_envs x 4); ended episodes restart at once.
+  // Steps every environment with its action (num_envs x action_map().size()); ended episodes
+  // restart at once.
   // `total_steps` (so far) selects the curriculum stage for new episodes.
   void Step(const float* actions, double total_steps);
   const std::vector<float>& rewards() const { return rewards_; }
