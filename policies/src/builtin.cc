@@ -141,6 +141,15 @@ class Reactive final : public Policy {
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
     const StateView s(o);
+    return TrackAcceleration(vehicle_, s, 3.0 * (Plan(o, s) - s.v), 0.0);
+  }
+  std::optional<Eigen::Vector3d> WantedVelocity(const double* o, PolicyState*) const override {
+    return Plan(o, StateView(o));
+  }
+
+ private:
+  // The velocity to steer toward.
+  Eigen::Vector3d Plan(const double* o, const StateView& s) const {
     const double* box =
         o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
     const double* slots = box + 6;
@@ -204,11 +213,9 @@ class Reactive final : public Policy {
         }
       }
     }
-    const Eigen::Vector3d v_des = best_score > -1e17 ? best : best_fallback;
-    return TrackAcceleration(vehicle_, s, 3.0 * (v_des - s.v), 0.0);
+    return best_score > -1e17 ? best : best_fallback;
   }
 
- private:
   VehicleParams vehicle_;
   double speed_;
   PolicySpec spec_;

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 
 #include "../evaluation/test_files.h"
 #include "../physics/collision_oracle.h"
@@ -141,6 +143,46 @@ TEST(Reward, ProximityCountsObstaclesClosingInOnly) {
   EXPECT_NEAR(closing, oracle_term, 1e-3 * std::abs(oracle_term));
   // Moving away: not penalised (the thesis' "only obstacles on the direction of motion").
   EXPECT_EQ(ProximityAfterHoverStep(Eigen::Vector3d(3, 0, 0), &oracle_term), 0.0);
+}
+
+// The course term: a sphere coming at the hovering drone at 3 m/s, dead ahead or offset to the
+// side. Oracle: the sphere's surface passes the drone's centre at max(0, |y| - r); the term's
+// nearest points lie on the drone's body, within its bounding radius of that centre.
+TEST(Reward, CourseTellsACollisionCourseFromANearPass) {
+  RewardConfig rc;
+  rc.proximity = 0.0;
+  rc.course = -1.0;
+  rc.course_scale = 0.5;
+  rc.course_horizon = 1.0;
+  std::vector<double> terms;
+  for (double y : {0.0, 1.0, 2.0}) {
+    const double r = 0.5;
+    const Scenario s = OneSphere(Eigen::Vector3d(2.5, y, 1.0), Eigen::Vector3d(-3, 0, 0), r);
+    const CollisionWorld world(WorldObjects(s), Drone());
+    EpisodeConfig ec;
+    ec.action_delay_steps = 0;
+    EpisodeStepper ep(s, world, Drone(), ObservationPreset("teacher-v1"), 50.0, ec, 0);
+    Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+    const double x0 = ep.state().p_WB.x();
+    ep.Step(Command<double>::Ctbr(Drone().dynamics().gravity, Eigen::Vector3d::Zero()));
+    const RewardTerms t = StepReward(rc, ep, x0, &accel);
+    const double miss = std::max(0.0, std::abs(y) - r), reach = world.drone_bounding_radius();
+    EXPECT_LE(-t.course, std::exp(-std::max(0.0, miss - reach) / rc.course_scale) + 1e-9) << y;
+    EXPECT_GE(-t.course, std::exp(-(miss + reach) / rc.course_scale) - 1e-9) << y;
+    EXPECT_DOUBLE_EQ(t.proximity, 0.0);
+    terms.push_back(t.course);
+  }
+  EXPECT_LT(terms[0], terms[1]);  // head-on is penalised most
+  EXPECT_LT(terms[1], terms[2]);
+  // Receding (the sphere flies away faster than the drone follows): no term at all.
+  const Scenario away = OneSphere(Eigen::Vector3d(2.5, 0, 1.0), Eigen::Vector3d(3, 0, 0), 0.5);
+  const CollisionWorld world(WorldObjects(away), Drone());
+  EpisodeConfig ec;
+  ec.action_delay_steps = 0;
+  EpisodeStepper ep(away, world, Drone(), ObservationPreset("teacher-v1"), 50.0, ec, 0);
+  Eigen::Vector3d accel = Eigen::Vector3d::Zero();
+  ep.Step(Command<double>::Ctbr(Drone().dynamics().gravity, Eigen::Vector3d::Zero()));
+  EXPECT_EQ(StepReward(rc, ep, 0.0, &accel).course, 0.0);
 }
 
 TEST(Reward, GoalErrorVelocityForm) {
@@ -428,7 +470,39 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
     EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
     EXPECT_LE(f.collective_thrust, Drone().dynamics().collective_thrust_max + 1e-6);
   }
-  // Imitation labels are CTBR: a student or a warm start with the velocity action is refused.
+  // A warm start labels the velocity action with the expert's wanted velocity: builtin:reactive
+  // says it, builtin:straight does not (refused before any training).
+  std::ofstream(dir.File("r.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: velocity}\n"
+         "ppo: {total_steps: 64, n_steps: 16, epochs: 1, minibatch: 64, hidden: [16, 16], "
+         "warm_start: {expert: 'builtin:reactive', iterations: 2, episodes: 2, epochs: 1}}\n"
+         "validation: {level: easy, episodes: 1, every: 1}\n";
+  std::ostringstream log;
+  TrainRun warm = run;
+  warm.out = dir.File("r.pt");
+  warm.progress = &log;
+  TrainTeacher(LoadTrainConfig(dir.File("r.yaml")), Drone(), warm);
+  EXPECT_THAT(log.str(), HasSubstr("warm start it 1: actor flew"));
+  EXPECT_EQ(LoadPolicy(warm.out, Drone())->spec().runtime, "eigen fast path");
+  std::string text;
+  {
+    std::ifstream in(dir.File("r.yaml"));
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  text.replace(text.find("builtin:reactive"), 16, "builtin:straight");
+  std::ofstream(dir.File("t.yaml")) << text;
+  warm.out = dir.File("t.pt");
+  try {
+    TrainTeacher(LoadTrainConfig(dir.File("t.yaml")), Drone(), warm);
+    ADD_FAILURE() << "builtin:straight labelled a velocity action";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("does not say which velocity it steers toward"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(warm.out));
+  // The student imitates CTBR commands: a velocity-action student is refused.
   std::ofstream(dir.File("s.yaml"))
       << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
          "  observation: student-v1\n  curriculum: [{levels: [{level: easy}]}]\n"
@@ -439,11 +513,6 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("environment.action"));
   }
-  std::ofstream(dir.File("w.yaml"))
-      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
-         "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: velocity}\n"
-         "ppo: {warm_start: {expert: 'builtin:straight'}}\n";
-  EXPECT_THROW(LoadTrainConfig(dir.File("w.yaml")), InputError);
   std::ofstream(dir.File("m.yaml"))
       << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
          "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n";

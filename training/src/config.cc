@@ -110,12 +110,9 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     v.Finish();
   }
   if (c.env.action.mode != ActionConfig::Mode::kCtbr) {
-    // Imitation labels are CTBR commands, which only the ctbr action can express.
+    // The student imitates its teacher's CTBR commands.
     if (c.kind == "student")
       throw InputError(file + ": environment.action: the student learns ctbr actions (found " +
-                       c.env.action.ModeName() + ")");
-    if (!c.ppo.warm_start.expert.empty())
-      throw InputError(file + ": ppo.warm_start needs environment.action ctbr (found " +
                        c.env.action.ModeName() + ")");
   }
   f.Finish();

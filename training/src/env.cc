@@ -117,6 +117,11 @@ RewardConfig RewardConfig::FromYaml(const YAML::Node& node, const std::string& w
       f.String("proximity_ahead_only", c.proximity_ahead_only ? "true" : "false");
   if (ahead != "true" && ahead != "false") f.Fail("proximity_ahead_only", "true or false", ahead);
   c.proximity_ahead_only = ahead == "true";
+  c.course = f.Number("course", c.course);
+  c.course_horizon = f.Number("course_horizon", c.course_horizon);
+  c.course_scale = f.Number("course_scale", c.course_scale);
+  if (!(c.course_horizon > 0)) f.Fail("course_horizon", "a positive time (s)", "<= 0");
+  if (!(c.course_scale > 0)) f.Fail("course_scale", "a positive length (m)", "<= 0");
   c.survive = f.Number("survive", c.survive);
   c.goal = f.Number("goal", c.goal);
   c.crash = f.Number("crash", c.crash);
@@ -138,6 +143,8 @@ std::string RewardConfig::ToYaml() const {
     << ", proximity: " << proximity << ", proximity_count: " << proximity_count
     << ", proximity_margin: " << proximity_margin << ", proximity_scale: " << proximity_scale
     << ", proximity_ahead_only: " << (proximity_ahead_only ? "true" : "false")
+    << ", course: " << course << ", course_horizon: " << course_horizon
+    << ", course_scale: " << course_scale
     << ", survive: " << survive << ", goal: " << goal << ", crash: " << crash
     << ", out_of_bounds: " << out_of_bounds << "}";
   return o.str();
@@ -162,16 +169,32 @@ RewardTerms StepReward(const RewardConfig& c, const EpisodeStepper& ep, double x
   r.acceleration = c.acceleration * std::log1p(accel.norm());
   r.jerk = c.jerk * std::log1p(jerk.norm());
   r.body_rate = c.body_rate * s.w_WB_B.norm();
-  if (c.proximity != 0.0 && c.proximity_count > 0) {
-    double sum = 0.0;
+  if ((c.proximity != 0.0 || c.course != 0.0) && c.proximity_count > 0) {
+    double sum = 0.0, course_sum = 0.0;
     for (const ObjectDistance& o :
          ep.world().Nearest(s.p_WB, s.q_WB, ep.time(), static_cast<size_t>(c.proximity_count))) {
       // Only obstacles the drone is closing in on (the thesis: "on the direction of motion").
       const Eigen::Vector3d toward = o.point_on_object_W - o.point_on_drone_W;
-      if (c.proximity_ahead_only && toward.dot(s.v_WB - o.v_object_W) <= 0.0) continue;
+      const Eigen::Vector3d closing = s.v_WB - o.v_object_W;
+      const double approach = toward.dot(closing);
+      if (approach > 0.0 && closing.squaredNorm() > 0.0) {
+        // The drone's nearest point flies along `closing` relative to the obstacle. A sphere is
+        // passed at the distance from its centre less its radius; other shapes are reduced to
+        // their nearest surface point.
+        const Shape& shape = ep.world().object(o.object).shape;
+        const bool sphere = shape.type() == Shape::Type::kSphere && o.distance > 1e-9;
+        const double radius = sphere ? shape.bounding_radius() : 0.0;
+        const Eigen::Vector3d aim = sphere ? Eigen::Vector3d(toward * (1.0 + radius / toward.norm()))
+                                           : toward;
+        const double t = std::clamp(aim.dot(closing) / closing.squaredNorm(), 0.0, c.course_horizon);
+        const double miss = std::max(0.0, (aim - closing * t).norm() - radius);
+        course_sum += std::exp(-miss / c.course_scale);
+      }
+      if (c.proximity_ahead_only && approach <= 0.0) continue;
       sum += std::exp(-(o.distance - c.proximity_margin) / c.proximity_scale);
     }
     r.proximity = c.proximity * sum;
+    r.course = c.course * course_sum;
   }
   r.survive = c.survive;
   if (ep.done()) {
@@ -189,7 +212,7 @@ RewardTerms StepReward(const RewardConfig& c, const EpisodeStepper& ep, double x
     }
   }
   r.total = r.progress + r.position + r.velocity + r.acceleration + r.jerk + r.body_rate +
-            r.proximity + r.survive + r.terminal;
+            r.proximity + r.course + r.survive + r.terminal;
   return r;
 }
 
@@ -449,7 +472,7 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
 ExpertLabeler::ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env)
     : expert_(std::move(expert)),
       obs_(env.label_obs_size()),
-      labels_(4 * static_cast<size_t>(env.num_envs())) {
+      labels_(static_cast<size_t>(env.action_map().size() * env.num_envs())) {
   DODGE_CHECK(env.label_obs_size() == expert_->spec().observation.Size(),
               "the VecEnv's label layout is the expert's observation");
   for (int i = 0; i < env.num_envs(); ++i) states_.push_back(expert_->NewEpisode());
@@ -458,10 +481,24 @@ ExpertLabeler::ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv&
 const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
   const size_t DL = env.label_obs_size();
   const float* lp = env.label_observations().data();
+  const ActionMap& map = env.action_map();
+  const size_t A = static_cast<size_t>(map.size());
   for (size_t i = 0; i < states_.size(); ++i) {
     std::copy(lp + i * DL, lp + (i + 1) * DL, obs_.begin());
-    const auto label = env.action_map().FromCommand(expert_->Act(obs_.data(), states_[i].get()));
-    std::copy(label.begin(), label.end(), labels_.begin() + static_cast<long>(4 * i));
+    float* out = labels_.data() + A * i;
+    if (map.config.mode == ActionConfig::Mode::kCtbr) {
+      const auto label = map.FromCommand(expert_->Act(obs_.data(), states_[i].get()));
+      std::copy(label.begin(), label.end(), out);
+      continue;
+    }
+    const std::optional<Eigen::Vector3d> v = expert_->WantedVelocity(obs_.data(), states_[i].get());
+    if (!v)
+      throw InputError("expert " + expert_->spec().source +
+                       " does not say which velocity it steers toward: the velocity action "
+                       "learns from experts that do (builtin:reactive)");
+    for (int k = 0; k < 3; ++k)
+      out[k] = static_cast<float>(std::clamp(
+          ((*v)(k) - map.config.velocity_centre(k)) / map.config.velocity_scale(k), -1.0, 1.0));
   }
   return labels_;
 }

@@ -82,6 +82,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
   ec.seed = DeriveSeed(config.env.seed, 99);  // other episodes than PPO's
   VecEnv env(ec, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
+  const int64_t A = env.action_map().size();
   ExpertLabeler labeler(expert, env);
   std::vector<float> obs_data, label_data;
   torch::optim::Adam opt(net.actor->parameters(), torch::optim::AdamOptions(w.learning_rate));
@@ -95,15 +96,15 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
       if (it == 0) norm.Update(raw);
       const torch::Tensor mu = net.actor->forward(norm.Apply(raw)).contiguous();
-      std::vector<float> actions(static_cast<size_t>(4 * N));
+      std::vector<float> actions(static_cast<size_t>(A * N));
       const std::vector<float>& labels = labeler.Label(env);
       for (int64_t i = 0; i < N; ++i) {
         obs_data.insert(obs_data.end(), raw.data_ptr<float>() + i * D,
                         raw.data_ptr<float>() + (i + 1) * D);
-        label_data.insert(label_data.end(), labels.begin() + 4 * i, labels.begin() + 4 * (i + 1));
-        for (int k = 0; k < 4; ++k)
-          actions[static_cast<size_t>(4 * i + k)] =
-              it == 0 ? labels[static_cast<size_t>(4 * i + k)] : mu.data_ptr<float>()[4 * i + k];
+        label_data.insert(label_data.end(), labels.begin() + A * i, labels.begin() + A * (i + 1));
+        for (int64_t k = 0; k < A; ++k)
+          actions[static_cast<size_t>(A * i + k)] =
+              it == 0 ? labels[static_cast<size_t>(A * i + k)] : mu.data_ptr<float>()[A * i + k];
       }
       env.Step(actions.data(), 1e300);
       steps += static_cast<double>(N);
@@ -117,9 +118,9 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     }
     // Regress the actor's mean on the labels (all data so far).
     net.train();
-    const int64_t B = static_cast<int64_t>(label_data.size() / 4);
+    const int64_t B = static_cast<int64_t>(label_data.size()) / A;
     const torch::Tensor X = norm.Apply(torch::from_blob(obs_data.data(), {B, D}));
-    const torch::Tensor Y = torch::from_blob(label_data.data(), {B, 4});
+    const torch::Tensor Y = torch::from_blob(label_data.data(), {B, A});
     double loss_sum = 0;
     int n = 0;
     for (int e = 0; e < w.epochs; ++e) {

@@ -108,6 +108,13 @@ class Policy {
   // The command for `observation` (spec().observation.Size() values): mass-normalised collective
   // thrust (m/s^2) and body rates (rad/s). May throw; the episode then ends as a policy error.
   virtual Command<double> Act(const double* observation, PolicyState* state) const = 0;
+  // For a policy that flies by steering toward a world velocity: that velocity (m/s), which
+  // training uses to label states for a network with the velocity action. Called instead of
+  // Act (it advances `state` as Act would). Other policies: nullopt.
+  virtual std::optional<Eigen::Vector3d> WantedVelocity(const double* /*observation*/,
+                                                        PolicyState* /*state*/) const {
+    return std::nullopt;
+  }
 };
 
 }  // namespace dodge

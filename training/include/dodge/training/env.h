@@ -74,6 +74,11 @@ TrackerInputs FindTrackerInputs(const ObservationLayout& layout);
 //   + acceleration * log(1 + |a|) + jerk * log(1 + |j|) + body_rate * |w|
 //   + proximity * sum over the nearest `proximity_count` obstacles that the drone is closing
 //     in on of exp(-(d - proximity_margin) / proximity_scale), d = body-to-surface distance
+//   + course * sum over the same obstacles of exp(-m / course_scale), m = how close the drone's
+//     nearest point passes the obstacle's surface (a sphere's exactly; other shapes': their
+//     nearest point's) within course_horizon if both keep their velocities (0 when they would
+//     meet); receding obstacles count not (ours: it tells a collision course from a near pass,
+//     which the proximity term does not)
 //   + survive
 // and once at the end: goal, crash (contact) or out_of_bounds. Timeouts are truncations (the
 // learner bootstraps them).
@@ -95,6 +100,9 @@ struct RewardConfig {
   double proximity_margin = 0.1;  // m
   double proximity_scale = 1.0;   // m
   bool proximity_ahead_only = true;
+  double course = 0.0;
+  double course_horizon = 1.0;  // s
+  double course_scale = 0.5;    // m
   double survive = 0.0;
   double goal = 5.0;
   double crash = -5.0;
@@ -107,7 +115,7 @@ struct RewardConfig {
 // One step's reward terms (for logging, tests and ablations): the weighted sum is `total`.
 struct RewardTerms {
   double progress = 0, position = 0, velocity = 0, acceleration = 0, jerk = 0, body_rate = 0,
-         proximity = 0, survive = 0, terminal = 0, total = 0;
+         proximity = 0, course = 0, survive = 0, terminal = 0, total = 0;
 };
 
 // The reward of the step that `episode` just took; `accel_prev` is the acceleration of the step
@@ -220,10 +228,13 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where);
 // observation as its label layout), in the VecEnv's normalised action space; it keeps the
 // expert's per-episode state. Imitation (PPO's warm start, DAgger) labels every visited state
 // with it: Label() before each Step(), EpisodeEnded(i) for every environment that finished.
+// ctbr action: the expert's command; velocity action: its WantedVelocity (InputError for an
+// expert that has none).
 class ExpertLabeler {
  public:
   ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env);
-  // 4 values per environment, in environment order (the expert is asked in that order).
+  // action_map().size() values per environment, in environment order (the expert is asked in
+  // that order).
   const std::vector<float>& Label(const VecEnv& env);
   void EpisodeEnded(size_t env_index);
 
