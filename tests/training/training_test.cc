@@ -328,6 +328,18 @@ TEST(Ppo, GaeMatchesHandComputation) {
   EXPECT_THROW(Gae(r, v, done, {0.7f}, 2, g, l), std::invalid_argument);
 }
 
+// The InputError message of loading `text` as a training configuration ("" when accepted).
+std::string ConfigError(const testing::TempDir& dir, const std::string& name,
+                        const std::string& text) {
+  std::ofstream(dir.File(name)) << text;
+  try {
+    LoadTrainConfig(dir.File(name));
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 std::string TinyConfig(const testing::TempDir& dir, const std::string& kind) {
   const std::string text = "format: dodgebench-train/1\nkind: " + kind +
                            "\n"
@@ -503,48 +515,47 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
   }
   EXPECT_FALSE(std::filesystem::exists(warm.out));
   // The student imitates CTBR commands: a velocity-action student is refused.
-  std::ofstream(dir.File("s.yaml"))
-      << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
-         "  observation: student-v1\n  curriculum: [{levels: [{level: easy}]}]\n"
-         "  action: {mode: velocity}\n";
-  try {
-    LoadTrainConfig(dir.File("s.yaml"));
-    ADD_FAILURE() << "accepted a velocity-action student";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("environment.action"));
-  }
-  std::ofstream(dir.File("m.yaml"))
-      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
-         "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n";
-  try {
-    LoadTrainConfig(dir.File("m.yaml"));
-    ADD_FAILURE() << "accepted action mode rpm";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("ctbr or velocity"));
-  }
+  EXPECT_THAT(ConfigError(dir, "s.yaml",
+                          "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+                          "  observation: student-v1\n  curriculum: [{levels: [{level: easy}]}]\n"
+                          "  action: {mode: velocity}\n"),
+              HasSubstr("environment.action: the student learns ctbr actions"));
+  EXPECT_THAT(ConfigError(dir, "m.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                          "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n"),
+              HasSubstr("ctbr or velocity"));
 }
 
 TEST(Train, ConfigErrorsNameTheField) {
   testing::TempDir dir;
-  std::ofstream(dir.File("a.yaml")) << "format: dodgebench-train/1\nkind: teacher\n"
-                                       "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
-                                       "ppo: {n_steps: 0}\n";
+  EXPECT_THAT(ConfigError(dir, "a.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\n"
+                          "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
+                          "ppo: {n_steps: 0}\n"),
+              HasSubstr("n_steps"));
+  EXPECT_THAT(ConfigError(dir, "b.yaml", "format: dodgebench-train/1\nkind: tutor\n"),
+              HasSubstr("kind"));
+  EXPECT_THAT(ConfigError(dir, "c.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\n"
+                          "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
+                          "validation: {first_seed: 1000000}\n"),
+              HasSubstr("training-split seeds"));
+  // A custom observation is read with the layout vocabulary, errors named by field.
+  EXPECT_THAT(ConfigError(dir, "d.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\n"
+                          "environment: {observation: [{component: lidar}], "
+                          "curriculum: [{levels: [{level: easy}]}]}\n"),
+              HasSubstr("environment.observation[0].component: unknown component 'lidar'"));
+  // The velocity action needs the rotation and world velocity in the observation.
+  std::ofstream(dir.File("e.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment: {num_envs: 1, "
+         "scenarios_per_level: 1, observation: [{component: position}], action: {mode: velocity}, "
+         "curriculum: [{levels: [{level: easy}]}]}\n";
   try {
-    LoadTrainConfig(dir.File("a.yaml"));
-    ADD_FAILURE() << "accepted n_steps: 0";
+    VecEnv env(LoadTrainConfig(dir.File("e.yaml")).env, Drone());
+    ADD_FAILURE() << "a velocity action without the rotation in the observation";
   } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("n_steps"));
-  }
-  std::ofstream(dir.File("b.yaml")) << "format: dodgebench-train/1\nkind: tutor\n";
-  EXPECT_THROW(LoadTrainConfig(dir.File("b.yaml")), InputError);
-  std::ofstream(dir.File("c.yaml")) << "format: dodgebench-train/1\nkind: teacher\n"
-                                       "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
-                                       "validation: {first_seed: 1000000}\n";
-  try {
-    LoadTrainConfig(dir.File("c.yaml"));
-    ADD_FAILURE() << "accepted validation on test seeds";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("training-split seeds"));
+    EXPECT_THAT(e.what(), HasSubstr("needs rotation_matrix (column-major) and velocity"));
   }
 }
 

@@ -139,8 +139,8 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     if (log)
       *log << "warm start it " << it << ": " << (it == 0 ? "expert" : "actor") << " flew "
            << finished << " episodes"
-           << (it == 0 ? "" : " (success " + std::to_string(actor_success) + ")") << ", " << B
-           << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
+           << " (success " << actor_success << ")"
+           << ", " << B << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n"
            << std::flush;
   }

@@ -1,13 +1,24 @@
 #!/usr/bin/env bash
 # Short teacher runs that compare what limits the teacher (README "dodgebench train"):
-# 3 M steps each on the easy level, about 6 min each on 2 cores. The archives (*.pt) are not
-# committed: the runs (*-run/), curves and logs are.
+# 3 M steps each on the easy level, 6-12 min each on 2 cores. The archives (*.pt) are not
+# committed: the runs (*-run/), curves and logs are. `run.sh NAME...` runs only those.
+#  baseline, low-noise, low-noise-safety: the thesis' CTBR action (session of the first table)
+#  velocity-*: the velocity action, one further change each
+#  velocity-warm-start-planner-obs: the imitation alone (--stop-steps 9600)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=../../../build/bin/dodgebench
-for name in baseline low-noise low-noise-safety; do
+names=("$@")
+if [ ${#names[@]} -eq 0 ]; then
+  names=(baseline low-noise low-noise-safety velocity-action velocity-24-slots velocity-course
+         velocity-world-frame velocity-thesis-reward velocity-warm-start
+         velocity-warm-start-planner-obs)
+fi
+for name in "${names[@]}"; do
+  extra=()
+  [ "$name" = velocity-warm-start-planner-obs ] && extra=(--stop-steps 9600)
   "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
-      2> "$name.log"
+      "${extra[@]}" 2> "$name.log"
   "$bin" run --policy "$name.pt" --suite dodgedrone-easy --quiet --out "$name-run" > /dev/null
   grep -v '^#' "$name-run/summary.csv" | cut -d, -f1-9 | tail -1
 done
