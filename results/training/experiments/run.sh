@@ -4,7 +4,7 @@
 # committed: the runs (*-run/), curves and logs are. `run.sh NAME...` runs only those.
 #  baseline, low-noise, low-noise-safety: the thesis' CTBR action (session of the first table)
 #  velocity-*: the velocity action, one further change each
-#  velocity-warm-start-planner-obs: the imitation alone (--stop-steps 9600)
+#  velocity-warm-start-planner-obs*: the imitation alone (--stop-steps 9600)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=../../../build/bin/dodgebench
@@ -12,11 +12,11 @@ names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
   names=(baseline low-noise low-noise-safety velocity-action velocity-24-slots velocity-course
          velocity-world-frame velocity-thesis-reward velocity-warm-start
-         velocity-warm-start-planner-obs)
+         velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512)
 fi
 for name in "${names[@]}"; do
   extra=()
-  [ "$name" = velocity-warm-start-planner-obs ] && extra=(--stop-steps 9600)
+  case "$name" in velocity-warm-start-planner-obs*) extra=(--stop-steps 9600) ;; esac
   "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
       "${extra[@]}" 2> "$name.log"
   "$bin" run --policy "$name.pt" --suite dodgedrone-easy --quiet --out "$name-run" > /dev/null
