@@ -144,9 +144,8 @@ std::string RewardConfig::ToYaml() const {
     << ", proximity_margin: " << proximity_margin << ", proximity_scale: " << proximity_scale
     << ", proximity_ahead_only: " << (proximity_ahead_only ? "true" : "false")
     << ", course: " << course << ", course_horizon: " << course_horizon
-    << ", course_scale: " << course_scale
-    << ", survive: " << survive << ", goal: " << goal << ", crash: " << crash
-    << ", out_of_bounds: " << out_of_bounds << "}";
+    << ", course_scale: " << course_scale << ", survive: " << survive << ", goal: " << goal
+    << ", crash: " << crash << ", out_of_bounds: " << out_of_bounds << "}";
   return o.str();
 }
 
@@ -184,9 +183,10 @@ RewardTerms StepReward(const RewardConfig& c, const EpisodeStepper& ep, double x
         const Shape& shape = ep.world().object(o.object).shape;
         const bool sphere = shape.type() == Shape::Type::kSphere && o.distance > 1e-9;
         const double radius = sphere ? shape.bounding_radius() : 0.0;
-        const Eigen::Vector3d aim = sphere ? Eigen::Vector3d(toward * (1.0 + radius / toward.norm()))
-                                           : toward;
-        const double t = std::clamp(aim.dot(closing) / closing.squaredNorm(), 0.0, c.course_horizon);
+        const Eigen::Vector3d aim =
+            sphere ? Eigen::Vector3d(toward * (1.0 + radius / toward.norm())) : toward;
+        const double t =
+            std::clamp(aim.dot(closing) / closing.squaredNorm(), 0.0, c.course_horizon);
         const double miss = std::max(0.0, (aim - closing * t).norm() - radius);
         course_sum += std::exp(-miss / c.course_scale);
       }
@@ -498,7 +498,7 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
                        "learns from experts that do (builtin:reactive)");
     for (int k = 0; k < 3; ++k)
       out[k] = static_cast<float>(std::clamp(
-          ((*v)(k) - map.config.velocity_centre(k)) / map.config.velocity_scale(k), -1.0, 1.0));
+          ((*v)(k)-map.config.velocity_centre(k)) / map.config.velocity_scale(k), -1.0, 1.0));
   }
   return labels_;
 }
