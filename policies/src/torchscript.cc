@@ -44,8 +44,10 @@ class FastNet {
       using G = TrackingGains;
       const Eigen::VectorXf gains = Vec(m, "tracker_gains");
       const Eigen::VectorXf inputs = Vec(m, "tracker_inputs");
-      if (gains.size() != 4 || inputs.size() != 2 || Vec(m, "velocity_centre").size() != 3 ||
-          Vec(m, "velocity_scale").size() != 3 || f->rate_scale_.size() != 3)
+      f->velocity_centre_ = Vec(m, "velocity_centre");
+      f->velocity_scale_ = Vec(m, "velocity_scale");
+      if (gains.size() != 4 || inputs.size() != 2 || f->velocity_centre_.size() != 3 ||
+          f->velocity_scale_.size() != 3 || f->rate_scale_.size() != 3)
         return nullptr;
       // The tracker here is this build's: use it only for archives made with the same gains.
       const float ours[4] = {static_cast<float>(G::kThrustFraction),
@@ -54,8 +56,6 @@ class FastNet {
       for (int k = 0; k < 4; ++k)
         if (gains(k) != ours[k]) return nullptr;
       f->velocity_ = true;
-      f->velocity_centre_ = Vec(m, "velocity_centre");
-      f->velocity_scale_ = Vec(m, "velocity_scale");
       f->velocity_gain_ = Vec(m, "velocity_gain")(0);
       f->tracker_.gravity = Vec(m, "gravity")(0);
       f->tracker_.collective_thrust_max = Vec(m, "thrust_max")(0);

@@ -92,6 +92,10 @@ TEST(ActionMap, VelocityActionFliesTheWantedVelocity) {
   EpisodeStepper ep(s, world, Drone(), ObservationPreset("teacher-v1"), 50.0, ec, 0);
   const Eigen::Vector3d v_want(3.0, 1.5, 0.6);  // a = (v* - centre) / scale
   const float a[3] = {-0.5f, 0.25f, 0.2f};
+  const std::array<float, 3> back = m.FromWantedVelocity(v_want);
+  for (size_t k = 0; k < 3; ++k) EXPECT_FLOAT_EQ(back[k], a[k]) << k;
+  EXPECT_EQ(m.FromWantedVelocity(Eigen::Vector3d(30, -30, 0))[0], 1.0f);  // clipped
+  EXPECT_EQ(m.FromWantedVelocity(Eigen::Vector3d(30, -30, 0))[1], -1.0f);
   for (int k = 0; k < 150 && !ep.done(); ++k) ep.Step(m.ToCommand(a, ep.state()));
   ASSERT_FALSE(ep.done());
   EXPECT_LT((ep.state().v_WB - v_want).norm(), 0.1) << ep.state().v_WB.transpose();
@@ -524,6 +528,12 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
                           "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
                           "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n"),
               HasSubstr("ctbr or velocity"));
+  EXPECT_THAT(ConfigError(dir, "n.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                          "  curriculum: [{levels: [{level: easy}]}]\n"
+                          "  action: {velocity_gain: 5}\n"),
+              HasSubstr("environment.action.velocity_gain': expected a velocity setting only "
+                        "with mode: velocity"));
 }
 
 TEST(Train, ConfigErrorsNameTheField) {

@@ -43,9 +43,10 @@ struct Student : torch::nn::Module {
 };
 
 void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& map,
-                 const std::string& metadata, const std::string& file) {
+                 const ObservationLayout& layout, const std::string& metadata,
+                 const std::string& file) {
   torch::jit::Module m("DodgebenchStudent");
-  nets::RegisterInputAndAction(m, norm, map, ObservationLayout{});  // ctbr
+  nets::RegisterInputAndAction(m, norm, map, layout);
   m.register_buffer("w_ih", net.cell->weight_ih.detach().clone());
   m.register_buffer("w_hh", net.cell->weight_hh.detach().clone());
   m.register_buffer("b_ih", net.cell->bias_ih.detach().clone());
@@ -65,7 +66,7 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
           "]) * torch.tanh(g[:, " + H2 + ":" + H3 + "])\n";
   code += "    h2 = torch.sigmoid(g[:, " + H3 + ":" + H4 + "]) * torch.tanh(c2)\n";
   code += "    a = torch.matmul(h2, self.head_w.t()) + self.head_b\n";
-  code += nets::ToCommandCode(map, ObservationLayout{});  // ctbr: no observation read
+  code += nets::ToCommandCode(map, layout);
   code += "    return torch.cat([thrust, rates], 1), [h2.unsqueeze(0), c2.unsqueeze(0)]\n";
   m.define(code);
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", metadata}};
@@ -242,14 +243,14 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     }
     // Validate with the evaluator, keep the best.
     ValidationResult v;
-    SaveStudent(net, norm, map, metadata(it, v), tmp_policy);
+    SaveStudent(net, norm, map, env.layout(), metadata(it, v), tmp_policy);
     v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
     std::filesystem::remove(tmp_policy);
     if (v.successes > best || (v.successes == best && v.average_speed > best_speed)) {
       best = v.successes;
       best_speed = v.average_speed;
       selected_iteration = it;
-      SaveStudent(net, norm, map, metadata(it, v), run.out);
+      SaveStudent(net, norm, map, env.layout(), metadata(it, v), run.out);
     }
     const double sflown =
         student_episodes ? static_cast<double>(student_successes) / student_episodes : 0.0;

@@ -25,6 +25,10 @@ ActionConfig ActionConfig::FromYaml(const YAML::Node& node, const std::string& w
     c.mode = Mode::kVelocity;
   else if (mode != "ctbr")
     f.Fail("mode", "ctbr or velocity", mode);
+  if (c.mode == Mode::kCtbr) {
+    for (const char* key : {"velocity_centre", "velocity_scale", "velocity_gain"})
+      if (f.Has(key)) f.Fail(key, "a velocity setting only with mode: velocity", "mode ctbr");
+  }
   c.velocity_centre = f.Vector<3>("velocity_centre", c.velocity_centre);
   c.velocity_scale = f.Vector<3>("velocity_scale", c.velocity_scale);
   c.velocity_gain = f.Number("velocity_gain", c.velocity_gain);
@@ -80,6 +84,15 @@ Command<double> ActionMap::ToCommand(const float* a, const QuadState<double>& s)
                std::clamp(static_cast<double>(a[k]), -1.0, 1.0) * config.velocity_scale(k);
   return TrackAcceleration(dynamics, s.q_WB.toRotationMatrix(),
                            config.velocity_gain * (v_des - s.v_WB), 0.0);
+}
+
+std::array<float, 3> ActionMap::FromWantedVelocity(const Eigen::Vector3d& v) const {
+  DODGE_CHECK(config.mode == ActionConfig::Mode::kVelocity, "FromWantedVelocity: velocity mode");
+  std::array<float, 3> a{};
+  for (int k = 0; k < 3; ++k)
+    a[static_cast<size_t>(k)] = static_cast<float>(
+        std::clamp((v(k) - config.velocity_centre(k)) / config.velocity_scale(k), -1.0, 1.0));
+  return a;
 }
 
 std::array<float, 4> ActionMap::FromCommand(const Command<double>& c) const {
@@ -176,7 +189,7 @@ RewardTerms StepReward(const RewardConfig& c, const EpisodeStepper& ep, double x
       const Eigen::Vector3d toward = o.point_on_object_W - o.point_on_drone_W;
       const Eigen::Vector3d closing = s.v_WB - o.v_object_W;
       const double approach = toward.dot(closing);
-      if (approach > 0.0 && closing.squaredNorm() > 0.0) {
+      if (c.course != 0.0 && approach > 0.0 && closing.squaredNorm() > 0.0) {
         // The drone's nearest point flies along `closing` relative to the obstacle. A sphere is
         // passed at the distance from its centre less its radius; other shapes are reduced to
         // their nearest surface point.
@@ -496,9 +509,8 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
       throw InputError("expert " + expert_->spec().source +
                        " does not say which velocity it steers toward: the velocity action "
                        "learns from experts that do (builtin:reactive)");
-    for (int k = 0; k < 3; ++k)
-      out[k] = static_cast<float>(std::clamp(
-          ((*v)(k)-map.config.velocity_centre(k)) / map.config.velocity_scale(k), -1.0, 1.0));
+    const auto label = map.FromWantedVelocity(*v);
+    std::copy(label.begin(), label.end(), out);
   }
   return labels_;
 }

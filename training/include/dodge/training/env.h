@@ -57,6 +57,8 @@ struct ActionMap {
   // ctbr mode only: the normalised action that ToCommand maps to `command` (a0 may lie below -1
   // when the thrust is 0; it is clipped to [-1, 1]).
   std::array<float, 4> FromCommand(const Command<double>& command) const;
+  // velocity mode only: the action whose v* is `v_W` (clipped to [-1, 1]).
+  std::array<float, 3> FromWantedVelocity(const Eigen::Vector3d& v_W) const;
 };
 
 // Where the velocity action's tracker reads its inputs in an observation of `layout`: R_WB (9
