@@ -40,15 +40,19 @@ class FastNet {
     f->thrust_hover_ = Vec(m, "thrust_hover")(0);
     f->thrust_scale_ = Vec(m, "thrust_scale")(0);
     f->rate_scale_ = Vec(m, "rate_scale");
-    if (m.hasattr("velocity_gain")) {  // a velocity action flown by the tracker
+    if (m.hasattr("velocity_gain")) {  // a velocity or candidates action flown by the tracker
       using G = TrackingGains;
       const Eigen::VectorXf gains = Vec(m, "tracker_gains");
       const Eigen::VectorXf inputs = Vec(m, "tracker_inputs");
-      f->velocity_centre_ = Vec(m, "velocity_centre");
-      f->velocity_scale_ = Vec(m, "velocity_scale");
-      if (gains.size() != 4 || inputs.size() != 2 || f->velocity_centre_.size() != 3 ||
-          f->velocity_scale_.size() != 3 || f->rate_scale_.size() != 3)
-        return nullptr;
+      if (m.hasattr("candidates")) {
+        f->candidates_ = Mat(m, "candidates");
+        if (f->candidates_.cols() != 3 || f->candidates_.rows() < 1) return nullptr;
+      } else {
+        f->velocity_centre_ = Vec(m, "velocity_centre");
+        f->velocity_scale_ = Vec(m, "velocity_scale");
+        if (f->velocity_centre_.size() != 3 || f->velocity_scale_.size() != 3) return nullptr;
+      }
+      if (gains.size() != 4 || inputs.size() != 2 || f->rate_scale_.size() != 3) return nullptr;
       // The tracker here is this build's: use it only for archives made with the same gains.
       const float ours[4] = {static_cast<float>(G::kThrustFraction),
                              static_cast<float>(G::kMinUpward), static_cast<float>(G::kAttitude),
@@ -77,8 +81,9 @@ class FastNet {
     }
     return f->ShapesFit() ? std::move(f) : nullptr;
   }
-  // Every product is defined and the output has 4 values (3 for a velocity action), and the
-  // tracker's inputs lie in the observation (Eigen does not check in release).
+  // Every product is defined and the output has 4 values (3 for a velocity action, one per
+  // candidate for a candidates action), and the tracker's inputs lie in the observation (Eigen
+  // does not check in release).
   bool ShapesFit() const {
     if (w_.empty() || mean_.size() != std_.size() || rate_scale_.size() != 3) return false;
     if (velocity_ && (rotation_ < 0 || rotation_ + 9 > mean_.size() || velocity_at_ < 0 ||
@@ -97,7 +102,7 @@ class FastNet {
         return false;
       width = head_w_.rows();
     }
-    return width == (velocity_ ? 3 : 4);
+    return width == (!velocity_ ? 4 : candidates_.rows() > 0 ? candidates_.rows() : 3);
   }
   int hidden() const { return static_cast<int>(w_hh_.cols()); }
   Eigen::Index inputs() const { return mean_.size(); }
@@ -124,12 +129,20 @@ class FastNet {
     }
     Eigen::Vector4f out;
     if (velocity_) {
+      Eigen::Vector3f v_des;
+      if (candidates_.rows() > 0) {
+        Eigen::Index best = 0;  // the first of equal logits, as torch.argmax
+        for (Eigen::Index k = 1; k < x.size(); ++k)
+          if (x(k) > x(best)) best = k;
+        v_des = candidates_.row(best).transpose();
+      } else {
+        for (int k = 0; k < 3; ++k)
+          v_des(k) = velocity_centre_(k) + std::clamp(x(k), -1.0f, 1.0f) * velocity_scale_(k);
+      }
       Eigen::Vector3d acc;
       Eigen::Matrix3d R_WB;
       for (int k = 0; k < 3; ++k)
-        acc(k) = velocity_gain_ *
-                 (velocity_centre_(k) + std::clamp(x(k), -1.0f, 1.0f) * velocity_scale_(k) -
-                  static_cast<float>(obs[velocity_at_ + k]));
+        acc(k) = velocity_gain_ * (v_des(k) - static_cast<float>(obs[velocity_at_ + k]));
       for (int k = 0; k < 9; ++k) R_WB(k % 3, k / 3) = obs[rotation_ + k];
       const Command<double> cmd = TrackAcceleration(tracker_, R_WB, acc, 0.0);
       out << static_cast<float>(cmd.collective_thrust), cmd.w_cmd_B.cast<float>();
@@ -153,8 +166,9 @@ class FastNet {
   }
   bool recurrent_ = false;
   Eigen::VectorXf mean_, std_, rate_scale_, b_ih_, b_hh_, head_b_;
-  bool velocity_ = false;  // velocity action: the tracker after the network
+  bool velocity_ = false;  // velocity or candidates action: the tracker after the network
   Eigen::VectorXf velocity_centre_, velocity_scale_;
+  RowMat candidates_;  // candidates action: v* per logit
   float velocity_gain_ = 0;
   DynamicsParams<double> tracker_;  // gravity, thrust limit and rate limits: all it reads
   Eigen::Index rotation_ = 0, velocity_at_ = 0;

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <sstream>
 
 #include "../evaluation/test_files.h"
@@ -102,6 +103,42 @@ TEST(ActionMap, VelocityActionFliesTheWantedVelocity) {
   const double yaw = std::atan2(ep.state().q_WB.toRotationMatrix()(1, 0),
                                 ep.state().q_WB.toRotationMatrix()(0, 0));
   EXPECT_NEAR(yaw, 0.0, 0.01);
+}
+
+// The candidates action: the fan's order and values, the nearest-candidate inverse, and an index
+// flown through the evaluator's episode settles at its candidate.
+TEST(ActionMap, CandidatesActionFliesItsCandidate) {
+  ActionConfig ac;
+  ac.mode = ActionConfig::Mode::kCandidates;
+  const ActionMap m = ActionMap::ForVehicle(Drone(), ac);
+  EXPECT_EQ(m.size(), 1);
+  ASSERT_EQ(m.network_outputs(), 135);
+  const double deg = M_PI / 180;
+  auto dir = [&](double yaw, double climb) {
+    return Eigen::Vector3d(std::cos(climb * deg) * std::cos(yaw * deg),
+                           std::cos(climb * deg) * std::sin(yaw * deg), std::sin(climb * deg));
+  };
+  // Speeds outermost, then headings -60..60, then climbs -30..30 (15 degree steps).
+  EXPECT_LT((m.candidates[0] - 6.0 * dir(-60, -30)).norm(), 1e-12);
+  EXPECT_LT((m.candidates[22] - Eigen::Vector3d(6, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((m.candidates[45 + 5 * 5 + 3] - 3.6 * dir(15, 15)).norm(), 1e-12);
+  EXPECT_LT((m.candidates[134] - 1.8 * dir(60, 30)).norm(), 1e-12);
+  for (int k = 0; k < 135; ++k)
+    EXPECT_EQ(m.NearestCandidate(m.candidates[static_cast<size_t>(k)] +
+                                 Eigen::Vector3d(0.01, -0.01, 0.01)),
+              k);
+  EXPECT_EQ(m.NearestCandidate(Eigen::Vector3d(40, 0, 0)), 22);
+  // Closed loop (1-step delay): the drone settles at candidate 73 = 3.6 m/s, 15 deg left, 15 up.
+  Scenario s = OneSphere(Eigen::Vector3d(50, 8, 8), Eigen::Vector3d::Zero(), 0.1);
+  s.start.position_min = s.start.position_max = Eigen::Vector3d(0, 0, 3);
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig ec;
+  ec.action_delay_steps = 1;
+  EpisodeStepper ep(s, world, Drone(), ObservationPreset("teacher-v1"), 50.0, ec, 0);
+  const float a[1] = {73.0f};
+  for (int k = 0; k < 150 && !ep.done(); ++k) ep.Step(m.ToCommand(a, ep.state()));
+  ASSERT_FALSE(ep.done());
+  EXPECT_LT((ep.state().v_WB - m.candidates[73]).norm(), 0.1) << ep.state().v_WB.transpose();
 }
 
 // One hover step toward (or away from) a sphere; the proximity term against the analytic
@@ -527,13 +564,122 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
   EXPECT_THAT(ConfigError(dir, "m.yaml",
                           "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
                           "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n"),
-              HasSubstr("ctbr or velocity"));
+              HasSubstr("ctbr, velocity or candidates"));
   EXPECT_THAT(ConfigError(dir, "n.yaml",
                           "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
                           "  curriculum: [{levels: [{level: easy}]}]\n"
                           "  action: {velocity_gain: 5}\n"),
-              HasSubstr("environment.action.velocity_gain': expected a velocity setting only "
-                        "with mode: velocity"));
+              HasSubstr("environment.action.velocity_gain': expected a setting of mode "
+                        "velocity or candidates"));
+  EXPECT_THAT(ConfigError(dir, "o.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                          "  curriculum: [{levels: [{level: easy}]}]\n"
+                          "  action: {mode: velocity, candidate_speeds: [4]}\n"),
+              HasSubstr("candidate_speeds': expected a setting of mode candidates"));
+  EXPECT_THAT(ConfigError(dir, "p.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                          "  curriculum: [{levels: [{level: easy}]}]\n"
+                          "  action: {mode: candidates, velocity_centre: [4, 0, 0]}\n"),
+              HasSubstr("velocity_centre': expected a setting of mode velocity"));
+  EXPECT_THAT(ConfigError(dir, "q.yaml",
+                          "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                          "  curriculum: [{levels: [{level: easy}]}]\n"
+                          "  action: {mode: candidates, candidate_headings: 2.5}\n"),
+              HasSubstr("candidate_headings': expected a whole number from 1 to 99"));
+}
+
+// The candidates action end to end: the expert's labels are the candidates its wanted velocity
+// names (builtin:reactive's fan is the default, so exactly), and the archive PPO writes flies one
+// of the candidates through the tracker, the same on the fast path and in TorchScript.
+TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
+  const auto expert = LoadPolicy("builtin:reactive", Drone());
+  EnvConfig ec = SmallEnv(2);
+  ec.action.mode = ActionConfig::Mode::kCandidates;
+  ec.label_layout = expert->spec().observation;
+  VecEnv env(ec, Drone());
+  ExpertLabeler labeler(expert, env);
+  std::vector<std::unique_ptr<PolicyState>> states;
+  for (int i = 0; i < env.num_envs(); ++i) states.push_back(expert->NewEpisode());
+  std::vector<double> obs(env.label_obs_size());
+  std::set<int> chosen;
+  for (int t = 0; t < 200; ++t) {
+    const std::vector<float> labels = labeler.Label(env);
+    for (size_t i = 0; i < states.size(); ++i) {
+      const float* o = env.label_observations().data() + i * obs.size();
+      std::copy(o, o + obs.size(), obs.begin());
+      const Eigen::Vector3d v = *expert->WantedVelocity(obs.data(), states[i].get());
+      const int k = static_cast<int>(labels[i]);
+      ASSERT_EQ(static_cast<float>(k), labels[i]);
+      EXPECT_LT((env.action_map().candidates[static_cast<size_t>(k)] - v).norm(), 1e-9)
+          << "the planner's wanted velocity is not candidate " << k << ": " << v.transpose();
+      chosen.insert(k);
+    }
+    env.Step(labels.data(), 0);
+    for (size_t i = 0; i < states.size(); ++i)
+      if (env.terminated()[i] || env.truncated()[i]) {
+        labeler.EpisodeEnded(i);
+        states[i] = expert->NewEpisode();
+      }
+  }
+  EXPECT_GE(chosen.size(), 3u) << "the obstacles should make the planner choose";
+
+  testing::TempDir dir;
+  std::ofstream(dir.File("c.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: candidates, candidate_speeds: [5, 2], candidate_headings: 3,\n"
+         "           candidate_climbs: 3, velocity_gain: 2.5}\n"
+         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], "
+         "ent_coef: 0.01, warm_start: {expert: 'builtin:reactive', iterations: 2, episodes: 2, "
+         "epochs: 1, critic_iterations: 1}}\n"
+         "validation: {level: easy, episodes: 2, every: 1}\n";
+  std::ostringstream log;
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("c.pt");
+  run.progress = &log;
+  const TrainConfig config = LoadTrainConfig(dir.File("c.yaml"));
+  TrainTeacher(config, Drone(), run);
+  EXPECT_THAT(log.str(), HasSubstr("18 candidates, imitation by classification"));
+  EXPECT_THAT(log.str(), HasSubstr("entropy"));
+  const auto fast = LoadPolicy(run.out, Drone());
+  EXPECT_EQ(fast->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto slow = LoadPolicy(run.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const ActionMap map = ActionMap::ForVehicle(Drone(), config.env.action);
+  ASSERT_EQ(map.candidates.size(), 18u);
+  std::set<int> flown;
+  for (int k = 0; k < 20; ++k) {
+    // teacher-v1: goal velocity (0-2), R_WB column-major (3-11), position, velocity (15-17), ...
+    std::vector<double> o(105);
+    for (size_t i = 0; i < o.size(); ++i) o[i] = 3 * std::cos(static_cast<double>(i) * 0.3 + k);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.3 * k, Eigen::Vector3d(std::sin(k), 1.0, 0.5 * k).normalized())
+            .toRotationMatrix();
+    for (int c = 0; c < 9; ++c) o[3 + static_cast<size_t>(c)] = R(c % 3, c / 3);
+    auto s1 = fast->NewEpisode(), s2 = slow->NewEpisode();
+    const Command<double> f = fast->Act(o.data(), s1.get());
+    const Command<double> w = slow->Act(o.data(), s2.get());
+    EXPECT_NEAR(f.collective_thrust, w.collective_thrust, 1e-4) << k;
+    EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
+    // The command is the tracker's toward one of the candidates (ActionMap, double precision).
+    QuadState<double> state;
+    state.q_WB = Eigen::Quaterniond(R);
+    state.v_WB = Eigen::Vector3d(o[15], o[16], o[17]);
+    int match = -1;
+    for (int c = 0; c < 18 && match < 0; ++c) {
+      const float a[1] = {static_cast<float>(c)};
+      const Command<double> want = map.ToCommand(a, state);
+      if (std::abs(want.collective_thrust - w.collective_thrust) < 1e-3 &&
+          (want.w_cmd_B - w.w_cmd_B).norm() < 1e-3)
+        match = c;
+    }
+    EXPECT_GE(match, 0) << "step " << k << ": the command flies none of the candidates";
+    flown.insert(match);
+  }
+  EXPECT_GE(flown.size(), 2u) << "the random observations should pick different candidates";
 }
 
 TEST(Train, ConfigErrorsNameTheField) {

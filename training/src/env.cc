@@ -6,6 +6,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/random.h"
@@ -23,11 +24,27 @@ ActionConfig ActionConfig::FromYaml(const YAML::Node& node, const std::string& w
   const std::string mode = f.String("mode", c.ModeName());
   if (mode == "velocity")
     c.mode = Mode::kVelocity;
+  else if (mode == "candidates")
+    c.mode = Mode::kCandidates;
   else if (mode != "ctbr")
-    f.Fail("mode", "ctbr or velocity", mode);
-  if (c.mode == Mode::kCtbr) {
-    for (const char* key : {"velocity_centre", "velocity_scale", "velocity_gain"})
-      if (f.Has(key)) f.Fail(key, "a velocity setting only with mode: velocity", "mode ctbr");
+    f.Fail("mode", "ctbr, velocity or candidates", mode);
+  // Settings of another mode are refused rather than ignored.
+  const std::vector<std::pair<const char*, std::vector<Mode>>> owners = {
+      {"velocity_centre", {Mode::kVelocity}},
+      {"velocity_scale", {Mode::kVelocity}},
+      {"velocity_gain", {Mode::kVelocity, Mode::kCandidates}},
+      {"candidate_speeds", {Mode::kCandidates}},
+      {"candidate_headings", {Mode::kCandidates}},
+      {"candidate_heading_step_deg", {Mode::kCandidates}},
+      {"candidate_climbs", {Mode::kCandidates}},
+      {"candidate_climb_step_deg", {Mode::kCandidates}}};
+  for (const auto& [key, modes] : owners) {
+    if (f.Has(key) && std::find(modes.begin(), modes.end(), c.mode) == modes.end())
+      f.Fail(key,
+             std::string("a setting of mode ") + (modes.size() > 1 ? "velocity or candidates"
+                                                  : modes[0] == Mode::kVelocity ? "velocity"
+                                                                                : "candidates"),
+             std::string("mode ") + c.ModeName());
   }
   c.velocity_centre = f.Vector<3>("velocity_centre", c.velocity_centre);
   c.velocity_scale = f.Vector<3>("velocity_scale", c.velocity_scale);
@@ -35,6 +52,24 @@ ActionConfig ActionConfig::FromYaml(const YAML::Node& node, const std::string& w
   if (!(c.velocity_scale.minCoeff() > 0))
     f.Fail("velocity_scale", "three positive speeds (m/s)", "a value <= 0");
   if (!(c.velocity_gain > 0)) f.Fail("velocity_gain", "a positive gain (1/s)", "<= 0");
+  if (f.Has("candidate_speeds")) c.candidate_speeds = f.Numbers("candidate_speeds");
+  if (c.candidate_speeds.empty() ||
+      *std::min_element(c.candidate_speeds.begin(), c.candidate_speeds.end()) < 0)
+    f.Fail("candidate_speeds", "a list of speeds >= 0 (m/s)", "an empty list or a negative speed");
+  auto count = [&](const char* key, int fallback) {
+    const double v = f.Number(key, fallback);
+    if (!(v >= 1 && v <= 99 && v == std::floor(v)))
+      f.Fail(key, "a whole number from 1 to 99", FormatDouble(v));
+    return static_cast<int>(v);
+  };
+  c.candidate_headings = count("candidate_headings", c.candidate_headings);
+  c.candidate_climbs = count("candidate_climbs", c.candidate_climbs);
+  c.candidate_heading_step_deg =
+      f.Number("candidate_heading_step_deg", c.candidate_heading_step_deg);
+  c.candidate_climb_step_deg = f.Number("candidate_climb_step_deg", c.candidate_climb_step_deg);
+  if (!(std::abs(c.candidate_climb_step_deg) * (c.candidate_climbs - 1) / 2 <= 90))
+    f.Fail("candidate_climb_step_deg", "climb angles within +-90 degrees",
+           FormatDouble(c.candidate_climb_step_deg));
   f.Finish();
   return c;
 }
@@ -64,11 +99,25 @@ ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle, const ActionConfig
   DODGE_CHECK(m.thrust_scale > 0, "the vehicle cannot lift itself");
   m.rate_scale = d.body_rate_limit;
   m.dynamics = d;
+  if (config.mode == ActionConfig::Mode::kCandidates) {
+    const double deg = M_PI / 180.0;
+    for (double speed : config.candidate_speeds)
+      for (int h = 0; h < config.candidate_headings; ++h)
+        for (int c = 0; c < config.candidate_climbs; ++c) {
+          const double yaw =
+              (h - 0.5 * (config.candidate_headings - 1)) * config.candidate_heading_step_deg * deg;
+          const double climb =
+              (c - 0.5 * (config.candidate_climbs - 1)) * config.candidate_climb_step_deg * deg;
+          m.candidates.push_back(speed * Eigen::Vector3d(std::cos(climb) * std::cos(yaw),
+                                                         std::cos(climb) * std::sin(yaw),
+                                                         std::sin(climb)));
+        }
+  }
   return m;
 }
 
 Command<double> ActionMap::ToCommand(const float* a) const {
-  DODGE_CHECK(config.mode == ActionConfig::Mode::kCtbr, "a velocity action needs the state");
+  DODGE_CHECK(config.mode == ActionConfig::Mode::kCtbr, "a tracked action needs the state");
   auto clip = [](float v) { return std::clamp(static_cast<double>(v), -1.0, 1.0); };
   const double thrust = std::max(0.0, thrust_hover + clip(a[0]) * thrust_scale);
   return Command<double>::Ctbr(
@@ -79,9 +128,15 @@ Command<double> ActionMap::ToCommand(const float* a) const {
 Command<double> ActionMap::ToCommand(const float* a, const QuadState<double>& s) const {
   if (config.mode == ActionConfig::Mode::kCtbr) return ToCommand(a);
   Eigen::Vector3d v_des;
-  for (int k = 0; k < 3; ++k)
-    v_des(k) = config.velocity_centre(k) +
-               std::clamp(static_cast<double>(a[k]), -1.0, 1.0) * config.velocity_scale(k);
+  if (config.mode == ActionConfig::Mode::kCandidates) {
+    const long k = std::lround(a[0]);
+    DODGE_CHECK(k >= 0 && k < static_cast<long>(candidates.size()), "candidate index out of range");
+    v_des = candidates[static_cast<size_t>(k)];
+  } else {
+    for (int k = 0; k < 3; ++k)
+      v_des(k) = config.velocity_centre(k) +
+                 std::clamp(static_cast<double>(a[k]), -1.0, 1.0) * config.velocity_scale(k);
+  }
   return TrackAcceleration(dynamics, s.q_WB.toRotationMatrix(),
                            config.velocity_gain * (v_des - s.v_WB), 0.0);
 }
@@ -93,6 +148,20 @@ std::array<float, 3> ActionMap::FromWantedVelocity(const Eigen::Vector3d& v) con
     a[static_cast<size_t>(k)] = static_cast<float>(
         std::clamp((v(k) - config.velocity_centre(k)) / config.velocity_scale(k), -1.0, 1.0));
   return a;
+}
+
+int ActionMap::NearestCandidate(const Eigen::Vector3d& v) const {
+  DODGE_CHECK(!candidates.empty(), "NearestCandidate: candidates mode");
+  int best = 0;
+  double best_d = (candidates[0] - v).squaredNorm();
+  for (size_t k = 1; k < candidates.size(); ++k) {
+    const double d = (candidates[k] - v).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = static_cast<int>(k);
+    }
+  }
+  return best;
 }
 
 std::array<float, 4> ActionMap::FromCommand(const Command<double>& c) const {
@@ -303,7 +372,7 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
   if (config_.curriculum.empty()) throw InputError("the curriculum lists no stage");
   layout_ = config_.observation;
   obs_size_ = layout_.Size();
-  if (map_.config.mode == ActionConfig::Mode::kVelocity) FindTrackerInputs(layout_);
+  if (map_.config.Tracked()) FindTrackerInputs(layout_);
   if (config_.label_layout) {
     label_layout_ = *config_.label_layout;
     label_size_ = label_layout_.Size();
@@ -507,8 +576,13 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
     const std::optional<Eigen::Vector3d> v = expert_->WantedVelocity(obs_.data(), states_[i].get());
     if (!v)
       throw InputError("expert " + expert_->spec().source +
-                       " does not say which velocity it steers toward: the velocity action "
-                       "learns from experts that do (builtin:reactive)");
+                       " does not say which velocity it steers toward: the " +
+                       map.config.ModeName() +
+                       " action learns from experts that do (builtin:reactive)");
+    if (map.config.mode == ActionConfig::Mode::kCandidates) {
+      *out = static_cast<float>(map.NearestCandidate(*v));
+      continue;
+    }
     const auto label = map.FromWantedVelocity(*v);
     std::copy(label.begin(), label.end(), out);
   }

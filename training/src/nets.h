@@ -111,14 +111,21 @@ inline void RegisterInputAndAction(torch::jit::Module& m, const RunningNorm& nor
   m.register_buffer("thrust_hover", scalar(map.thrust_hover));
   m.register_buffer("thrust_scale", scalar(map.thrust_scale));
   m.register_buffer("rate_scale", vec3(map.rate_scale));
-  if (map.config.mode == ActionConfig::Mode::kVelocity) {
+  if (map.config.Tracked()) {
     const DynamicsParams<double>& d = map.dynamics;
     using G = TrackingGains;
     const TrackerInputs in = FindTrackerInputs(layout);
     m.register_buffer("tracker_inputs", torch::tensor({static_cast<float>(in.rotation),
                                                        static_cast<float>(in.velocity)}));
-    m.register_buffer("velocity_centre", vec3(map.config.velocity_centre));
-    m.register_buffer("velocity_scale", vec3(map.config.velocity_scale));
+    if (map.config.mode == ActionConfig::Mode::kCandidates) {
+      torch::Tensor table = torch::zeros({static_cast<int64_t>(map.candidates.size()), 3});
+      for (size_t k = 0; k < map.candidates.size(); ++k)
+        table[static_cast<int64_t>(k)] = vec3(map.candidates[k]);
+      m.register_buffer("candidates", table);
+    } else {
+      m.register_buffer("velocity_centre", vec3(map.config.velocity_centre));
+      m.register_buffer("velocity_scale", vec3(map.config.velocity_scale));
+    }
     m.register_buffer("velocity_gain", scalar(map.config.velocity_gain));
     m.register_buffer("gravity", scalar(d.gravity));
     m.register_buffer("thrust_max", scalar(d.collective_thrust_max));
@@ -133,8 +140,9 @@ inline const char* kNormalise =
     "    x = torch.clamp((obs - self.obs_mean) / self.obs_std, -10.0, 10.0)\n";
 
 // TorchScript lines mapping the network's output `a` (raw observation `obs`) to `thrust` [B, 1]
-// and `rates` [B, 3]: ActionMap::ToCommand, and in velocity mode TrackAcceleration
-// (physics/tracking.cc) step by step, in float32.
+// and `rates` [B, 3]: ActionMap::ToCommand, and in the tracked modes TrackAcceleration
+// (physics/tracking.cc) step by step, in float32. Candidates: the largest logit's (the first of
+// equals, as torch.argmax).
 inline std::string ToCommandCode(const ActionMap& map, const ObservationLayout& layout) {
   if (map.config.mode == ActionConfig::Mode::kCtbr)
     return "    a = torch.clamp(a, -1.0, 1.0)\n"
@@ -146,14 +154,17 @@ inline std::string ToCommandCode(const ActionMap& map, const ObservationLayout& 
     return "obs[:, " + std::to_string(from) + ":" + std::to_string(from + n) + "]";
   };
   std::string c;
-  c += "    a = torch.clamp(a, -1.0, 1.0)\n";
+  if (map.config.mode == ActionConfig::Mode::kCandidates)
+    c += "    v_des = self.candidates.index_select(0, torch.argmax(a, 1))\n";
+  else
+    c += "    v_des = self.velocity_centre + torch.clamp(a, -1.0, 1.0) * self.velocity_scale\n";
   c += "    v = " + cols(in.velocity, 3) + "\n";
   c += "    bx = " + cols(in.rotation, 3) + "\n";  // body axes in W: R_WB's columns
   c += "    by = " + cols(in.rotation + 3, 3) + "\n";
   c += "    bz = " + cols(in.rotation + 6, 3) + "\n";
   c += "    g = self.gravity\n";
   c += "    k = self.tracker_gains\n";
-  c += "    acc = self.velocity_gain * (self.velocity_centre + a * self.velocity_scale - v)\n";
+  c += "    acc = self.velocity_gain * (v_des - v)\n";
   c += "    ad = torch.cat([acc[:, 0:2], torch.max(acc[:, 2:3] + g, k[1] * g)], 1)\n";
   c += "    a_max = k[0] * self.thrust_max\n";
   c += "    n = torch.sqrt((ad * ad).sum(1, keepdim=True))\n";

@@ -20,21 +20,42 @@ namespace dodge {
 
 namespace {
 
+// The actor's output is a diagonal Gaussian's mean (ctbr, velocity actions; the state-independent
+// log_std beside it) or one logit per candidate (candidates action: a categorical distribution).
 struct ActorCritic : torch::nn::Module {
-  ActorCritic(int obs, int actions, const PpoConfig& c) {
-    actor = register_module("actor", nets::Mlp(obs, c.hidden, actions, 0.01));
+  ActorCritic(int obs, const ActionMap& map, const PpoConfig& c)
+      : categorical(map.config.mode == ActionConfig::Mode::kCandidates) {
+    const int out = map.network_outputs();
+    actor = register_module("actor", nets::Mlp(obs, c.hidden, out, 0.01));
     critic = register_module("critic", nets::Mlp(obs, c.hidden, 1, 1.0));
-    log_std = register_parameter("log_std", torch::full({actions}, c.init_log_std));
+    if (!categorical) log_std = register_parameter("log_std", torch::full({out}, c.init_log_std));
   }
+  // The log-probability of actions `a` ([B, size()]) under the actor's output `out`.
+  torch::Tensor LogProb(const torch::Tensor& out, const torch::Tensor& a) const {
+    if (categorical) return torch::log_softmax(out, -1).gather(1, a.to(torch::kInt64)).squeeze(-1);
+    const torch::Tensor z = (a - out) / torch::exp(log_std);
+    return (-0.5 * z * z - log_std - 0.5 * std::log(2.0 * M_PI)).sum(-1);
+  }
+  torch::Tensor Sample(const torch::Tensor& out) const {
+    if (categorical) return torch::multinomial(torch::softmax(out, -1), 1).to(torch::kFloat32);
+    return out + torch::exp(log_std) * torch::randn_like(out);
+  }
+  // The action the exported policy takes: the mean, or the most likely candidate.
+  torch::Tensor Mode(const torch::Tensor& out) const {
+    return categorical ? out.argmax(-1, true).to(torch::kFloat32) : out;
+  }
+  // Mean entropy per sample (a scalar).
+  torch::Tensor Entropy(const torch::Tensor& out) const {
+    if (categorical) {
+      const torch::Tensor lp = torch::log_softmax(out, -1);
+      return -(lp.exp() * lp).sum(-1).mean();
+    }
+    return (log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
+  }
+  bool categorical;
   torch::nn::Sequential actor{nullptr}, critic{nullptr};
   torch::Tensor log_std;
 };
-
-torch::Tensor LogProb(const torch::Tensor& mu, const torch::Tensor& log_std,
-                      const torch::Tensor& a) {
-  const torch::Tensor z = (a - mu) / torch::exp(log_std);
-  return (-0.5 * z * z - log_std - 0.5 * std::log(2.0 * M_PI)).sum(-1);
-}
 
 // GAE(lambda) on [T, N] tensors (the one implementation; Gae() below wraps it for tests).
 torch::Tensor GaeTensor(const torch::Tensor& rew, const torch::Tensor& val,
@@ -84,27 +105,38 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
   const int64_t A = env.action_map().size();
   ExpertLabeler labeler(expert, env);
+  if (log && net.categorical)
+    *log << "warm start: " << env.action_map().candidates.size()
+         << " candidates, imitation by classification (cross-entropy)\n";
   std::vector<float> obs_data, label_data;
   torch::optim::Adam opt(net.actor->parameters(), torch::optim::AdamOptions(w.learning_rate));
   double steps = 0;
   for (int it = 0; it < w.iterations; ++it) {
     int finished = 0, actor_success = 0;
+    // How far the actor's own actions are from the expert's labels on the states it flew (the
+    // DAgger error): the share of steps on another candidate, or the mean absolute difference.
+    double miss_sum = 0, miss_n = 0;
     net.eval();
     while (finished < w.episodes) {
       torch::NoGradGuard no_grad;
       const torch::Tensor raw =
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
       if (it == 0) norm.Update(raw);
-      const torch::Tensor mu = net.actor->forward(norm.Apply(raw)).contiguous();
+      const torch::Tensor mu = net.Mode(net.actor->forward(norm.Apply(raw))).contiguous();
       std::vector<float> actions(static_cast<size_t>(A * N));
       const std::vector<float>& labels = labeler.Label(env);
       for (int64_t i = 0; i < N; ++i) {
         obs_data.insert(obs_data.end(), raw.data_ptr<float>() + i * D,
                         raw.data_ptr<float>() + (i + 1) * D);
         label_data.insert(label_data.end(), labels.begin() + A * i, labels.begin() + A * (i + 1));
-        for (int64_t k = 0; k < A; ++k)
-          actions[static_cast<size_t>(A * i + k)] =
-              it == 0 ? labels[static_cast<size_t>(A * i + k)] : mu.data_ptr<float>()[A * i + k];
+        for (int64_t k = 0; k < A; ++k) {
+          const float label = labels[static_cast<size_t>(A * i + k)];
+          const float own = mu.data_ptr<float>()[A * i + k];
+          actions[static_cast<size_t>(A * i + k)] = it == 0 ? label : own;
+          miss_sum += net.categorical ? (own != label ? 1.0 : 0.0)
+                                      : std::abs(static_cast<double>(own - label));
+          miss_n += 1;
+        }
       }
       env.Step(actions.data(), 1e300);
       steps += static_cast<double>(N);
@@ -116,7 +148,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
         if (env.terminated()[static_cast<size_t>(i)] || env.truncated()[static_cast<size_t>(i)])
           labeler.EpisodeEnded(static_cast<size_t>(i));
     }
-    // Regress the actor's mean on the labels (all data so far).
+    // Regress the actor's mean on the labels, or classify them (all data so far).
     net.train();
     const int64_t B = static_cast<int64_t>(label_data.size()) / A;
     const torch::Tensor X = norm.Apply(torch::from_blob(obs_data.data(), {B, D}));
@@ -127,8 +159,12 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
       const torch::Tensor perm = torch::randperm(B, torch::kInt64);
       for (int64_t s = 0; s < B; s += w.minibatch) {
         const torch::Tensor idx = perm.slice(0, s, std::min(B, s + w.minibatch));
+        const torch::Tensor out = net.actor->forward(X.index_select(0, idx));
+        const torch::Tensor y = Y.index_select(0, idx);
         const torch::Tensor loss =
-            (net.actor->forward(X.index_select(0, idx)) - Y.index_select(0, idx)).pow(2).mean();
+            net.categorical
+                ? torch::nll_loss(torch::log_softmax(out, -1), y.squeeze(-1).to(torch::kInt64))
+                : (out - y).pow(2).mean();
         opt.zero_grad();
         loss.backward();
         opt.step();
@@ -140,7 +176,11 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
       *log << "warm start it " << it << ": " << (it == 0 ? "expert" : "actor") << " flew "
            << finished << " episodes"
            << " (success " << actor_success << ")"
-           << ", " << B << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
+           << (net.categorical ? ", actor's choice differs from the expert's on "
+                               : ", actor's mean |action - label| ")
+           << (net.categorical ? 100.0 : 1.0) * miss_sum / std::max(1.0, miss_n)
+           << (net.categorical ? " % of steps" : "") << ", " << B
+           << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n"
            << std::flush;
   }
@@ -183,7 +223,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     *log << "train teacher: " << N << " environments, observation " << config.env.observation.name
          << " (" << D << " values), pool ready in " << wall() << " s\n";
   const int64_t A = env.action_map().size();
-  ActorCritic net(static_cast<int>(D), static_cast<int>(A), c);
+  ActorCritic net(static_cast<int>(D), env.action_map(), c);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   nets::RunningNorm norm(D);
   double warm_steps = 0;
@@ -195,7 +235,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     if (!curve) throw InputError(run.curve_csv + ": cannot write the learning curve");
     curve << "iteration,steps,wall_s,steps_per_s,episodes,mean_return,train_success,"
              "goal,contact,out_of_bounds,timeout,mean_progress_m,approx_kl,clip_fraction,"
-             "value_loss,std,env_s,net_s,update_s,validation_success,validation_speed\n";
+             "value_loss,std_or_entropy,env_s,net_s,update_s,validation_success,validation_speed\n";
   }
   auto obs_buf = torch::zeros({T, N, D});
   auto act_buf = torch::zeros({T, N, A});
@@ -247,10 +287,10 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         const torch::Tensor x = norm.Apply(raw);
         const torch::Tensor mu = net.actor->forward(x);
         const torch::Tensor v = net.critic->forward(x).squeeze(-1);
-        const torch::Tensor a = (mu + torch::exp(net.log_std) * torch::randn_like(mu)).contiguous();
+        const torch::Tensor a = net.Sample(mu).contiguous();
         obs_buf[t] = x;
         act_buf[t] = a;
-        logp_buf[t] = LogProb(mu, net.log_std, a);
+        logp_buf[t] = net.LogProb(mu, a);
         val_buf[t] = v;
         const auto env_start = std::chrono::steady_clock::now();
         env.Step(a.data_ptr<float>(), steps);
@@ -306,7 +346,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         torch::Tensor adv_b = fadv.index_select(0, idx);
         adv_b = (adv_b - adv_b.mean()) / (adv_b.std() + 1e-8);
         const torch::Tensor mu = net.actor->forward(x);
-        const torch::Tensor lp = LogProb(mu, net.log_std, a);
+        const torch::Tensor lp = net.LogProb(mu, a);
         const torch::Tensor log_ratio = lp - flp.index_select(0, idx);
         const torch::Tensor ratio = torch::exp(log_ratio);
         const torch::Tensor pg =
@@ -315,7 +355,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
                  .mean();
         const torch::Tensor v = net.critic->forward(x).squeeze(-1);
         const torch::Tensor vloss = (v - ret.index_select(0, idx)).pow(2).mean();
-        const torch::Tensor entropy = (net.log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
+        const torch::Tensor entropy = net.Entropy(mu);
         // After a warm start the critic learns alone first (the actor keeps what it imitated).
         const bool critic_only =
             !c.warm_start.expert.empty() && iteration < c.warm_start.critic_iterations;
@@ -365,16 +405,26 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       }
       std::filesystem::remove(tmp_policy);
     }
-    const double std_mean = torch::exp(net.log_std).mean().item<double>();
+    // The exploration: the Gaussian's mean std, or the categorical's mean entropy (nats) on the
+    // rollout's first states.
+    double std_mean = 0;
+    {
+      torch::NoGradGuard no_grad;
+      std_mean = net.categorical
+                     ? net.Entropy(net.actor->forward(fx.slice(0, 0, std::min<int64_t>(B, 4096))))
+                           .item<double>()
+                     : torch::exp(net.log_std).mean().item<double>();
+    }
     char line[512];
     std::snprintf(line, sizeof line,
                   "it %4d  steps %9.0f  %6.0f steps/s  return %7.2f  train success %5.1f %%  "
-                  "goal/contact/oob/timeout %d/%d/%d/%d  progress %5.1f m  kl %.4f  std %.3f  "
+                  "goal/contact/oob/timeout %d/%d/%d/%d  progress %5.1f m  kl %.4f  %s %.3f  "
                   "[env %.2f s, net %.2f s, update %.2f s]",
                   iteration, steps, static_cast<double>(T * N) / it_s, ret_sum / nf,
                   100.0 * succ / nf, ends[EpisodeEnd::kGoal], ends[EpisodeEnd::kContact],
                   ends[EpisodeEnd::kOutOfBounds], ends[EpisodeEnd::kTimeout], prog_sum / nf,
-                  kl_sum / batches, std_mean, env_s, rollout_s - env_s, it_s - rollout_s);
+                  kl_sum / batches, net.categorical ? "entropy" : "std", std_mean, env_s,
+                  rollout_s - env_s, it_s - rollout_s);
     if (log && (validated || wall() - last_print > 10.0)) {
       *log << line;
       if (validated)

@@ -3,13 +3,18 @@
 // observation, contact (swept, first contact ends the episode), goal and bounds are the
 // evaluator's own code.
 //
-// Actions are normalised (clipped to [-1, 1]) and map to a CTBR command by ActionMap, in one of
-// two modes (`environment.action.mode`):
-// - ctbr (the thesis'): a in [-1, 1]^4, collective thrust = max(0, g + a0 * (T_max - g)), body
-//   rates = a1..3 * the rate limits;
-// - velocity (ours): a in [-1, 1]^3 is a wanted world velocity v* = centre + a (.) scale, flown by
-//   the acceleration tracker (physics/tracking.h) with a_cmd = gain * (v* - v) and heading 0.
-//   The exported module runs the same tracker, so the archive still emits CTBR.
+// Actions map to a CTBR command by ActionMap, in one of three modes (`environment.action.mode`):
+// - ctbr (the thesis'): a in [-1, 1]^4 (clipped), collective thrust = max(0, g + a0 * (T_max -
+//   g)), body rates = a1..3 * the rate limits;
+// - velocity (ours): a in [-1, 1]^3 (clipped) is a wanted world velocity v* = centre + a (.)
+//   scale, flown by the acceleration tracker (physics/tracking.h) with a_cmd = gain * (v* - v)
+//   and heading 0;
+// - candidates (ours): a is the index k of one of a fixed fan of wanted velocities (speeds x
+//   headings x climb angles, builtin:reactive's by default), v* = candidate k, flown as above.
+//   The network gives one logit per candidate: PPO samples a categorical distribution, the
+//   exported policy takes the largest logit, and imitation is a classification, which can hold
+//   a left-or-right choice that a regression averages.
+// The exported module runs the same tracker, so the archive still emits CTBR.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,13 +36,24 @@ namespace dodge {
 constexpr double kTrainingControlHz = 50.0;
 
 struct ActionConfig {
-  enum class Mode { kCtbr, kVelocity } mode = Mode::kCtbr;
+  enum class Mode { kCtbr, kVelocity, kCandidates } mode = Mode::kCtbr;
   Eigen::Vector3d velocity_centre{6.0, 0.0, 0.0};  // m/s, v* at a = 0
   Eigen::Vector3d velocity_scale{6.0, 6.0, 3.0};   // m/s per unit of a
-  double velocity_gain = 3.0;                      // 1/s
+  double velocity_gain = 3.0;                      // 1/s (velocity and candidates)
+  // candidates: every speed x heading x climb angle, speeds outermost, then headings (from
+  // -step * (headings - 1) / 2 to +), then climbs (likewise); heading 0 is +x, climb 0 level.
+  std::vector<double> candidate_speeds{6.0, 3.6, 1.8};  // m/s
+  int candidate_headings = 9;
+  double candidate_heading_step_deg = 15.0;
+  int candidate_climbs = 5;
+  double candidate_climb_step_deg = 15.0;
 
   static ActionConfig FromYaml(const YAML::Node& node, const std::string& where);
-  const char* ModeName() const { return mode == Mode::kCtbr ? "ctbr" : "velocity"; }
+  const char* ModeName() const {
+    return mode == Mode::kCtbr ? "ctbr" : mode == Mode::kVelocity ? "velocity" : "candidates";
+  }
+  // Whether v* comes from the network and the tracker flies it.
+  bool Tracked() const { return mode != Mode::kCtbr; }
 };
 
 struct ActionMap {
@@ -45,12 +61,22 @@ struct ActionMap {
   double thrust_hover = 9.80665;                         // m/s^2, a0 = 0
   double thrust_scale = 1.0;                             // m/s^2 per unit of a0
   Eigen::Vector3d rate_scale = Eigen::Vector3d::Ones();  // rad/s per unit
-  DynamicsParams<double> dynamics;                       // the tracker's vehicle (velocity mode)
+  DynamicsParams<double> dynamics;                       // the tracker's vehicle (tracked modes)
+  std::vector<Eigen::Vector3d> candidates;               // candidates mode: v* of each index
 
   static ActionMap ForVehicle(const VehicleParams& vehicle, const ActionConfig& config = {});
-  // Values per action: 4 (ctbr) or 3 (velocity).
-  int size() const { return config.mode == ActionConfig::Mode::kCtbr ? 4 : 3; }
-  // The command for action `a` (size() values) in `state` (velocity mode tracks from it).
+  // Values per action: 4 (ctbr), 3 (velocity) or 1 (candidates: the index, as a float).
+  int size() const {
+    return config.mode == ActionConfig::Mode::kCtbr       ? 4
+           : config.mode == ActionConfig::Mode::kVelocity ? 3
+                                                          : 1;
+  }
+  // The network's outputs per action: size(), or one logit per candidate.
+  int network_outputs() const {
+    return config.mode == ActionConfig::Mode::kCandidates ? static_cast<int>(candidates.size())
+                                                          : size();
+  }
+  // The command for action `a` (size() values) in `state` (tracked modes track from it).
   Command<double> ToCommand(const float* a, const QuadState<double>& state) const;
   // ctbr mode only: the command does not depend on the state.
   Command<double> ToCommand(const float* a) const;
@@ -59,6 +85,8 @@ struct ActionMap {
   std::array<float, 4> FromCommand(const Command<double>& command) const;
   // velocity mode only: the action whose v* is `v_W` (clipped to [-1, 1]).
   std::array<float, 3> FromWantedVelocity(const Eigen::Vector3d& v_W) const;
+  // candidates mode only: the index of the candidate nearest to `v_W` (the first of equals).
+  int NearestCandidate(const Eigen::Vector3d& v_W) const;
 };
 
 // Where the velocity action's tracker reads its inputs in an observation of `layout`: R_WB (9
@@ -230,8 +258,8 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where);
 // observation as its label layout), in the VecEnv's normalised action space; it keeps the
 // expert's per-episode state. Imitation (PPO's warm start, DAgger) labels every visited state
 // with it: Label() before each Step(), EpisodeEnded(i) for every environment that finished.
-// ctbr action: the expert's command; velocity action: its WantedVelocity (InputError for an
-// expert that has none).
+// ctbr action: the expert's command; velocity action: its WantedVelocity, candidates action: the
+// candidate nearest to it (InputError for an expert that has none).
 class ExpertLabeler {
  public:
   ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env);
