@@ -67,6 +67,19 @@ class FastNet {
       f->rotation_ = static_cast<Eigen::Index>(inputs(0));
       f->velocity_at_ = static_cast<Eigen::Index>(inputs(1));
     }
+    if (m.hasattr("slot_block")) {  // a slot encoder before the MLP
+      const Eigen::VectorXf b = Vec(m, "slot_block");
+      if (b.size() != 4 || b.minCoeff() < 0) return nullptr;
+      f->slot_offset_ = static_cast<Eigen::Index>(b(0));
+      f->slot_count_ = static_cast<Eigen::Index>(b(1));
+      f->slot_size_ = static_cast<Eigen::Index>(b(2));
+      f->slot_velocity_ = static_cast<Eigen::Index>(b(3));
+      for (int k = 0; m.hasattr("sl" + std::to_string(k) + "_w"); ++k) {
+        f->enc_w_.push_back(Mat(m, "sl" + std::to_string(k) + "_w"));
+        f->enc_b_.push_back(Vec(m, "sl" + std::to_string(k) + "_b"));
+      }
+      if (f->enc_w_.empty() || f->slot_count_ < 1) return nullptr;
+    }
     for (int k = 0; m.hasattr(prefix + std::to_string(k) + "_w"); ++k) {
       f->w_.push_back(Mat(m, prefix + std::to_string(k) + "_w"));
       f->b_.push_back(Vec(m, prefix + std::to_string(k) + "_b"));
@@ -90,6 +103,16 @@ class FastNet {
                       velocity_at_ + 3 > mean_.size()))
       return false;
     Eigen::Index width = mean_.size();
+    if (!enc_w_.empty()) {
+      const Eigen::Index end = slot_offset_ + slot_count_ * slot_size_;
+      if (end > width || slot_velocity_ + 3 > width) return false;
+      Eigen::Index e = slot_size_ + 3;
+      for (size_t k = 0; k < enc_w_.size(); ++k) {
+        if (enc_w_[k].cols() != e || enc_b_[k].size() != enc_w_[k].rows()) return false;
+        e = enc_w_[k].rows();
+      }
+      width = width - slot_count_ * slot_size_ + e;
+    }
     for (size_t k = 0; k < w_.size(); ++k) {
       if (w_[k].cols() != width || b_[k].size() != w_[k].rows()) return false;
       width = w_[k].rows();
@@ -111,6 +134,7 @@ class FastNet {
     Eigen::VectorXf x(mean_.size());
     for (Eigen::Index i = 0; i < x.size(); ++i)
       x(i) = std::clamp((static_cast<float>(obs[i]) - mean_(i)) / std_(i), -10.0f, 10.0f);
+    if (!enc_w_.empty()) x = EncodeSlots(x);
     for (size_t k = 0; k < w_.size(); ++k) {
       Eigen::VectorXf y = w_[k] * x + b_[k];
       if (k + 1 < w_.size() || recurrent_) y = y.array().tanh();
@@ -164,7 +188,26 @@ class FastNet {
     const torch::Tensor t = m.attr(name).toTensor().to(torch::kFloat32).contiguous();
     return Eigen::Map<const RowMat>(t.data_ptr<float>(), t.size(0), t.size(1));
   }
+  // The slot encoder: every slot with the world velocity through the encoder (tanh after each
+  // layer), the max over the slots, after the rest of the observation.
+  Eigen::VectorXf EncodeSlots(const Eigen::VectorXf& x) const {
+    const Eigen::Index end = slot_offset_ + slot_count_ * slot_size_;
+    Eigen::VectorXf pooled;
+    Eigen::VectorXf s(slot_size_ + 3);
+    for (Eigen::Index j = 0; j < slot_count_; ++j) {
+      s << x.segment(slot_offset_ + j * slot_size_, slot_size_), x.segment(slot_velocity_, 3);
+      Eigen::VectorXf y = s;
+      for (size_t k = 0; k < enc_w_.size(); ++k) y = (enc_w_[k] * y + enc_b_[k]).array().tanh();
+      pooled = j == 0 ? y : Eigen::VectorXf(pooled.cwiseMax(y));
+    }
+    Eigen::VectorXf z(x.size() - (end - slot_offset_) + pooled.size());
+    z << x.head(slot_offset_), x.tail(x.size() - end), pooled;
+    return z;
+  }
   bool recurrent_ = false;
+  Eigen::Index slot_offset_ = 0, slot_count_ = 0, slot_size_ = 0, slot_velocity_ = 0;
+  std::vector<RowMat> enc_w_;
+  std::vector<Eigen::VectorXf> enc_b_;
   Eigen::VectorXf mean_, std_, rate_scale_, b_ih_, b_hh_, head_b_;
   bool velocity_ = false;  // velocity or candidates action: the tracker after the network
   Eigen::VectorXf velocity_centre_, velocity_scale_;

@@ -682,6 +682,76 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
   EXPECT_GE(flown.size(), 2u) << "the random observations should pick different candidates";
 }
 
+// The slot encoder: it finds teacher-v1's slots, and the archive gives the same command for any
+// order of the slots (shared weights, max-pooled, one normalisation per field), on the fast path
+// and in TorchScript alike.
+TEST(Train, SlotEncoderGivesTheSameCommandForAnyOrderOfTheSlots) {
+  // teacher-v1: goal velocity 3, R_WB 9, position 3, velocity 3 (at 15), body rates 3, box 4,
+  // then 10 slots of 8 values from 25.
+  const SlotBlock b = FindSlotBlock(ObservationPreset("teacher-v1"));
+  EXPECT_EQ(b.offset, 25u);
+  EXPECT_EQ(b.count, 10u);
+  EXPECT_EQ(b.size, 8u);
+  EXPECT_EQ(b.velocity, 15u);
+  testing::TempDir dir;
+  std::ofstream(dir.File("s.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], "
+         "slot_encoder: [12, 6]}\n"
+         "validation: {level: easy, episodes: 2, every: 1}\n";
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("s.pt");
+  TrainTeacher(LoadTrainConfig(dir.File("s.yaml")), Drone(), run);
+  const auto fast = LoadPolicy(run.out, Drone());
+  EXPECT_EQ(fast->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto slow = LoadPolicy(run.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  for (int k = 0; k < 10; ++k) {
+    std::vector<double> o(105);
+    for (size_t i = 0; i < o.size(); ++i) o[i] = 3 * std::cos(static_cast<double>(i) * 0.7 + k);
+    std::vector<double> swapped = o;  // slots 0 and 2 trade places, slot 5 takes slot 9's values
+    for (size_t f = 0; f < 8; ++f) {
+      std::swap(swapped[25 + f], swapped[25 + 16 + f]);
+      swapped[25 + 40 + f] = o[25 + 72 + f];
+      swapped[25 + 72 + f] = o[25 + 40 + f];
+    }
+    std::vector<double> changed = o;  // every slot moved: the command should move
+    for (size_t j = 0; j < 10; ++j) changed[25 + 8 * j] += 2.0;
+    for (const auto& p : {fast, slow}) {
+      auto s1 = p->NewEpisode(), s2 = p->NewEpisode(), s3 = p->NewEpisode();
+      const Command<double> a = p->Act(o.data(), s1.get());
+      const Command<double> c = p->Act(swapped.data(), s2.get());
+      const Command<double> d = p->Act(changed.data(), s3.get());
+      EXPECT_NEAR(a.collective_thrust, c.collective_thrust, 1e-5) << k;
+      EXPECT_NEAR((a.w_cmd_B - c.w_cmd_B).norm(), 0.0, 1e-5) << k;
+      EXPECT_GT(
+          std::abs(a.collective_thrust - d.collective_thrust) + (a.w_cmd_B - d.w_cmd_B).norm(),
+          1e-7)
+          << k << ": the slots do not reach the command";
+    }
+    auto s1 = fast->NewEpisode(), s2 = slow->NewEpisode();
+    const Command<double> f = fast->Act(o.data(), s1.get());
+    const Command<double> w = slow->Act(o.data(), s2.get());
+    EXPECT_NEAR(f.collective_thrust, w.collective_thrust, 1e-4) << k;
+    EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
+  }
+  // An observation without obstacle slots is refused before any training.
+  std::ofstream(dir.File("n.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  observation: [{component: velocity}]\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "ppo: {slot_encoder: [8]}\n";
+  try {
+    TrainTeacher(LoadTrainConfig(dir.File("n.yaml")), Drone(), run);
+    ADD_FAILURE() << "a slot encoder without slots";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the slot encoder needs an obstacles component"));
+  }
+}
+
 TEST(Train, ConfigErrorsNameTheField) {
   testing::TempDir dir;
   EXPECT_THAT(ConfigError(dir, "a.yaml",

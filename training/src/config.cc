@@ -62,6 +62,7 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.vf_coef = p.Number("vf_coef", o.vf_coef);
     o.max_grad_norm = p.Number("max_grad_norm", o.max_grad_norm);
     o.hidden = Layers(p, "hidden", o.hidden);
+    o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);
     o.init_log_std = p.Number("init_log_std", o.init_log_std);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.blas_threads = Positive(p, "blas_threads", o.blas_threads);

@@ -90,6 +90,25 @@ TrackerInputs FindTrackerInputs(const ObservationLayout& layout) {
   return {*rotation, *velocity};
 }
 
+SlotBlock FindSlotBlock(const ObservationLayout& layout) {
+  using Kind = ObservationComponent::Kind;
+  std::optional<SlotBlock> block;
+  std::optional<size_t> velocity;
+  size_t at = 0;
+  for (const auto& c : layout.components) {
+    if (c.kind == Kind::kObstacles && !block)
+      block = SlotBlock{at, static_cast<size_t>(c.count), c.SlotSize(), 0};
+    if (c.kind == Kind::kVelocity && !c.body_frame && !velocity) velocity = at;
+    at += c.Size();
+  }
+  if (!block || !velocity || block->count == 0)
+    throw InputError("observation '" + layout.name +
+                     "': the slot encoder needs an obstacles component and velocity (world axes) "
+                     "in the observation");
+  block->velocity = *velocity;
+  return *block;
+}
+
 ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle, const ActionConfig& config) {
   const DynamicsParams<double>& d = vehicle.dynamics();
   ActionMap m;

@@ -54,14 +54,48 @@ struct RunningNorm {
     mean = mean + delta * (n / total);
     var = (var * count + bv * n + delta * delta * (count * n / total)) / total;
     count = total;
+    for (const SlotBlock& t : tied) {
+      // One mean and variance per field, pooled over the slots (equal counts: the mean of the
+      // means, the mean of the variances plus the variance of the means).
+      for (size_t f = 0; f < t.size; ++f) {
+        const torch::Tensor idx = torch::arange(static_cast<int64_t>(t.offset + f),
+                                                static_cast<int64_t>(t.offset + t.count * t.size),
+                                                static_cast<int64_t>(t.size), torch::kInt64);
+        const torch::Tensor m = mean.index_select(0, idx), v = var.index_select(0, idx);
+        const torch::Tensor pooled_mean = m.mean();
+        const torch::Tensor pooled_var = (v + (m - pooled_mean).pow(2)).mean();
+        mean.index_fill_(0, idx, pooled_mean);
+        var.index_fill_(0, idx, pooled_var);
+      }
+    }
   }
+  // The slots of `block` share one normalisation per field from now on.
+  void Tie(const SlotBlock& block) { tied.push_back(block); }
   torch::Tensor Std() const { return torch::sqrt(var + 1e-8).to(torch::kFloat32); }
   torch::Tensor Apply(const torch::Tensor& x) const {
     return torch::clamp((x - mean.to(torch::kFloat32)) / Std(), -10.0, 10.0);
   }
   torch::Tensor mean, var;
   double count = 1e-4;
+  std::vector<SlotBlock> tied;
 };
+
+// The slot encoder's input: every slot of `block` with the drone's world velocity, [B, count,
+// size + 3], from normalised observations x [B, D].
+inline torch::Tensor SlotInputs(const torch::Tensor& x, const SlotBlock& b) {
+  const int64_t B = x.size(0), n = static_cast<int64_t>(b.count), m = static_cast<int64_t>(b.size);
+  const int64_t off = static_cast<int64_t>(b.offset), v = static_cast<int64_t>(b.velocity);
+  const torch::Tensor slots = x.slice(1, off, off + n * m).reshape({B, n, m});
+  const torch::Tensor own = x.slice(1, v, v + 3).unsqueeze(1).expand({B, n, 3});
+  return torch::cat({slots, own}, 2);
+}
+// The head's input: the observation without the slots, then the pooled features.
+inline torch::Tensor HeadInputs(const torch::Tensor& x, const SlotBlock& b,
+                                const torch::Tensor& pooled) {
+  const int64_t off = static_cast<int64_t>(b.offset);
+  const int64_t end = off + static_cast<int64_t>(b.count * b.size);
+  return torch::cat({x.slice(1, 0, off), x.slice(1, end, x.size(1)), pooled}, 1);
+}
 
 // JSON text for a string (one definition, with the other file formats).
 using dodge::JsonString;
@@ -138,6 +172,28 @@ inline void RegisterInputAndAction(torch::jit::Module& m, const RunningNorm& nor
 
 inline const char* kNormalise =
     "    x = torch.clamp((obs - self.obs_mean) / self.obs_std, -10.0, 10.0)\n";
+
+// Registers a slot encoder (buffers slot_block = [offset, count, size, velocity] and sl<k>_w /
+// sl<k>_b) and returns TorchScript lines computing the head's input `z` from `x`, as SlotInputs,
+// the encoder (tanh after every layer), the max over the slots and HeadInputs do.
+inline std::string RegisterSlotEncoder(torch::jit::Module& m, const torch::nn::Sequential& encoder,
+                                       const SlotBlock& b) {
+  m.register_buffer("slot_block",
+                    torch::tensor({static_cast<float>(b.offset), static_cast<float>(b.count),
+                                   static_cast<float>(b.size), static_cast<float>(b.velocity)}));
+  const std::string off = std::to_string(b.offset),
+                    end = std::to_string(b.offset + b.count * b.size);
+  const std::string n = std::to_string(b.count), size = std::to_string(b.size);
+  const std::string v = std::to_string(b.velocity), v3 = std::to_string(b.velocity + 3);
+  std::string c;
+  c += "    slots = x[:, " + off + ":" + end + "].reshape([-1, " + n + ", " + size + "])\n";
+  c += "    own = x[:, " + v + ":" + v3 + "].unsqueeze(1).expand([-1, " + n + ", 3])\n";
+  c += "    s = torch.cat([slots, own], 2)\n";
+  c += RegisterMlp(m, encoder, "sl", "s", "sf", true);
+  c += "    pooled = torch.amax(sf, 1)\n";
+  c += "    z = torch.cat([x[:, 0:" + off + "], x[:, " + end + ":], pooled], 1)\n";
+  return c;
+}
 
 // TorchScript lines mapping the network's output `a` (raw observation `obs`) to `thrust` [B, 1]
 // and `rates` [B, 3]: ActionMap::ToCommand, and in the tracked modes TrackAcceleration

@@ -22,13 +22,35 @@ namespace {
 
 // The actor's output is a diagonal Gaussian's mean (ctbr, velocity actions; the state-independent
 // log_std beside it) or one logit per candidate (candidates action: a categorical distribution).
+// With a slot encoder (PpoConfig::slot_encoder) the actor MLP reads the pooled slot features in
+// place of the slots; the critic always reads the whole observation.
 struct ActorCritic : torch::nn::Module {
-  ActorCritic(int obs, const ActionMap& map, const PpoConfig& c)
-      : categorical(map.config.mode == ActionConfig::Mode::kCandidates) {
+  ActorCritic(int obs, const ActionMap& map, const PpoConfig& c, std::optional<SlotBlock> block)
+      : categorical(map.config.mode == ActionConfig::Mode::kCandidates), slots(block) {
     const int out = map.network_outputs();
-    actor = register_module("actor", nets::Mlp(obs, c.hidden, out, 0.01));
+    int head_in = obs;
+    if (slots) {
+      const std::vector<int> inner(c.slot_encoder.begin(), c.slot_encoder.end() - 1);
+      encoder =
+          register_module("slot_encoder", nets::Mlp(static_cast<int>(slots->size) + 3, inner,
+                                                    c.slot_encoder.back(), std::sqrt(2.0), true));
+      head_in = obs - static_cast<int>(slots->count * slots->size) + c.slot_encoder.back();
+    }
+    actor = register_module("actor", nets::Mlp(head_in, c.hidden, out, 0.01));
     critic = register_module("critic", nets::Mlp(obs, c.hidden, 1, 1.0));
     if (!categorical) log_std = register_parameter("log_std", torch::full({out}, c.init_log_std));
+  }
+  // The actor's output for normalised observations x [B, D].
+  torch::Tensor Actor(const torch::Tensor& x) {
+    if (!slots) return actor->forward(x);
+    const torch::Tensor pooled = std::get<0>(encoder->forward(nets::SlotInputs(x, *slots)).max(1));
+    return actor->forward(nets::HeadInputs(x, *slots, pooled));
+  }
+  std::vector<torch::Tensor> ActorParameters() const {
+    std::vector<torch::Tensor> p = actor->parameters();
+    if (slots)
+      for (const auto& t : encoder->parameters()) p.push_back(t);
+    return p;
   }
   // The log-probability of actions `a` ([B, size()]) under the actor's output `out`.
   torch::Tensor LogProb(const torch::Tensor& out, const torch::Tensor& a) const {
@@ -53,7 +75,8 @@ struct ActorCritic : torch::nn::Module {
     return (log_std + 0.5 * std::log(2.0 * M_PI * M_E)).sum();
   }
   bool categorical;
-  torch::nn::Sequential actor{nullptr}, critic{nullptr};
+  std::optional<SlotBlock> slots;
+  torch::nn::Sequential encoder{nullptr}, actor{nullptr}, critic{nullptr};
   torch::Tensor log_std;
 };
 
@@ -81,7 +104,8 @@ void SaveTeacher(const ActorCritic& net, const nets::RunningNorm& norm, const Ac
   nets::RegisterInputAndAction(m, norm, map, layout);
   std::string code = "\ndef forward(self, obs):\n";
   code += nets::kNormalise;
-  code += nets::RegisterMlp(m, net.actor, "pi", "x", "a", false);
+  if (net.slots) code += nets::RegisterSlotEncoder(m, net.encoder, *net.slots);
+  code += nets::RegisterMlp(m, net.actor, "pi", net.slots ? "z" : "x", "a", false);
   code += nets::ToCommandCode(map, layout);
   code += "    return torch.cat([thrust, rates], 1)\n";
   m.define(code);
@@ -109,7 +133,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     *log << "warm start: " << env.action_map().candidates.size()
          << " candidates, imitation by classification (cross-entropy)\n";
   std::vector<float> obs_data, label_data;
-  torch::optim::Adam opt(net.actor->parameters(), torch::optim::AdamOptions(w.learning_rate));
+  torch::optim::Adam opt(net.ActorParameters(), torch::optim::AdamOptions(w.learning_rate));
   double steps = 0;
   for (int it = 0; it < w.iterations; ++it) {
     int finished = 0, actor_success = 0;
@@ -122,7 +146,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
       const torch::Tensor raw =
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
       if (it == 0) norm.Update(raw);
-      const torch::Tensor mu = net.Mode(net.actor->forward(norm.Apply(raw))).contiguous();
+      const torch::Tensor mu = net.Mode(net.Actor(norm.Apply(raw))).contiguous();
       std::vector<float> actions(static_cast<size_t>(A * N));
       const std::vector<float>& labels = labeler.Label(env);
       for (int64_t i = 0; i < N; ++i) {
@@ -159,7 +183,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
       const torch::Tensor perm = torch::randperm(B, torch::kInt64);
       for (int64_t s = 0; s < B; s += w.minibatch) {
         const torch::Tensor idx = perm.slice(0, s, std::min(B, s + w.minibatch));
-        const torch::Tensor out = net.actor->forward(X.index_select(0, idx));
+        const torch::Tensor out = net.Actor(X.index_select(0, idx));
         const torch::Tensor y = Y.index_select(0, idx);
         const torch::Tensor loss =
             net.categorical
@@ -217,15 +241,18 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   torch::manual_seed(config.env.seed);
   SetTorchThreads(c.torch_threads);
   SetBlasThreads(c.blas_threads);
+  std::optional<SlotBlock> slots;  // checked before the pool is built
+  if (!c.slot_encoder.empty()) slots = FindSlotBlock(config.env.observation);
   VecEnv env(config.env, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size()), T = c.n_steps;
   if (log)
     *log << "train teacher: " << N << " environments, observation " << config.env.observation.name
          << " (" << D << " values), pool ready in " << wall() << " s\n";
   const int64_t A = env.action_map().size();
-  ActorCritic net(static_cast<int>(D), env.action_map(), c);
+  ActorCritic net(static_cast<int>(D), env.action_map(), c, slots);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   nets::RunningNorm norm(D);
+  if (slots) norm.Tie(*slots);
   double warm_steps = 0;
   if (!c.warm_start.expert.empty()) warm_steps = WarmStart(config, vehicle, net, norm, log);
 
@@ -285,7 +312,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
             torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
         norm.Update(raw);
         const torch::Tensor x = norm.Apply(raw);
-        const torch::Tensor mu = net.actor->forward(x);
+        const torch::Tensor mu = net.Actor(x);
         const torch::Tensor v = net.critic->forward(x).squeeze(-1);
         const torch::Tensor a = net.Sample(mu).contiguous();
         obs_buf[t] = x;
@@ -345,7 +372,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         const torch::Tensor x = fx.index_select(0, idx), a = fa.index_select(0, idx);
         torch::Tensor adv_b = fadv.index_select(0, idx);
         adv_b = (adv_b - adv_b.mean()) / (adv_b.std() + 1e-8);
-        const torch::Tensor mu = net.actor->forward(x);
+        const torch::Tensor mu = net.Actor(x);
         const torch::Tensor lp = net.LogProb(mu, a);
         const torch::Tensor log_ratio = lp - flp.index_select(0, idx);
         const torch::Tensor ratio = torch::exp(log_ratio);
@@ -410,10 +437,10 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     double std_mean = 0;
     {
       torch::NoGradGuard no_grad;
-      std_mean = net.categorical
-                     ? net.Entropy(net.actor->forward(fx.slice(0, 0, std::min<int64_t>(B, 4096))))
-                           .item<double>()
-                     : torch::exp(net.log_std).mean().item<double>();
+      std_mean =
+          net.categorical
+              ? net.Entropy(net.Actor(fx.slice(0, 0, std::min<int64_t>(B, 4096)))).item<double>()
+              : torch::exp(net.log_std).mean().item<double>();
     }
     char line[512];
     std::snprintf(line, sizeof line,

@@ -96,6 +96,14 @@ struct TrackerInputs {
 };
 TrackerInputs FindTrackerInputs(const ObservationLayout& layout);
 
+// Where the first obstacles component lies in an observation of `layout` (`count` slots of `size`
+// values from `offset`), and the world velocity (3 values at `velocity`): what a slot encoder
+// reads. Throws InputError when the layout lacks either.
+struct SlotBlock {
+  size_t offset = 0, count = 0, size = 0, velocity = 0;
+};
+SlotBlock FindSlotBlock(const ObservationLayout& layout);
+
 // The thesis' reward (its equations 2-15), every coefficient a field; `docs/training.md`-style
 // notes are in the README ("Training"). Per control step:
 //   progress * dx  +  position * p_x

@@ -39,6 +39,12 @@ struct PpoConfig {
   double gamma = 0.99, gae_lambda = 0.95, clip_range = 0.2;
   double ent_coef = 0.0, vf_coef = 0.3, max_grad_norm = 0.5;
   std::vector<int> hidden = {256, 256};
+  // Empty: the actor is an MLP on the whole observation. Otherwise the actor reads the obstacle
+  // slots through one encoder shared by every slot (layer widths; input: the slot's values and
+  // the drone's world velocity), max-pooled over the slots, and its MLP (`hidden`) reads the
+  // pooled features with the rest of the observation: the same for any order of the slots, as
+  // the planners' min over obstacles is. The slots' columns share one normalisation per field.
+  std::vector<int> slot_encoder;
   double init_log_std = -1.2;
   int torch_threads = 1;  // LibTorch's intra-op threads
   int blas_threads = 2;   // OpenBLAS's threads (matrix products)
