@@ -199,11 +199,14 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     if (log)
       *log << "warm start it " << it << ": " << (it == 0 ? "expert" : "actor") << " flew "
            << finished << " episodes"
-           << " (success " << actor_success << ")"
-           << (net.categorical ? ", actor's choice differs from the expert's on "
+           << " (success " << actor_success << ")";
+    if (log && it > 0)  // round 0: the expert flew, the actor was untrained
+      *log << (net.categorical ? ", actor's choice differs from the expert's on "
                                : ", actor's mean |action - label| ")
            << (net.categorical ? 100.0 : 1.0) * miss_sum / std::max(1.0, miss_n)
-           << (net.categorical ? " % of steps" : "") << ", " << B
+           << (net.categorical ? " % of steps" : "");
+    if (log)
+      *log << ", " << B
            << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n"
            << std::flush;

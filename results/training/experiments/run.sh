@@ -5,6 +5,8 @@
 #  baseline, low-noise, low-noise-safety: the thesis' CTBR action (session of the first table)
 #  velocity-*: the velocity action, one further change each
 #  velocity-warm-start-planner-obs*: the imitation alone (--stop-steps 9600)
+#  candidates-*: the candidates action (categorical), scored on easy and medium;
+#  candidates-*warm-start-planner-obs: the imitation alone (--stop-steps 9600)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=../../../build/bin/dodgebench
@@ -12,13 +14,19 @@ names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
   names=(baseline low-noise low-noise-safety velocity-action velocity-24-slots velocity-course
          velocity-world-frame velocity-thesis-reward velocity-warm-start
-         velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512)
+         velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512
+         candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
+         candidates-slots-warm-start-planner-obs)
 fi
 for name in "${names[@]}"; do
   extra=()
-  case "$name" in velocity-warm-start-planner-obs*) extra=(--stop-steps 9600) ;; esac
+  suites=(--suite dodgedrone-easy)
+  case "$name" in
+    velocity-warm-start-planner-obs*|candidates-*warm-start-planner-obs) extra=(--stop-steps 9600) ;;
+  esac
+  case "$name" in candidates-*) suites+=(--suite dodgedrone-medium) ;; esac
   "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
       "${extra[@]}" 2> "$name.log"
-  "$bin" run --policy "$name.pt" --suite dodgedrone-easy --quiet --out "$name-run" > /dev/null
-  grep -v '^#' "$name-run/summary.csv" | cut -d, -f1-9 | tail -1
+  "$bin" run --policy "$name.pt" "${suites[@]}" --quiet --out "$name-run" > /dev/null
+  grep -v '^#' "$name-run/summary.csv" | cut -d, -f1-9 | tail -n +2
 done
