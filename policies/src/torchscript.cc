@@ -129,8 +129,12 @@ class FastNet {
   }
   int hidden() const { return static_cast<int>(w_hh_.cols()); }
   Eigen::Index inputs() const { return mean_.size(); }
-  // obs (N) -> command (4); h, c updated when recurrent.
-  Eigen::Vector4f Forward(const double* obs, Eigen::VectorXf* h, Eigen::VectorXf* c) const {
+  // Whether the network's output is a wanted velocity flown by the tracker.
+  bool tracked() const { return velocity_; }
+  // obs (N) -> command (4); h, c updated when recurrent; `v_des` (tracked archives): the wanted
+  // velocity the command flies toward.
+  Eigen::Vector4f Forward(const double* obs, Eigen::VectorXf* h, Eigen::VectorXf* c,
+                          Eigen::Vector3f* v_des_out = nullptr) const {
     Eigen::VectorXf x(mean_.size());
     for (Eigen::Index i = 0; i < x.size(); ++i)
       x(i) = std::clamp((static_cast<float>(obs[i]) - mean_(i)) / std_(i), -10.0f, 10.0f);
@@ -163,6 +167,7 @@ class FastNet {
         for (int k = 0; k < 3; ++k)
           v_des(k) = velocity_centre_(k) + std::clamp(x(k), -1.0f, 1.0f) * velocity_scale_(k);
       }
+      if (v_des_out != nullptr) *v_des_out = v_des;
       Eigen::Vector3d acc;
       Eigen::Matrix3d R_WB;
       for (int k = 0; k < 3; ++k)
@@ -269,14 +274,20 @@ class TorchScriptPolicy final : public Policy {
     e->input = torch::zeros({1, static_cast<int64_t>(spec_.observation.Size())}, torch::kFloat32);
     return e;
   }
+  // Archives with a velocity or candidates action on the fast path say the velocity they fly
+  // toward (so a trained teacher can label a tracked action); the interpreter does not.
+  std::optional<Eigen::Vector3d> WantedVelocity(const double* obs,
+                                                PolicyState* state) const override {
+    if (fast_ == nullptr || !fast_->tracked()) return std::nullopt;
+    auto* e = static_cast<TorchEpisode*>(state);
+    Eigen::Vector3f v;
+    FastForward(obs, e, &v);
+    return v.cast<double>();
+  }
   Command<double> Act(const double* obs, PolicyState* state) const override {
     auto* e = static_cast<TorchEpisode*>(state);
     if (fast_ != nullptr) {
-      if (spec_.recurrent && e->h.size() == 0) {
-        e->h = Eigen::VectorXf::Zero(fast_->hidden());
-        e->c = Eigen::VectorXf::Zero(fast_->hidden());
-      }
-      const Eigen::Vector4f out = fast_->Forward(obs, &e->h, &e->c);
+      const Eigen::Vector4f out = FastForward(obs, e, nullptr);
       return Command<double>::Ctbr(out(0), Eigen::Vector3d(out(1), out(2), out(3)));
     }
     torch::NoGradGuard no_grad;
@@ -299,6 +310,13 @@ class TorchScriptPolicy final : public Policy {
   }
 
  private:
+  Eigen::Vector4f FastForward(const double* obs, TorchEpisode* e, Eigen::Vector3f* v_des) const {
+    if (spec_.recurrent && e->h.size() == 0) {
+      e->h = Eigen::VectorXf::Zero(fast_->hidden());
+      e->c = Eigen::VectorXf::Zero(fast_->hidden());
+    }
+    return fast_->Forward(obs, &e->h, &e->c, v_des);
+  }
   // forward() is const in use: TorchScript modules can run from several threads at once.
   mutable torch::jit::Module module_;
   PolicySpec spec_;

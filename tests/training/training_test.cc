@@ -560,7 +560,7 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
                           "format: dodgebench-train/1\nkind: student\nenvironment:\n"
                           "  observation: student-v1\n  curriculum: [{levels: [{level: easy}]}]\n"
                           "  action: {mode: velocity}\n"),
-              HasSubstr("environment.action: the student learns ctbr actions"));
+              HasSubstr("environment.action: the student learns ctbr or candidates actions"));
   EXPECT_THAT(ConfigError(dir, "m.yaml",
                           "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
                           "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: rpm}\n"),
@@ -680,6 +680,53 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
     flown.insert(match);
   }
   EXPECT_GE(flown.size(), 2u) << "the random observations should pick different candidates";
+  // The archive says which candidate it flies toward on the fast path (so it can label a
+  // candidates student); the interpreter does not.
+  {
+    std::vector<double> o(105, 0.3);
+    auto s1 = fast->NewEpisode(), s2 = slow->NewEpisode();
+    const std::optional<Eigen::Vector3d> v = fast->WantedVelocity(o.data(), s1.get());
+    ASSERT_TRUE(v.has_value());
+    EXPECT_LT((map.candidates[static_cast<size_t>(map.NearestCandidate(*v))] - *v).norm(), 1e-6);
+    EXPECT_FALSE(slow->WantedVelocity(o.data(), s2.get()).has_value());
+  }
+
+  // A candidates student with a slot encoder, labelled by that archive: DAgger by classification,
+  // exported with its LSTM; the fast path and TorchScript agree step after step.
+  std::ofstream(dir.File("s.yaml"))
+      << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 6\n  observation: student-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: candidates, candidate_speeds: [5, 2], candidate_headings: 3,\n"
+         "           candidate_climbs: 3, velocity_gain: 2.5}\n"
+         "dagger: {iterations: 2, episodes_per_iteration: 4, epochs: 1, chunk: 10, batch: 4, "
+         "hidden: [8], lstm: 8, slot_encoder: [6, 4]}\n"
+         "validation: {level: easy, episodes: 1}\n";
+  TrainRun srun;
+  srun.git_commit = "test";
+  srun.teacher = run.out;
+  srun.out = dir.File("s.pt");
+  TrainStudent(LoadTrainConfig(dir.File("s.yaml")), Drone(), srun);
+  const auto student = LoadPolicy(srun.out, Drone());
+  EXPECT_TRUE(student->spec().recurrent);
+  EXPECT_EQ(student->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto student_slow = LoadPolicy(srun.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  auto f_state = student->NewEpisode(), w_state = student_slow->NewEpisode();
+  for (int k = 0; k < 6; ++k) {
+    // student-v1: as teacher-v1 without the obstacle velocities (75 values).
+    std::vector<double> o(75);
+    for (size_t i = 0; i < o.size(); ++i) o[i] = 2 * std::sin(static_cast<double>(i) * 0.4 + k);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.2 * k, Eigen::Vector3d(1.0, 0.5, std::cos(k)).normalized())
+            .toRotationMatrix();
+    for (int c = 0; c < 9; ++c) o[3 + static_cast<size_t>(c)] = R(c % 3, c / 3);
+    const Command<double> f = student->Act(o.data(), f_state.get());
+    const Command<double> w = student_slow->Act(o.data(), w_state.get());
+    EXPECT_NEAR(f.collective_thrust, w.collective_thrust, 1e-4) << k;
+    EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
+  }
 }
 
 // The slot encoder: it finds teacher-v1's slots, and the archive gives the same command for any

@@ -93,6 +93,7 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.batch = Positive(p, "batch", o.batch);
     o.learning_rate = p.Number("learning_rate", o.learning_rate);
     o.hidden = Layers(p, "hidden", o.hidden);
+    o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);
     o.lstm = Positive(p, "lstm", o.lstm);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
@@ -110,12 +111,12 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.every = Positive(v, "every", o.every);
     v.Finish();
   }
-  if (c.env.action.mode != ActionConfig::Mode::kCtbr) {
-    // The student imitates its teacher's CTBR commands.
-    if (c.kind == "student")
-      throw InputError(file + ": environment.action: the student learns ctbr actions (found " +
-                       c.env.action.ModeName() + ")");
-  }
+  // The student imitates its teacher's CTBR commands, or (candidates) the candidate nearest to
+  // the velocity a tracked teacher flies toward.
+  if (c.kind == "student" && c.env.action.mode == ActionConfig::Mode::kVelocity)
+    throw InputError(file +
+                     ": environment.action: the student learns ctbr or candidates actions (found " +
+                     c.env.action.ModeName() + ")");
   f.Finish();
   return c;
 }

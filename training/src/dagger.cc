@@ -21,23 +21,44 @@ namespace dodge {
 
 namespace {
 
+// MLP -> LSTM -> linear head (4 CTBR values, or one logit per candidate); with a slot encoder
+// (DaggerConfig::slot_encoder, as the teacher's) the MLP reads the pooled slots in their place.
 struct Student : torch::nn::Module {
-  Student(int obs, const DaggerConfig& c) : hidden(c.lstm) {
-    mlp = register_module("mlp", nets::Mlp(obs, c.hidden, 0, 1.0));
+  Student(int obs, const DaggerConfig& c, const ActionMap& map, std::optional<SlotBlock> block)
+      : hidden(c.lstm),
+        categorical(map.config.mode == ActionConfig::Mode::kCandidates),
+        slots(block) {
+    int in = obs;
+    if (slots) {
+      const std::vector<int> inner(c.slot_encoder.begin(), c.slot_encoder.end() - 1);
+      encoder =
+          register_module("slot_encoder", nets::Mlp(static_cast<int>(slots->size) + 3, inner,
+                                                    c.slot_encoder.back(), std::sqrt(2.0), true));
+      in = obs - static_cast<int>(slots->count * slots->size) + c.slot_encoder.back();
+    }
+    mlp = register_module("mlp", nets::Mlp(in, c.hidden, 0, 1.0));
     cell = register_module("cell", torch::nn::LSTMCell(c.hidden.back(), c.lstm));
-    head = register_module("head", torch::nn::Linear(c.lstm, 4));
+    head = register_module("head", torch::nn::Linear(c.lstm, map.network_outputs()));
     torch::nn::init::orthogonal_(head->weight, 0.01);
     torch::nn::init::zeros_(head->bias);
   }
   // x: [B, D] normalised; h, c: [B, H] (updated).
   torch::Tensor Step(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c) {
-    auto hc = cell->forward(mlp->forward(x), std::make_tuple(*h, *c));
+    torch::Tensor in = x;
+    if (slots) {
+      const torch::Tensor pooled =
+          std::get<0>(encoder->forward(nets::SlotInputs(x, *slots)).max(1));
+      in = nets::HeadInputs(x, *slots, pooled);
+    }
+    auto hc = cell->forward(mlp->forward(in), std::make_tuple(*h, *c));
     *h = std::get<0>(hc);
     *c = std::get<1>(hc);
     return head->forward(*h);
   }
   int hidden;
-  torch::nn::Sequential mlp{nullptr};
+  bool categorical;
+  std::optional<SlotBlock> slots;
+  torch::nn::Sequential encoder{nullptr}, mlp{nullptr};
   torch::nn::LSTMCell cell{nullptr};
   torch::nn::Linear head{nullptr};
 };
@@ -57,7 +78,12 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
                     H3 = std::to_string(3 * net.hidden), H4 = std::to_string(4 * net.hidden);
   std::string code = "\ndef forward(self, obs, state: List[Tensor]):\n";
   code += nets::kNormalise;
-  code += nets::RegisterMlp(m, net.mlp, "mlp", "x", "z", true);
+  if (net.slots) {
+    code += nets::RegisterSlotEncoder(m, net.encoder, *net.slots);
+    code += nets::RegisterMlp(m, net.mlp, "mlp", "z", "z", true);
+  } else {
+    code += nets::RegisterMlp(m, net.mlp, "mlp", "x", "z", true);
+  }
   code += "    h = state[0][0]\n    c = state[1][0]\n";
   code +=
       "    g = torch.matmul(z, self.w_ih.t()) + self.b_ih + torch.matmul(h, self.w_hh.t()) + "
@@ -77,8 +103,7 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
 
 struct Sequence {
   std::vector<float> obs;     // steps x D (raw)
-  std::vector<float> labels;  // steps x 4 (the teacher's normalised actions)
-  size_t steps() const { return labels.size() / 4; }
+  std::vector<float> labels;  // steps x A (the teacher's actions in the student's action space)
 };
 
 }  // namespace
@@ -109,9 +134,14 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     *log << "train student: " << N << " environments, observation " << config.env.observation.name
          << " (" << D << "), teacher " << run.teacher << " (" << tspec.name << ", "
          << tspec.observation.name << ")\n";
-  Student net(static_cast<int>(D), c);
+  const int64_t A = map.size();
+  std::optional<SlotBlock> slots;
+  if (!c.slot_encoder.empty()) slots = FindSlotBlock(env.layout());
+  Student net(static_cast<int>(D), c, map, slots);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate));
   nets::RunningNorm norm(D);
+  if (slots) norm.Tie(*slots);
+  auto steps_of = [&](const Sequence& s) { return s.labels.size() / static_cast<size_t>(A); };
   std::ofstream curve;
   if (!run.curve_csv.empty()) {
     curve.open(run.curve_csv);
@@ -155,19 +185,21 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       const torch::Tensor raw =
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
       if (it == 0) norm.Update(raw);
-      const torch::Tensor sa = net.Step(norm.Apply(raw), &h, &cs).contiguous();
+      torch::Tensor sa = net.Step(norm.Apply(raw), &h, &cs);
+      if (net.categorical) sa = sa.argmax(-1, true).to(torch::kFloat32);
+      sa = sa.contiguous();
       const float* sp = sa.data_ptr<float>();
-      std::vector<float> actions(static_cast<size_t>(4 * N));
+      std::vector<float> actions(static_cast<size_t>(A * N));
       const float* rp = raw.data_ptr<float>();
       const std::vector<float>& labels = labeler.Label(env);
       for (int64_t i = 0; i < N; ++i) {
         Sequence& seq = current[static_cast<size_t>(i)];
         seq.obs.insert(seq.obs.end(), rp + i * D, rp + (i + 1) * D);
-        seq.labels.insert(seq.labels.end(), labels.begin() + 4 * i, labels.begin() + 4 * (i + 1));
-        for (int k = 0; k < 4; ++k)
-          actions[static_cast<size_t>(4 * i + k)] = teacher_flies[static_cast<size_t>(i)]
-                                                        ? labels[static_cast<size_t>(4 * i + k)]
-                                                        : sp[4 * i + k];
+        seq.labels.insert(seq.labels.end(), labels.begin() + A * i, labels.begin() + A * (i + 1));
+        for (int64_t k = 0; k < A; ++k)
+          actions[static_cast<size_t>(A * i + k)] = teacher_flies[static_cast<size_t>(i)]
+                                                        ? labels[static_cast<size_t>(A * i + k)]
+                                                        : sp[A * i + k];
       }
       env.Step(actions.data(), 1e300);
       env_steps += static_cast<double>(N);
@@ -194,7 +226,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     // Train on the aggregate: batches of episodes, chunk by chunk, memory carried across chunks.
     net.train();
     size_t total_steps = 0;
-    for (const auto& s : data) total_steps += s.steps();
+    for (const auto& s : data) total_steps += steps_of(s);
     double loss_sum = 0;
     int loss_n = 0;
     for (int e = 0; e < c.epochs; ++e) {
@@ -204,23 +236,24 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       for (size_t b0 = 0; b0 < order.size(); b0 += static_cast<size_t>(c.batch)) {
         const size_t B = std::min(order.size() - b0, static_cast<size_t>(c.batch));
         size_t longest = 0;
-        for (size_t k = 0; k < B; ++k) longest = std::max(longest, data[order[b0 + k]].steps());
+        for (size_t k = 0; k < B; ++k) longest = std::max(longest, steps_of(data[order[b0 + k]]));
         torch::Tensor bh = torch::zeros({static_cast<int64_t>(B), net.hidden});
         torch::Tensor bc = torch::zeros({static_cast<int64_t>(B), net.hidden});
         for (size_t t0c = 0; t0c < longest; t0c += static_cast<size_t>(c.chunk)) {
           const size_t L = std::min(static_cast<size_t>(c.chunk), longest - t0c);
           torch::Tensor x = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), D});
-          torch::Tensor y = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), 4});
+          torch::Tensor y = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), A});
           torch::Tensor mask = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), 1});
           float* xp = x.data_ptr<float>();
           float* yp = y.data_ptr<float>();
           float* mp = mask.data_ptr<float>();
           for (size_t k = 0; k < B; ++k) {
             const Sequence& s = data[order[b0 + k]];
-            for (size_t t = 0; t < L && t0c + t < s.steps(); ++t) {
+            const size_t a = static_cast<size_t>(A);
+            for (size_t t = 0; t < L && t0c + t < steps_of(s); ++t) {
               std::copy_n(s.obs.data() + (t0c + t) * static_cast<size_t>(D), D,
                           xp + (t * B + k) * static_cast<size_t>(D));
-              std::copy_n(s.labels.data() + (t0c + t) * 4, 4, yp + (t * B + k) * 4);
+              std::copy_n(s.labels.data() + (t0c + t) * a, a, yp + (t * B + k) * a);
               mp[t * B + k] = 1.0f;
             }
           }
@@ -229,7 +262,12 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
           for (size_t t = 0; t < L; ++t)
             outs.push_back(net.Step(x[static_cast<int64_t>(t)], &bh, &bc));
           const torch::Tensor out = torch::stack(outs);
-          const torch::Tensor loss = ((out - y).pow(2) * mask).sum() / (mask.sum() * 4.0 + 1e-8);
+          // Regression on CTBR labels; cross-entropy on candidate labels (masked steps only).
+          const torch::Tensor loss =
+              net.categorical
+                  ? (-torch::log_softmax(out, -1).gather(2, y.to(torch::kInt64)) * mask).sum() /
+                        (mask.sum() + 1e-8)
+                  : ((out - y).pow(2) * mask).sum() / (mask.sum() * 4.0 + 1e-8);
           opt.zero_grad();
           loss.backward();
           torch::nn::utils::clip_grad_norm_(net.parameters(), 1.0);

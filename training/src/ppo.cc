@@ -206,8 +206,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
            << (net.categorical ? 100.0 : 1.0) * miss_sum / std::max(1.0, miss_n)
            << (net.categorical ? " % of steps" : "");
     if (log)
-      *log << ", " << B
-           << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
+      *log << ", " << B << " labelled steps, imitation loss " << loss_sum / std::max(1, n) << ", "
            << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s\n"
            << std::flush;
   }

@@ -63,6 +63,7 @@ struct DaggerConfig {
   int batch = 32;                   // sequences per gradient step
   double learning_rate = 1e-3;
   std::vector<int> hidden = {256, 256};  // the MLP before the LSTM
+  std::vector<int> slot_encoder;         // as PpoConfig's, before the MLP; empty: none
   int lstm = 256;
   int torch_threads = 2;
   double max_wall_s = 0;
