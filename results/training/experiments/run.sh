@@ -7,6 +7,8 @@
 #  velocity-warm-start-planner-obs*: the imitation alone (--stop-steps 9600)
 #  candidates-*: the candidates action (categorical), scored on easy and medium;
 #  candidates-*warm-start-planner-obs: the imitation alone (--stop-steps 9600)
+#  teacher-candidates-slots: the shipped teacher (scored on easy, medium and hard; the shipped
+#    copies of its log and curve are results/training/teacher.log and teacher-curve.csv)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=../../../build/bin/dodgebench
@@ -16,7 +18,7 @@ if [ ${#names[@]} -eq 0 ]; then
          velocity-world-frame velocity-thesis-reward velocity-warm-start
          velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
-         candidates-slots-warm-start-planner-obs)
+         candidates-slots-warm-start-planner-obs teacher-candidates-slots)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -24,7 +26,10 @@ for name in "${names[@]}"; do
   case "$name" in
     velocity-warm-start-planner-obs*|candidates-*warm-start-planner-obs) extra=(--stop-steps 9600) ;;
   esac
-  case "$name" in candidates-*) suites+=(--suite dodgedrone-medium) ;; esac
+  case "$name" in
+    candidates-*) suites+=(--suite dodgedrone-medium) ;;
+    teacher-candidates-*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+  esac
   "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
       "${extra[@]}" 2> "$name.log"
   "$bin" run --policy "$name.pt" "${suites[@]}" --quiet --out "$name-run" > /dev/null
