@@ -30,11 +30,8 @@ struct Student : torch::nn::Module {
         slots(block) {
     int in = obs;
     if (slots) {
-      const std::vector<int> inner(c.slot_encoder.begin(), c.slot_encoder.end() - 1);
-      encoder =
-          register_module("slot_encoder", nets::Mlp(static_cast<int>(slots->size) + 3, inner,
-                                                    c.slot_encoder.back(), std::sqrt(2.0), true));
-      in = obs - static_cast<int>(slots->count * slots->size) + c.slot_encoder.back();
+      encoder = register_module("slot_encoder", nets::SlotEncoder(*slots, c.slot_encoder));
+      in = nets::HeadWidth(obs, *slots, c.slot_encoder);
     }
     mlp = register_module("mlp", nets::Mlp(in, c.hidden, 0, 1.0));
     cell = register_module("cell", torch::nn::LSTMCell(c.hidden.back(), c.lstm));
@@ -44,12 +41,7 @@ struct Student : torch::nn::Module {
   }
   // x: [B, D] normalised; h, c: [B, H] (updated).
   torch::Tensor Step(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c) {
-    torch::Tensor in = x;
-    if (slots) {
-      const torch::Tensor pooled =
-          std::get<0>(encoder->forward(nets::SlotInputs(x, *slots)).max(1));
-      in = nets::HeadInputs(x, *slots, pooled);
-    }
+    const torch::Tensor in = slots ? nets::EncodeSlots(encoder, x, *slots) : x;
     auto hc = cell->forward(mlp->forward(in), std::make_tuple(*h, *c));
     *h = std::get<0>(hc);
     *c = std::get<1>(hc);

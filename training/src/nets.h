@@ -97,6 +97,22 @@ inline torch::Tensor HeadInputs(const torch::Tensor& x, const SlotBlock& b,
   return torch::cat({x.slice(1, 0, off), x.slice(1, end, x.size(1)), pooled}, 1);
 }
 
+// A slot encoder for the slots of `b` (`widths`: its layers, the last the pooled width; tanh
+// after each), and the width of the head's input it leaves from `obs` values.
+inline torch::nn::Sequential SlotEncoder(const SlotBlock& b, const std::vector<int>& widths) {
+  const std::vector<int> inner(widths.begin(), widths.end() - 1);
+  return Mlp(static_cast<int>(b.size) + 3, inner, widths.back(), std::sqrt(2.0), true);
+}
+inline int HeadWidth(int obs, const SlotBlock& b, const std::vector<int>& widths) {
+  return obs - static_cast<int>(b.count * b.size) + widths.back();
+}
+// The head's input for normalised observations x [B, D]: the slots through the encoder,
+// max-pooled over the slots, in place of the slots.
+inline torch::Tensor EncodeSlots(torch::nn::Sequential& encoder, const torch::Tensor& x,
+                                 const SlotBlock& b) {
+  return HeadInputs(x, b, std::get<0>(encoder->forward(SlotInputs(x, b)).max(1)));
+}
+
 // JSON text for a string (one definition, with the other file formats).
 using dodge::JsonString;
 

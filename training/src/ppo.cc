@@ -30,11 +30,8 @@ struct ActorCritic : torch::nn::Module {
     const int out = map.network_outputs();
     int head_in = obs;
     if (slots) {
-      const std::vector<int> inner(c.slot_encoder.begin(), c.slot_encoder.end() - 1);
-      encoder =
-          register_module("slot_encoder", nets::Mlp(static_cast<int>(slots->size) + 3, inner,
-                                                    c.slot_encoder.back(), std::sqrt(2.0), true));
-      head_in = obs - static_cast<int>(slots->count * slots->size) + c.slot_encoder.back();
+      encoder = register_module("slot_encoder", nets::SlotEncoder(*slots, c.slot_encoder));
+      head_in = nets::HeadWidth(obs, *slots, c.slot_encoder);
     }
     actor = register_module("actor", nets::Mlp(head_in, c.hidden, out, 0.01));
     critic = register_module("critic", nets::Mlp(obs, c.hidden, 1, 1.0));
@@ -42,9 +39,7 @@ struct ActorCritic : torch::nn::Module {
   }
   // The actor's output for normalised observations x [B, D].
   torch::Tensor Actor(const torch::Tensor& x) {
-    if (!slots) return actor->forward(x);
-    const torch::Tensor pooled = std::get<0>(encoder->forward(nets::SlotInputs(x, *slots)).max(1));
-    return actor->forward(nets::HeadInputs(x, *slots, pooled));
+    return actor->forward(slots ? nets::EncodeSlots(encoder, x, *slots) : x);
   }
   std::vector<torch::Tensor> ActorParameters() const {
     std::vector<torch::Tensor> p = actor->parameters();
