@@ -117,6 +117,8 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   if (std::abs(tspec.control_hz - kTrainingControlHz) > 1e-9)
     throw InputError(run.teacher + ": the teacher runs at " + std::to_string(tspec.control_hz) +
                      " Hz; training runs at " + std::to_string(kTrainingControlHz) + " Hz");
+  std::optional<SlotBlock> slots;  // checked before the pool is built
+  if (!c.slot_encoder.empty()) slots = FindSlotBlock(config.env.observation);
   EnvConfig ec = config.env;
   ec.label_layout = tspec.observation;
   VecEnv env(ec, vehicle);
@@ -127,8 +129,6 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
          << " (" << D << "), teacher " << run.teacher << " (" << tspec.name << ", "
          << tspec.observation.name << ")\n";
   const int64_t A = map.size();
-  std::optional<SlotBlock> slots;
-  if (!c.slot_encoder.empty()) slots = FindSlotBlock(env.layout());
   Student net(static_cast<int>(D), c, map, slots);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate));
   nets::RunningNorm norm(D);
@@ -159,7 +159,9 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     info.obs_dim = D;
     info.lstm = net.hidden;
     info.action_delay_steps = config.env.action_delay_steps;
-    info.training_fields = "\"method\": \"dagger\", \"teacher\": " + nets::JsonString(run.teacher);
+    info.training_fields = "\"method\": \"dagger\", \"network_action\": \"" +
+                           std::string(map.config.ModeName()) +
+                           "\", \"teacher\": " + nets::JsonString(run.teacher);
     info.git_commit = run.git_commit;
     info.steps = env_steps;
     info.wall_time_s = wall();

@@ -597,7 +597,8 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
       throw InputError("expert " + expert_->spec().source +
                        " does not say which velocity it steers toward: the " +
                        map.config.ModeName() +
-                       " action learns from experts that do (builtin:reactive)");
+                       " action learns from experts that do (builtin:reactive, or an archive with "
+                       "a velocity or candidates action on the fast path)");
     if (map.config.mode == ActionConfig::Mode::kCandidates) {
       *out = static_cast<float>(map.NearestCandidate(*v));
       continue;

@@ -359,7 +359,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     for (auto& g : opt.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
     net.train();
     SetBlasThreads(c.blas_threads);
-    double kl_sum = 0, clip_sum = 0, vloss_sum = 0;
+    double kl_sum = 0, clip_sum = 0, vloss_sum = 0, entropy_sum = 0;
     int batches = 0;
     const int64_t B = T * N, M = std::min<int64_t>(c.minibatch, B);
     for (int e = 0; e < c.epochs; ++e) {
@@ -395,6 +395,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
           clip_sum +=
               (torch::abs(ratio - 1) > c.clip_range).to(torch::kFloat32).mean().item<double>();
           vloss_sum += vloss.item<double>();
+          entropy_sum += entropy.item<double>();
         }
         ++batches;
       }
@@ -429,16 +430,10 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       }
       std::filesystem::remove(tmp_policy);
     }
-    // The exploration: the Gaussian's mean std, or the categorical's mean entropy (nats) on the
-    // rollout's first states.
-    double std_mean = 0;
-    {
-      torch::NoGradGuard no_grad;
-      std_mean =
-          net.categorical
-              ? net.Entropy(net.Actor(fx.slice(0, 0, std::min<int64_t>(B, 4096)))).item<double>()
-              : torch::exp(net.log_std).mean().item<double>();
-    }
+    // The exploration: the Gaussian's mean std, or the categorical's mean entropy (nats) over
+    // the update's minibatches.
+    const double std_mean = net.categorical ? entropy_sum / std::max(1, batches)
+                                            : torch::exp(net.log_std).mean().item<double>();
     char line[512];
     std::snprintf(line, sizeof line,
                   "it %4d  steps %9.0f  %6.0f steps/s  return %7.2f  train success %5.1f %%  "

@@ -12,8 +12,7 @@
 // - candidates (ours): a is the index k of one of a fixed fan of wanted velocities (speeds x
 //   headings x climb angles, builtin:reactive's by default), v* = candidate k, flown as above.
 //   The network gives one logit per candidate: PPO samples a categorical distribution, the
-//   exported policy takes the largest logit, and imitation is a classification, which can hold
-//   a left-or-right choice that a regression averages.
+//   exported policy takes the largest logit, and imitation is a classification.
 // The exported module runs the same tracker, so the archive still emits CTBR.
 #pragma once
 
