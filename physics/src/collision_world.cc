@@ -263,8 +263,12 @@ struct CollisionWorld::Impl {
       // The geometry overload: a CollisionObject would recompute the mesh's AABB every call.
       fcl::distance(a_fcl.get(), ToFcl(X_WA), fcl_mesh[j].get(), ToFcl(X_WO), request, result);
       r.distance = std::max(0.0, result.min_distance);
-      r.on_drone = result.nearest_points[0];
-      r.on_object = result.nearest_points[1];
+      // FCL 0.7's shape-vs-mesh distance (libccd's shapeTriangleDistance) hands back the
+      // nearest points in the other order: [0] on the mesh, [1] on the shape, both in world
+      // axes (the drone's parts are always shapes). The test
+      // MeshWitnessPointsAreOnTheMeshInWorldAxes checks them against the plane of a posed floor.
+      r.on_drone = result.nearest_points[1];
+      r.on_object = result.nearest_points[0];
       const Eigen::Vector3d gap = r.on_drone - r.on_object;
       r.normal = gap.norm() > 0.0 ? Eigen::Vector3d(gap.normalized()) : Eigen::Vector3d::UnitZ();
       return r;
