@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
@@ -112,12 +113,16 @@ class Straight final : public Anchored {
 };
 
 constexpr int kReactiveSlots = 16;
-constexpr int kReactiveSlotSize = 8;  // centre (3), radius, velocity (3), surface distance
+// centre (3), radius, velocity (3), surface distance, closest surface point (3)
+constexpr int kReactiveSlotSize = 11;
 
 // A velocity-obstacle planner: every step it scores a fan of candidate velocities (9 headings
-// x 5 climb angles x 3 speeds) by the closest approach, over the next second, to each observed
-// obstacle modelled as its bounding sphere moving at its current velocity, and tracks the
-// fastest forward candidate that keeps a margin (or, if none does, the one that keeps the most).
+// x 5 climb angles x 3 speeds) by the closest approach, over the next second or so, to each
+// observed obstacle moving at its current velocity, and tracks the fastest forward candidate that
+// keeps a margin (or, if none does, the one that keeps the most). An obstacle is its bounding
+// sphere when that is its shape (its surface is as near as the sphere's); any other part, and
+// every part larger than kLargest (walls, floors, terrain, shelves), is the plane tangent to it at
+// its nearest surface point.
 class Reactive final : public Policy {
  public:
   Reactive(const VehicleParams& vehicle, double speed) : vehicle_(vehicle), speed_(speed) {
@@ -131,11 +136,12 @@ class Reactive final : public Policy {
     ObservationComponent obs = Component(Kind::kObstacles);
     obs.count = kReactiveSlots;
     obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius,
-                  ObstacleField::kVelocityWorld, ObstacleField::kSurfaceDistance};
+                  ObstacleField::kVelocityWorld, ObstacleField::kSurfaceDistance,
+                  ObstacleField::kClosestPointWorld};
     obs.sort = ObservationComponent::Sort::kSurfaceDistance;
     obs.clip_range = 12.0;
     obs.pad_beyond_range = true;
-    obs.padding = {0, 0, 0, 0, 0, 0, 0, 1e9};
+    obs.padding = {0, 0, 0, 0, 0, 0, 0, 1e9, 0, 0, 0};
     spec_.observation.components.push_back(obs);
   }
   const PolicySpec& spec() const override { return spec_; }
@@ -153,11 +159,15 @@ class Reactive final : public Policy {
     const double* box =
         o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
     const double* slots = box + 6;
-    constexpr double kBody = 0.25;    // m, the drone's reach from its centre
-    constexpr double kMargin = 0.4;   // m, clearance wanted beyond it
-    constexpr double kHorizon = 1.2;  // s, after the turn
-    constexpr double kLag = 0.25;     // s, how long the velocity takes to change
-    constexpr double kLargest = 5.0;  // m: larger bounding spheres (environment parts) are ignored
+    constexpr double kBody = 0.25;         // m, the drone's reach from its centre
+    constexpr double kMargin = 0.4;        // m, clearance wanted beyond it
+    constexpr double kHorizon = 1.2;       // s, after the turn
+    constexpr double kLag = 0.25;          // s, how long the velocity takes to change
+    constexpr double kLargest = 5.0;       // m: larger bounding spheres are never taken as spheres
+    constexpr double kPlaneHorizon = 0.9;  // s, after the turn, toward a part seen as a plane
+    // m: a part whose nearest surface point is farther than its bounding sphere by more is not a
+    // sphere
+    constexpr double kSphereTolerance = 0.05;
     double best_score = -1e18, best_unsafe = -1e18;
     Eigen::Vector3d best = Eigen::Vector3d::Zero(), best_fallback = Eigen::Vector3d::Zero();
     const double cruise_z = 2.5;
@@ -175,10 +185,25 @@ class Reactive final : public Policy {
             const double* f = slots + kReactiveSlotSize * k;
             if (f[7] > 1e8) break;
             const double radius = f[3];
-            if (radius > kLargest) continue;
             const Eigen::Vector3d vo(f[4], f[5], f[6]);
-            // Two legs: the current velocity while the controller turns (kLag), then the candidate.
             const Eigen::Vector3d rel0(f[0], f[1], f[2]);
+            const Eigen::Vector3d cp(f[8], f[9], f[10]);
+            const double reach = cp.norm();
+            const bool not_sphere = rel0.norm() - radius < reach - kSphereTolerance;
+            if (radius > kLargest || not_sphere) {
+              // The tangent plane at its nearest point, moving with the part: how far the drone
+              // closes in on it over the two legs.
+              if (reach < 1e-9) {
+                clearance = -1.0;
+                continue;
+              }
+              const Eigen::Vector3d n = cp / reach;
+              const Eigen::Vector3d u1 = (s.v - vo) * kLag, u2 = u1 + (v - vo) * kPlaneHorizon;
+              clearance =
+                  std::min(clearance, reach - kBody - std::max({0.0, n.dot(u1), n.dot(u2)}));
+              continue;
+            }
+            // Two legs: the current velocity while the controller turns (kLag), then the candidate.
             const Eigen::Vector3d dv0 = vo - s.v;
             const double t0 = dv0.squaredNorm() > 1e-12
                                   ? std::clamp(-rel0.dot(dv0) / dv0.squaredNorm(), 0.0, kLag)
