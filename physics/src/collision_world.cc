@@ -23,6 +23,8 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <queue>
 
 #include "dodge/physics/check.h"
@@ -103,7 +105,7 @@ ConvexGeometry MakeConvex(const Shape& s) {
   return g;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> MakeFclMesh(const TriangleMesh& mesh) {
+std::shared_ptr<fcl::CollisionGeometryd> BuildFclMesh(const TriangleMesh& mesh) {
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   std::vector<fcl::Triangle> triangles;
   triangles.reserve(mesh.triangles.size());
@@ -116,6 +118,30 @@ std::shared_ptr<fcl::CollisionGeometryd> MakeFclMesh(const TriangleMesh& mesh) {
   model->endModel();
   model->computeLocalAABB();
   return model;
+}
+
+// What a world builds from a mesh (FCL's tree, Bullet's ray shape), built once per mesh alive and
+// shared by every world that holds the mesh: an environment's parts are the same meshes in every
+// scenario. An entry is valid while its mesh is alive: the address cannot be reused before.
+// Both are only read by queries.
+template <typename T, typename Build>
+std::shared_ptr<T> SharedPerMesh(const std::shared_ptr<const TriangleMesh>& mesh, Build build) {
+  struct Entry {
+    std::weak_ptr<const TriangleMesh> mesh;
+    std::weak_ptr<T> built;
+  };
+  static std::mutex mutex;
+  static std::map<const TriangleMesh*, Entry> cache;
+  const std::lock_guard<std::mutex> lock(mutex);
+  Entry& e = cache[mesh.get()];
+  if (!e.mesh.expired()) {
+    if (auto built = e.built.lock()) return built;
+  }
+  std::shared_ptr<T> built = build(*mesh);
+  e = {mesh, built};
+  for (auto it = cache.begin(); it != cache.end();)  // drop the dead
+    it = it->second.mesh.expired() ? cache.erase(it) : std::next(it);
+  return built;
 }
 
 // One part of the drone body, in both backends.
@@ -177,10 +203,36 @@ CollisionMode ParseCollisionMode(const std::string& text) {
 }
 
 // Full-size Bullet shapes for ray casts (the distance queries use cores and zero margins).
-struct RayGeometry {
+struct MeshRayShape {
   std::unique_ptr<btTriangleIndexVertexArray> triangles;
-  std::unique_ptr<btCollisionShape> shape;
+  std::unique_ptr<btBvhTriangleMeshShape> shape;
+};
+
+std::shared_ptr<MeshRayShape> BuildMeshRayShape(const TriangleMesh& m) {
+  // Bullet reads the mesh in place: Eigen::Vector3d is three packed btScalar (double).
+  btIndexedMesh part;
+  part.m_numTriangles = static_cast<int>(m.triangles.size());
+  part.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(m.triangles.data());
+  part.m_triangleIndexStride = static_cast<int>(sizeof(m.triangles[0]));
+  part.m_numVertices = static_cast<int>(m.vertices.size());
+  part.m_vertexBase = reinterpret_cast<const unsigned char*>(m.vertices.data());
+  part.m_vertexStride = static_cast<int>(sizeof(m.vertices[0]));
+  part.m_indexType = PHY_INTEGER;
+  part.m_vertexType = PHY_DOUBLE;
+  auto out = std::make_shared<MeshRayShape>();
+  out->triangles = std::make_unique<btTriangleIndexVertexArray>();
+  out->triangles->addIndexedMesh(part, PHY_INTEGER);
+  out->shape = std::make_unique<btBvhTriangleMeshShape>(out->triangles.get(), true);
+  return out;
+}
+
+struct RayGeometry {
+  std::shared_ptr<MeshRayShape> mesh;         // meshes (shared between worlds)
+  std::unique_ptr<btCollisionShape> convex;   // the rest
   std::unique_ptr<btCollisionObject> object;  // only carries the shape into Bullet's callback
+  btCollisionShape* shape() const {
+    return mesh ? static_cast<btCollisionShape*>(mesh->shape.get()) : convex.get();
+  }
 };
 
 RayGeometry MakeRayGeometry(const Shape& s) {
@@ -190,28 +242,14 @@ RayGeometry MakeRayGeometry(const Shape& s) {
     case Shape::Type::kCapsule:
     case Shape::Type::kBox:
     case Shape::Type::kCylinder:
-      g.shape = MakeBulletConvex(s);
+      g.convex = MakeBulletConvex(s);
       break;
-    case Shape::Type::kMesh: {
-      // Bullet reads the mesh in place: Eigen::Vector3d is three packed btScalar (double).
-      const TriangleMesh& m = *s.mesh();
-      btIndexedMesh part;
-      part.m_numTriangles = static_cast<int>(m.triangles.size());
-      part.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(m.triangles.data());
-      part.m_triangleIndexStride = static_cast<int>(sizeof(m.triangles[0]));
-      part.m_numVertices = static_cast<int>(m.vertices.size());
-      part.m_vertexBase = reinterpret_cast<const unsigned char*>(m.vertices.data());
-      part.m_vertexStride = static_cast<int>(sizeof(m.vertices[0]));
-      part.m_indexType = PHY_INTEGER;
-      part.m_vertexType = PHY_DOUBLE;
-      g.triangles = std::make_unique<btTriangleIndexVertexArray>();
-      g.triangles->addIndexedMesh(part, PHY_INTEGER);
-      g.shape = std::make_unique<btBvhTriangleMeshShape>(g.triangles.get(), true);
+    case Shape::Type::kMesh:
+      g.mesh = SharedPerMesh<MeshRayShape>(s.shared_mesh(), BuildMeshRayShape);
       break;
-    }
   }
   g.object = std::make_unique<btCollisionObject>();
-  g.object->setCollisionShape(g.shape.get());
+  g.object->setCollisionShape(g.shape());
   return g;
 }
 
@@ -344,7 +382,7 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
     DODGE_CHECK(o.motion != nullptr, "every world object needs a motion");
     w.rays[j] = MakeRayGeometry(o.shape);
     if (o.shape.type() == Shape::Type::kMesh) {
-      w.fcl_mesh[j] = MakeFclMesh(*o.shape.mesh());
+      w.fcl_mesh[j] = SharedPerMesh<fcl::CollisionGeometryd>(o.shape.shared_mesh(), BuildFclMesh);
     } else {
       w.convex[j] = MakeConvex(o.shape);
     }
@@ -530,7 +568,7 @@ std::optional<RayHit> CollisionWorld::CastRay(const Eigen::Vector3d& from_W,
       hit.normal_W = (hit.point_W - o.p_WO).normalized();
     } else {
       btCollisionWorld::ClosestRayResultCallback callback(ToBt(from_W), ToBt(to_W));
-      btCollisionWorld::rayTestSingle(from, to, w.rays[j].object.get(), w.rays[j].shape.get(),
+      btCollisionWorld::rayTestSingle(from, to, w.rays[j].object.get(), w.rays[j].shape(),
                                       ToBt(Pose(o.p_WO, o.q_WO)), callback);
       if (!callback.hasHit()) continue;
       hit.distance = callback.m_closestHitFraction * length;

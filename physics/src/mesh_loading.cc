@@ -8,6 +8,10 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <mutex>
 
 #include "dodge/physics/errors.h"
 
@@ -68,6 +72,26 @@ void Collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& pa
 
 std::vector<MeshNode> LoadMeshNodes(const std::string& file, const MeshLoadOptions& options) {
   if (!std::filesystem::exists(file)) throw InputError(file + ": mesh file not found");
+  // Loaded once per content and options: every scenario in an environment then shares the
+  // same meshes (and the collision world their bounding-volume trees).
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in.good() && !in.eof()) throw InputError(file + ": cannot read mesh file");
+  }
+  const std::string key =
+      std::to_string(std::hash<std::string>{}(bytes)) + " " + std::to_string(bytes.size()) + " " +
+      std::to_string(options.scale) + " " +
+      std::to_string(options.up_axis ? static_cast<int>(*options.up_axis) : -1) + " " +
+      std::filesystem::path(file).extension().string();
+  static std::mutex mutex;
+  static std::map<std::string, std::vector<MeshNode>> cache;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto hit = cache.find(key);
+    if (hit != cache.end()) return hit->second;
+  }
   if (!(options.scale > 0.0)) throw InputError(file + ": mesh scale must be positive");
   std::string ext = std::filesystem::path(file).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
@@ -87,7 +111,8 @@ std::vector<MeshNode> LoadMeshNodes(const std::string& file, const MeshLoadOptio
   int unnamed = 0;
   Collect(scene, scene->mRootNode, root, &nodes, &unnamed);
   if (nodes.empty()) throw InputError(file + ": the file holds no triangles");
-  return nodes;
+  const std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(key, std::move(nodes)).first->second;
 }
 
 void WriteGlb(const std::string& file, const std::vector<MeshNode>& nodes) {

@@ -75,6 +75,27 @@ TEST(MeshLoading, GlbRoundTripKeepsNodesAndZUp) {
   EXPECT_NEAR(Shape::Mesh(side[0].mesh).bounding_centre().y(), 1.5, 1e-6);
 }
 
+// Every scenario in an environment loads the same file: it is read once per content and options,
+// and the scenarios share its meshes (and the worlds their trees); a file changed on disk, or
+// other options, load anew.
+TEST(MeshLoading, TheSameContentIsLoadedOnceAndAChangedFileAgain) {
+  testing::TempDir dir;
+  const std::string file = dir.Write("one.obj", ObjBox("crate", {0, 0, 0}, {1, 1, 1}, 0));
+  const auto first = LoadMeshNodes(file), again = LoadMeshNodes(file);
+  ASSERT_EQ(first.size(), 1u);
+  EXPECT_EQ(first[0].mesh.get(), again[0].mesh.get());
+  MeshLoadOptions scaled;
+  scaled.scale = 2.0;
+  const auto big = LoadMeshNodes(file, scaled);
+  EXPECT_NE(big[0].mesh.get(), first[0].mesh.get());
+  EXPECT_NEAR(Shape::Mesh(big[0].mesh).bounding_radius(),
+              2.0 * Shape::Mesh(first[0].mesh).bounding_radius(), 1e-9);
+  dir.Write("one.obj", ObjBox("crate", {0, 0, 0}, {3, 1, 1}, 0));  // rewritten in place
+  const auto changed = LoadMeshNodes(file);
+  EXPECT_NE(changed[0].mesh.get(), first[0].mesh.get());
+  EXPECT_NEAR(Shape::Mesh(changed[0].mesh).bounding_centre().x(), 1.5, 1e-6);
+}
+
 TEST(MeshLoading, ReadsStlAndPly) {
   testing::TempDir dir;
   const std::string stl = dir.Write("tri.stl",

@@ -33,6 +33,7 @@ class Shape {
   const Eigen::Vector3d& size() const { return size_; }
   double length() const { return length_; }
   const TriangleMesh* mesh() const { return mesh_.get(); }
+  const std::shared_ptr<const TriangleMesh>& shared_mesh() const { return mesh_; }
 
   // A sphere containing the shape (centre in the shape frame), and the largest distance of any
   // point of the shape from the frame's origin (what a rotation about O can sweep).
