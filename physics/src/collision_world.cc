@@ -304,7 +304,7 @@ struct CollisionWorld::Impl {
       // FCL 0.7's shape-vs-mesh distance (libccd's shapeTriangleDistance) hands back the
       // nearest points in the other order: [0] on the mesh, [1] on the shape, both in world
       // axes (the drone's parts are always shapes). The test
-      // MeshWitnessPointsAreOnTheMeshInWorldAxes checks them against the plane of a posed floor.
+      // WitnessPointsAreOnTheObjectInWorldAxes checks them against the plane of a posed floor.
       r.on_drone = result.nearest_points[1];
       r.on_object = result.nearest_points[0];
       const Eigen::Vector3d gap = r.on_drone - r.on_object;

@@ -417,35 +417,38 @@ TEST(Nearest, KNearestBySurfaceDistanceMatchTheOracle) {
   EXPECT_GT(moving_among_nearest, 40);  // the moving objects were really ranked
 }
 
-// A mesh's witness points in world axes: a 20 m square floor, posed off the origin and tilted,
-// seen from a drone 1-3 m above it. The oracle is the plane (and a thin box under it for the
-// distance): the object's witness lies on it,
-// at the drone's foot point (within the drone's reach), and the two witnesses are `distance`
-// apart along the plane's normal.
-TEST(CollisionWorld, MeshWitnessPointsAreOnTheMeshInWorldAxes) {
+// Witness points in world axes: a 20 m square floor, as a mesh and as a thin box, posed off the
+// origin and tilted, seen from a drone 1-3 m above it. The oracle is the plane (and a thin box
+// under it for the mesh's distance): the object's witness lies on it, at the drone's foot point
+// (within the drone's reach), and the two witnesses are `distance` apart along the normal.
+TEST(CollisionWorld, WitnessPointsAreOnTheObjectInWorldAxes) {
   auto floor = std::make_shared<TriangleMesh>();
   floor->vertices = {{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}};
   floor->triangles = {{0, 1, 2}, {0, 2, 3}};
   const Eigen::Vector3d p_WO(3.0, -2.0, 0.5);
   const Eigen::Quaterniond q_WO(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()));
   const Eigen::Vector3d normal = q_WO * Eigen::Vector3d::UnitZ();
-  std::vector<WorldObject> objects = {{"floor", Shape::Mesh(floor), MakeStaticMotion(p_WO, q_WO)}};
+  const Shape slab = Shape::Box(Eigen::Vector3d(20, 20, 0.02));
+  const Eigen::Vector3d p_slab = p_WO - 0.01 * normal;  // its top face is the floor's plane
+  std::vector<WorldObject> objects = {{"floor", Shape::Mesh(floor), MakeStaticMotion(p_WO, q_WO)},
+                                      {"slab", slab, MakeStaticMotion(p_slab, q_WO)}};
   const CollisionWorld world(std::move(objects), Drone());
   std::mt19937_64 rng(61);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int i = 0; i < 50; ++i) {
-    const Eigen::Vector3d foot = p_WO + q_WO * Eigen::Vector3d(4 * u(rng), 4 * u(rng), 0);
-    const Eigen::Vector3d p_WB = foot + normal * (2.0 + u(rng));
-    const Eigen::Quaterniond q_WB = RandomRotation(rng);
-    const ObjectDistance d = world.Distance(0, p_WB, q_WB, 0.0);
-    // Above the floor's inside, its distance is that of a thin box whose top face it is.
-    const double truth = OracleDistance(Pose(p_WB, q_WB), Shape::Box(Eigen::Vector3d(20, 20, 0.02)),
-                                        Pose(p_WO - 0.01 * normal, q_WO));
-    EXPECT_NEAR(d.distance, truth, 1e-8) << "case " << i;
-    EXPECT_NEAR(normal.dot(d.point_on_object_W - p_WO), 0.0, 1e-9) << "on the plane, case " << i;
-    EXPECT_LT((d.point_on_object_W - foot).norm(), 0.3) << "below the drone, case " << i;
-    EXPECT_NEAR(normal.dot(d.point_on_drone_W - d.point_on_object_W), d.distance, 1e-8)
-        << "witnesses along the normal, case " << i;
+  for (size_t object = 0; object < 2; ++object) {
+    for (int i = 0; i < 50; ++i) {
+      const Eigen::Vector3d foot = p_WO + q_WO * Eigen::Vector3d(4 * u(rng), 4 * u(rng), 0);
+      const Eigen::Vector3d p_WB = foot + normal * (2.0 + u(rng));
+      const Eigen::Quaterniond q_WB = RandomRotation(rng);
+      const ObjectDistance d = world.Distance(object, p_WB, q_WB, 0.0);
+      const double truth = OracleDistance(Pose(p_WB, q_WB), slab, Pose(p_slab, q_WO));
+      const std::string what = world.object(object).id + " case " + std::to_string(i);
+      EXPECT_NEAR(d.distance, truth, 1e-8) << what;
+      EXPECT_NEAR(normal.dot(d.point_on_object_W - p_WO), 0.0, 1e-8) << "on the plane, " << what;
+      EXPECT_LT((d.point_on_object_W - foot).norm(), 0.3) << "below the drone, " << what;
+      EXPECT_NEAR(normal.dot(d.point_on_drone_W - d.point_on_object_W), d.distance, 1e-8)
+          << "witnesses along the normal, " << what;
+    }
   }
 }
 

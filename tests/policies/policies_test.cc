@@ -84,6 +84,36 @@ TEST(Builtins, LoadAndFly) {
   EXPECT_TRUE(reactive.success);
 }
 
+// builtin:reactive takes a part that is not a sphere by the plane at its nearest surface point:
+// a wall across the course, floor to ceiling, with a 3 m gap just beside the straight line
+// (y from 1 to 4 m; two boxes, bounding radii 7.5 and 5.8 m, which the planner once ignored as
+// too large and flew into), is passed through the gap without contact.
+TEST(Builtins, ReactiveFindsTheGapInAWall) {
+  Scenario s = Empty();
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  s.obstacles.push_back({"wall/right",
+                         Shape::Box(Eigen::Vector3d(0.6, 11.0, 10.0)),
+                         "",
+                         {},
+                         {},
+                         MakeStaticMotion(Eigen::Vector3d(15, -4.5, 5), level)});
+  s.obstacles.push_back({"wall/left",
+                         Shape::Box(Eigen::Vector3d(0.6, 6.0, 10.0)),
+                         "",
+                         {},
+                         {},
+                         MakeStaticMotion(Eigen::Vector3d(15, 7.0, 5), level)});
+  const CollisionWorld world(WorldObjects(s), Drone());
+  EpisodeConfig config;
+  const EpisodeResult r =
+      RunEpisode(s, world, Drone(), *LoadPolicy("builtin:reactive", Drone()), config, 0);
+  EXPECT_TRUE(r.success) << ToString(r.end) << " at " << r.duration << " s, point "
+                         << r.contact_point.transpose();
+  const EpisodeResult straight =  // the wall is in the way of the straight line
+      RunEpisode(s, world, Drone(), *LoadPolicy("builtin:straight", Drone()), config, 0);
+  EXPECT_EQ(straight.end, EpisodeEnd::kContact);
+}
+
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
   const auto p = LoadPolicy(
       "replay:" + std::string(DODGE_SOURCE_DIR) + "/assets/examples/pitch_forward.csv", Drone());
