@@ -1,9 +1,9 @@
-# A teacher from imitation and PPO (seed 1): builtin:reactive imitated by DAgger (12 rounds of 128
-# episodes, 10 epochs per round) into a candidates action (reactive's 135 wanted velocities, one
-# logit each, classified) with a slot encoder (the 16 obstacle slots, with the drone's velocity,
-# through one shared 64-64 MLP, max-pooled), on the planner's own inputs; then PPO on the
-# categorical distribution for 3 M steps, easy and medium scenarios, validated on medium.
-# Made by results/training/experiments/run.sh.
+# A teacher trained in the open field and in the four environments (seed 1): as
+# teacher-candidates-slots.yaml, but builtin:reactive (which now sees every part through its
+# nearest surface point) imitated in easy and medium scenarios of the open field and of the
+# warehouse, street, forest and wasteland, each slot also giving its nearest surface point
+# (the planner's own inputs), 10 DAgger rounds; then PPO for 2 M steps in the same scenarios,
+# validated on medium in the open field. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: teacher
 environment:
@@ -19,17 +19,27 @@ environment:
     - {component: world_box_distance, faces: [x_min, x_max, y_min, y_max, z_min, z_max]}
     - component: obstacles
       count: 16
-      fields: [relative_position_world, radius, velocity_world, surface_distance]
+      fields: [relative_position_world, radius, velocity_world, surface_distance, closest_point_world]
       sort: surface_distance
       clip_range: 12
       beyond_range: pad
-      padding: [12, 0, 0, 0, 0, 0, 0, 12]
-  scenarios_per_level: 200          # training seeds 0..199 of each level
+      padding: [12, 0, 0, 0, 0, 0, 0, 12, 12, 0, 0]
+  scenarios_per_level: 40           # training seeds 0..39 of each level and environment (memory: ~25 MB a world in an environment)
   action_delay_steps: 1             # as in the evaluation
   action: {mode: candidates}         # builtin:reactive's fan: 3 speeds x 9 headings x 5 climbs, gain 3
   start: {position_min: [-1, -2, 1], position_max: [0.5, 2, 3], motors: hover}
   curriculum:                       # one stage (the imitation used it too)
-    - levels: [{level: easy, weight: 0.5}, {level: medium, weight: 0.5}]
+    - levels:
+        - {level: easy, weight: 0.15}
+        - {level: medium, weight: 0.25}
+        - {level: easy, environment: warehouse, weight: 0.075}
+        - {level: medium, environment: warehouse, weight: 0.075}
+        - {level: easy, environment: street, weight: 0.075}
+        - {level: medium, environment: street, weight: 0.075}
+        - {level: easy, environment: forest, weight: 0.075}
+        - {level: medium, environment: forest, weight: 0.075}
+        - {level: easy, environment: wasteland, weight: 0.075}
+        - {level: medium, environment: wasteland, weight: 0.075}
   reward:
     progress: 0.1                   # per metre toward the goal (ours; the thesis rewards p_x)
     position: 0.0                   # thesis eq. 3 (k_position p_x)
@@ -49,7 +59,7 @@ environment:
     crash: -10.0
     out_of_bounds: -10.0
 ppo:                                # thesis Table 4.2 where it says, else ours
-  total_steps: 3000000
+  total_steps: 2000000
   n_steps: 150
   epochs: 5
   minibatch: 2400
@@ -65,7 +75,7 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   init_log_std: -2.3                # std 0.1 of the action range
   warm_start:
     expert: builtin:reactive
-    iterations: 12
+    iterations: 10
     episodes: 128
     epochs: 10
     minibatch: 512

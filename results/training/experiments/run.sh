@@ -7,8 +7,10 @@
 #  velocity-warm-start-planner-obs*: the imitation alone (--stop-steps 9600)
 #  candidates-*: the candidates action (categorical), scored on easy and medium;
 #  candidates-*warm-start-planner-obs: the imitation alone (--stop-steps 9600)
-#  teacher-candidates-slots: the shipped teacher (scored on easy, medium and hard; the shipped
-#    copies of its log and curve are results/training/teacher.log and teacher-curve.csv)
+#  teacher-candidates-slots: the teacher shipped before (scored on easy, medium and hard)
+#  teacher-environments: the shipped teacher, trained in the open field and the environments
+#    (scored on every suite; the shipped copies of its log and curve are
+#    results/training/teacher.log and teacher-curve.csv)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=../../../build/bin/dodgebench
@@ -18,7 +20,7 @@ if [ ${#names[@]} -eq 0 ]; then
          velocity-world-frame velocity-thesis-reward velocity-warm-start
          velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
-         candidates-slots-warm-start-planner-obs teacher-candidates-slots)
+         candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -29,6 +31,11 @@ for name in "${names[@]}"; do
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
     teacher-candidates-*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-environments)
+      suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
+      for e in warehouse street forest wasteland; do
+        for l in easy medium hard; do suites+=(--suite "$e-$l"); done
+      done ;;
   esac
   "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
       "${extra[@]}" 2> "$name.log"
