@@ -197,15 +197,16 @@ class FastNet {
   // layer), the max over the slots, after the rest of the observation.
   Eigen::VectorXf EncodeSlots(const Eigen::VectorXf& x) const {
     const Eigen::Index end = slot_offset_ + slot_count_ * slot_size_;
-    // All slots at once, one column each: a matrix product per layer.
-    Eigen::MatrixXf y(slot_size_ + 3, slot_count_);
-    for (Eigen::Index j = 0; j < slot_count_; ++j)
-      y.col(j) << x.segment(slot_offset_ + j * slot_size_, slot_size_),
-          x.segment(slot_velocity_, 3);
-    for (size_t k = 0; k < enc_w_.size(); ++k)
-      y = ((enc_w_[k] * y).colwise() + enc_b_[k]).array().tanh();
-    Eigen::VectorXf z(x.size() - (end - slot_offset_) + y.rows());
-    z << x.head(slot_offset_), x.tail(x.size() - end), y.rowwise().maxCoeff();
+    Eigen::VectorXf pooled;
+    Eigen::VectorXf s(slot_size_ + 3);
+    for (Eigen::Index j = 0; j < slot_count_; ++j) {
+      s << x.segment(slot_offset_ + j * slot_size_, slot_size_), x.segment(slot_velocity_, 3);
+      Eigen::VectorXf y = s;
+      for (size_t k = 0; k < enc_w_.size(); ++k) y = (enc_w_[k] * y + enc_b_[k]).array().tanh();
+      pooled = j == 0 ? y : Eigen::VectorXf(pooled.cwiseMax(y));
+    }
+    Eigen::VectorXf z(x.size() - (end - slot_offset_) + pooled.size());
+    z << x.head(slot_offset_), x.tail(x.size() - end), pooled;
     return z;
   }
   bool recurrent_ = false;
