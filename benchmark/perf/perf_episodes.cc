@@ -96,10 +96,15 @@ void Act(benchmark::State& state, const std::string& file, bool torchscript_only
 }
 void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
 void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
+// The open-field teacher shipped before (11 values a slot instead of 14), for comparison.
+void BM_ActOpenFieldTeacherFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/attempts/teacher-open-field.pt", false);
+}
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActOpenFieldTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 
