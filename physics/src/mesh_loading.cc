@@ -7,6 +7,7 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -80,11 +81,14 @@ std::vector<MeshNode> LoadMeshNodes(const std::string& file, const MeshLoadOptio
     bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (!in.good() && !in.eof()) throw InputError(file + ": cannot read mesh file");
   }
+  // The key is the options and the whole content (no hash that two files could share); the
+  // cache lives as long as the process, which loads few distinct files.
+  char scale[32];
+  std::snprintf(scale, sizeof scale, "%a", options.scale);
   const std::string key =
-      std::to_string(std::hash<std::string>{}(bytes)) + " " + std::to_string(bytes.size()) + " " +
-      std::to_string(options.scale) + " " +
+      std::string(scale) + " " +
       std::to_string(options.up_axis ? static_cast<int>(*options.up_axis) : -1) + " " +
-      std::filesystem::path(file).extension().string();
+      std::filesystem::path(file).extension().string() + "\n" + bytes;
   static std::mutex mutex;
   static std::map<std::string, std::vector<MeshNode>> cache;
   {
