@@ -3,8 +3,8 @@
 #include "builtin.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdio>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
@@ -168,6 +168,26 @@ class Reactive final : public Policy {
     // m: a part whose nearest surface point is farther than its bounding sphere by more is not a
     // sphere
     constexpr double kSphereTolerance = 0.05;
+    // What each observed obstacle is, once per step (the candidates below only read it).
+    struct Seen {
+      Eigen::Vector3d rel0, vo, n;  // centre minus drone, velocity, unit normal toward a plane
+      double radius = 0.0, reach = 0.0;
+      bool plane = false;  // seen as the plane tangent at its nearest surface point
+    };
+    std::array<Seen, kReactiveSlots> seen;
+    int count = 0;
+    for (; count < kReactiveSlots; ++count) {
+      const double* f = slots + kReactiveSlotSize * count;
+      if (f[7] > 1e8) break;
+      Seen& ob = seen[static_cast<size_t>(count)];
+      ob.rel0 = Eigen::Vector3d(f[0], f[1], f[2]);
+      ob.radius = f[3];
+      ob.vo = Eigen::Vector3d(f[4], f[5], f[6]);
+      const Eigen::Vector3d cp(f[8], f[9], f[10]);
+      ob.reach = cp.norm();
+      ob.plane = ob.radius > kLargest || ob.rel0.norm() - ob.radius < ob.reach - kSphereTolerance;
+      if (ob.plane && ob.reach >= 1e-9) ob.n = cp / ob.reach;
+    }
     double best_score = -1e18, best_unsafe = -1e18;
     Eigen::Vector3d best = Eigen::Vector3d::Zero(), best_fallback = Eigen::Vector3d::Zero();
     const double cruise_z = 2.5;
@@ -181,26 +201,21 @@ class Reactive final : public Policy {
                               std::sin(climb));
           // Closest approach to every obstacle over the horizon.
           double clearance = 1e9;
-          for (int k = 0; k < kReactiveSlots; ++k) {
-            const double* f = slots + kReactiveSlotSize * k;
-            if (f[7] > 1e8) break;
-            const double radius = f[3];
-            const Eigen::Vector3d vo(f[4], f[5], f[6]);
-            const Eigen::Vector3d rel0(f[0], f[1], f[2]);
-            const Eigen::Vector3d cp(f[8], f[9], f[10]);
-            const double reach = cp.norm();
-            const bool not_sphere = rel0.norm() - radius < reach - kSphereTolerance;
-            if (radius > kLargest || not_sphere) {
+          for (int k = 0; k < count; ++k) {
+            const Seen& ob = seen[static_cast<size_t>(k)];
+            const Eigen::Vector3d& rel0 = ob.rel0;
+            const Eigen::Vector3d& vo = ob.vo;
+            const double radius = ob.radius;
+            if (ob.plane) {
               // The tangent plane at its nearest point, moving with the part: how far the drone
               // closes in on it over the two legs.
-              if (reach < 1e-9) {
+              if (ob.reach < 1e-9) {
                 clearance = -1.0;
                 continue;
               }
-              const Eigen::Vector3d n = cp / reach;
               const Eigen::Vector3d u1 = (s.v - vo) * kLag, u2 = u1 + (v - vo) * kPlaneHorizon;
-              clearance =
-                  std::min(clearance, reach - kBody - std::max({0.0, n.dot(u1), n.dot(u2)}));
+              clearance = std::min(clearance,
+                                   ob.reach - kBody - std::max({0.0, ob.n.dot(u1), ob.n.dot(u2)}));
               continue;
             }
             // Two legs: the current velocity while the controller turns (kLag), then the candidate.
