@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
+#include <string>
+#include <vector>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
@@ -112,7 +115,8 @@ class Straight final : public Anchored {
   double speed_;
 };
 
-constexpr int kReactiveSlots = 16;
+constexpr int kReactiveMaxSlots = 256;
+constexpr int kReactiveDefaultSlots = 16;
 // centre (3), radius, velocity (3), surface distance, closest surface point (3)
 constexpr int kReactiveSlotSize = 11;
 
@@ -125,8 +129,11 @@ constexpr int kReactiveSlotSize = 11;
 // its nearest surface point.
 class Reactive final : public Policy {
  public:
-  Reactive(const VehicleParams& vehicle, double speed) : vehicle_(vehicle), speed_(speed) {
-    spec_.name = "reactive (" + FormatDouble(speed) + " m/s)";
+  Reactive(const VehicleParams& vehicle, double speed, int slots)
+      : vehicle_(vehicle), speed_(speed), slots_(slots) {
+    spec_.name = "reactive (" + FormatDouble(speed) + " m/s" +
+                 (slots == kReactiveDefaultSlots ? "" : ", " + std::to_string(slots) + " slots") +
+                 ")";
     spec_.source = "builtin:reactive";
     spec_.observation.name = "builtin-reactive";
     spec_.observation.components = StateComponents();
@@ -134,7 +141,7 @@ class Reactive final : public Policy {
     box.faces = {0, 1, 2, 3, 4, 5};
     spec_.observation.components.push_back(box);
     ObservationComponent obs = Component(Kind::kObstacles);
-    obs.count = kReactiveSlots;
+    obs.count = slots;
     obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius,
                   ObstacleField::kVelocityWorld, ObstacleField::kSurfaceDistance,
                   ObstacleField::kClosestPointWorld};
@@ -174,9 +181,9 @@ class Reactive final : public Policy {
       double radius = 0.0, reach = 0.0;
       bool plane = false;  // seen as the plane tangent at its nearest surface point
     };
-    std::array<Seen, kReactiveSlots> seen;
+    std::array<Seen, kReactiveMaxSlots> seen;
     int count = 0;
-    for (; count < kReactiveSlots; ++count) {
+    for (; count < slots_; ++count) {
       const double* f = slots + kReactiveSlotSize * count;
       if (f[7] > 1e8) break;
       Seen& ob = seen[static_cast<size_t>(count)];
@@ -258,6 +265,7 @@ class Reactive final : public Policy {
 
   VehicleParams vehicle_;
   double speed_;
+  int slots_;
   PolicySpec spec_;
 };
 
@@ -286,21 +294,41 @@ class Replay final : public Policy {
   PolicySpec spec_;
 };
 
-double Option(const std::string& options, const std::string& key, double fallback,
-              const std::string& spec) {
-  if (options.empty()) return fallback;
-  const std::string prefix = key + "=";
-  if (options.rfind(prefix, 0) != 0)
-    throw InputError("policy '" + spec + "': expected option '" + key + "=<number>', found '" +
-                     options + "'");
-  try {
-    size_t used = 0;
-    const double v = std::stod(options.substr(prefix.size()), &used);
-    if (used != options.size() - prefix.size() || !(v > 0)) throw std::invalid_argument("");
-    return v;
-  } catch (const std::exception&) {
-    throw InputError("policy '" + spec + "': expected a positive number after '" + prefix + "'");
+// The options of a built-in ("key=value,key=value"), each a positive number and one of `keys`.
+std::map<std::string, double> Options(const std::string& options,
+                                      const std::vector<std::string>& keys,
+                                      const std::string& spec) {
+  std::map<std::string, double> out;
+  if (options.empty()) return out;
+  std::string list;
+  for (const std::string& k : keys) list += (list.empty() ? "'" : ", '") + k + "=<number>'";
+  size_t from = 0;
+  while (from <= options.size()) {
+    const size_t comma = std::min(options.find(',', from), options.size());
+    const std::string item = options.substr(from, comma - from);
+    const size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    if (eq == std::string::npos || std::find(keys.begin(), keys.end(), key) == keys.end())
+      throw InputError("policy '" + spec + "': expected options " + list +
+                       " (comma-separated), found '" + item + "'");
+    if (out.count(key)) throw InputError("policy '" + spec + "': option '" + key + "' given twice");
+    try {
+      size_t used = 0;
+      const std::string text = item.substr(eq + 1);
+      const double v = std::stod(text, &used);
+      if (used != text.size() || !(v > 0)) throw std::invalid_argument("");
+      out[key] = v;
+    } catch (const std::exception&) {
+      throw InputError("policy '" + spec + "': expected a positive number after '" + key + "='");
+    }
+    from = comma + 1;
   }
+  return out;
+}
+
+double Get(const std::map<std::string, double>& options, const std::string& key, double fallback) {
+  const auto it = options.find(key);
+  return it == options.end() ? fallback : it->second;
 }
 
 }  // namespace
@@ -313,9 +341,16 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
     return std::make_shared<Hover>(vehicle);
   }
   if (name == "straight")
-    return std::make_shared<Straight>(vehicle, Option(options, "speed", 5.0, spec));
-  if (name == "reactive")
-    return std::make_shared<Reactive>(vehicle, Option(options, "speed", 6.0, spec));
+    return std::make_shared<Straight>(vehicle,
+                                      Get(Options(options, {"speed"}, spec), "speed", 5.0));
+  if (name == "reactive") {
+    const auto o = Options(options, {"speed", "slots"}, spec);
+    const double slots = Get(o, "slots", kReactiveDefaultSlots);
+    if (slots != std::floor(slots) || slots > kReactiveMaxSlots)
+      throw InputError("policy '" + spec + "': slots must be a whole number from 1 to " +
+                       std::to_string(kReactiveMaxSlots));
+    return std::make_shared<Reactive>(vehicle, Get(o, "speed", 6.0), static_cast<int>(slots));
+  }
   throw InputError("policy '" + spec + "': unknown built-in (hover, straight, reactive)");
 }
 

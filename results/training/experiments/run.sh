@@ -11,6 +11,7 @@
 #  teacher-environments: the shipped teacher, trained in the open field and the environments
 #    (scored on every suite; the shipped copies of its log and curve are
 #    results/training/teacher.log and teacher-curve.csv)
+#  teacher-48-slots: imitation of the planner seeing 48 obstacles, open field (easy, medium, hard)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=../../../build/bin/dodgebench
@@ -20,7 +21,8 @@ if [ ${#names[@]} -eq 0 ]; then
          velocity-world-frame velocity-thesis-reward velocity-warm-start
          velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
-         candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments)
+         candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments
+         teacher-48-slots)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -30,7 +32,7 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-candidates-*|teacher-48-slots) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
     teacher-environments)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
