@@ -6,6 +6,7 @@
 
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/episode.h"
+#include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
@@ -112,6 +113,72 @@ TEST(Builtins, ReactiveFindsTheGapInAWall) {
   const EpisodeResult straight =  // the wall is in the way of the straight line
       RunEpisode(s, world, Drone(), *LoadPolicy("builtin:straight", Drone()), config, 0);
   EXPECT_EQ(straight.end, EpisodeEnd::kContact);
+}
+
+// Rows of small spheres beside the path fill the planner's nearest slots (36, all within
+// 2.4 m); a sphere on the path 4.5 m ahead is the 37th nearest object: flying on at 6 m/s meets
+// it in 0.75 s. With 16 slots the planner keeps flying straight at it; with 37 it turns away.
+TEST(Builtins, ReactiveSeesAsManyObstaclesAsItsSlots) {
+  Scenario s = Empty();
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  for (int k = 0; k <= 8; ++k)  // x from 6 to 10 m: 36 decoys
+    for (double y : {-1.2, 1.2})
+      for (double z : {1.5, 3.5})
+        s.obstacles.push_back({"decoy/" + std::to_string(s.obstacles.size()),
+                               Shape::Sphere(0.15),
+                               "",
+                               {},
+                               {},
+                               MakeStaticMotion(Eigen::Vector3d(6 + 0.5 * k, y, z), level)});
+  s.obstacles.push_back({"ahead",
+                         Shape::Sphere(1.5),
+                         "",
+                         {},
+                         {},
+                         MakeStaticMotion(Eigen::Vector3d(14, 0, 2.5), level)});
+  const CollisionWorld world(WorldObjects(s), Drone());
+  QuadState<double> x;
+  x.p_WB = Eigen::Vector3d(8, 0, 2.5);
+  x.v_WB = Eigen::Vector3d(6, 0, 0);
+  auto wanted = [&](const std::string& spec) {
+    const auto p = LoadPolicy(spec, Drone());
+    ObservationBuilder builder(p->spec().observation, s, world);
+    std::vector<double> o(builder.size());
+    builder.Build(x, 0.0, o.data());
+    auto state = p->NewEpisode();
+    return *p->WantedVelocity(o.data(), state.get());
+  };
+  // The scene as built: the decoys are the 36 nearest, the sphere the next.
+  const std::vector<ObjectDistance> nearest = world.Nearest(x.p_WB, x.q_WB, 0.0, 37);
+  ASSERT_EQ(nearest.size(), 37u);
+  EXPECT_LT(nearest[35].distance, 2.4);
+  EXPECT_EQ(world.object(nearest[36].object).id, "ahead");
+  EXPECT_NEAR(nearest[36].distance, 4.5, 0.3);  // less the drone body's extent
+  const Eigen::Vector3d few = wanted("builtin:reactive");
+  EXPECT_NEAR(few.x(), 6.0, 1e-9) << few.transpose();
+  EXPECT_NEAR(few.tail<2>().norm(), 0.0, 1e-9) << few.transpose();
+  const Eigen::Vector3d many = wanted("builtin:reactive:slots=37");
+  // Away from the sphere: the straight line's closest approach, 0 m, becomes more than its
+  // radius plus the drone's reach within the planner's horizon.
+  const Eigen::Vector3d dir = many.normalized();
+  const Eigen::Vector3d to_centre(6, 0, 0);
+  const double miss = (to_centre - to_centre.dot(dir) * dir).norm();
+  EXPECT_GT(miss, 1.5) << many.transpose();
+}
+
+TEST(Builtins, OptionsAreCheckedByName) {
+  EXPECT_EQ(LoadPolicy("builtin:reactive:speed=4,slots=32", Drone())->spec().name,
+            "reactive (4 m/s, 32 slots)");
+  EXPECT_EQ(LoadPolicy("builtin:reactive:slots=16", Drone())->spec().name, "reactive (6 m/s)");
+  EXPECT_THAT(LoadError("builtin:reactive:slots=0"),
+              HasSubstr("expected a positive number after 'slots='"));
+  EXPECT_THAT(LoadError("builtin:reactive:slots=2.5"), HasSubstr("slots must be a whole number"));
+  EXPECT_THAT(LoadError("builtin:reactive:slots=257"), HasSubstr("from 1 to 256"));
+  EXPECT_THAT(LoadError("builtin:reactive:speed=4,speed=5"), HasSubstr("'speed' given twice"));
+  EXPECT_THAT(LoadError("builtin:reactive:range=3"),
+              HasSubstr("expected options 'speed=<number>', 'slots=<number>' (comma-separated), "
+                        "found 'range=3'"));
+  EXPECT_THAT(LoadError("builtin:straight:slots=3"), HasSubstr("found 'slots=3'"));
 }
 
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {

@@ -14,7 +14,7 @@
 #  teacher-48-slots: imitation of the planner seeing 48 obstacles, open field (easy, medium, hard)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
-bin=../../../build/bin/dodgebench
+bin=${DODGEBENCH:-../../../build/bin/dodgebench}
 names=("$@")
 if [ ${#names[@]} -eq 0 ]; then
   names=(baseline low-noise low-noise-safety velocity-action velocity-24-slots velocity-course
