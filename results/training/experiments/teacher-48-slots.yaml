@@ -64,7 +64,7 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   vf_coef: 0.3
   max_grad_norm: 0.5
   hidden: [256, 256]
-  slot_encoder: [64, 64]            # shared by the 16 slots, max-pooled
+  slot_encoder: [64, 64]            # shared by the 48 slots, max-pooled
   init_log_std: -2.3                # std 0.1 of the action range
   warm_start:
     expert: "builtin:reactive:slots=48"
