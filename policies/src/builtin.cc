@@ -159,10 +159,21 @@ class Reactive final : public Policy {
   std::optional<Eigen::Vector3d> WantedVelocity(const double* o, PolicyState*) const override {
     return Plan(o, StateView(o));
   }
+  // Every candidate of the fan: a candidate that keeps the margin is preferred to any that does
+  // not (1000 plus its score, scores are a few m/s); among the others, the one that keeps the
+  // most clearance (its clearance in m, below the margin).
+  std::vector<VelocityOption> VelocityPreferences(const double* o, PolicyState*) const override {
+    std::vector<VelocityOption> options;
+    Plan(o, StateView(o), &options);
+    return options;
+  }
 
  private:
-  // The velocity to steer toward.
-  Eigen::Vector3d Plan(const double* o, const StateView& s) const {
+  static constexpr double kSafePreference = 1000.0;
+
+  // The velocity to steer toward; with `options`, every candidate and its preference.
+  Eigen::Vector3d Plan(const double* o, const StateView& s,
+                       std::vector<VelocityOption>* options = nullptr) const {
     const double* box =
         o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
     const double* slots = box + 6;
@@ -248,6 +259,8 @@ class Reactive final : public Policy {
           clearance = std::min(clearance, bound_gap);
           const double score = v.x() - 0.25 * (v - s.v).norm() -
                                0.3 * std::abs(end.z() - cruise_z) - 0.1 * std::abs(end.y());
+          if (options)
+            options->push_back({v, clearance >= kMargin ? kSafePreference + score : clearance});
           if (clearance >= kMargin) {
             if (score > best_score) {
               best_score = score;

@@ -588,6 +588,110 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
               HasSubstr("candidate_headings': expected a whole number from 1 to 99"));
 }
 
+// Soft labels: per state, softmax(preference / T) of the planner's own preferences, its choice
+// the most likely; a candidate that keeps the margin is preferred to every one that does not, so
+// where one does, those that do not get no weight.
+TEST(Train, SoftLabelsAreThePlannersPreferences) {
+  const auto expert = LoadPolicy("builtin:reactive", Drone());
+  EnvConfig ec = SmallEnv(2);
+  ec.action.mode = ActionConfig::Mode::kCandidates;
+  ec.label_layout = expert->spec().observation;
+  VecEnv env(ec, Drone());
+  const double T = 0.5;
+  ExpertLabeler hard(expert, env), soft(expert, env, T);
+  const size_t K = env.action_map().candidates.size();
+  std::vector<double> obs(env.label_obs_size());
+  int with_unsafe = 0, spread = 0;
+  for (int t = 0; t < 200; ++t) {
+    const std::vector<float> labels = hard.Label(env);
+    ASSERT_EQ(soft.Label(env), labels);
+    const std::vector<float>& targets = soft.Targets();
+    ASSERT_EQ(targets.size(), K * static_cast<size_t>(env.num_envs()));
+    for (size_t i = 0; i < static_cast<size_t>(env.num_envs()); ++i) {
+      const float* o = env.label_observations().data() + i * obs.size();
+      std::copy(o, o + obs.size(), obs.begin());
+      const auto options = expert->VelocityPreferences(obs.data(), nullptr);
+      ASSERT_EQ(options.size(), K);  // the default fan is the planner's
+      const float* p = targets.data() + K * i;
+      const size_t label = static_cast<size_t>(labels[i]);
+      double sum = 0, top = -1e300;
+      for (const auto& option : options) top = std::max(top, option.preference);
+      for (size_t k = 0; k < K; ++k) {
+        sum += static_cast<double>(p[k]);
+        EXPECT_LE(p[k], p[label]);
+        // Candidate k is option k: the ratio to the label's weight is exp(difference / T).
+        EXPECT_LT((env.action_map().candidates[k] - options[k].velocity).norm(), 1e-9);
+        EXPECT_NEAR(static_cast<double>(p[k]),
+                    static_cast<double>(p[label]) * std::exp((options[k].preference - top) / T),
+                    1e-6);
+        // Safe: 1000 plus a score of a few m/s; unsafe: a clearance below the margin (0.4 m).
+        if (top > 500 && options[k].preference < 500) {
+          EXPECT_EQ(p[k], 0.0f) << "an unsafe candidate weighed while a safe one exists";
+          ++with_unsafe;
+        }
+      }
+      EXPECT_NEAR(sum, 1.0, 1e-5);
+      if (p[label] < 0.9f) ++spread;
+    }
+    env.Step(labels.data(), 0);
+    for (size_t i = 0; i < static_cast<size_t>(env.num_envs()); ++i)
+      if (env.terminated()[i] || env.truncated()[i]) {
+        hard.EpisodeEnded(i);
+        soft.EpisodeEnded(i);
+      }
+  }
+  EXPECT_GT(with_unsafe, 0) << "the obstacles should block some candidates";
+  EXPECT_GT(spread, 0) << "some states should have near ties";
+
+  testing::TempDir dir;
+  EXPECT_THAT(
+      ConfigError(dir, "a.yaml",
+                  "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                  "  curriculum: [{levels: [{level: easy}]}]\n"
+                  "ppo: {warm_start: {expert: 'builtin:reactive', label_temperature: 1}}\n"),
+      HasSubstr("label_temperature': expected 0 unless environment.action is candidates"));
+  EXPECT_THAT(
+      ConfigError(dir, "b.yaml",
+                  "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+                  "  curriculum: [{levels: [{level: easy}]}]\n  action: {mode: candidates}\n"
+                  "ppo: {warm_start: {expert: 'builtin:reactive', label_temperature: -1}}\n"),
+      HasSubstr("label_temperature': expected a temperature >= 0"));
+  EnvConfig straight_env = ec;
+  const auto straight = LoadPolicy("builtin:straight", Drone());
+  straight_env.label_layout = straight->spec().observation;
+  VecEnv env2(straight_env, Drone());
+  ExpertLabeler no_preferences(straight, env2, T);
+  try {
+    no_preferences.Label(env2);
+    ADD_FAILURE() << "builtin:straight gives no preferences";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("gives no preferences over velocities"));
+  }
+
+  // A warm start on soft labels, into a coarser fan than the planner's (each of its 135
+  // velocities counts for its nearest of 18).
+  std::ofstream(dir.File("c.yaml"))
+      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: candidates, candidate_speeds: [5, 2], candidate_headings: 3,\n"
+         "           candidate_climbs: 3}\n"
+         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], "
+         "warm_start: {expert: 'builtin:reactive', iterations: 2, episodes: 2, "
+         "epochs: 1, critic_iterations: 1, label_temperature: 0.5}}\n"
+         "validation: {level: easy, episodes: 2, every: 1}\n";
+  std::ostringstream log;
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("c.pt");
+  run.progress = &log;
+  TrainTeacher(LoadTrainConfig(dir.File("c.yaml")), Drone(), run);
+  EXPECT_THAT(log.str(), HasSubstr("18 candidates, imitation by classification (cross-entropy to "
+                                   "soft labels, temperature 0.5)"));
+  EXPECT_THAT(log.str(), HasSubstr("warm start it 1: actor flew"));
+  EXPECT_NE(LoadPolicy(run.out, Drone()), nullptr);
+}
+
 // The candidates action end to end: the expert's labels are the candidates its wanted velocity
 // names (builtin:reactive's fan is the default, so exactly), and the archive PPO writes flies one
 // of the candidates through the tracker, the same on the fast path and in TorchScript.

@@ -3,6 +3,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
@@ -77,6 +78,13 @@ TrainConfig LoadTrainConfig(const std::string& file) {
       ws.minibatch = Positive(w, "minibatch", ws.minibatch);
       ws.learning_rate = w.Number("learning_rate", ws.learning_rate);
       ws.critic_iterations = static_cast<int>(w.Number("critic_iterations", ws.critic_iterations));
+      ws.label_temperature = w.Number("label_temperature", ws.label_temperature);
+      if (!(ws.label_temperature >= 0))
+        w.Fail("label_temperature", "a temperature >= 0 (0: hard labels)",
+               FormatDouble(ws.label_temperature));
+      if (ws.label_temperature > 0 && c.env.action.mode != ActionConfig::Mode::kCandidates)
+        w.Fail("label_temperature", "0 unless environment.action is candidates",
+               FormatDouble(ws.label_temperature));
       w.Finish();
     }
     p.Finish();

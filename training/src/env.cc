@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -570,12 +571,23 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
   return c;
 }
 
-ExpertLabeler::ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env)
+ExpertLabeler::ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env,
+                             double temperature)
     : expert_(std::move(expert)),
+      temperature_(temperature),
       obs_(env.label_obs_size()),
       labels_(static_cast<size_t>(env.action_map().size() * env.num_envs())) {
   DODGE_CHECK(env.label_obs_size() == expert_->spec().observation.Size(),
               "the VecEnv's label layout is the expert's observation");
+  if (temperature_ > 0) {
+    if (env.action_map().config.mode != ActionConfig::Mode::kCandidates)
+      throw InputError(
+          std::string("soft labels (a label temperature) need the candidates action (found ") +
+          env.action_map().config.ModeName() + ")");
+    const size_t K = env.action_map().candidates.size();
+    preference_.resize(K);
+    targets_.resize(K * static_cast<size_t>(env.num_envs()));
+  }
   for (int i = 0; i < env.num_envs(); ++i) states_.push_back(expert_->NewEpisode());
 }
 
@@ -587,6 +599,37 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
   for (size_t i = 0; i < states_.size(); ++i) {
     std::copy(lp + i * DL, lp + (i + 1) * DL, obs_.begin());
     float* out = labels_.data() + A * i;
+    if (temperature_ > 0) {
+      const std::vector<Policy::VelocityOption> options =
+          expert_->VelocityPreferences(obs_.data(), states_[i].get());
+      if (options.empty())
+        throw InputError("expert " + expert_->spec().source +
+                         " gives no preferences over velocities: soft labels learn from experts "
+                         "that do (builtin:reactive)");
+      const double none = -std::numeric_limits<double>::infinity();
+      std::fill(preference_.begin(), preference_.end(), none);
+      double top = none;
+      int top_k = 0;
+      for (const Policy::VelocityOption& option : options) {
+        const int k = map.NearestCandidate(option.velocity);
+        double& p = preference_[static_cast<size_t>(k)];
+        p = std::max(p, option.preference);
+        if (option.preference > top) {  // the first of the largest, as WantedVelocity
+          top = option.preference;
+          top_k = k;
+        }
+      }
+      *out = static_cast<float>(top_k);
+      double sum = 0;
+      for (double& p : preference_) {
+        p = p == none ? 0.0 : std::exp((p - top) / temperature_);
+        sum += p;
+      }
+      float* t = targets_.data() + preference_.size() * i;
+      for (size_t k = 0; k < preference_.size(); ++k)
+        t[k] = static_cast<float>(preference_[k] / sum);
+      continue;
+    }
     if (map.config.mode == ActionConfig::Mode::kCtbr) {
       const auto label = map.FromCommand(expert_->Act(obs_.data(), states_[i].get()));
       std::copy(label.begin(), label.end(), out);

@@ -123,11 +123,14 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
   VecEnv env(ec, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
   const int64_t A = env.action_map().size();
-  ExpertLabeler labeler(expert, env);
+  const bool soft = w.label_temperature > 0;
+  ExpertLabeler labeler(expert, env, w.label_temperature);
+  const int64_t K = static_cast<int64_t>(env.action_map().candidates.size());
   if (log && net.categorical)
-    *log << "warm start: " << env.action_map().candidates.size()
-         << " candidates, imitation by classification (cross-entropy)\n";
-  std::vector<float> obs_data, label_data;
+    *log << "warm start: " << K << " candidates, imitation by classification (cross-entropy"
+         << (soft ? " to soft labels, temperature " + FormatDouble(w.label_temperature) : "")
+         << ")\n";
+  std::vector<float> obs_data, label_data, target_data;
   torch::optim::Adam opt(net.ActorParameters(), torch::optim::AdamOptions(w.learning_rate));
   double steps = 0;
   for (int it = 0; it < w.iterations; ++it) {
@@ -148,6 +151,9 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
         obs_data.insert(obs_data.end(), raw.data_ptr<float>() + i * D,
                         raw.data_ptr<float>() + (i + 1) * D);
         label_data.insert(label_data.end(), labels.begin() + A * i, labels.begin() + A * (i + 1));
+        if (soft)
+          target_data.insert(target_data.end(), labeler.Targets().begin() + K * i,
+                             labeler.Targets().begin() + K * (i + 1));
         for (int64_t k = 0; k < A; ++k) {
           const float label = labels[static_cast<size_t>(A * i + k)];
           const float own = mu.data_ptr<float>()[A * i + k];
@@ -172,6 +178,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     const int64_t B = static_cast<int64_t>(label_data.size()) / A;
     const torch::Tensor X = norm.Apply(torch::from_blob(obs_data.data(), {B, D}));
     const torch::Tensor Y = torch::from_blob(label_data.data(), {B, A});
+    const torch::Tensor P = soft ? torch::from_blob(target_data.data(), {B, K}) : torch::Tensor();
     double loss_sum = 0;
     int n = 0;
     for (int e = 0; e < w.epochs; ++e) {
@@ -181,7 +188,8 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
         const torch::Tensor out = net.Actor(X.index_select(0, idx));
         const torch::Tensor y = Y.index_select(0, idx);
         const torch::Tensor loss =
-            net.categorical
+            soft ? -(P.index_select(0, idx) * torch::log_softmax(out, -1)).sum(-1).mean()
+            : net.categorical
                 ? torch::nll_loss(torch::log_softmax(out, -1), y.squeeze(-1).to(torch::kInt64))
                 : (out - y).pow(2).mean();
         opt.zero_grad();

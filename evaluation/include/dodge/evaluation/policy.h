@@ -115,6 +115,18 @@ class Policy {
                                                         PolicyState* /*state*/) const {
     return std::nullopt;
   }
+  // For a policy that chooses among wanted velocities: each one it weighed, with its preference
+  // (larger is better; WantedVelocity returns the first of the largest). Training turns them
+  // into soft labels for the candidates action. Called instead of Act (it advances `state` as
+  // Act would). Other policies: empty.
+  struct VelocityOption {
+    Eigen::Vector3d velocity;
+    double preference = 0.0;
+  };
+  virtual std::vector<VelocityOption> VelocityPreferences(const double* /*observation*/,
+                                                          PolicyState* /*state*/) const {
+    return {};
+  }
 };
 
 }  // namespace dodge

@@ -267,19 +267,26 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where);
 // with it: Label() before each Step(), EpisodeEnded(i) for every environment that finished.
 // ctbr action: the expert's command; velocity action: its WantedVelocity, candidates action: the
 // candidate nearest to it (InputError for an expert that has none).
+// Soft labels (candidates action, `temperature` > 0): also, per environment, a distribution over
+// the candidates, softmax(preference / temperature) of the expert's VelocityPreferences (each
+// mapped to its nearest candidate, the largest where several meet; candidates it did not weigh
+// get 0); the hard label is then the candidate of the largest preference.
 class ExpertLabeler {
  public:
-  ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env);
+  ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env, double temperature = 0.0);
   // action_map().size() values per environment, in environment order (the expert is asked in
   // that order).
   const std::vector<float>& Label(const VecEnv& env);
+  // With soft labels: candidates.size() values per environment, from the last Label().
+  const std::vector<float>& Targets() const { return targets_; }
   void EpisodeEnded(size_t env_index);
 
  private:
   std::shared_ptr<const Policy> expert_;
+  double temperature_;
   std::vector<std::unique_ptr<PolicyState>> states_;
-  std::vector<double> obs_;
-  std::vector<float> labels_;
+  std::vector<double> obs_, preference_;
+  std::vector<float> labels_, targets_;
 };
 
 }  // namespace dodge

@@ -28,6 +28,10 @@ struct WarmStartConfig {
   int minibatch = 2048;
   double learning_rate = 1e-3;
   int critic_iterations = 10;
+  // > 0 (candidates action): soft labels, softmax(preference / label_temperature) of the expert's
+  // preferences over its candidates, learnt by cross-entropy to the whole distribution; 0: the
+  // expert's choice alone.
+  double label_temperature = 0.0;
 };
 
 struct PpoConfig {
