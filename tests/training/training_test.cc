@@ -588,6 +588,33 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
               HasSubstr("candidate_headings': expected a whole number from 1 to 99"));
 }
 
+// A teacher configuration with an 18-candidate fan and a two-round warm start of
+// builtin:reactive, small enough for a test (`action`, `ppo`, `warm`: more settings of each).
+std::string TinyCandidatesTeacher(const std::string& action, const std::string& ppo,
+                                  const std::string& warm) {
+  return "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
+         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+         "  action: {mode: candidates, candidate_speeds: [5, 2], candidate_headings: 3,\n"
+         "           candidate_climbs: 3" +
+         action +
+         "}\n"
+         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], " +
+         ppo +
+         "warm_start: {expert: 'builtin:reactive', iterations: 2, episodes: 2, "
+         "epochs: 1, critic_iterations: 1" +
+         warm +
+         "}}\n"
+         "validation: {level: easy, episodes: 2, every: 1}\n";
+}
+TrainRun TinyRun(const testing::TempDir& dir, std::ostream* log) {
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("c.pt");
+  run.progress = log;
+  return run;
+}
+
 // Soft labels: per state, softmax(preference / T) of the planner's own preferences, its choice
 // the most likely; a candidate that keeps the margin is preferred to every one that does not, so
 // where one does, those that do not get no weight.
@@ -670,21 +697,9 @@ TEST(Train, SoftLabelsAreThePlannersPreferences) {
 
   // A warm start on soft labels, into a coarser fan than the planner's (each of its 135
   // velocities counts for its nearest of 18).
-  std::ofstream(dir.File("c.yaml"))
-      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
-         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
-         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
-         "  action: {mode: candidates, candidate_speeds: [5, 2], candidate_headings: 3,\n"
-         "           candidate_climbs: 3}\n"
-         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], "
-         "warm_start: {expert: 'builtin:reactive', iterations: 2, episodes: 2, "
-         "epochs: 1, critic_iterations: 1, label_temperature: 0.5}}\n"
-         "validation: {level: easy, episodes: 2, every: 1}\n";
+  std::ofstream(dir.File("c.yaml")) << TinyCandidatesTeacher("", "", ", label_temperature: 0.5");
   std::ostringstream log;
-  TrainRun run;
-  run.git_commit = "test";
-  run.out = dir.File("c.pt");
-  run.progress = &log;
+  const TrainRun run = TinyRun(dir, &log);
   TrainTeacher(LoadTrainConfig(dir.File("c.yaml")), Drone(), run);
   EXPECT_THAT(log.str(), HasSubstr("18 candidates, imitation by classification (cross-entropy to "
                                    "soft labels, temperature 0.5)"));
@@ -729,20 +744,9 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
 
   testing::TempDir dir;
   std::ofstream(dir.File("c.yaml"))
-      << "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
-         "  num_envs: 4\n  threads: 2\n  seed: 5\n  observation: teacher-v1\n"
-         "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
-         "  action: {mode: candidates, candidate_speeds: [5, 2], candidate_headings: 3,\n"
-         "           candidate_climbs: 3, velocity_gain: 2.5}\n"
-         "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], "
-         "ent_coef: 0.01, warm_start: {expert: 'builtin:reactive', iterations: 2, episodes: 2, "
-         "epochs: 1, critic_iterations: 1}}\n"
-         "validation: {level: easy, episodes: 2, every: 1}\n";
+      << TinyCandidatesTeacher(", velocity_gain: 2.5", "ent_coef: 0.01, ", "");
   std::ostringstream log;
-  TrainRun run;
-  run.git_commit = "test";
-  run.out = dir.File("c.pt");
-  run.progress = &log;
+  const TrainRun run = TinyRun(dir, &log);
   const TrainConfig config = LoadTrainConfig(dir.File("c.yaml"));
   TrainTeacher(config, Drone(), run);
   EXPECT_THAT(log.str(), HasSubstr("18 candidates, imitation by classification"));

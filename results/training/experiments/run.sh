@@ -13,7 +13,8 @@
 #    results/training/teacher.log and teacher-curve.csv)
 #  teacher-48-slots: imitation of the planner seeing 48 obstacles, open field (easy, medium, hard)
 #    (stopped by hand after 4 rounds); teacher-48-slots-wide: with a wider slot encoder (stopped
-#    after 3 rounds); teacher-48-slots-soft: and soft labels
+#    after 3 rounds); teacher-48-slots-soft: and soft labels (stopped after 3 rounds);
+#  teacher-48-slots-long: the wide encoder, 10 rounds of 10 epochs
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -24,7 +25,7 @@ if [ ${#names[@]} -eq 0 ]; then
          velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
          candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments
-         teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft)
+         teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long)
 fi
 for name in "${names[@]}"; do
   extra=()
