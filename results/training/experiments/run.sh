@@ -12,8 +12,8 @@
 #    (scored on every suite; the shipped copies of its log and curve are
 #    results/training/teacher.log and teacher-curve.csv)
 #  teacher-48-slots: imitation of the planner seeing 48 obstacles, open field (easy, medium, hard)
-#    (stopped by hand after 4 rounds); teacher-48-slots-wide: with a wider slot encoder (stopped
-#    after 3 rounds); teacher-48-slots-soft: and soft labels (stopped after 3 rounds);
+#    (stopped by hand after round 4); teacher-48-slots-wide: with a wider slot encoder (stopped
+#    after round 2); teacher-48-slots-soft: and soft labels (stopped after round 2);
 #  teacher-48-slots-long: the wide encoder, 10 rounds of 10 epochs
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
