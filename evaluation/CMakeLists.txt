@@ -3,6 +3,7 @@
 add_library(dodge_evaluation
   src/csv.cc
   src/dodgedrone.cc
+  src/candidate_fan.cc
   src/environment_clearance.cc
   src/episode.cc
   src/generator.cc

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/yaml_reader.h"
@@ -99,6 +100,8 @@ size_t ObservationComponent::Size() const {
       return faces.size();
     case Kind::kObstacles:
       return static_cast<size_t>(count) * SlotSize();
+    case Kind::kCandidateClearance:
+      return fan_speeds.size() * static_cast<size_t>(fan_headings * fan_climbs);
   }
   return 0;
 }
@@ -111,6 +114,7 @@ size_t ObservationLayout::Size() const {
 
 bool ObservationLayout::Privileged() const {
   for (const auto& c : components) {
+    if (c.kind == Kind::kCandidateClearance) return true;  // it reads the obstacles' velocities
     for (ObstacleField f : c.fields)
       if (dodge::Privileged(f)) return true;
   }
@@ -167,6 +171,19 @@ std::string ObservationLayout::Describe() const {
         for (double v : c.padding) pad += (pad.empty() ? "" : ", ") + FormatDouble(v);
         line(c.Size(), std::to_string(c.count) + " obstacle slots, " + sort + ", each: " + f +
                            "; " + beyond + "; empty slots (" + pad + ")");
+        break;
+      }
+      case Kind::kCandidateClearance: {
+        std::string speeds;
+        for (double v : c.fan_speeds) speeds += (speeds.empty() ? "" : ", ") + FormatDouble(v);
+        line(c.Size(), "clearance (m, at most " + FormatDouble(c.clearance_clip) +
+                           ") of each candidate velocity, speeds (" + speeds + ") m/s x " +
+                           std::to_string(c.fan_headings) + " headings every " +
+                           FormatDouble(c.fan_heading_step_deg) + " deg x " +
+                           std::to_string(c.fan_climbs) + " climbs every " +
+                           FormatDouble(c.fan_climb_step_deg) + " deg (innermost), from the " +
+                           std::to_string(c.count) +
+                           " nearest obstacles moving at their velocities [privileged]");
         break;
       }
     }
@@ -238,6 +255,32 @@ std::string Text(const YAML::Node& n, const std::string& key, const std::string&
   return n[key].Scalar();
 }
 
+// A whole number from lo to hi under `key` (required), counting `what`.
+int Whole(const YAML::Node& n, const std::string& key, int lo, int hi, const std::string& what,
+          const std::string& where) {
+  double v = 0;
+  try {
+    v = n[key].as<double>();
+  } catch (const YAML::Exception&) {
+    Bad(where + "." + key, "expected a number of " + what);
+  }
+  if (!(v >= lo && v <= hi && v == std::floor(v)))
+    Bad(where + "." + key, "expected a whole number of " + what + " (" + std::to_string(lo) +
+                               " to " + std::to_string(hi) + ")");
+  return static_cast<int>(v);
+}
+
+double Number(const YAML::Node& n, const std::string& key, double fallback,
+              const std::string& where) {
+  if (!n[key]) return fallback;
+  try {
+    const double v = n[key].as<double>();
+    if (std::isfinite(v)) return v;
+  } catch (const YAML::Exception&) {
+  }
+  Bad(where + "." + key, "expected a number, found " + DescribeYaml(n[key]));
+}
+
 }  // namespace
 
 std::string ObservationLayoutJson(const ObservationLayout& layout) {
@@ -299,6 +342,15 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
              ", \"padding\": " + numbers(c.padding);
         break;
       }
+      case Kind::kCandidateClearance:
+        e = "\"component\": \"candidate_clearance\", \"count\": " + std::to_string(c.count) +
+            ", \"speeds\": " + numbers(c.fan_speeds) +
+            ", \"headings\": " + std::to_string(c.fan_headings) +
+            ", \"heading_step_deg\": " + FormatDouble(c.fan_heading_step_deg) +
+            ", \"climbs\": " + std::to_string(c.fan_climbs) +
+            ", \"climb_step_deg\": " + FormatDouble(c.fan_climb_step_deg) +
+            ", \"clip\": " + FormatDouble(c.clearance_clip);
+        break;
     }
     out += std::string(k ? ", " : "") + "{" + e + ", \"size\": " + std::to_string(c.Size()) + "}";
   }
@@ -350,15 +402,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       }
     } else if (kind == "obstacles") {
       c.kind = Kind::kObstacles;
-      double count = 0;
-      try {
-        count = n["count"].as<double>();
-      } catch (const YAML::Exception&) {
-        Bad(at + ".count", "expected a number of slots");
-      }
-      if (!(count >= 1 && count <= 1000 && count == std::floor(count)))
-        Bad(at + ".count", "expected a whole number of slots (1 to 1000)");
-      c.count = static_cast<int>(count);
+      c.count = Whole(n, "count", 1, 1000, "slots", at);
       if (!n["fields"] || !n["fields"].IsSequence())
         Bad(at + ".fields", "expected a list of fields");
       for (const auto& f : n["fields"]) {
@@ -400,10 +444,25 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       if (c.padding.size() != c.SlotSize())
         Bad(at + ".padding", "expected " + std::to_string(c.SlotSize()) +
                                  " values (one slot), found " + std::to_string(c.padding.size()));
+    } else if (kind == "candidate_clearance") {
+      c.kind = Kind::kCandidateClearance;
+      c.count = Whole(n, "count", 1, kFanMaxSlots, "obstacle slots", at);
+      if (n["speeds"]) c.fan_speeds = Doubles(n["speeds"], at + ".speeds");
+      if (c.fan_speeds.empty() || *std::min_element(c.fan_speeds.begin(), c.fan_speeds.end()) < 0)
+        Bad(at + ".speeds", "expected a list of speeds >= 0 (m/s)");
+      if (n["headings"]) c.fan_headings = Whole(n, "headings", 1, 360, "headings", at);
+      if (n["climbs"]) c.fan_climbs = Whole(n, "climbs", 1, 181, "climb angles", at);
+      c.fan_heading_step_deg = Number(n, "heading_step_deg", c.fan_heading_step_deg, at);
+      c.fan_climb_step_deg = Number(n, "climb_step_deg", c.fan_climb_step_deg, at);
+      if (!(std::abs(c.fan_climb_step_deg) * (c.fan_climbs - 1) / 2 <= 90))
+        Bad(at + ".climb_step_deg", "expected climb angles within +-90 degrees");
+      c.clearance_clip = Number(n, "clip", c.clearance_clip, at);
+      if (!(c.clearance_clip > 0)) Bad(at + ".clip", "expected a positive clearance (m)");
     } else {
       Bad(at + ".component", "unknown component '" + kind +
                                  "' (goal_velocity, rotation_matrix, position, velocity, "
-                                 "body_rates, world_box_distance, obstacles)");
+                                 "body_rates, world_box_distance, obstacles, "
+                                 "candidate_clearance)");
     }
     if (n["size"]) {
       const double size = n["size"].as<double>();
@@ -428,11 +487,22 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
   scene_order_.resize(world.num_objects());
   for (size_t i = 0; i < scene_order_.size(); ++i) scene_order_[i] = i;
   scratch_.reserve(world.num_objects());
+  for (const ObservationComponent& c : layout.components) {
+    Fan fan;
+    if (c.kind == Kind::kCandidateClearance) {
+      fan.obstacles = FanObstacles(c.count);
+      fan.velocities = CandidateFan(c.fan_speeds, c.fan_headings, c.fan_heading_step_deg,
+                                    c.fan_climbs, c.fan_climb_step_deg);
+      fan_slots_.resize(std::max(fan_slots_.size(), fan.obstacles.Size()));
+    }
+    fans_.push_back(std::move(fan));
+  }
 }
 
 void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out) {
   const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
-  for (const ObservationComponent& c : layout_.components) {
+  for (size_t index = 0; index < layout_.components.size(); ++index) {
+    const ObservationComponent& c = layout_.components[index];
     switch (c.kind) {
       case Kind::kGoalVelocity:
         for (int i = 0; i < 3; ++i) *out++ = c.value(i);
@@ -463,6 +533,20 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
         Obstacles(c, s, R, t, out);
         out += c.Size();
         break;
+      case Kind::kCandidateClearance: {
+        const Fan& fan = fans_[index];
+        Obstacles(fan.obstacles, s, R, t, fan_slots_.data());
+        fan_model_.See(fan_slots_.data(), c.count);
+        double box[6];
+        for (int face = 0; face < 6; ++face) {
+          const int axis = face / 2;
+          box[face] = (face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis)) -
+                      s.p_WB(axis);
+        }
+        for (const Eigen::Vector3d& v : fan.velocities)
+          *out++ = std::min(fan_model_.Clearance(s.p_WB, s.v_WB, box, v), c.clearance_clip);
+        break;
+      }
     }
   }
 }

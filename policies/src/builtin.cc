@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
@@ -115,18 +116,14 @@ class Straight final : public Anchored {
   double speed_;
 };
 
-constexpr int kReactiveMaxSlots = 256;
+constexpr int kReactiveMaxSlots = kFanMaxSlots;
 constexpr int kReactiveDefaultSlots = 16;
-// centre (3), radius, velocity (3), surface distance, closest surface point (3)
-constexpr int kReactiveSlotSize = 11;
 
 // A velocity-obstacle planner: every step it scores a fan of candidate velocities (9 headings
 // x 5 climb angles x 3 speeds) by the closest approach, over the next second or so, to each
 // observed obstacle moving at its current velocity, and tracks the fastest forward candidate that
-// keeps a margin (or, if none does, the one that keeps the most). An obstacle is its bounding
-// sphere when that is its shape (its surface is as near as the sphere's); any other part, and
-// every part larger than kLargest (walls, floors, terrain, shelves), is the plane tangent to it at
-// its nearest surface point.
+// keeps a margin (or, if none does, the one that keeps the most). The clearance model is
+// FanClearance (candidate_fan.h).
 class Reactive final : public Policy {
  public:
   Reactive(const VehicleParams& vehicle, double speed, int slots)
@@ -140,16 +137,7 @@ class Reactive final : public Policy {
     ObservationComponent box = Component(Kind::kWorldBoxDistance);
     box.faces = {0, 1, 2, 3, 4, 5};
     spec_.observation.components.push_back(box);
-    ObservationComponent obs = Component(Kind::kObstacles);
-    obs.count = slots;
-    obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius,
-                  ObstacleField::kVelocityWorld, ObstacleField::kSurfaceDistance,
-                  ObstacleField::kClosestPointWorld};
-    obs.sort = ObservationComponent::Sort::kSurfaceDistance;
-    obs.clip_range = 12.0;
-    obs.pad_beyond_range = true;
-    obs.padding = {0, 0, 0, 0, 0, 0, 0, 1e9, 0, 0, 0};
-    spec_.observation.components.push_back(obs);
+    spec_.observation.components.push_back(FanObstacles(slots));
   }
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
@@ -176,36 +164,10 @@ class Reactive final : public Policy {
                        std::vector<VelocityOption>* options = nullptr) const {
     const double* box =
         o + kStateSize;  // x_min - x, x_max - x, y_min - y, y_max - y, z_min - z, z_max - z
-    const double* slots = box + 6;
-    constexpr double kBody = 0.25;         // m, the drone's reach from its centre
-    constexpr double kMargin = 0.4;        // m, clearance wanted beyond it
-    constexpr double kHorizon = 1.2;       // s, after the turn
-    constexpr double kLag = 0.25;          // s, how long the velocity takes to change
-    constexpr double kLargest = 5.0;       // m: larger bounding spheres are never taken as spheres
-    constexpr double kPlaneHorizon = 0.9;  // s, after the turn, toward a part seen as a plane
-    // m: a part whose nearest surface point is farther than its bounding sphere by more is not a
-    // sphere
-    constexpr double kSphereTolerance = 0.05;
+    constexpr double kMargin = 0.4;  // m, clearance wanted beyond the drone's reach
     // What each observed obstacle is, once per step (the candidates below only read it).
-    struct Seen {
-      Eigen::Vector3d rel0, vo, n;  // centre minus drone, velocity, unit normal toward a plane
-      double radius = 0.0, reach = 0.0;
-      bool plane = false;  // seen as the plane tangent at its nearest surface point
-    };
-    std::array<Seen, kReactiveMaxSlots> seen;
-    int count = 0;
-    for (; count < slots_; ++count) {
-      const double* f = slots + kReactiveSlotSize * count;
-      if (f[7] > 1e8) break;
-      Seen& ob = seen[static_cast<size_t>(count)];
-      ob.rel0 = Eigen::Vector3d(f[0], f[1], f[2]);
-      ob.radius = f[3];
-      ob.vo = Eigen::Vector3d(f[4], f[5], f[6]);
-      const Eigen::Vector3d cp(f[8], f[9], f[10]);
-      ob.reach = cp.norm();
-      ob.plane = ob.radius > kLargest || ob.rel0.norm() - ob.radius < ob.reach - kSphereTolerance;
-      if (ob.plane && ob.reach >= 1e-9) ob.n = cp / ob.reach;
-    }
+    FanClearance model;
+    model.See(box + 6, slots_);
     double best_score = -1e18, best_unsafe = -1e18;
     Eigen::Vector3d best = Eigen::Vector3d::Zero(), best_fallback = Eigen::Vector3d::Zero();
     const double cruise_z = 2.5;
@@ -217,46 +179,8 @@ class Reactive final : public Policy {
               speed_ * fraction *
               Eigen::Vector3d(std::cos(climb) * std::cos(yaw), std::cos(climb) * std::sin(yaw),
                               std::sin(climb));
-          // Closest approach to every obstacle over the horizon.
-          double clearance = 1e9;
-          for (int k = 0; k < count; ++k) {
-            const Seen& ob = seen[static_cast<size_t>(k)];
-            const Eigen::Vector3d& rel0 = ob.rel0;
-            const Eigen::Vector3d& vo = ob.vo;
-            const double radius = ob.radius;
-            if (ob.plane) {
-              // The tangent plane at its nearest point, moving with the part: how far the drone
-              // closes in on it over the two legs.
-              if (ob.reach < 1e-9) {
-                clearance = -1.0;
-                continue;
-              }
-              const Eigen::Vector3d u1 = (s.v - vo) * kLag, u2 = u1 + (v - vo) * kPlaneHorizon;
-              clearance = std::min(clearance,
-                                   ob.reach - kBody - std::max({0.0, ob.n.dot(u1), ob.n.dot(u2)}));
-              continue;
-            }
-            // Two legs: the current velocity while the controller turns (kLag), then the candidate.
-            const Eigen::Vector3d dv0 = vo - s.v;
-            const double t0 = dv0.squaredNorm() > 1e-12
-                                  ? std::clamp(-rel0.dot(dv0) / dv0.squaredNorm(), 0.0, kLag)
-                                  : 0.0;
-            clearance = std::min(clearance, (rel0 + dv0 * t0).norm() - radius - kBody);
-            const Eigen::Vector3d rel = rel0 + dv0 * kLag;
-            const Eigen::Vector3d dv = vo - v;  // obstacle relative to us
-            const double t = dv.squaredNorm() > 1e-12
-                                 ? std::clamp(-rel.dot(dv) / dv.squaredNorm(), 0.0, kHorizon)
-                                 : 0.0;
-            clearance = std::min(clearance, (rel + dv * t).norm() - radius - kBody);
-          }
-          // The bounds, at the end of the horizon.
-          const Eigen::Vector3d end = s.p + s.v * kLag + v * kHorizon;
-          const double y_min = s.p.y() + box[2], y_max = s.p.y() + box[3];
-          const double z_min = s.p.z() + box[4], z_max = s.p.z() + box[5];
-          const double bound_gap =
-              std::min({end.y() - y_min, y_max - end.y(), end.z() - z_min - 0.3, z_max - end.z()}) -
-              0.5;
-          clearance = std::min(clearance, bound_gap);
+          const double clearance = model.Clearance(s.p, s.v, box, v);
+          const Eigen::Vector3d end = FanClearance::End(s.p, s.v, v);
           const double score = v.x() - 0.25 * (v - s.v).norm() -
                                0.3 * std::abs(end.z() - cruise_z) - 0.1 * std::abs(end.y());
           if (options)

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/physics/errors.h"
 
 namespace dodge {
@@ -141,6 +142,111 @@ TEST(Observation, MetadataLayoutsAreChecked) {
   EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], padding: [1, 2]}]"),
               HasSubstr("expected 1 values (one slot), found 2"));
   EXPECT_THAT(error("nonsense-v9"), HasSubstr("observation preset 'nonsense-v9'"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 300}]"),
+              HasSubstr("p.json[0].count: expected a whole number of obstacle slots (1 to 256)"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, speeds: [3, -1]}]"),
+              HasSubstr("p.json[0].speeds: expected a list of speeds >= 0"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, clip: 0}]"),
+              HasSubstr("p.json[0].clip: expected a positive clearance"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, heading_step_deg: x}]"),
+              HasSubstr("p.json[0].heading_step_deg: expected a number"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, climbs: 7, climb_step_deg: 40}]"),
+              HasSubstr("climb angles within +-90 degrees"));
+}
+
+// The oracle for candidate_clearance: the drone's two legs (its velocity for FanClearance::kLag,
+// then the candidate's for kHorizon) and every obstacle's centre, sampled every 0.1 ms (end
+// points included) from the scenario itself; a sphere's clearance is the least centre distance less
+// its radius and the drone's reach; a wall's is the least distance of the centre to its face less
+// the reach.
+TEST(Observation, CandidateClearanceIsTheClosestApproachAlongEachCandidate) {
+  const double lag = FanClearance::kLag, horizon = FanClearance::kHorizon;
+  const double reach = FanClearance::kBody;
+  auto path = [&](const QuadState<double>& q, const Eigen::Vector3d& v, double t) {
+    return Eigen::Vector3d(q.p_WB + q.v_WB * std::min(t, lag) + v * std::max(0.0, t - lag));
+  };
+  auto bound_gap = [&](const Scenario& s, const QuadState<double>& q, const Eigen::Vector3d& v) {
+    const Eigen::Vector3d end = path(q, v, lag + horizon);
+    return std::min({end.y() - s.bounds.min.y(), s.bounds.max.y() - end.y(),
+                     end.z() - s.bounds.min.z() - FanClearance::kFloorMargin,
+                     s.bounds.max.z() - end.z()}) -
+           FanClearance::kBoundMargin;
+  };
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  QuadState<double> q;
+  q.p_WB = Eigen::Vector3d(0, 0, 3);
+  q.v_WB = Eigen::Vector3d(3, 0.5, 0);
+  const YAML::Node node =
+      YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2]}]");
+  const ObservationLayout layout = ParseObservationLayout(node, "t");
+  ASSERT_EQ(layout.Size(), 90u);
+  EXPECT_TRUE(layout.Privileged());
+  const std::vector<Eigen::Vector3d> fan = CandidateFan({6, 2}, 9, 15, 5, 15);
+  ASSERT_EQ(fan.size(), 90u);
+
+  // Three spheres, one moving across the path and one beside the first leg, under a ceiling at
+  // 5.5 m.
+  Scenario spheres =
+      Spheres({{{6, 1.5, 3.5}, 0.8}, {{0.4, 0.75, 3}, 0.3}}, {{{4, -2, 3}, {0, 2, 0}}});
+  spheres.bounds.max.z() = 5.5;
+  const CollisionWorld sphere_world(WorldObjects(spheres), vehicle);
+  ObservationBuilder b(layout, spheres, sphere_world);
+  std::vector<double> o(b.size());
+  b.Build(q, 0.0, o.data());
+  double least = 1e9, most = -1e9;
+  int ceiling = 0;
+  for (size_t k = 0; k < fan.size(); ++k) {
+    double oracle = bound_gap(spheres, q, fan[k]);
+    for (int i = 0; i <= 14500; ++i) {
+      const double t = (lag + horizon) * i / 14500;
+      oracle = std::min(
+          {oracle, (Eigen::Vector3d(6, 1.5, 3.5) - path(q, fan[k], t)).norm() - 0.8 - reach,
+           (Eigen::Vector3d(0.4, 0.75, 3) - path(q, fan[k], t)).norm() - 0.3 - reach,
+           (Eigen::Vector3d(4, -2 + 2 * t, 3) - path(q, fan[k], t)).norm() - 0.5 - reach});
+    }
+    EXPECT_NEAR(o[k], oracle, 1e-6) << "candidate " << k << " " << fan[k].transpose();
+    least = std::min(least, oracle);
+    most = std::max(most, oracle);
+    ceiling += oracle == bound_gap(spheres, q, fan[k]);
+  }
+  EXPECT_GT(ceiling, 0);  // some candidates come closest to the ceiling
+  EXPECT_LT(least, 0.0);  // some candidates hit a sphere, others pass well clear
+  EXPECT_GT(most, 0.1);
+
+  // A wall across the path (10 m wide and high: a plane, not its bounding sphere), face at
+  // x = 8.5.
+  Scenario wall;
+  wall.bounds = spheres.bounds;
+  wall.goal_x = 60;
+  wall.time_limit = 30;
+  ObstacleSpec w{"wall", Shape::Box(Eigen::Vector3d(1, 16, 10)), "", {}, {}, nullptr};
+  w.motion_spec.position = Eigen::Vector3d(9, 0, 5);
+  w.motion = MakeMotion(w.motion_spec, w.id);
+  wall.obstacles.push_back(w);
+  const CollisionWorld wall_world(WorldObjects(wall), vehicle);
+  ObservationBuilder bw(layout, wall, wall_world);
+  bw.Build(q, 0.0, o.data());
+  for (size_t k = 0; k < fan.size(); ++k) {
+    double oracle = bound_gap(wall, q, fan[k]);
+    for (int i = 0; i <= 11500; ++i)
+      oracle = std::min(
+          oracle,
+          8.5 - path(q, fan[k], (lag + FanClearance::kPlaneHorizon) * i / 11500).x() - reach);
+    // The model's plane is the one through the world's nearest point to the drone's body, normal
+    // to the direction from the drone's centre to it. The body meets the wall face to face, so
+    // that point may lie up to the body's half width off the axis, and the plane tilts by as much
+    // as that over 8.5 m: a few centimetres on the candidates that turn most.
+    EXPECT_NEAR(o[k], oracle, 0.05) << "candidate " << k << " " << fan[k].transpose();
+  }
+
+  // The clip.
+  const ObservationLayout clipped = ParseObservationLayout(
+      YAML::Load("[{component: candidate_clearance, count: 8, clip: 0.5, speeds: [6, 2]}]"), "t");
+  ObservationBuilder bc(clipped, spheres, sphere_world);
+  std::vector<double> c(bc.size());
+  bc.Build(q, 0.0, c.data());
+  b.Build(q, 0.0, o.data());
+  for (size_t k = 0; k < fan.size(); ++k) EXPECT_EQ(c[k], std::min(o[k], 0.5));
 }
 
 // Training archives with a custom layout write it as JSON: it reads back as the same layout.
@@ -176,6 +282,16 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   dir.padding = std::vector<double>(dir.SlotSize(), 0.25);
   dir.count = 3;
   odd.components.push_back(dir);
+  ObservationComponent fan;
+  fan.kind = ObservationComponent::Kind::kCandidateClearance;
+  fan.count = 7;
+  fan.fan_speeds = {5, 2.5};
+  fan.fan_headings = 3;
+  fan.fan_heading_step_deg = 20;
+  fan.fan_climbs = 1;
+  fan.fan_climb_step_deg = 0;
+  fan.clearance_clip = 2.5;
+  odd.components.push_back(fan);
   const std::string json = ObservationLayoutJson(odd);
   const ObservationLayout back = ParseObservationLayout(YAML::Load(json), "json");
   EXPECT_EQ(back.Describe(), odd.Describe()) << json;

@@ -166,6 +166,65 @@ TEST(Builtins, ReactiveSeesAsManyObstaclesAsItsSlots) {
   EXPECT_GT(miss, 1.5) << many.transpose();
 }
 
+// The candidate_clearance observation component computes, for builtin:reactive's fan, the
+// clearance the planner weighs each candidate by: the same slots, the same model.
+TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
+  Scenario s = Empty();
+  const Eigen::Quaterniond level = Eigen::Quaterniond::Identity();
+  for (int k = 0; k < 30; ++k)
+    s.obstacles.push_back({"sphere/" + std::to_string(k),
+                           Shape::Sphere(0.3 + 0.05 * (k % 7)),
+                           "",
+                           {},
+                           {},
+                           MakeStaticMotion(Eigen::Vector3d(3 + 0.7 * k, 2.5 * std::sin(k * 1.3),
+                                                            2.5 + 1.5 * std::cos(k * 0.7)),
+                                            level)});
+  ObstacleSpec mover{"mover", Shape::Sphere(0.5), "", {}, {}, nullptr};
+  mover.motion_spec.type = MotionSpec::Type::kConstantVelocity;
+  mover.motion_spec.position = Eigen::Vector3d(8, -4, 2.5);
+  mover.motion_spec.velocity = Eigen::Vector3d(0, 2, 0);
+  mover.motion = MakeMotion(mover.motion_spec, mover.id);
+  s.obstacles.push_back(mover);
+  s.obstacles.push_back({"box",
+                         Shape::Box(Eigen::Vector3d(1, 3, 2)),
+                         "",
+                         {},
+                         {},
+                         MakeStaticMotion(Eigen::Vector3d(12, 1, 2), level)});
+  const CollisionWorld world(WorldObjects(s), Drone());
+  const auto planner = LoadPolicy("builtin:reactive:slots=48", Drone());
+  const ObservationLayout fan = ParseObservationLayout(
+      YAML::Load("[{component: candidate_clearance, count: 48, clip: 1000}]"), "test");
+  ObservationBuilder planner_obs(planner->spec().observation, s, world), fan_obs(fan, s, world);
+  std::vector<double> o(planner_obs.size()), c(fan_obs.size());
+  ASSERT_EQ(c.size(), 135u);
+  int safe = 0, unsafe = 0;
+  for (int step = 0; step < 20; ++step) {
+    QuadState<double> x;
+    x.p_WB = Eigen::Vector3d(0.5 * step, 0.3 * std::sin(step), 2.0 + 0.05 * step);
+    x.v_WB = Eigen::Vector3d(4, 0.5 * std::cos(step), -0.2);
+    const double t = 0.1 * step;
+    planner_obs.Build(x, t, o.data());
+    fan_obs.Build(x, t, c.data());
+    auto state = planner->NewEpisode();
+    const std::vector<Policy::VelocityOption> options =
+        planner->VelocityPreferences(o.data(), state.get());
+    ASSERT_EQ(options.size(), c.size());
+    for (size_t k = 0; k < c.size(); ++k) {
+      if (options[k].preference > 500) {  // kept the margin: 1000 plus a score of a few m/s
+        EXPECT_GE(c[k], 0.4) << "step " << step << " candidate " << k;
+        ++safe;
+      } else {
+        EXPECT_NEAR(c[k], options[k].preference, 1e-9) << "step " << step << " candidate " << k;
+        ++unsafe;
+      }
+    }
+  }
+  EXPECT_GT(safe, 100);  // both kinds are compared
+  EXPECT_GT(unsafe, 100);
+}
+
 TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_EQ(LoadPolicy("builtin:reactive:speed=4,slots=32", Drone())->spec().name,
             "reactive (4 m/s, 32 slots)");

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <thread>
 
+#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/observation.h"
@@ -119,20 +120,10 @@ ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle, const ActionConfig
   DODGE_CHECK(m.thrust_scale > 0, "the vehicle cannot lift itself");
   m.rate_scale = d.body_rate_limit;
   m.dynamics = d;
-  if (config.mode == ActionConfig::Mode::kCandidates) {
-    const double deg = M_PI / 180.0;
-    for (double speed : config.candidate_speeds)
-      for (int h = 0; h < config.candidate_headings; ++h)
-        for (int c = 0; c < config.candidate_climbs; ++c) {
-          const double yaw =
-              (h - 0.5 * (config.candidate_headings - 1)) * config.candidate_heading_step_deg * deg;
-          const double climb =
-              (c - 0.5 * (config.candidate_climbs - 1)) * config.candidate_climb_step_deg * deg;
-          m.candidates.push_back(speed * Eigen::Vector3d(std::cos(climb) * std::cos(yaw),
-                                                         std::cos(climb) * std::sin(yaw),
-                                                         std::sin(climb)));
-        }
-  }
+  if (config.mode == ActionConfig::Mode::kCandidates)
+    m.candidates = CandidateFan(config.candidate_speeds, config.candidate_headings,
+                                config.candidate_heading_step_deg, config.candidate_climbs,
+                                config.candidate_climb_step_deg);
   return m;
 }
 

@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/policy.h"
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/collision_world.h"
@@ -36,6 +37,15 @@ class ObservationBuilder {
     size_t object;
   };
   std::vector<Candidate> scratch_;
+  // candidate_clearance components (empty for the others): the obstacle slots they read, and
+  // their velocities
+  struct Fan {
+    ObservationComponent obstacles;
+    std::vector<Eigen::Vector3d> velocities;
+  };
+  std::vector<Fan> fans_;  // one per component
+  std::vector<double> fan_slots_;
+  FanClearance fan_model_;
 };
 
 }  // namespace dodge
