@@ -114,7 +114,7 @@ size_t ObservationLayout::Size() const {
 
 bool ObservationLayout::Privileged() const {
   for (const auto& c : components) {
-    if (c.kind == Kind::kCandidateClearance) return true;  // it reads the obstacles' velocities
+    if (c.kind == Kind::kCandidateClearance && c.fan_moving) return true;  // obstacle velocities
     for (ObstacleField f : c.fields)
       if (dodge::Privileged(f)) return true;
   }
@@ -182,8 +182,9 @@ std::string ObservationLayout::Describe() const {
                            FormatDouble(c.fan_heading_step_deg) + " deg x " +
                            std::to_string(c.fan_climbs) + " climbs every " +
                            FormatDouble(c.fan_climb_step_deg) + " deg (innermost), from the " +
-                           std::to_string(c.count) +
-                           " nearest obstacles moving at their velocities [privileged]");
+                           std::to_string(c.count) + " nearest obstacles " +
+                           (c.fan_moving ? "moving at their velocities [privileged]"
+                                         : "as if they stood still"));
         break;
       }
     }
@@ -349,7 +350,8 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
             ", \"heading_step_deg\": " + FormatDouble(c.fan_heading_step_deg) +
             ", \"climbs\": " + std::to_string(c.fan_climbs) +
             ", \"climb_step_deg\": " + FormatDouble(c.fan_climb_step_deg) +
-            ", \"clip\": " + FormatDouble(c.clearance_clip);
+            ", \"clip\": " + FormatDouble(c.clearance_clip) +
+            ", \"obstacle_velocities\": " + (c.fan_moving ? "true" : "false");
         break;
     }
     out += std::string(k ? ", " : "") + "{" + e + ", \"size\": " + std::to_string(c.Size()) + "}";
@@ -458,6 +460,12 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
         Bad(at + ".climb_step_deg", "expected climb angles within +-90 degrees");
       c.clearance_clip = Number(n, "clip", c.clearance_clip, at);
       if (!(c.clearance_clip > 0)) Bad(at + ".clip", "expected a positive clearance (m)");
+      if (n["obstacle_velocities"]) {
+        const std::string moving = n["obstacle_velocities"].Scalar();
+        if (moving != "true" && moving != "false")
+          Bad(at + ".obstacle_velocities", "expected true or false, found '" + moving + "'");
+        c.fan_moving = moving == "true";
+      }
     } else {
       Bad(at + ".component", "unknown component '" + kind +
                                  "' (goal_velocity, rotation_matrix, position, velocity, "
@@ -536,6 +544,9 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
       case Kind::kCandidateClearance: {
         const Fan& fan = fans_[index];
         Obstacles(fan.obstacles, s, R, t, fan_slots_.data());
+        if (!c.fan_moving)  // the slots' velocities (values 4-6 of each)
+          for (int k = 0; k < c.count; ++k)
+            std::fill_n(fan_slots_.begin() + kFanSlotSize * k + 4, 3, 0.0);
         fan_model_.See(fan_slots_.data(), c.count);
         double box[6];
         for (int face = 0; face < 6; ++face) {

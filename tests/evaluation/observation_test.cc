@@ -146,6 +146,8 @@ TEST(Observation, MetadataLayoutsAreChecked) {
               HasSubstr("p.json[0].count: expected a whole number of obstacle slots (1 to 256)"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, speeds: [3, -1]}]"),
               HasSubstr("p.json[0].speeds: expected a list of speeds >= 0"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, obstacle_velocities: maybe}]"),
+              HasSubstr("obstacle_velocities: expected true or false, found 'maybe'"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, clip: 0}]"),
               HasSubstr("p.json[0].clip: expected a positive clearance"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, heading_step_deg: x}]"),
@@ -247,6 +249,28 @@ TEST(Observation, CandidateClearanceIsTheClosestApproachAlongEachCandidate) {
   bc.Build(q, 0.0, c.data());
   b.Build(q, 0.0, o.data());
   for (size_t k = 0; k < fan.size(); ++k) EXPECT_EQ(c[k], std::min(o[k], 0.5));
+
+  // Without the obstacles' velocities (not privileged): the moving sphere as if it stood still.
+  const ObservationLayout still = ParseObservationLayout(
+      YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2], "
+                 "obstacle_velocities: false}]"),
+      "t");
+  EXPECT_FALSE(still.Privileged());
+  ObservationBuilder bs(still, spheres, sphere_world);
+  bs.Build(q, 0.0, c.data());
+  int differ = 0;
+  for (size_t k = 0; k < fan.size(); ++k) {
+    double oracle = bound_gap(spheres, q, fan[k]);
+    for (int i = 0; i <= 14500; ++i) {
+      const Eigen::Vector3d d = path(q, fan[k], (lag + horizon) * i / 14500);
+      oracle = std::min({oracle, (Eigen::Vector3d(6, 1.5, 3.5) - d).norm() - 0.8 - reach,
+                         (Eigen::Vector3d(0.4, 0.75, 3) - d).norm() - 0.3 - reach,
+                         (Eigen::Vector3d(4, -2, 3) - d).norm() - 0.5 - reach});
+    }
+    EXPECT_NEAR(c[k], oracle, 1e-6) << "candidate " << k;
+    differ += std::abs(c[k] - o[k]) > 0.05;
+  }
+  EXPECT_GE(differ, 3);  // the moving sphere is nearest to a few candidates only
 }
 
 // Training archives with a custom layout write it as JSON: it reads back as the same layout.
@@ -291,6 +315,7 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   fan.fan_climbs = 1;
   fan.fan_climb_step_deg = 0;
   fan.clearance_clip = 2.5;
+  fan.fan_moving = false;
   odd.components.push_back(fan);
   const std::string json = ObservationLayoutJson(odd);
   const ObservationLayout back = ParseObservationLayout(YAML::Load(json), "json");

@@ -60,13 +60,14 @@ struct ObservationComponent {
   enum class TieOrder { kSceneList, kDynamicFirst } tie_order = TieOrder::kDynamicFirst;
   bool pad_beyond_range = true;  // false: DodgeDrone's "true_value"
   std::vector<double> padding;   // one slot's values when there is no obstacle (or beyond range)
-  // candidate_clearance [privileged]: for each velocity of a candidate fan (candidate_fan.h),
-  // FanClearance's clearance from the nearest `count` obstacles and the bounds, at most
-  // `clearance_clip` (m)
+  // candidate_clearance: for each velocity of a candidate fan (candidate_fan.h), FanClearance's
+  // clearance from the nearest `count` obstacles and the bounds, at most `clearance_clip` (m);
+  // the obstacles move at their velocities [privileged], or (fan_moving false) stand still
   std::vector<double> fan_speeds{6.0, 3.6, 1.8};  // m/s
   int fan_headings = 9, fan_climbs = 5;
   double fan_heading_step_deg = 15.0, fan_climb_step_deg = 15.0;
   double clearance_clip = 3.0;
+  bool fan_moving = true;
 
   size_t Size() const;
   size_t SlotSize() const;  // obstacles: values per slot
