@@ -15,6 +15,8 @@
 #    (stopped by hand after round 4); teacher-48-slots-wide: with a wider slot encoder (stopped
 #    after round 2); teacher-48-slots-soft: and soft labels (stopped after round 2);
 #  teacher-48-slots-long: the wide encoder, 10 rounds of 10 epochs
+#  teacher-clearance: the candidate_clearance observation (48 obstacles) in place of the slots,
+#    open field; teacher-clearance-env: the same in the open field and the environments
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -25,7 +27,8 @@ if [ ${#names[@]} -eq 0 ]; then
          velocity-warm-start-planner-obs velocity-warm-start-planner-obs-512
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
          candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments
-         teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long)
+         teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long
+         teacher-clearance teacher-clearance-env)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -35,8 +38,8 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments)
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-environments|teacher-clearance-env)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
