@@ -1,7 +1,7 @@
 // Episode throughput on the dodgedrone-hard test suite, one core: builtin:straight (the goal:
 // at least 1000x real time) and DodgeDrone's own TorchScript MLP baseline (55 -> 256 -> 256 -> 4);
 // and the cost of one control step of the shipped policies (assets/policies/), on the Eigen fast
-// path and through the TorchScript interpreter.
+// path and through the TorchScript interpreter; and the cost of building two observations.
 // Each iteration flies one episode of the next scenario; `x_realtime` is simulated seconds per
 // wall second, `steps_per_s` control steps per second. The README quotes the medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -107,6 +107,43 @@ BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActOpenFieldTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
+// The teacher on the candidate_clearance observation (135 clearances and the state), kept as an
+// attempt.
+void BM_ActClearanceTeacherFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/attempts/teacher-clearance-open-field.pt", false);
+}
+BENCHMARK(BM_ActClearanceTeacherFastPath)->Unit(benchmark::kMicrosecond);
+
+// Building one observation component at the start of the first medium test scenario, flying
+// at 6 m/s: the 48 nearest obstacles as slots, and the clearance of the 135 candidates from them
+// (which queries the same 48 and scores every candidate against each).
+void Observe(benchmark::State& state, const std::string& layout_yaml) {
+  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  const dodge::ObservationLayout layout =
+      dodge::ParseObservationLayout(YAML::Load(layout_yaml), "benchmark");
+  const dodge::Scenario scenario =
+      dodge::SuiteScenario(dodge::LoadSuiteByName("dodgedrone-medium"), 0).scenario;
+  const dodge::CollisionWorld world(dodge::WorldObjects(scenario), vehicle);
+  dodge::ObservationBuilder builder(layout, scenario, world);
+  dodge::QuadState<double> s;
+  s.p_WB = dodge::SampleStart(scenario.start, 0).p_WB + Eigen::Vector3d(8, 0, 1);
+  s.v_WB = Eigen::Vector3d(6, 0, 0);
+  std::vector<double> obs(builder.size());
+  for (auto _ : state) {
+    builder.Build(s, 0.0, obs.data());
+    benchmark::DoNotOptimize(obs.data());
+  }
+}
+void BM_Observe48Slots(benchmark::State& state) {
+  Observe(state,
+          "[{component: obstacles, count: 48, fields: [relative_position_world, radius, "
+          "velocity_world, surface_distance, closest_point_world], clip_range: 12}]");
+}
+void BM_Observe135CandidateClearances(benchmark::State& state) {
+  Observe(state, "[{component: candidate_clearance, count: 48}]");
+}
+BENCHMARK(BM_Observe48Slots)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Observe135CandidateClearances)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
