@@ -16,7 +16,8 @@
 #    after round 2); teacher-48-slots-soft: and soft labels (stopped after round 2);
 #  teacher-48-slots-long: the wide encoder, 10 rounds of 10 epochs
 #  teacher-clearance: the candidate_clearance observation (48 obstacles) in place of the slots,
-#    open field; teacher-clearance-env: the same in the open field and the environments
+#    open field; teacher-clearance-env: the same in the open field and the environments;
+#    student-clearance, student-clearance-env: their students (run after their teachers)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -28,7 +29,7 @@ if [ ${#names[@]} -eq 0 ]; then
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
          candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments
          teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long
-         teacher-clearance teacher-clearance-env)
+         teacher-clearance teacher-clearance-env student-clearance student-clearance-env)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -38,15 +39,21 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*|teacher-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|teacher-clearance-env)
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-environments|teacher-clearance-env|student-clearance-env)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
       done ;;
   esac
-  "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
-      "${extra[@]}" 2> "$name.log"
+  case "$name" in
+    student-*)  # the student of the teacher of the same name
+      "$bin" train student --config "$name.yaml" --teacher "teacher-${name#student-}.pt" \
+          --out "$name.pt" --curve "$name-curve.csv" 2> "$name.log" ;;
+    *)
+      "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
+          "${extra[@]}" 2> "$name.log" ;;
+  esac
   "$bin" run --policy "$name.pt" "${suites[@]}" --quiet --out "$name-run" > /dev/null
   grep -v '^#' "$name-run/summary.csv" | cut -d, -f1-9 | tail -n +2
 done
