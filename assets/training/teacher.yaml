@@ -1,9 +1,7 @@
-# A teacher trained in the open field and in the four environments (seed 1): as
-# teacher-candidates-slots.yaml, but builtin:reactive (which now sees every part through its
-# nearest surface point) imitated in easy and medium scenarios of the open field and of the
-# warehouse, street, forest and wasteland, each slot also giving its nearest surface point
-# (the planner's own inputs), 10 DAgger rounds; then PPO for 2 M steps in the same scenarios,
-# validated on medium in the open field. Made by results/training/experiments/run.sh.
+# teacher-clearance.yaml's observation (the clearance of each of the 135 candidates from the
+# 48 nearest obstacles) and expert (builtin:reactive:slots=48), on teacher-environments.yaml's
+# curriculum: the open field and the four environments, easy and medium. 8 DAgger rounds of 10
+# epochs, then 30 PPO iterations. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: teacher
 environment:
@@ -17,14 +15,8 @@ environment:
     - {component: velocity, frame: world}
     - {component: body_rates}
     - {component: world_box_distance, faces: [x_min, x_max, y_min, y_max, z_min, z_max]}
-    - component: obstacles
-      count: 16
-      fields: [relative_position_world, radius, velocity_world, surface_distance, closest_point_world]
-      sort: surface_distance
-      clip_range: 12
-      beyond_range: pad
-      padding: [12, 0, 0, 0, 0, 0, 0, 12, 12, 0, 0]
-  scenarios_per_level: 40           # training seeds 0..39 of each level and environment (memory: ~25 MB a world in an environment)
+    - {component: candidate_clearance, count: 48, clip: 3}   # builtin:reactive's fan, the action's
+  scenarios_per_level: 40           # training seeds 0..39 of each level and environment
   action_delay_steps: 1             # as in the evaluation
   action: {mode: candidates}         # builtin:reactive's fan: 3 speeds x 9 headings x 5 climbs, gain 3
   start: {position_min: [-1, -2, 1], position_max: [0.5, 2, 3], motors: hover}
@@ -59,7 +51,7 @@ environment:
     crash: -10.0
     out_of_bounds: -10.0
 ppo:                                # thesis Table 4.2 where it says, else ours
-  total_steps: 2000000
+  total_steps: 288000
   n_steps: 150
   epochs: 5
   minibatch: 2400
@@ -71,11 +63,10 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   vf_coef: 0.3
   max_grad_norm: 0.5
   hidden: [256, 256]
-  slot_encoder: [64, 64]            # shared by the 16 slots, max-pooled
   init_log_std: -2.3                # std 0.1 of the action range
   warm_start:
-    expert: builtin:reactive
-    iterations: 10
+    expert: "builtin:reactive:slots=48"
+    iterations: 8
     episodes: 128
     epochs: 10
     minibatch: 512

@@ -9,9 +9,9 @@ bin=build/bin/dodgebench
 out=results/leaderboard
 suites=(dodgedrone-easy dodgedrone-medium dodgedrone-hard)
 for e in warehouse street forest wasteland; do for l in easy medium hard; do suites+=("$e-$l"); done; done
-policies=(assets/policies/teacher.pt results/training/attempts/teacher-open-field.pt
+policies=(assets/policies/teacher.pt results/training/attempts/teacher-environments.pt
           assets/policies/teacher-speed-limited.pt assets/policies/student.pt
-          builtin:straight builtin:reactive)
+          builtin:straight builtin:reactive builtin:reactive:slots=48)
 args=()
 for p in "${policies[@]}"; do args+=(--policy "$p"); done
 for s in "${suites[@]}"; do args+=(--suite "$s"); done
