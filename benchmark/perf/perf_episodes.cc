@@ -96,23 +96,17 @@ void Act(benchmark::State& state, const std::string& file, bool torchscript_only
 }
 void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
 void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
-// The open-field teacher shipped before (11 values a slot instead of 14), for comparison.
-void BM_ActOpenFieldTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/attempts/teacher-open-field.pt", false);
+// The teacher shipped before (16 obstacle slots through a slot encoder), for comparison.
+void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/attempts/teacher-environments.pt", false);
 }
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActOpenFieldTeacherFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
-// The teacher on the candidate_clearance observation (135 clearances and the state), kept as an
-// attempt.
-void BM_ActClearanceTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/attempts/teacher-clearance-open-field.pt", false);
-}
-BENCHMARK(BM_ActClearanceTeacherFastPath)->Unit(benchmark::kMicrosecond);
 
 // Building one observation component at the start of the first medium test scenario, flying
 // at 6 m/s: the 48 nearest obstacles as slots, and the clearance of the 135 candidates from them
