@@ -17,7 +17,8 @@
 #  teacher-48-slots-long: the wide encoder, 10 rounds of 10 epochs
 #  teacher-clearance: the candidate_clearance observation (48 obstacles) in place of the slots,
 #    open field; teacher-clearance-env: the same in the open field and the environments;
-#    student-clearance, student-clearance-env: their students (run after their teachers)
+#    student-clearance, student-clearance-env: their students (run after their teachers);
+#    teacher-clearance-still: teacher-clearance without obstacle velocities (the ablation)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -29,7 +30,8 @@ if [ ${#names[@]} -eq 0 ]; then
          candidates-warm-start-planner-obs candidates-warm-start-planner-obs-ppo
          candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments
          teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long
-         teacher-clearance teacher-clearance-env student-clearance student-clearance-env)
+         teacher-clearance teacher-clearance-env student-clearance student-clearance-env
+         teacher-clearance-still)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -39,7 +41,7 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*|teacher-clearance|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
     teacher-environments|teacher-clearance-env|student-clearance-env)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do

@@ -1,3 +1,7 @@
+# NOTE: the run logged beside this file (and its archive in results/training/attempts/) used a
+# dodgebench built before obstacle_velocities existed. That build ignored the key, so the LSTM
+# saw the obstacle velocities: its archive's layout says privileged.
+# student-clearance-env-still.* is this file run with a build that knows the key.
 # A student of teacher-clearance-env.pt in its scenarios (the open field and the four
 # environments, easy and medium): the teacher's candidate_clearance component without the
 # obstacles' velocities (obstacle_velocities: false: every obstacle counts as standing still,

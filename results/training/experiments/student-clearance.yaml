@@ -1,3 +1,6 @@
+# NOTE: the run logged beside this file (and its archive in results/training/attempts/) used a
+# dodgebench built before obstacle_velocities existed. That build ignored the key, so the LSTM
+# saw the obstacle velocities: its archive's layout says privileged.
 # A student of teacher-clearance.pt (the open-field teacher on the candidate_clearance
 # observation). The student gets the same component without the obstacles' velocities
 # (obstacle_velocities: false: every obstacle counts as standing still, so the layout is not
