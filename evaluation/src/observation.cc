@@ -509,6 +509,11 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
 
 void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out) {
   const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
+  // Bound minus position along a face's axis (faces 0..5: x_min, x_max, ..., z_max).
+  auto bound_gap = [&](int face) {
+    const int axis = face / 2;
+    return (face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis)) - s.p_WB(axis);
+  };
   for (size_t index = 0; index < layout_.components.size(); ++index) {
     const ObservationComponent& c = layout_.components[index];
     switch (c.kind) {
@@ -530,12 +535,7 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
         for (int i = 0; i < 3; ++i) *out++ = s.w_WB_B(i);
         break;
       case Kind::kWorldBoxDistance:
-        for (int face : c.faces) {
-          const int axis = face / 2;
-          const double bound =
-              face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis);
-          *out++ = bound - s.p_WB(axis);
-        }
+        for (int face : c.faces) *out++ = bound_gap(face);
         break;
       case Kind::kObstacles:
         Obstacles(c, s, R, t, out);
@@ -549,11 +549,7 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
             std::fill_n(fan_slots_.begin() + kFanSlotSize * k + 4, 3, 0.0);
         fan_model_.See(fan_slots_.data(), c.count);
         double box[6];
-        for (int face = 0; face < 6; ++face) {
-          const int axis = face / 2;
-          box[face] = (face % 2 == 0 ? scenario_.bounds.min(axis) : scenario_.bounds.max(axis)) -
-                      s.p_WB(axis);
-        }
+        for (int face = 0; face < 6; ++face) box[face] = bound_gap(face);
         for (const Eigen::Vector3d& v : fan.velocities)
           *out++ = std::min(fan_model_.Clearance(s.p_WB, s.v_WB, box, v), c.clearance_clip);
         break;
