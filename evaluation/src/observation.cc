@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 
 #include "dodge/evaluation/candidate_fan.h"
@@ -282,6 +283,30 @@ double Number(const YAML::Node& n, const std::string& key, double fallback,
   Bad(where + "." + key, "expected a number, found " + DescribeYaml(n[key]));
 }
 
+// A component's keys are its own: a key this benchmark does not know is refused, not ignored
+// (a layout that silently drops `obstacle_velocities: false` trains a privileged policy). A few
+// descriptive keys of the plugin format are accepted with the one value the benchmark implements.
+void OnlyKeys(const YAML::Node& n, std::initializer_list<const char*> keys, const std::string& at) {
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    if (key == "component" || key == "size") continue;
+    if (std::find_if(keys.begin(), keys.end(), [&](const char* k) { return key == k; }) !=
+        keys.end())
+      continue;
+    std::string known;
+    for (const char* k : keys) known += std::string(known.empty() ? "" : ", ") + k;
+    Bad(at + "." + key, "unknown key for component '" + n["component"].Scalar() + "' (" +
+                            (known.empty() ? "it takes none besides size" : "known: " + known) +
+                            ")");
+  }
+}
+
+void FixedValue(const YAML::Node& n, const char* key, const char* value, const std::string& at) {
+  if (n[key] && n[key].Scalar() != value)
+    Bad(at + "." + key, std::string("the benchmark implements only '") + value + "', found '" +
+                            n[key].Scalar() + "'");
+}
+
 }  // namespace
 
 std::string ObservationLayoutJson(const ObservationLayout& layout) {
@@ -372,27 +397,35 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
     ObservationComponent c;
     if (kind == "goal_velocity") {
       c.kind = Kind::kGoalVelocity;
+      OnlyKeys(n, {"value", "frame"}, at);
+      FixedValue(n, "frame", "world", at);
       const auto v = Doubles(n["value"], at + ".value");
       if (v.size() != 3) Bad(at + ".value", "expected 3 numbers");
       c.value = Eigen::Vector3d(v[0], v[1], v[2]);
     } else if (kind == "rotation_matrix") {
       c.kind = Kind::kRotationMatrix;
+      OnlyKeys(n, {"order", "frame"}, at);
+      FixedValue(n, "frame", "R_WB", at);
       const std::string order = Text(n, "order", "column_major", at);
       if (order != "column_major" && order != "row_major")
         Bad(at + ".order", "expected column_major or row_major, found '" + order + "'");
       c.column_major = order == "column_major";
     } else if (kind == "position") {
       c.kind = Kind::kPosition;
+      OnlyKeys(n, {}, at);
     } else if (kind == "velocity") {
       c.kind = Kind::kVelocity;
+      OnlyKeys(n, {"frame"}, at);
       const std::string frame = Text(n, "frame", "world", at);
       if (frame != "world" && frame != "body")
         Bad(at + ".frame", "expected world or body, found '" + frame + "'");
       c.body_frame = frame == "body";
     } else if (kind == "body_rates") {
       c.kind = Kind::kBodyRates;
+      OnlyKeys(n, {}, at);
     } else if (kind == "world_box_distance") {
       c.kind = Kind::kWorldBoxDistance;
+      OnlyKeys(n, {"faces"}, at);
       if (!n["faces"] || !n["faces"].IsSequence()) Bad(at + ".faces", "expected a list of faces");
       for (const auto& f : n["faces"]) {
         const auto* it = std::find_if(std::begin(kFaces), std::end(kFaces),
@@ -404,6 +437,11 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       }
     } else if (kind == "obstacles") {
       c.kind = Kind::kObstacles;
+      OnlyKeys(n,
+               {"count", "fields", "sort", "clip_range", "tie_order", "beyond_range", "padding",
+                "candidates"},
+               at);
+      FixedValue(n, "candidates", "all", at);
       c.count = Whole(n, "count", 1, 1000, "slots", at);
       if (!n["fields"] || !n["fields"].IsSequence())
         Bad(at + ".fields", "expected a list of fields");
@@ -448,6 +486,10 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
                                  " values (one slot), found " + std::to_string(c.padding.size()));
     } else if (kind == "candidate_clearance") {
       c.kind = Kind::kCandidateClearance;
+      OnlyKeys(n,
+               {"count", "speeds", "headings", "heading_step_deg", "climbs", "climb_step_deg",
+                "clip", "obstacle_velocities"},
+               at);
       c.count = Whole(n, "count", 1, kFanMaxSlots, "obstacle slots", at);
       if (n["speeds"]) c.fan_speeds = Doubles(n["speeds"], at + ".speeds");
       if (c.fan_speeds.empty() || *std::min_element(c.fan_speeds.begin(), c.fan_speeds.end()) < 0)

@@ -154,6 +154,17 @@ TEST(Observation, MetadataLayoutsAreChecked) {
               HasSubstr("p.json[0].heading_step_deg: expected a number"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, climbs: 7, climb_step_deg: 40}]"),
               HasSubstr("climb angles within +-90 degrees"));
+  // Unknown keys are refused, not ignored (a misspelt or newer key would change the layout
+  // silently), and the plugin format's descriptive keys hold only the implemented value.
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, obstacle_velocity: false}]"),
+              HasSubstr("p.json[0].obstacle_velocity: unknown key for component "
+                        "'candidate_clearance' (known: count, speeds"));
+  EXPECT_THAT(error("[{component: position, frame: world}]"),
+              HasSubstr("p.json[0].frame: unknown key for component 'position' (it takes none"));
+  EXPECT_THAT(error("[{component: rotation_matrix, frame: R_BW}]"),
+              HasSubstr("p.json[0].frame: the benchmark implements only 'R_WB', found 'R_BW'"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], candidates: dynamic}]"),
+              HasSubstr("p.json[0].candidates: the benchmark implements only 'all'"));
 }
 
 // The oracle for candidate_clearance: the drone's two legs (its velocity for FanClearance::kLag,
