@@ -84,6 +84,20 @@ class FastNet {
       f->w_.push_back(Mat(m, prefix + std::to_string(k) + "_w"));
       f->b_.push_back(Vec(m, prefix + std::to_string(k) + "_b"));
     }
+    if (m.hasattr("candidate_head")) {  // one scorer shared by the candidates after the MLP
+      const Eigen::VectorXf h = Vec(m, "candidate_head");
+      if (h.size() != 2 || h.minCoeff() < 0) return nullptr;
+      f->head_at_ = static_cast<Eigen::Index>(h(0));
+      f->head_count_ = static_cast<Eigen::Index>(h(1));
+      f->ch_wc_ = Vec(m, "ch_wc");
+      f->ch_v_ = Mat(m, "ch_v").transpose();  // [H, K]: one column per candidate
+      f->ch_we_ = Mat(m, "ch_we");
+      for (int k = 1; m.hasattr("ch" + std::to_string(k) + "_w"); ++k) {
+        f->ch_w_.push_back(Mat(m, "ch" + std::to_string(k) + "_w"));
+        f->ch_b_.push_back(Vec(m, "ch" + std::to_string(k) + "_b"));
+      }
+      if (f->ch_w_.empty()) return nullptr;
+    }
     if (f->recurrent_) {
       f->w_ih_ = Mat(m, "w_ih");
       f->w_hh_ = Mat(m, "w_hh");
@@ -103,6 +117,10 @@ class FastNet {
                       velocity_at_ + 3 > mean_.size()))
       return false;
     Eigen::Index width = mean_.size();
+    if (!ch_w_.empty()) {
+      if (!enc_w_.empty() || head_at_ + head_count_ > width) return false;
+      width -= head_count_;
+    }
     if (!enc_w_.empty()) {
       const Eigen::Index end = slot_offset_ + slot_count_ * slot_size_;
       if (end > width || slot_velocity_ + 3 > width) return false;
@@ -116,6 +134,19 @@ class FastNet {
     for (size_t k = 0; k < w_.size(); ++k) {
       if (w_[k].cols() != width || b_[k].size() != w_[k].rows()) return false;
       width = w_[k].rows();
+    }
+    if (!ch_w_.empty()) {
+      const Eigen::Index H = ch_wc_.size();
+      if (recurrent_ || head_at_ + head_count_ > mean_.size() || ch_v_.rows() != H ||
+          ch_v_.cols() != head_count_ || ch_we_.rows() != H || ch_we_.cols() != width)
+        return false;
+      Eigen::Index e = H;
+      for (size_t k = 0; k < ch_w_.size(); ++k) {
+        if (ch_w_[k].cols() != e || ch_b_[k].size() != ch_w_[k].rows()) return false;
+        e = ch_w_[k].rows();
+      }
+      if (e != 1) return false;
+      width = head_count_;
     }
     if (recurrent_) {
       const Eigen::Index H = w_hh_.cols();
@@ -138,12 +169,19 @@ class FastNet {
     Eigen::VectorXf x(mean_.size());
     for (Eigen::Index i = 0; i < x.size(); ++i)
       x(i) = std::clamp((static_cast<float>(obs[i]) - mean_(i)) / std_(i), -10.0f, 10.0f);
+    const Eigen::VectorXf normalised = ch_w_.empty() ? Eigen::VectorXf() : x;
+    if (!ch_w_.empty()) {  // the MLP reads the state: all but the clearances
+      Eigen::VectorXf state(x.size() - head_count_);
+      state << x.head(head_at_), x.tail(x.size() - head_at_ - head_count_);
+      x = std::move(state);
+    }
     if (!enc_w_.empty()) x = EncodeSlots(x);
     for (size_t k = 0; k < w_.size(); ++k) {
       Eigen::VectorXf y = w_[k] * x + b_[k];
-      if (k + 1 < w_.size() || recurrent_) y = y.array().tanh();
+      if (k + 1 < w_.size() || recurrent_ || !ch_w_.empty()) y = y.array().tanh();
       x = std::move(y);
     }
+    if (!ch_w_.empty()) x = CandidateLogits(normalised, x);
     if (recurrent_) {
       const Eigen::Index H = w_hh_.cols();
       const Eigen::VectorXf g = w_ih_ * x + b_ih_ + w_hh_ * *h + b_hh_;
@@ -209,7 +247,27 @@ class FastNet {
     z << x.head(slot_offset_), x.tail(x.size() - end), pooled;
     return z;
   }
+  // The candidate head: every candidate's column (its clearance times ch_wc, its constant column
+  // of ch_v, the state features through ch_we), then the later layers over all columns at once.
+  Eigen::VectorXf CandidateLogits(const Eigen::VectorXf& x, const Eigen::VectorXf& e) const {
+    const Eigen::VectorXf state = ch_we_ * e;
+    Eigen::MatrixXf h(ch_v_.rows(), head_count_);
+    for (Eigen::Index k = 0; k < head_count_; ++k)
+      h.col(k) = (ch_wc_ * x(head_at_ + k) + ch_v_.col(k) + state).array().tanh();
+    for (size_t k = 0; k < ch_w_.size(); ++k) {
+      Eigen::MatrixXf y = (ch_w_[k] * h).colwise() + ch_b_[k];
+      if (k + 1 < ch_w_.size()) y = y.array().tanh();
+      h = std::move(y);
+    }
+    return h.row(0).transpose();
+  }
   bool recurrent_ = false;
+  Eigen::Index head_at_ = 0, head_count_ = 0;
+  Eigen::VectorXf ch_wc_;
+  Eigen::MatrixXf ch_v_;
+  RowMat ch_we_;
+  std::vector<RowMat> ch_w_;
+  std::vector<Eigen::VectorXf> ch_b_;
   Eigen::Index slot_offset_ = 0, slot_count_ = 0, slot_size_ = 0, slot_velocity_ = 0;
   std::vector<RowMat> enc_w_;
   std::vector<Eigen::VectorXf> enc_b_;

@@ -837,6 +837,99 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
   }
 }
 
+// The candidate head scores every candidate with one function of its own clearance, its velocity
+// and the state. A fan that lists each velocity twice (speeds [5, 5]) shows it: swapping the
+// clearances of the two copies of every velocity swaps their logits, and the command stays the
+// same, on the fast path and in TorchScript alike. An MLP over all clearances has one weight per
+// index and would change the command.
+TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
+  const std::string observation =
+      "  observation:\n"
+      "    - {component: goal_velocity, value: [3, 0, 0]}\n"
+      "    - {component: rotation_matrix, order: column_major}\n"
+      "    - {component: position}\n"
+      "    - {component: velocity, frame: world}\n"
+      "    - {component: body_rates}\n"
+      "    - {component: world_box_distance, faces: [x_min, x_max, y_min, y_max, z_min, z_max]}\n"
+      "    - {component: candidate_clearance, count: 8, speeds: [5, 5], headings: 3, climbs: "
+      "HEADINGS}\n";
+  auto config = [&](const std::string& climbs, const std::string& mode) {
+    std::string obs = observation;
+    obs.replace(obs.find("HEADINGS"), 8, climbs);
+    return "format: dodgebench-train/1\nkind: teacher\nenvironment:\n"
+           "  num_envs: 4\n  threads: 2\n  seed: 5\n" +
+           obs +
+           "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+           "  action: {mode: " +
+           mode +
+           "}\n"
+           "ppo: {total_steps: 128, n_steps: 32, epochs: 1, minibatch: 64, hidden: [16, 16], "
+           "candidate_head: [8, 6], warm_start: {expert: 'builtin:reactive', iterations: 2, "
+           "episodes: 2, epochs: 2, critic_iterations: 1}}\n"
+           "validation: {level: easy, episodes: 2, every: 1}\n";
+  };
+  const std::string fan =
+      "candidates, candidate_speeds: [5, 5], candidate_headings: 3, "
+      "candidate_climbs: 3";
+  testing::TempDir dir;
+  std::ofstream(dir.File("h.yaml")) << config("3", fan);
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("h.pt");
+  TrainTeacher(LoadTrainConfig(dir.File("h.yaml")), Drone(), run);
+  const auto fast = LoadPolicy(run.out, Drone());
+  EXPECT_EQ(fast->spec().runtime, "eigen fast path");
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  const auto slow = LoadPolicy(run.out, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  // goal velocity 3, R_WB 9 (3-11), position 3, velocity 3 (15-17), body rates 3, box 6, then
+  // the 18 clearances from 27: candidate k and k + 9 fly the same velocity.
+  ASSERT_EQ(fast->spec().observation.Size(), 45u);
+  double moved = 0;
+  for (int k = 0; k < 12; ++k) {
+    std::vector<double> o(45);
+    for (size_t i = 0; i < o.size(); ++i) o[i] = 3 * std::cos(static_cast<double>(i) * 0.9 + k);
+    const Eigen::Matrix3d R =
+        Eigen::AngleAxisd(0.2 * k, Eigen::Vector3d(1.0, std::sin(k), 0.5).normalized())
+            .toRotationMatrix();
+    for (int c = 0; c < 9; ++c) o[3 + static_cast<size_t>(c)] = R(c % 3, c / 3);
+    std::vector<double> swapped = o, other = o;
+    for (size_t j = 0; j < 9; ++j) {
+      std::swap(swapped[27 + j], swapped[36 + j]);
+      other[27 + j] = 1.5 + 1.5 * std::sin(3.0 * static_cast<double>(j) + k);
+      other[36 + j] = 1.5 + 1.5 * std::cos(2.0 * static_cast<double>(j) - k);
+    }
+    for (const auto& p : {fast, slow}) {
+      auto s1 = p->NewEpisode(), s2 = p->NewEpisode(), s3 = p->NewEpisode();
+      const Command<double> a = p->Act(o.data(), s1.get());
+      const Command<double> b = p->Act(swapped.data(), s2.get());
+      const Command<double> c = p->Act(other.data(), s3.get());
+      EXPECT_NEAR(a.collective_thrust, b.collective_thrust, 1e-6) << k;
+      EXPECT_NEAR((a.w_cmd_B - b.w_cmd_B).norm(), 0.0, 1e-6) << k;
+      moved += std::abs(a.collective_thrust - c.collective_thrust) + (a.w_cmd_B - c.w_cmd_B).norm();
+    }
+    auto s1 = fast->NewEpisode(), s2 = slow->NewEpisode();
+    const Command<double> f = fast->Act(o.data(), s1.get());
+    const Command<double> w = slow->Act(o.data(), s2.get());
+    EXPECT_NEAR(f.collective_thrust, w.collective_thrust, 1e-4) << k;
+    EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
+  }
+  EXPECT_GT(moved, 1e-3) << "the clearances do not reach the command";
+  // The head needs the clearances of the action's own fan, and the candidates action.
+  std::ofstream(dir.File("m.yaml")) << config("5", fan);
+  TrainRun bad = run;
+  bad.out = dir.File("m.pt");
+  try {
+    TrainTeacher(LoadTrainConfig(dir.File("m.yaml")), Drone(), bad);
+    ADD_FAILURE() << "a candidate head over another fan's clearances";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the candidate head needs a candidate_clearance component "
+                                    "with the action's own fan"));
+  }
+  EXPECT_FALSE(std::filesystem::exists(bad.out));
+  EXPECT_THAT(ConfigError(dir, "v.yaml", config("3", "velocity")), HasSubstr("candidate_head"));
+}
+
 // The slot encoder: it finds teacher-v1's slots, and the archive gives the same command for any
 // order of the slots (shared weights, max-pooled, one normalisation per field), on the fast path
 // and in TorchScript alike.
@@ -927,6 +1020,35 @@ TEST(Train, ConfigErrorsNameTheField) {
                           "environment: {observation: [{component: lidar}], "
                           "curriculum: [{levels: [{level: easy}]}]}\n"),
               HasSubstr("environment.observation[0].component: unknown component 'lidar'"));
+  // An unknown key of a component is refused: ignoring it could change what the policy reads.
+  EXPECT_THAT(ConfigError(dir, "u.yaml",
+                          "format: dodgebench-train/1\nkind: student\n"
+                          "environment: {observation: [{component: candidate_clearance, count: 4, "
+                          "obstacle_velocity: false}], curriculum: [{levels: [{level: easy}]}]}\n"),
+              HasSubstr("environment.observation[0].obstacle_velocity: unknown key for component "
+                        "'candidate_clearance'"));
+  // A student reads no obstacle velocities unless the configuration says it is an ablation.
+  const std::string student =
+      "format: dodgebench-train/1\nkind: student\nenvironment: "
+      "{observation: OBS, curriculum: [{levels: [{level: easy}]}]}\n";
+  auto with = [&](const std::string& obs, const std::string& rest) {
+    std::string t = student;
+    t.replace(t.find("OBS"), 3, obs);
+    return t + rest;
+  };
+  EXPECT_THAT(ConfigError(dir, "v.yaml", with("teacher-v1", "")),
+              HasSubstr("environment.observation: a student reads no obstacle velocities, and "
+                        "this layout ('teacher-v1') does"));
+  EXPECT_THAT(ConfigError(dir, "w.yaml", with("[{component: candidate_clearance, count: 4}]", "")),
+              HasSubstr("this layout ('custom') does"));
+  EXPECT_EQ(ConfigError(dir, "x.yaml",
+                        with("[{component: candidate_clearance, count: 4, "
+                             "obstacle_velocities: false}]",
+                             "")),
+            "");
+  EXPECT_EQ(ConfigError(dir, "y.yaml", with("teacher-v1", "dagger: {privileged: true}\n")), "");
+  EXPECT_THAT(ConfigError(dir, "z.yaml", with("teacher-v1", "dagger: {privileged: maybe}\n")),
+              HasSubstr("privileged"));
   // The velocity action needs the rotation and world velocity in the observation.
   std::ofstream(dir.File("e.yaml"))
       << "format: dodgebench-train/1\nkind: teacher\nenvironment: {num_envs: 1, "

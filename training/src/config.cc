@@ -64,6 +64,12 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.max_grad_norm = p.Number("max_grad_norm", o.max_grad_norm);
     o.hidden = Layers(p, "hidden", o.hidden);
     o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);
+    o.candidate_head = Layers(p, "candidate_head", o.candidate_head);
+    if (!o.candidate_head.empty() && c.env.action.mode != ActionConfig::Mode::kCandidates)
+      p.Fail("candidate_head", "a setting of environment.action mode candidates",
+             c.env.action.ModeName());
+    if (!o.candidate_head.empty() && !o.slot_encoder.empty())
+      p.Fail("candidate_head", "either a candidate head or a slot encoder", "both");
     o.init_log_std = p.Number("init_log_std", o.init_log_std);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.blas_threads = Positive(p, "blas_threads", o.blas_threads);
@@ -105,6 +111,11 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.lstm = Positive(p, "lstm", o.lstm);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
+    if (p.Has("privileged")) {
+      const std::string v = p.String("privileged");
+      if (v != "true" && v != "false") p.Fail("privileged", "true or false", v);
+      o.privileged = v == "true";
+    }
     p.Finish();
   }
   if (f.Has("validation")) {
@@ -125,6 +136,13 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     throw InputError(file +
                      ": environment.action: the student learns ctbr or candidates actions (found " +
                      c.env.action.ModeName() + ")");
+  if (c.kind == "student" && c.env.observation.Privileged() && !c.dagger.privileged)
+    throw InputError(file +
+                     ": environment.observation: a student reads no obstacle velocities, and this "
+                     "layout ('" +
+                     c.env.observation.name +
+                     "') does; use obstacle_velocities: false, a non-privileged preset, or set "
+                     "dagger.privileged: true for an ablation");
   f.Finish();
   return c;
 }

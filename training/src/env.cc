@@ -111,6 +111,25 @@ SlotBlock FindSlotBlock(const ObservationLayout& layout) {
   return *block;
 }
 
+size_t FindCandidateClearance(const ObservationLayout& layout,
+                              const std::vector<Eigen::Vector3d>& candidates) {
+  size_t at = 0;
+  for (const auto& c : layout.components) {
+    if (c.kind == ObservationComponent::Kind::kCandidateClearance) {
+      const std::vector<Eigen::Vector3d> fan = CandidateFan(
+          c.fan_speeds, c.fan_headings, c.fan_heading_step_deg, c.fan_climbs, c.fan_climb_step_deg);
+      bool same = fan.size() == candidates.size();
+      for (size_t k = 0; same && k < fan.size(); ++k)
+        same = (fan[k] - candidates[k]).norm() <= 1e-9;
+      if (same) return at;
+    }
+    at += c.Size();
+  }
+  throw InputError("observation '" + layout.name +
+                   "': the candidate head needs a candidate_clearance component with the "
+                   "action's own fan (the same speeds, headings, climbs and steps)");
+}
+
 ActionMap ActionMap::ForVehicle(const VehicleParams& vehicle, const ActionConfig& config) {
   const DynamicsParams<double>& d = vehicle.dynamics();
   ActionMap m;

@@ -113,6 +113,38 @@ inline torch::Tensor EncodeSlots(torch::nn::Sequential& encoder, const torch::Te
   return HeadInputs(x, b, std::get<0>(encoder->forward(SlotInputs(x, b)).max(1)));
 }
 
+// The candidate head (PpoConfig::candidate_head): one small MLP, shared by every candidate, from
+// (its clearance, its velocity / the fastest candidate's speed, the state features e: the actor
+// MLP's last hidden layer on the observation without the clearances) to its logit. Its first layer
+// is applied in three parts, the velocity's with the bias (a constant per candidate, exported as
+// such), so that training and export group the sums alike.
+inline torch::nn::Sequential CandidateHead(int state_features, const std::vector<int>& widths) {
+  return Mlp(4 + state_features, widths, 1, 0.01);
+}
+inline torch::Tensor CandidateVelocities(const ActionMap& map) {
+  double top = 0;
+  for (const Eigen::Vector3d& v : map.candidates) top = std::max(top, v.norm());
+  torch::Tensor t = torch::zeros({static_cast<int64_t>(map.candidates.size()), 3});
+  for (size_t k = 0; k < map.candidates.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      t[static_cast<int64_t>(k)][i] =
+          static_cast<float>(map.candidates[k](i) / (top > 0 ? top : 1));
+  return t;
+}
+// The state part of x [B, D]: all but the K clearances from `at` (vk: [K, 3]).
+inline torch::Tensor WithoutClearances(const torch::Tensor& x, size_t at, const torch::Tensor& vk) {
+  const int64_t a = static_cast<int64_t>(at);
+  return torch::cat({x.slice(1, 0, a), x.slice(1, a + vk.size(0), x.size(1))}, 1);
+}
+inline std::string WithoutClearancesCode(size_t at, const torch::Tensor& vk) {
+  return "    xs = torch.cat([x[:, 0:" + std::to_string(at) + "], x[:, " +
+         std::to_string(at + static_cast<size_t>(vk.size(0))) + ":]], 1)\n";
+}
+// The logits [B, K] for normalised observations x [B, D] (K clearances from `at`) and state
+// features e [B, E]; vk: CandidateVelocities [K, 3].
+inline torch::Tensor CandidateLogits(const torch::nn::Sequential& head, const torch::Tensor& x,
+                                     size_t at, const torch::Tensor& vk, const torch::Tensor& e);
+
 // JSON text for a string (one definition, with the other file formats).
 using dodge::JsonString;
 
@@ -145,6 +177,54 @@ inline std::string RegisterMlp(torch::jit::Module& m, const torch::nn::Sequentia
     x = y;
   }
   return code;
+}
+
+inline torch::Tensor CandidateLogits(const torch::nn::Sequential& head, const torch::Tensor& x,
+                                     size_t at, const torch::Tensor& vk, const torch::Tensor& e) {
+  const auto layers = Linears(head);
+  const torch::Tensor& w = layers[0]->weight;  // [H, 4 + E]
+  const int64_t K = vk.size(0), a = static_cast<int64_t>(at);
+  const torch::Tensor c = x.slice(1, a, a + K).unsqueeze(2);  // [B, K, 1]
+  const torch::Tensor per_candidate = torch::matmul(vk, w.slice(1, 1, 4).t()) + layers[0]->bias;
+  torch::Tensor h = torch::tanh(c * w.select(1, 0) + per_candidate +
+                                torch::matmul(e, w.slice(1, 4, w.size(1)).t()).unsqueeze(1));
+  for (size_t k = 1; k < layers.size(); ++k) {
+    h = torch::matmul(h, layers[k]->weight.t()) + layers[k]->bias;
+    if (k + 1 < layers.size()) h = torch::tanh(h);
+  }
+  return h.squeeze(2);
+}
+
+// Registers the candidate head (buffers candidate_head = [offset, K], ch_wc [H], ch_v [K, H],
+// ch_we [H, E], ch<k>_w / ch<k>_b for the later layers) and returns TorchScript lines computing
+// the logits `a` from `x` and the state features `e`, as CandidateLogits does.
+inline std::string RegisterCandidateHead(torch::jit::Module& m, const torch::nn::Sequential& head,
+                                         const torch::Tensor& vk, size_t at) {
+  torch::NoGradGuard no_grad;
+  const auto layers = Linears(head);
+  const torch::Tensor w = layers[0]->weight.detach();
+  const int64_t K = vk.size(0);
+  m.register_buffer("candidate_head",
+                    torch::tensor({static_cast<float>(at), static_cast<float>(K)}));
+  m.register_buffer("ch_wc", w.select(1, 0).clone().contiguous());
+  m.register_buffer(
+      "ch_v", (torch::matmul(vk, w.slice(1, 1, 4).t()) + layers[0]->bias.detach()).contiguous());
+  m.register_buffer("ch_we", w.slice(1, 4, w.size(1)).clone().contiguous());
+  std::string c;
+  c += "    cl = x[:, " + std::to_string(at) + ":" + std::to_string(at + static_cast<size_t>(K)) +
+       "].unsqueeze(2)\n";
+  c += "    ch = torch.tanh(cl * self.ch_wc + self.ch_v + torch.matmul(e, self.ch_we.t())"
+       ".unsqueeze(1))\n";
+  for (size_t k = 1; k < layers.size(); ++k) {
+    const std::string n = std::to_string(k);
+    m.register_buffer("ch" + n + "_w", layers[k]->weight.detach().clone());
+    m.register_buffer("ch" + n + "_b", layers[k]->bias.detach().clone());
+    const bool act = k + 1 < layers.size();
+    c += std::string("    ch = ") + (act ? "torch.tanh(" : "(") + "torch.matmul(ch, self.ch" + n +
+         "_w.t()) + self.ch" + n + "_b)\n";
+  }
+  c += "    a = ch.squeeze(2)\n";
+  return c;
 }
 
 // Registers the observation normalisation and the action's constants as buffers of `m`

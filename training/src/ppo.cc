@@ -23,28 +23,49 @@ namespace {
 // The actor's output is a diagonal Gaussian's mean (ctbr, velocity actions; the state-independent
 // log_std beside it) or one logit per candidate (candidates action: a categorical distribution).
 // With a slot encoder (PpoConfig::slot_encoder) the actor MLP reads the pooled slot features in
-// place of the slots; the critic always reads the whole observation.
+// place of the slots. With a candidate head (PpoConfig::candidate_head) the actor MLP's last hidden
+// layer is the state features that head reads: it reads the observation without the clearances,
+// so that a candidate's logit depends on its own clearance only. The critic always reads the whole
+// observation.
 struct ActorCritic : torch::nn::Module {
-  ActorCritic(int obs, const ActionMap& map, const PpoConfig& c, std::optional<SlotBlock> block)
-      : categorical(map.config.mode == ActionConfig::Mode::kCandidates), slots(block) {
+  ActorCritic(int obs, const ActionMap& map, const PpoConfig& c, std::optional<SlotBlock> block,
+              std::optional<size_t> clearance = {})
+      : categorical(map.config.mode == ActionConfig::Mode::kCandidates),
+        slots(block),
+        clearance_at(clearance) {
     const int out = map.network_outputs();
     int head_in = obs;
     if (slots) {
       encoder = register_module("slot_encoder", nets::SlotEncoder(*slots, c.slot_encoder));
       head_in = nets::HeadWidth(obs, *slots, c.slot_encoder);
     }
-    actor = register_module("actor", nets::Mlp(head_in, c.hidden, out, 0.01));
+    if (clearance_at) {
+      head_in = obs - out;  // the state: the observation without the clearances
+      actor = register_module("actor", nets::Mlp(head_in, c.hidden, 0, 0.0));
+      head =
+          register_module("candidate_head", nets::CandidateHead(c.hidden.back(), c.candidate_head));
+      candidate_v = register_buffer("candidate_v", nets::CandidateVelocities(map));
+    } else {
+      actor = register_module("actor", nets::Mlp(head_in, c.hidden, out, 0.01));
+    }
     critic = register_module("critic", nets::Mlp(obs, c.hidden, 1, 1.0));
     if (!categorical) log_std = register_parameter("log_std", torch::full({out}, c.init_log_std));
   }
   // The actor's output for normalised observations x [B, D].
   torch::Tensor Actor(const torch::Tensor& x) {
+    if (clearance_at) {
+      const torch::Tensor e =
+          actor->forward(nets::WithoutClearances(x, *clearance_at, candidate_v));
+      return nets::CandidateLogits(head, x, *clearance_at, candidate_v, e);
+    }
     return actor->forward(slots ? nets::EncodeSlots(encoder, x, *slots) : x);
   }
   std::vector<torch::Tensor> ActorParameters() const {
     std::vector<torch::Tensor> p = actor->parameters();
     if (slots)
       for (const auto& t : encoder->parameters()) p.push_back(t);
+    if (clearance_at)
+      for (const auto& t : head->parameters()) p.push_back(t);
     return p;
   }
   // The log-probability of actions `a` ([B, size()]) under the actor's output `out`.
@@ -71,8 +92,9 @@ struct ActorCritic : torch::nn::Module {
   }
   bool categorical;
   std::optional<SlotBlock> slots;
-  torch::nn::Sequential encoder{nullptr}, actor{nullptr}, critic{nullptr};
-  torch::Tensor log_std;
+  std::optional<size_t> clearance_at;  // the candidate head's clearances
+  torch::nn::Sequential encoder{nullptr}, actor{nullptr}, critic{nullptr}, head{nullptr};
+  torch::Tensor log_std, candidate_v;
 };
 
 // GAE(lambda) on [T, N] tensors (the one implementation; Gae() below wraps it for tests).
@@ -100,7 +122,13 @@ void SaveTeacher(const ActorCritic& net, const nets::RunningNorm& norm, const Ac
   std::string code = "\ndef forward(self, obs):\n";
   code += nets::kNormalise;
   if (net.slots) code += nets::RegisterSlotEncoder(m, net.encoder, *net.slots);
-  code += nets::RegisterMlp(m, net.actor, "pi", net.slots ? "z" : "x", "a", false);
+  if (net.clearance_at) {
+    code += nets::WithoutClearancesCode(*net.clearance_at, net.candidate_v);
+    code += nets::RegisterMlp(m, net.actor, "pi", "xs", "e", true);
+    code += nets::RegisterCandidateHead(m, net.head, net.candidate_v, *net.clearance_at);
+  } else {
+    code += nets::RegisterMlp(m, net.actor, "pi", net.slots ? "z" : "x", "a", false);
+  }
   code += nets::ToCommandCode(map, layout);
   code += "    return torch.cat([thrust, rates], 1)\n";
   m.define(code);
@@ -248,16 +276,21 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   SetBlasThreads(c.blas_threads);
   std::optional<SlotBlock> slots;  // checked before the pool is built
   if (!c.slot_encoder.empty()) slots = FindSlotBlock(config.env.observation);
+  std::optional<size_t> clearance;
+  if (!c.candidate_head.empty())
+    clearance = FindCandidateClearance(
+        config.env.observation, ActionMap::ForVehicle(vehicle, config.env.action).candidates);
   VecEnv env(config.env, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size()), T = c.n_steps;
   if (log)
     *log << "train teacher: " << N << " environments, observation " << config.env.observation.name
          << " (" << D << " values), pool ready in " << wall() << " s\n";
   const int64_t A = env.action_map().size();
-  ActorCritic net(static_cast<int>(D), env.action_map(), c, slots);
+  ActorCritic net(static_cast<int>(D), env.action_map(), c, slots, clearance);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   nets::RunningNorm norm(D);
   if (slots) norm.Tie(*slots);
+  if (clearance) norm.Tie(SlotBlock{*clearance, env.action_map().candidates.size(), 1, 0});
   double warm_steps = 0;
   if (!c.warm_start.expert.empty()) warm_steps = WarmStart(config, vehicle, net, norm, log);
 

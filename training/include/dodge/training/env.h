@@ -103,6 +103,12 @@ struct SlotBlock {
 };
 SlotBlock FindSlotBlock(const ObservationLayout& layout);
 
+// Where the candidate_clearance component of `layout` whose fan is `candidates` (the candidates
+// action's, in its order) lies: its offset; one clearance per candidate follows. Throws
+// InputError when no component's fan is that one.
+size_t FindCandidateClearance(const ObservationLayout& layout,
+                              const std::vector<Eigen::Vector3d>& candidates);
+
 // The thesis' reward (its equations 2-15), every coefficient a field; `docs/training.md`-style
 // notes are in the README ("Training"). Per control step:
 //   progress * dx  +  position * p_x

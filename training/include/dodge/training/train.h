@@ -49,6 +49,12 @@ struct PpoConfig {
   // pooled features with the rest of the observation: the same for any order of the slots, as
   // the planners' min over obstacles is. The slots' columns share one normalisation per field.
   std::vector<int> slot_encoder;
+  // Empty: the candidates action's logits are the actor MLP's outputs. Otherwise every
+  // candidate's logit is one function shared by all candidates (these hidden widths, tanh) of its
+  // clearance (the candidate_clearance component with the action's fan), its velocity (scaled by
+  // the fastest candidate's speed) and the actor MLP's last hidden layer (the state): as the
+  // planner scores each candidate with one rule. The clearances share one normalisation.
+  std::vector<int> candidate_head;
   double init_log_std = -1.2;
   int torch_threads = 1;  // LibTorch's intra-op threads
   int blas_threads = 2;   // OpenBLAS's threads (matrix products)
@@ -71,6 +77,9 @@ struct DaggerConfig {
   int lstm = 256;
   int torch_threads = 2;
   double max_wall_s = 0;
+  // A student reads no obstacle velocities; a privileged observation is refused unless this is
+  // set (an ablation: what imitation reaches with the teacher's own inputs).
+  bool privileged = false;
 };
 
 // Validation during training: the current policy, exported, flown by the evaluator itself
