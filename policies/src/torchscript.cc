@@ -103,8 +103,10 @@ class FastNet {
       f->w_hh_ = Mat(m, "w_hh");
       f->b_ih_ = Vec(m, "b_ih");
       f->b_hh_ = Vec(m, "b_hh");
-      f->head_w_ = Mat(m, "head_w");
-      f->head_b_ = Vec(m, "head_b");
+      if (f->ch_w_.empty()) {  // else the candidate head reads the LSTM's output
+        f->head_w_ = Mat(m, "head_w");
+        f->head_b_ = Vec(m, "head_b");
+      }
     }
     return f->ShapesFit() ? std::move(f) : nullptr;
   }
@@ -135,9 +137,20 @@ class FastNet {
       if (w_[k].cols() != width || b_[k].size() != w_[k].rows()) return false;
       width = w_[k].rows();
     }
+    if (recurrent_) {
+      const Eigen::Index H = w_hh_.cols();
+      if (w_ih_.cols() != width || w_ih_.rows() != 4 * H || w_hh_.rows() != 4 * H ||
+          b_ih_.size() != 4 * H || b_hh_.size() != 4 * H)
+        return false;
+      width = H;
+      if (ch_w_.empty()) {
+        if (head_w_.cols() != H || head_b_.size() != head_w_.rows()) return false;
+        width = head_w_.rows();
+      }
+    }
     if (!ch_w_.empty()) {
       const Eigen::Index H = ch_wc_.size();
-      if (recurrent_ || head_at_ + head_count_ > mean_.size() || ch_v_.rows() != H ||
+      if (head_at_ + head_count_ > mean_.size() || ch_v_.rows() != H ||
           ch_v_.cols() != head_count_ || ch_we_.rows() != H || ch_we_.cols() != width)
         return false;
       Eigen::Index e = H;
@@ -147,14 +160,6 @@ class FastNet {
       }
       if (e != 1) return false;
       width = head_count_;
-    }
-    if (recurrent_) {
-      const Eigen::Index H = w_hh_.cols();
-      if (w_ih_.cols() != width || w_ih_.rows() != 4 * H || w_hh_.rows() != 4 * H ||
-          b_ih_.size() != 4 * H || b_hh_.size() != 4 * H || head_w_.cols() != H ||
-          head_b_.size() != head_w_.rows())
-        return false;
-      width = head_w_.rows();
     }
     return width == (!velocity_ ? 4 : candidates_.rows() > 0 ? candidates_.rows() : 3);
   }
@@ -181,7 +186,7 @@ class FastNet {
       if (k + 1 < w_.size() || recurrent_ || !ch_w_.empty()) y = y.array().tanh();
       x = std::move(y);
     }
-    if (!ch_w_.empty()) x = CandidateLogits(normalised, x);
+    if (!ch_w_.empty() && !recurrent_) x = CandidateLogits(normalised, x);
     if (recurrent_) {
       const Eigen::Index H = w_hh_.cols();
       const Eigen::VectorXf g = w_ih_ * x + b_ih_ + w_hh_ * *h + b_hh_;
@@ -191,7 +196,7 @@ class FastNet {
           sigmoid(g.segment(0, H)).array() * g.segment(2 * H, H).array().tanh();
       *h = sigmoid(g.segment(3 * H, H)).array() * c2.array().tanh();
       *c = c2;
-      x = head_w_ * *h + head_b_;
+      x = ch_w_.empty() ? Eigen::VectorXf(head_w_ * *h + head_b_) : CandidateLogits(normalised, *h);
     }
     Eigen::Vector4f out;
     if (velocity_) {

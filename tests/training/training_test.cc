@@ -915,6 +915,63 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
     EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
   }
   EXPECT_GT(moved, 1e-3) << "the clearances do not reach the command";
+  // The student's candidate head reads the LSTM's output: the same over a whole sequence.
+  {
+    std::string obs = observation;
+    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: false}");
+    std::ofstream(dir.File("s.yaml"))
+        << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+           "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
+               obs +
+               "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+               "  action: {mode: " +
+               fan +
+               "}\n"
+               "dagger: {iterations: 2, episodes_per_iteration: 4, epochs: 4, chunk: 10, "
+               "batch: 4, learning_rate: 0.01, hidden: [8], lstm: 8, candidate_head: [6]}\n"
+               "validation: {level: easy, episodes: 1}\n";
+    TrainRun srun;
+    srun.git_commit = "test";
+    srun.teacher = run.out;
+    srun.out = dir.File("s.pt");
+    TrainStudent(LoadTrainConfig(dir.File("s.yaml")), Drone(), srun);
+    const auto student = LoadPolicy(srun.out, Drone());
+    EXPECT_TRUE(student->spec().recurrent);
+    EXPECT_EQ(student->spec().runtime, "eigen fast path");
+    setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+    const auto student_slow = LoadPolicy(srun.out, Drone());
+    unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+    double student_moved = 0;
+    for (const auto& p : {student, student_slow}) {
+      auto plain = p->NewEpisode(), swapped = p->NewEpisode(), changed = p->NewEpisode(),
+           reference = student_slow->NewEpisode();
+      for (int k = 0; k < 6; ++k) {
+        std::vector<double> o(45);
+        for (size_t i = 0; i < o.size(); ++i) o[i] = 2 * std::sin(static_cast<double>(i) * 0.4 + k);
+        const Eigen::Matrix3d R =
+            Eigen::AngleAxisd(0.2 * k, Eigen::Vector3d(1.0, 0.5, std::cos(k)).normalized())
+                .toRotationMatrix();
+        for (int c = 0; c < 9; ++c) o[3 + static_cast<size_t>(c)] = R(c % 3, c / 3);
+        std::vector<double> w = o, other = o;
+        for (size_t j = 0; j < 9; ++j) {
+          std::swap(w[27 + j], w[36 + j]);
+          other[27 + j] = 1.5 + 1.5 * std::sin(3.0 * static_cast<double>(j) + k);
+          other[36 + j] = 1.5 + 1.5 * std::cos(2.0 * static_cast<double>(j) - k);
+        }
+        const Command<double> a = p->Act(o.data(), plain.get());
+        const Command<double> b = p->Act(w.data(), swapped.get());
+        const Command<double> d = p->Act(other.data(), changed.get());
+        student_moved +=
+            std::abs(a.collective_thrust - d.collective_thrust) + (a.w_cmd_B - d.w_cmd_B).norm();
+        EXPECT_NEAR(a.collective_thrust, b.collective_thrust, 1e-6) << k;
+        EXPECT_NEAR((a.w_cmd_B - b.w_cmd_B).norm(), 0.0, 1e-6) << k;
+        const Command<double> t = student_slow->Act(o.data(), reference.get());
+        EXPECT_NEAR(a.collective_thrust, t.collective_thrust, 1e-4) << k;
+        EXPECT_NEAR((a.w_cmd_B - t.w_cmd_B).norm(), 0.0, 1e-4) << k;
+      }
+    }
+    EXPECT_GT(student_moved, 1e-3) << "the clearances do not reach the student's command";
+  }
   // The head needs the clearances of the action's own fan, and the candidates action.
   std::ofstream(dir.File("m.yaml")) << config("5", fan);
   TrainRun bad = run;

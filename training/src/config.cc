@@ -108,6 +108,12 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.learning_rate = p.Number("learning_rate", o.learning_rate);
     o.hidden = Layers(p, "hidden", o.hidden);
     o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);
+    o.candidate_head = Layers(p, "candidate_head", o.candidate_head);
+    if (!o.candidate_head.empty() && c.env.action.mode != ActionConfig::Mode::kCandidates)
+      p.Fail("candidate_head", "a setting of environment.action mode candidates",
+             c.env.action.ModeName());
+    if (!o.candidate_head.empty() && !o.slot_encoder.empty())
+      p.Fail("candidate_head", "either a candidate head or a slot encoder", "both");
     o.lstm = Positive(p, "lstm", o.lstm);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);

@@ -23,34 +23,49 @@ namespace {
 
 // MLP -> LSTM -> linear head (4 CTBR values, or one logit per candidate); with a slot encoder
 // (DaggerConfig::slot_encoder, as the teacher's) the MLP reads the pooled slots in their place.
+// With a candidate head (DaggerConfig::candidate_head) the MLP reads the observation without the
+// clearances and the shared scorer reads the LSTM's output in place of the linear head.
 struct Student : torch::nn::Module {
-  Student(int obs, const DaggerConfig& c, const ActionMap& map, std::optional<SlotBlock> block)
+  Student(int obs, const DaggerConfig& c, const ActionMap& map, std::optional<SlotBlock> block,
+          std::optional<size_t> clearance)
       : hidden(c.lstm),
         categorical(map.config.mode == ActionConfig::Mode::kCandidates),
-        slots(block) {
+        slots(block),
+        clearance_at(clearance) {
     int in = obs;
     if (slots) {
       encoder = register_module("slot_encoder", nets::SlotEncoder(*slots, c.slot_encoder));
       in = nets::HeadWidth(obs, *slots, c.slot_encoder);
     }
+    if (clearance_at) in = obs - map.network_outputs();
     mlp = register_module("mlp", nets::Mlp(in, c.hidden, 0, 1.0));
     cell = register_module("cell", torch::nn::LSTMCell(c.hidden.back(), c.lstm));
-    head = register_module("head", torch::nn::Linear(c.lstm, map.network_outputs()));
-    torch::nn::init::orthogonal_(head->weight, 0.01);
-    torch::nn::init::zeros_(head->bias);
+    if (clearance_at) {
+      scorer = register_module("candidate_head", nets::CandidateHead(c.lstm, c.candidate_head));
+      candidate_v = register_buffer("candidate_v", nets::CandidateVelocities(map));
+    } else {
+      head = register_module("head", torch::nn::Linear(c.lstm, map.network_outputs()));
+      torch::nn::init::orthogonal_(head->weight, 0.01);
+      torch::nn::init::zeros_(head->bias);
+    }
   }
   // x: [B, D] normalised; h, c: [B, H] (updated).
   torch::Tensor Step(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c) {
-    const torch::Tensor in = slots ? nets::EncodeSlots(encoder, x, *slots) : x;
+    const torch::Tensor in = slots          ? nets::EncodeSlots(encoder, x, *slots)
+                             : clearance_at ? nets::WithoutClearances(x, *clearance_at, candidate_v)
+                                            : x;
     auto hc = cell->forward(mlp->forward(in), std::make_tuple(*h, *c));
     *h = std::get<0>(hc);
     *c = std::get<1>(hc);
-    return head->forward(*h);
+    return clearance_at ? nets::CandidateLogits(scorer, x, *clearance_at, candidate_v, *h)
+                        : head->forward(*h);
   }
   int hidden;
   bool categorical;
   std::optional<SlotBlock> slots;
-  torch::nn::Sequential encoder{nullptr}, mlp{nullptr};
+  std::optional<size_t> clearance_at;
+  torch::Tensor candidate_v;
+  torch::nn::Sequential encoder{nullptr}, mlp{nullptr}, scorer{nullptr};
   torch::nn::LSTMCell cell{nullptr};
   torch::nn::Linear head{nullptr};
 };
@@ -64,8 +79,10 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
   m.register_buffer("w_hh", net.cell->weight_hh.detach().clone());
   m.register_buffer("b_ih", net.cell->bias_ih.detach().clone());
   m.register_buffer("b_hh", net.cell->bias_hh.detach().clone());
-  m.register_buffer("head_w", net.head->weight.detach().clone());
-  m.register_buffer("head_b", net.head->bias.detach().clone());
+  if (!net.clearance_at) {
+    m.register_buffer("head_w", net.head->weight.detach().clone());
+    m.register_buffer("head_b", net.head->bias.detach().clone());
+  }
   const std::string H = std::to_string(net.hidden), H2 = std::to_string(2 * net.hidden),
                     H3 = std::to_string(3 * net.hidden), H4 = std::to_string(4 * net.hidden);
   std::string code = "\ndef forward(self, obs, state: List[Tensor]):\n";
@@ -73,6 +90,9 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
   if (net.slots) {
     code += nets::RegisterSlotEncoder(m, net.encoder, *net.slots);
     code += nets::RegisterMlp(m, net.mlp, "mlp", "z", "z", true);
+  } else if (net.clearance_at) {
+    code += nets::WithoutClearancesCode(*net.clearance_at, net.candidate_v);
+    code += nets::RegisterMlp(m, net.mlp, "mlp", "xs", "z", true);
   } else {
     code += nets::RegisterMlp(m, net.mlp, "mlp", "x", "z", true);
   }
@@ -83,7 +103,12 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
   code += "    c2 = torch.sigmoid(g[:, " + H + ":" + H2 + "]) * c + torch.sigmoid(g[:, 0:" + H +
           "]) * torch.tanh(g[:, " + H2 + ":" + H3 + "])\n";
   code += "    h2 = torch.sigmoid(g[:, " + H3 + ":" + H4 + "]) * torch.tanh(c2)\n";
-  code += "    a = torch.matmul(h2, self.head_w.t()) + self.head_b\n";
+  if (net.clearance_at) {
+    code += "    e = h2\n";
+    code += nets::RegisterCandidateHead(m, net.scorer, net.candidate_v, *net.clearance_at);
+  } else {
+    code += "    a = torch.matmul(h2, self.head_w.t()) + self.head_b\n";
+  }
   code += nets::ToCommandCode(map, layout);
   code += "    return torch.cat([thrust, rates], 1), [h2.unsqueeze(0), c2.unsqueeze(0)]\n";
   m.define(code);
@@ -119,6 +144,10 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
                      " Hz; training runs at " + std::to_string(kTrainingControlHz) + " Hz");
   std::optional<SlotBlock> slots;  // checked before the pool is built
   if (!c.slot_encoder.empty()) slots = FindSlotBlock(config.env.observation);
+  std::optional<size_t> clearance;
+  if (!c.candidate_head.empty())
+    clearance = FindCandidateClearance(
+        config.env.observation, ActionMap::ForVehicle(vehicle, config.env.action).candidates);
   EnvConfig ec = config.env;
   ec.label_layout = tspec.observation;
   VecEnv env(ec, vehicle);
@@ -129,10 +158,11 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
          << " (" << D << "), teacher " << run.teacher << " (" << tspec.name << ", "
          << tspec.observation.name << ")\n";
   const int64_t A = map.size();
-  Student net(static_cast<int>(D), c, map, slots);
+  Student net(static_cast<int>(D), c, map, slots, clearance);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate));
   nets::RunningNorm norm(D);
   if (slots) norm.Tie(*slots);
+  if (clearance) norm.Tie(SlotBlock{*clearance, map.candidates.size(), 1, 0});
   auto steps_of = [&](const Sequence& s) { return s.labels.size() / static_cast<size_t>(A); };
   std::ofstream curve;
   if (!run.curve_csv.empty()) {

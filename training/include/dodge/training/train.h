@@ -74,6 +74,9 @@ struct DaggerConfig {
   double learning_rate = 1e-3;
   std::vector<int> hidden = {256, 256};  // the MLP before the LSTM
   std::vector<int> slot_encoder;         // as PpoConfig's, before the MLP; empty: none
+  // As PpoConfig's (candidates action): the LSTM's output is the state features the shared
+  // scorer reads, and the MLP before the LSTM reads the observation without the clearances.
+  std::vector<int> candidate_head;
   int lstm = 256;
   int torch_threads = 2;
   double max_wall_s = 0;
