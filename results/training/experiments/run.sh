@@ -18,7 +18,10 @@
 #  teacher-clearance: the candidate_clearance observation (48 obstacles) in place of the slots,
 #    open field; teacher-clearance-env: the same in the open field and the environments;
 #    student-clearance, student-clearance-env: their students (run after their teachers);
-#    teacher-clearance-still: teacher-clearance without obstacle velocities (the ablation)
+#    teacher-clearance-still: teacher-clearance without obstacle velocities (the ablation);
+#  teacher-clearance-head: teacher-clearance with the candidate head (one scorer for all
+#    candidates); teacher-clearance-head-env: teacher-clearance-env with it;
+#    student-clearance-head-env: its student (no obstacle velocities), with the head as well
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -31,7 +34,8 @@ if [ ${#names[@]} -eq 0 ]; then
          candidates-slots-warm-start-planner-obs teacher-candidates-slots teacher-environments
          teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long
          teacher-clearance teacher-clearance-env student-clearance student-clearance-env
-         teacher-clearance-still)
+         teacher-clearance-still teacher-clearance-head teacher-clearance-head-env
+         student-clearance-head-env)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -41,8 +45,8 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|teacher-clearance-env|student-clearance-env)
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
