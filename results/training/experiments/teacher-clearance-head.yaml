@@ -1,3 +1,5 @@
+# NOTE: this run was stopped by hand during round 4 of the imitation (its log ends at round 3),
+# to give the two cores to teacher-clearance-head-env; it wrote no archive.
 # teacher-clearance.yaml with a candidate head (ppo.candidate_head): every candidate's logit is
 # one small MLP, shared by all 135 candidates, of its clearance, its velocity and the state
 # features (the actor MLP's last layer on the observation without the clearances), as the
