@@ -33,6 +33,17 @@ int Positive(YamlFields& f, const std::string& key, int fallback) {
   return static_cast<int>(v);
 }
 
+// ppo.candidate_head / dagger.candidate_head: the candidates action's, without a slot encoder.
+std::vector<int> CandidateHead(YamlFields& f, const ActionConfig& action,
+                               const std::vector<int>& slot_encoder) {
+  const std::vector<int> widths = Layers(f, "candidate_head", {});
+  if (!widths.empty() && action.mode != ActionConfig::Mode::kCandidates)
+    f.Fail("candidate_head", "a setting of environment.action mode candidates", action.ModeName());
+  if (!widths.empty() && !slot_encoder.empty())
+    f.Fail("candidate_head", "either a candidate head or a slot encoder", "both");
+  return widths;
+}
+
 }  // namespace
 
 TrainConfig LoadTrainConfig(const std::string& file) {
@@ -64,12 +75,7 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.max_grad_norm = p.Number("max_grad_norm", o.max_grad_norm);
     o.hidden = Layers(p, "hidden", o.hidden);
     o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);
-    o.candidate_head = Layers(p, "candidate_head", o.candidate_head);
-    if (!o.candidate_head.empty() && c.env.action.mode != ActionConfig::Mode::kCandidates)
-      p.Fail("candidate_head", "a setting of environment.action mode candidates",
-             c.env.action.ModeName());
-    if (!o.candidate_head.empty() && !o.slot_encoder.empty())
-      p.Fail("candidate_head", "either a candidate head or a slot encoder", "both");
+    o.candidate_head = CandidateHead(p, c.env.action, o.slot_encoder);
     o.init_log_std = p.Number("init_log_std", o.init_log_std);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.blas_threads = Positive(p, "blas_threads", o.blas_threads);
@@ -108,12 +114,7 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.learning_rate = p.Number("learning_rate", o.learning_rate);
     o.hidden = Layers(p, "hidden", o.hidden);
     o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);
-    o.candidate_head = Layers(p, "candidate_head", o.candidate_head);
-    if (!o.candidate_head.empty() && c.env.action.mode != ActionConfig::Mode::kCandidates)
-      p.Fail("candidate_head", "a setting of environment.action mode candidates",
-             c.env.action.ModeName());
-    if (!o.candidate_head.empty() && !o.slot_encoder.empty())
-      p.Fail("candidate_head", "either a candidate head or a slot encoder", "both");
+    o.candidate_head = CandidateHead(p, c.env.action, o.slot_encoder);
     o.lstm = Positive(p, "lstm", o.lstm);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
