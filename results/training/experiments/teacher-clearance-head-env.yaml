@@ -1,3 +1,7 @@
+# NOTE: the run logged beside this file was stopped by hand during round 7 of the imitation (its
+# log ends at round 6, 4952 s, much of it beside leaderboard and CI runs) when the session ran
+# out of time; it wrote no archive. The rounds grow slower with the data (the head's update over
+# 135 x 32 values a sample, 10 epochs over everything gathered).
 # teacher-clearance-env.yaml with the candidate head (ppo.candidate_head [32, 32]: one scorer
 # shared by the 135 candidates), as teacher-clearance-head.yaml is teacher-clearance.yaml with
 # it. Otherwise identical. Made by results/training/experiments/run.sh.
