@@ -1,29 +1,46 @@
 #!/usr/bin/env bash
 # Reproduces results/leaderboard/: the shipped policies and the built-in baselines on every test
 # suite (open-field DodgeDrone levels and the four environments), in `swept` mode and, for
-# comparison, in DodgeDrone's `point` mode; then leaderboard.csv and leaderboard.md from the two
-# summary.csv files. Run from anywhere; uses build/bin/dodgebench.
+# comparison, in DodgeDrone's `point` mode; then leaderboard.csv and leaderboard.md from the
+# runs' summary.csv files. Each policy has its own run per mode, `<mode>/<policy>/` (the policy
+# with / and : as -): `make.sh` runs those that are missing, `make.sh POLICY...` reruns those
+# policies' (after retraining one). Run from anywhere; uses build/bin/dodgebench.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 bin=build/bin/dodgebench
 out=results/leaderboard
 suites=(dodgedrone-easy dodgedrone-medium dodgedrone-hard)
 for e in warehouse street forest wasteland; do for l in easy medium hard; do suites+=("$e-$l"); done; done
-policies=(assets/policies/teacher.pt results/training/attempts/teacher-environments.pt
-          assets/policies/teacher-speed-limited.pt results/training/attempts/student-clearance-privileged.pt
+policies=(assets/policies/teacher.pt assets/policies/student.pt
+          results/training/attempts/teacher-environments.pt assets/policies/teacher-speed-limited.pt
+          results/training/attempts/student-clearance-privileged.pt
           builtin:straight builtin:reactive builtin:reactive:slots=48)
-args=()
-for p in "${policies[@]}"; do args+=(--policy "$p"); done
-for s in "${suites[@]}"; do args+=(--suite "$s"); done
+redo=("$@")
+for r in "${redo[@]}"; do
+  [[ " ${policies[*]} " == *" $r "* ]] || { echo "make.sh: '$r' is not one of: ${policies[*]}" >&2; exit 2; }
+done
+slug() { echo "$1" | tr '/:' '--'; }
+suite_args=()
+for s in "${suites[@]}"; do suite_args+=(--suite "$s"); done
 for mode in swept point; do
-  "$bin" run "${args[@]}" --collision "$mode" --threads "${THREADS:-2}" --out "$out/$mode" --quiet
+  for p in "${policies[@]}"; do
+    dir="$out/$mode/$(slug "$p")"
+    if [[ " ${redo[*]} " == *" $p "* ]]; then rm -rf "$dir"; fi
+    [ -f "$dir/summary.csv" ] && continue
+    rm -rf "$dir"
+    echo "$mode: $p" >&2
+    "$bin" run --policy "$p" "${suite_args[@]}" --collision "$mode" --threads "${THREADS:-2}" \
+        --out "$dir" --quiet
+  done
 done
 # One row per mode x policy x suite (the suites here each hold one level x environment).
 {
   echo "mode,policy,suite,episodes,successes,success_rate,ci95_low,ci95_high,time_to_finish_mean_s,avg_speed_mean_mps,min_clearance_median_m,ends_goal,ends_contact,ends_out_of_bounds,ends_timeout"
   for mode in swept point; do
-    grep -v '^#' "$out/$mode/summary.csv" | awk -F, -v m="$mode" 'NR > 1 {
-      print m "," $1 "," $2 "," $5 "," $6 "," $7 "," $8 "," $9 "," $10 "," $12 "," $14 "," $15 "," $16 "," $17 "," $18 }'
+    for p in "${policies[@]}"; do
+      grep -v '^#' "$out/$mode/$(slug "$p")/summary.csv" | awk -F, -v m="$mode" 'NR > 1 {
+        print m "," $1 "," $2 "," $5 "," $6 "," $7 "," $8 "," $9 "," $10 "," $12 "," $14 "," $15 "," $16 "," $17 "," $18 }'
+    done
   done
 } > "$out/leaderboard.csv"
 # Markdown: success rate [95 % interval] and mean speed, one table per mode.
