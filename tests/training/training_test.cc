@@ -29,6 +29,15 @@ const VehicleParams& Drone() {
   return v;
 }
 
+// An archive loaded on the TorchScript interpreter (DODGEBENCH_TORCHSCRIPT_ONLY=1), to compare
+// with the Eigen fast path LoadPolicy picks.
+std::shared_ptr<const Policy> LoadInterpreted(const std::string& file) {
+  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
+  auto policy = LoadPolicy(file, Drone());
+  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  return policy;
+}
+
 TEST(ActionMap, HoverAtZeroAndRoundTrip) {
   const ActionMap m = ActionMap::ForVehicle(Drone());
   const float zero[4] = {0, 0, 0, 0};
@@ -431,9 +440,7 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   // The evaluator runs these archives on its Eigen fast path; it computes what the TorchScript
   // interpreter computes (DODGEBENCH_TORCHSCRIPT_ONLY=1 turns the fast path off).
   EXPECT_EQ(a->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto a_slow = LoadPolicy(run.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto a_slow = LoadInterpreted(run.out);
   EXPECT_EQ(a_slow->spec().runtime, "");
   for (int k = 0; k < 20; ++k) {
     for (size_t i = 0; i < obs.size(); ++i) obs[i] = 4 * std::cos(static_cast<double>(i) * 0.3 + k);
@@ -468,9 +475,7 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   auto fresh = s->NewEpisode();
   EXPECT_EQ(s->Act(sobs.data(), fresh.get()).w_cmd_B, first.w_cmd_B);
   EXPECT_EQ(s->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto s_slow = LoadPolicy(srun.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto s_slow = LoadInterpreted(srun.out);
   auto fast_state = s->NewEpisode(), slow_state = s_slow->NewEpisode();
   for (int k = 0; k < 30; ++k) {  // a sequence: the memory must agree too
     for (size_t i = 0; i < sobs.size(); ++i)
@@ -505,9 +510,7 @@ TEST(Train, VelocityActionArchiveRunsTheSameTrackerFastAndSlow) {
   TrainTeacher(LoadTrainConfig(dir.File("v.yaml")), Drone(), run);
   const auto fast = LoadPolicy(run.out, Drone());
   EXPECT_EQ(fast->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto slow = LoadPolicy(run.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto slow = LoadInterpreted(run.out);
   // teacher-v1: goal velocity (0-2), R_WB column-major (3-11), position, velocity (15-17), ...
   std::vector<double> obs(105);
   for (int k = 0; k < 20; ++k) {
@@ -753,9 +756,7 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
   EXPECT_THAT(log.str(), HasSubstr("entropy"));
   const auto fast = LoadPolicy(run.out, Drone());
   EXPECT_EQ(fast->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto slow = LoadPolicy(run.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto slow = LoadInterpreted(run.out);
   const ActionMap map = ActionMap::ForVehicle(Drone(), config.env.action);
   ASSERT_EQ(map.candidates.size(), 18u);
   std::set<int> flown;
@@ -818,9 +819,7 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
   const auto student = LoadPolicy(srun.out, Drone());
   EXPECT_TRUE(student->spec().recurrent);
   EXPECT_EQ(student->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto student_slow = LoadPolicy(srun.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto student_slow = LoadInterpreted(srun.out);
   auto f_state = student->NewEpisode(), w_state = student_slow->NewEpisode();
   for (int k = 0; k < 6; ++k) {
     // student-v1: as teacher-v1 without the obstacle velocities (75 values).
@@ -879,9 +878,7 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
   TrainTeacher(LoadTrainConfig(dir.File("h.yaml")), Drone(), run);
   const auto fast = LoadPolicy(run.out, Drone());
   EXPECT_EQ(fast->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto slow = LoadPolicy(run.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto slow = LoadInterpreted(run.out);
   // goal velocity 3, R_WB 9 (3-11), position 3, velocity 3 (15-17), body rates 3, box 6, then
   // the 18 clearances from 27: candidate k and k + 9 fly the same velocity.
   ASSERT_EQ(fast->spec().observation.Size(), 45u);
@@ -938,9 +935,7 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
     const auto student = LoadPolicy(srun.out, Drone());
     EXPECT_TRUE(student->spec().recurrent);
     EXPECT_EQ(student->spec().runtime, "eigen fast path");
-    setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-    const auto student_slow = LoadPolicy(srun.out, Drone());
-    unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+    const auto student_slow = LoadInterpreted(srun.out);
     double student_moved = 0;
     for (const auto& p : {student, student_slow}) {
       auto plain = p->NewEpisode(), swapped = p->NewEpisode(), changed = p->NewEpisode(),
@@ -1012,9 +1007,7 @@ TEST(Train, SlotEncoderGivesTheSameCommandForAnyOrderOfTheSlots) {
   TrainTeacher(LoadTrainConfig(dir.File("s.yaml")), Drone(), run);
   const auto fast = LoadPolicy(run.out, Drone());
   EXPECT_EQ(fast->spec().runtime, "eigen fast path");
-  setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  const auto slow = LoadPolicy(run.out, Drone());
-  unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
+  const auto slow = LoadInterpreted(run.out);
   for (int k = 0; k < 10; ++k) {
     std::vector<double> o(105);
     for (size_t i = 0; i < o.size(); ++i) o[i] = 3 * std::cos(static_cast<double>(i) * 0.7 + k);
