@@ -134,7 +134,6 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   };
   torch::manual_seed(config.env.seed);
   SetTorchThreads(c.torch_threads);
-  SetBlasThreads(2);
   // The teacher: any policy the evaluator can load (a trained archive, a built-in planner),
   // asked for its command on every state visited, in its own observation layout.
   const std::shared_ptr<const Policy> teacher = LoadPolicy(run.teacher, vehicle);
@@ -204,6 +203,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     // Collect: whole episodes, flown by the teacher (probability beta) or the student.
     int finished = 0, student_episodes = 0, student_successes = 0;
     net.eval();
+    SetBlasThreads(1);  // OpenBLAS's idle threads would spin against the environment threads
     while (finished < c.episodes_per_iteration) {
       torch::NoGradGuard no_grad;
       const torch::Tensor raw =
@@ -249,6 +249,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     }
     // Train on the aggregate: batches of episodes, chunk by chunk, memory carried across chunks.
     net.train();
+    SetBlasThreads(2);
     size_t total_steps = 0;
     for (const auto& s : data) total_steps += steps_of(s);
     double loss_sum = 0;

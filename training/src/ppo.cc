@@ -167,6 +167,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     // DAgger error): the share of steps on another candidate, or the mean absolute difference.
     double miss_sum = 0, miss_n = 0;
     net.eval();
+    SetBlasThreads(1);  // OpenBLAS's idle threads would spin against the environment threads
     while (finished < w.episodes) {
       torch::NoGradGuard no_grad;
       const torch::Tensor raw =
@@ -203,6 +204,7 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
     }
     // Regress the actor's mean on the labels, or classify them (all data so far).
     net.train();
+    SetBlasThreads(config.ppo.blas_threads);
     const int64_t B = static_cast<int64_t>(label_data.size()) / A;
     const torch::Tensor X = norm.Apply(torch::from_blob(obs_data.data(), {B, D}));
     const torch::Tensor Y = torch::from_blob(label_data.data(), {B, A});
