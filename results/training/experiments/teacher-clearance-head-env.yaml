@@ -1,7 +1,7 @@
-# NOTE: the run logged beside this file was stopped by hand during round 7 of the imitation (its
-# log ends at round 6, 4952 s, much of it beside leaderboard and CI runs) when the session ran
-# out of time; it wrote no archive. The rounds grow slower with the data (the head's update over
-# 135 x 32 values a sample, 10 epochs over everything gathered).
+# NOTE: teacher-clearance-head-env-stopped.log is an earlier run of this file with 10 imitation
+# epochs a round: its rounds grew slower with the data (the head's update over 135 x 32 values a
+# sample, 10 epochs over everything gathered), and it was stopped by hand during round 7 (4952 s,
+# much of it beside leaderboard and CI runs), before any archive was written. This file has 4.
 # teacher-clearance-env.yaml with the candidate head (ppo.candidate_head [32, 32]: one scorer
 # shared by the 135 candidates), as teacher-clearance-head.yaml is teacher-clearance.yaml with
 # it. Otherwise identical. Made by results/training/experiments/run.sh.
@@ -72,7 +72,7 @@ ppo:                                # thesis Table 4.2 where it says, else ours
     expert: "builtin:reactive:slots=48"
     iterations: 8
     episodes: 128
-    epochs: 10
+    epochs: 4                       # 10 in the stopped run
     minibatch: 512
     learning_rate: 0.001
     critic_iterations: 10
