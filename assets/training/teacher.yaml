@@ -1,7 +1,10 @@
-# teacher-clearance.yaml's observation (the clearance of each of the 135 candidates from the
-# 48 nearest obstacles) and expert (builtin:reactive:slots=48), on teacher-environments.yaml's
-# curriculum: the open field and the four environments, easy and medium. 8 DAgger rounds of 10
-# epochs, then 30 PPO iterations. Made by results/training/experiments/run.sh.
+# NOTE: teacher-clearance-head-env-stopped.log is an earlier run of this file with 10 imitation
+# epochs a round: its rounds grew slower with the data (the head's update over 135 x 32 values a
+# sample, 10 epochs over everything gathered), and it was stopped by hand during round 7 (4952 s,
+# much of it beside leaderboard and CI runs), before any archive was written. This file has 4.
+# teacher-clearance-env.yaml with the candidate head (ppo.candidate_head [32, 32]: one scorer
+# shared by the 135 candidates), as teacher-clearance-head.yaml is teacher-clearance.yaml with
+# it. Otherwise identical. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: teacher
 environment:
@@ -63,12 +66,13 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   vf_coef: 0.3
   max_grad_norm: 0.5
   hidden: [256, 256]
+  candidate_head: [32, 32]        # the shared scorer's hidden widths
   init_log_std: -2.3                # std 0.1 of the action range
   warm_start:
     expert: "builtin:reactive:slots=48"
     iterations: 8
     episodes: 128
-    epochs: 10
+    epochs: 4                       # 10 in the stopped run
     minibatch: 512
     learning_rate: 0.001
     critic_iterations: 10

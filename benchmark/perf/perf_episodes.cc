@@ -96,9 +96,10 @@ void Act(benchmark::State& state, const std::string& file, bool torchscript_only
 }
 void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
 void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
-// The teacher shipped before (16 obstacle slots through a slot encoder), for comparison.
+// The teacher shipped before (an MLP over the same observation, one output per candidate, no
+// candidate head), for comparison.
 void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/attempts/teacher-environments.pt", false);
+  Act(state, "../../results/training/attempts/teacher-clearance-env.pt", false);
 }
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
