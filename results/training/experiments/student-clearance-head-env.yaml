@@ -1,7 +1,8 @@
 # A student of teacher-clearance-head-env.pt: student-clearance-env.yaml (no obstacle
 # velocities: candidate_clearance with obstacle_velocities: false; MLP, 256-unit LSTM; 6 DAgger
 # iterations in the open field and the four environments) with the candidate head
-# (dagger.candidate_head [32, 32]: the shared scorer reads the LSTM's output).
+# (dagger.candidate_head [32, 32]: the shared scorer reads the LSTM's output), and 8 iterations
+# in place of 6 (the loss of student-clearance-env-still was still falling at its last).
 # Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
@@ -34,7 +35,7 @@ environment:
         - {level: easy, environment: wasteland, weight: 0.075}
         - {level: medium, environment: wasteland, weight: 0.075}
 dagger:
-  iterations: 6
+  iterations: 8
   episodes_per_iteration: 64
   beta0: 1.0
   beta_decay: 0.5
