@@ -1,9 +1,9 @@
-# A student of teacher-clearance-env.pt in its scenarios (the open field and the four
-# environments, easy and medium): the teacher's candidate_clearance component without the
-# obstacles' velocities (obstacle_velocities: false: every obstacle counts as standing still,
-# so the layout is not privileged), an MLP feeding a 256-unit LSTM that infers how the obstacles
-# move from the history. DAgger as student-clearance.yaml, 6 iterations. Made by
-# results/training/experiments/run.sh.
+# A student of teacher-clearance-head-env.pt: student-clearance-env.yaml (no obstacle
+# velocities: candidate_clearance with obstacle_velocities: false; MLP, 256-unit LSTM; 6 DAgger
+# iterations in the open field and the four environments) with the candidate head
+# (dagger.candidate_head [32, 32]: the shared scorer reads the LSTM's output), and 8 iterations
+# in place of 6 (the loss of student-clearance-env-still was still falling at its last).
+# Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
 environment:
@@ -35,7 +35,7 @@ environment:
         - {level: easy, environment: wasteland, weight: 0.075}
         - {level: medium, environment: wasteland, weight: 0.075}
 dagger:
-  iterations: 6
+  iterations: 8
   episodes_per_iteration: 64
   beta0: 1.0
   beta_decay: 0.5
@@ -45,6 +45,7 @@ dagger:
   learning_rate: 0.001
   hidden: [256, 256]
   lstm: 256
+  candidate_head: [32, 32]
   torch_threads: 1
 validation:                         # selects the archive written (the best validation)
   level: medium
