@@ -103,10 +103,15 @@ void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
 }
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
+// The student shipped before (the same LSTM with a linear output layer, no candidate head).
+void BM_ActPreviousStudentFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/attempts/student-clearance-still.pt", false);
+}
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 
 // Building one observation component at the start of the first medium test scenario, flying
