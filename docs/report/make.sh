@@ -11,7 +11,7 @@ build/bin/dodgebench run --policy builtin:reactive --policy builtin:straight \
 build/bin/dodgebench report "$run" --out "$report" --max-recordings 30 --png --png-episodes 3
 shot() { node web/tools/screenshot.mjs "$report" "$@"; }
 shot docs/report/leaderboard.png --select '#overview' --height 900
-shot docs/report/replay.png --select '.replay' --episode 2 --time contact
+shot docs/report/replay.png --select '.replay' --episode 0 --time contact  # builtin:reactive, scenario 0: a contact
 shot docs/report/views.png --select '.views' --episode 2
 cp "$report/png/top-2.png" docs/report/top-view-matplotlib.png
 cp "$report/png/success.png" docs/report/success-matplotlib.png
