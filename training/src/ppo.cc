@@ -274,8 +274,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
   torch::manual_seed(config.env.seed);
-  SetTorchThreads(c.torch_threads);
-  SetBlasThreads(c.blas_threads);
+  SetTorchThreads(c.torch_threads);  // OpenBLAS's threads are set by each phase below
   std::optional<SlotBlock> slots;  // checked before the pool is built
   if (!c.slot_encoder.empty()) slots = FindSlotBlock(config.env.observation);
   std::optional<size_t> clearance;
