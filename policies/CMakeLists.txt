@@ -1,7 +1,12 @@
 # dodge::policies: built-in policies, the TorchScript and plugin loaders, training (LibTorch).
 add_library(dodge_policies src/torch_runtime.cc src/builtin.cc src/load.cc src/plugin.cc
-  src/torchscript.cc)
+  src/torchscript.cc src/fast_kernels.cc)
 add_library(dodge::policies ALIAS dodge_policies)
+# The fast path's kernels give the same bits for every instruction set (fast_kernels.h): no fused
+# multiply-add, even in a build for a CPU that has it; -fno-trapping-math lets GCC turn the
+# clamps into vector min/max (it changes no result, only what may raise a floating-point flag).
+set_source_files_properties(src/fast_kernels.cc PROPERTIES
+                            COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
 dodge_target_defaults(dodge_policies)
 target_include_directories(dodge_policies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dodge_policies PUBLIC dodge::evaluation PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS}

@@ -27,9 +27,10 @@ dodge_test(test_evaluation
           evaluation/report_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
-  SOURCES policies/torch_runtime_test.cc policies/policies_test.cc
+  SOURCES policies/torch_runtime_test.cc policies/policies_test.cc policies/fast_kernels_test.cc
   LIBS dodge::policies ${TORCH_LIBRARIES})
 target_include_directories(test_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_include_directories(test_policies PRIVATE ${PROJECT_SOURCE_DIR}/policies/src)
 target_compile_definitions(test_policies PRIVATE DODGE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
 add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
 dodge_test(test_cli

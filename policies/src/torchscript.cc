@@ -13,6 +13,7 @@
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
 #include "dodge/policies/load.h"
+#include "fast_kernels.h"
 
 namespace dodge {
 
@@ -25,8 +26,9 @@ struct TorchEpisode final : PolicyState {
 };
 
 // The archives `dodgebench train` writes (modules DodgebenchTeacher / DodgebenchStudent) are
-// small MLPs (and an LSTM cell): the same arithmetic in Eigen, float32, without the TorchScript
-// interpreter's ~50-100 us per call. Used only when, at load time, it agrees with forward().
+// small MLPs (and an LSTM cell, a candidate head): the same arithmetic in Eigen and, for the LSTM
+// and the head, fast_kernels.h, float32, without the TorchScript interpreter's ~50-100 us per
+// call. Used only when, at load time, it agrees with forward().
 class FastNet {
  public:
   static std::unique_ptr<FastNet> From(const torch::jit::Module& m) {
@@ -90,7 +92,10 @@ class FastNet {
       f->head_at_ = static_cast<Eigen::Index>(h(0));
       f->head_count_ = static_cast<Eigen::Index>(h(1));
       f->ch_wc_ = Vec(m, "ch_wc");
-      f->ch_v_ = Mat(m, "ch_v").transpose();  // [H, K]: one column per candidate
+      const RowMat v = Mat(m, "ch_v").transpose();  // [H, K]
+      if (v.cols() != f->head_count_) return nullptr;
+      f->ch_v_ = RowMat::Zero(v.rows(), (v.cols() + 7) / 8 * 8);  // one row per unit, padded
+      f->ch_v_.leftCols(v.cols()) = v;
       f->ch_we_ = Mat(m, "ch_we");
       for (int k = 1; m.hasattr("ch" + std::to_string(k) + "_w"); ++k) {
         f->ch_w_.push_back(Mat(m, "ch" + std::to_string(k) + "_w"));
@@ -108,7 +113,9 @@ class FastNet {
         f->head_b_ = Vec(m, "head_b");
       }
     }
-    return f->ShapesFit() ? std::move(f) : nullptr;
+    if (!f->ShapesFit()) return nullptr;
+    if (f->recurrent_) f->PackLstm();
+    return f;
   }
   // Every product is defined and the output has 4 values (3 for a velocity action, one per
   // candidate for a candidates action), and the tracker's inputs lie in the observation (Eigen
@@ -151,7 +158,7 @@ class FastNet {
     if (!ch_w_.empty()) {
       const Eigen::Index H = ch_wc_.size();
       if (head_at_ + head_count_ > mean_.size() || ch_v_.rows() != H ||
-          ch_v_.cols() != head_count_ || ch_we_.rows() != H || ch_we_.cols() != width)
+          ch_v_.cols() != (head_count_ + 7) / 8 * 8 || ch_we_.rows() != H || ch_we_.cols() != width)
         return false;
       Eigen::Index e = H;
       for (size_t k = 0; k < ch_w_.size(); ++k) {
@@ -164,6 +171,20 @@ class FastNet {
     return width == (!velocity_ ? 4 : candidates_.rows() > 0 ? candidates_.rows() : 3);
   }
   int hidden() const { return static_cast<int>(w_hh_.cols()); }
+  // The LSTM's weights [w_ih w_hh] as fast_kernels.h's panels, and b_ih + b_hh; the 4H outputs
+  // padded with zero weights to a multiple of kernels::kPanel.
+  void PackLstm() {
+    const Eigen::Index n_x = w_ih_.cols(), H = w_hh_.cols(), n = n_x + H, P = kernels::kPanel;
+    lstm_outputs_ = static_cast<size_t>((4 * H + P - 1) / P * P);
+    lstm_panels_.assign(lstm_outputs_ * static_cast<size_t>(n), 0.0f);
+    for (Eigen::Index o = 0; o < 4 * H; ++o)
+      for (Eigen::Index i = 0; i < n; ++i)
+        lstm_panels_[static_cast<size_t>(((o / P) * n + i) * P + o % P)] =
+            i < n_x ? w_ih_(o, i) : w_hh_(o, i - n_x);
+    lstm_bias_.assign(lstm_outputs_, 0.0f);
+    for (Eigen::Index o = 0; o < 4 * H; ++o)
+      lstm_bias_[static_cast<size_t>(o)] = b_ih_(o) + b_hh_(o);
+  }
   Eigen::Index inputs() const { return mean_.size(); }
   // Whether the network's output is a wanted velocity flown by the tracker.
   bool tracked() const { return velocity_; }
@@ -187,15 +208,17 @@ class FastNet {
       x = std::move(y);
     }
     if (!ch_w_.empty() && !recurrent_) x = CandidateLogits(normalised, x);
-    if (recurrent_) {
-      const Eigen::Index H = w_hh_.cols();
-      const Eigen::VectorXf g = w_ih_ * x + b_ih_ + w_hh_ * *h + b_hh_;
-      auto sigmoid = [](const auto& v) { return (1.0f + (-v.array()).exp()).inverse(); };
-      const Eigen::VectorXf c2 =
-          sigmoid(g.segment(H, H)).array() * c->array() +
-          sigmoid(g.segment(0, H)).array() * g.segment(2 * H, H).array().tanh();
-      *h = sigmoid(g.segment(3 * H, H)).array() * c2.array().tanh();
-      *c = c2;
+    if (recurrent_) {  // in fast_kernels.h's arithmetic
+      const size_t H = static_cast<size_t>(hidden());
+      thread_local std::vector<float> u, g;
+      u.resize(static_cast<size_t>(x.size()) + H);
+      std::copy_n(x.data(), x.size(), u.begin());
+      std::copy_n(h->data(), H, u.begin() + x.size());
+      g.resize(lstm_outputs_);
+      const kernels::Isa isa = kernels::Selected();
+      kernels::PanelAffine(isa, lstm_panels_.data(), lstm_bias_.data(), u.data(), u.size(),
+                           lstm_outputs_, g.data());
+      kernels::LstmCell(isa, g.data(), H, h->data(), c->data());
       x = ch_w_.empty() ? Eigen::VectorXf(head_w_ * *h + head_b_) : CandidateLogits(normalised, *h);
     }
     Eigen::Vector4f out;
@@ -253,23 +276,34 @@ class FastNet {
     return z;
   }
   // The candidate head: every candidate's column (its clearance times ch_wc, its constant column
-  // of ch_v, the state features through ch_we), then the later layers over all columns at once.
+  // of ch_v, the state features through ch_we), then the later layers over all columns at once,
+  // in fast_kernels.h's arithmetic (the same bits on every x86-64 CPU, AVX2 where it has it).
   Eigen::VectorXf CandidateLogits(const Eigen::VectorXf& x, const Eigen::VectorXf& e) const {
     const Eigen::VectorXf state = ch_we_ * e;
-    Eigen::MatrixXf h(ch_v_.rows(), head_count_);
-    for (Eigen::Index k = 0; k < head_count_; ++k)
-      h.col(k) = (ch_wc_ * x(head_at_ + k) + ch_v_.col(k) + state).array().tanh();
+    // K padded to a multiple of 8 columns (the padding's logits are computed and dropped).
+    const size_t H = static_cast<size_t>(ch_v_.rows()), K = static_cast<size_t>(ch_v_.cols());
+    thread_local std::vector<float> a, b, c;  // a, b: [units, K], one row per unit
+    c.assign(K, 0.0f);
+    std::copy_n(x.data() + head_at_, head_count_, c.begin());
+    a.resize(H * K);
+    const kernels::Isa isa = kernels::Selected();
+    kernels::CandidateFirstLayer(isa, ch_wc_.data(), ch_v_.data(), state.data(), c.data(), H, K,
+                                 a.data());
+    size_t width = H;
     for (size_t k = 0; k < ch_w_.size(); ++k) {
-      Eigen::MatrixXf y = (ch_w_[k] * h).colwise() + ch_b_[k];
-      if (k + 1 < ch_w_.size()) y = y.array().tanh();
-      h = std::move(y);
+      const size_t out = static_cast<size_t>(ch_w_[k].rows());
+      b.resize(out * K);
+      kernels::ColumnsAffine(isa, ch_w_[k].data(), ch_b_[k].data(), a.data(), out, width, K,
+                             k + 1 < ch_w_.size(), b.data());
+      std::swap(a, b);
+      width = out;
     }
-    return h.row(0).transpose();
+    return Eigen::Map<const Eigen::VectorXf>(a.data(), head_count_);  // width 1: the logits
   }
   bool recurrent_ = false;
   Eigen::Index head_at_ = 0, head_count_ = 0;
   Eigen::VectorXf ch_wc_;
-  Eigen::MatrixXf ch_v_;
+  RowMat ch_v_;
   RowMat ch_we_;
   std::vector<RowMat> ch_w_;
   std::vector<Eigen::VectorXf> ch_b_;
@@ -287,6 +321,8 @@ class FastNet {
   std::vector<RowMat> w_;
   std::vector<Eigen::VectorXf> b_;
   RowMat w_ih_, w_hh_, head_w_;
+  std::vector<float> lstm_panels_, lstm_bias_;  // PackLstm
+  size_t lstm_outputs_ = 0;
 };
 
 std::string Shape(const torch::Tensor& t) {

@@ -4,10 +4,10 @@
 # comparison, in DodgeDrone's `point` mode; then leaderboard.csv and leaderboard.md from the
 # runs' summary.csv files. Each policy has its own run per mode, `<mode>/<policy>/` (the policy
 # with / and : as -): `make.sh` runs those that are missing, `make.sh POLICY...` reruns those
-# policies' (after retraining one). Run from anywhere; uses build/bin/dodgebench.
+# policies' (after retraining one). Run from anywhere; uses build/bin/dodgebench (or $DODGEBENCH).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
-bin=build/bin/dodgebench
+bin=${DODGEBENCH:-build/bin/dodgebench}
 out=results/leaderboard
 suites=(dodgedrone-easy dodgedrone-medium dodgedrone-hard)
 for e in warehouse street forest wasteland; do for l in easy medium hard; do suites+=("$e-$l"); done; done

@@ -1,0 +1,142 @@
+// The fast path's kernels (policies/src/fast_kernels.h): tanh against the C library's, the
+// products and the LSTM step against double-precision formulas, and the AVX2 build against the
+// baseline one bit for bit (the claim that a result does not depend on which x86-64 CPU ran it).
+#include "fast_kernels.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+namespace dodge::kernels {
+namespace {
+
+std::vector<float> Random(size_t n, float scale, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-scale, scale);
+  std::vector<float> v(n);
+  for (float& x : v) x = u(rng);
+  return v;
+}
+
+double D(float x) { return static_cast<double>(x); }
+
+bool SameBits(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+TEST(FastKernels, TanhIsWithinItsStatedErrorOfTheLibrarys) {
+  std::vector<float> x;
+  for (int i = -200000; i <= 200000; ++i) x.push_back(static_cast<float>(i) * 1e-4f);  // [-20, 20]
+  x.push_back(1e-30f);
+  x.push_back(-0.0f);
+  x.push_back(1e30f);
+  x.push_back(-INFINITY);
+  std::vector<float> t = x;
+  Tanh(Isa::kBaseline, t.data(), t.size());
+  double worst = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    worst =
+        std::max(worst, std::abs(static_cast<double>(t[i]) - std::tanh(static_cast<double>(x[i]))));
+    EXPECT_LE(std::abs(t[i]), 1.0f);
+    EXPECT_EQ(
+        t[i], -[&] {  // odd
+          float m = -x[i];
+          Tanh(Isa::kBaseline, &m, 1);
+          return m;
+        }());
+  }
+  EXPECT_LT(worst, 6.2e-7);
+  EXPECT_GT(worst, 1e-8);  // an approximation, not the library's own tanh
+  float one[2] = {9.5f, -50.0f};
+  Tanh(Isa::kBaseline, one, 2);
+  EXPECT_EQ(one[0], 1.0f);
+  EXPECT_EQ(one[1], -1.0f);
+}
+
+TEST(FastKernels, ProductsMatchDoublePrecisionSums) {
+  const size_t H = 32, K = 135, O = 32;
+  const auto wc = Random(H, 1, 1), v = Random(H * K, 1, 2), s = Random(H, 1, 3),
+             c = Random(K, 3, 4);
+  const auto w = Random(O * H, 0.5f, 5), b = Random(O, 0.5f, 6);
+  std::vector<float> h(H * K), y(O * K), z(O * K);
+  CandidateFirstLayer(Isa::kBaseline, wc.data(), v.data(), s.data(), c.data(), H, K, h.data());
+  ColumnsAffine(Isa::kBaseline, w.data(), b.data(), h.data(), O, H, K, false, y.data());
+  ColumnsAffine(Isa::kBaseline, w.data(), b.data(), h.data(), O, H, K, true, z.data());
+  for (size_t j = 0; j < H; ++j)
+    for (size_t k = 0; k < K; ++k)
+      EXPECT_NEAR(h[j * K + k], std::tanh(D(wc[j]) * D(c[k]) + D(v[j * K + k]) + D(s[j])), 2e-6);
+  for (size_t o = 0; o < O; ++o)
+    for (size_t k = 0; k < K; ++k) {
+      double sum = D(b[o]);
+      for (size_t j = 0; j < H; ++j) sum += D(w[o * H + j]) * D(h[j * K + k]);
+      EXPECT_NEAR(y[o * K + k], sum, 1e-5);
+      EXPECT_NEAR(z[o * K + k], std::tanh(sum), 1e-5);
+    }
+}
+
+TEST(FastKernels, Avx2GivesTheBaselinesBits) {
+  if (!Supported(Isa::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  // Odd sizes, so that the vector loops' remainders run too.
+  for (const size_t K : {size_t{135}, size_t{136}, size_t{7}, size_t{15}, size_t{64}}) {
+    const size_t H = 32, O = 17;
+    const auto wc = Random(H, 1, 11), v = Random(H * K, 2, 12), s = Random(H, 2, 13),
+               c = Random(K, 3, 14), w = Random(O * H, 0.7f, 15), b = Random(O, 0.5f, 16);
+    std::vector<float> h0(H * K), h1(H * K), y0(O * K), y1(O * K);
+    CandidateFirstLayer(Isa::kBaseline, wc.data(), v.data(), s.data(), c.data(), H, K, h0.data());
+    CandidateFirstLayer(Isa::kAvx2, wc.data(), v.data(), s.data(), c.data(), H, K, h1.data());
+    EXPECT_TRUE(SameBits(h0, h1)) << K;
+    for (const bool act : {false, true}) {
+      ColumnsAffine(Isa::kBaseline, w.data(), b.data(), h0.data(), O, H, K, act, y0.data());
+      ColumnsAffine(Isa::kAvx2, w.data(), b.data(), h0.data(), O, H, K, act, y1.data());
+      EXPECT_TRUE(SameBits(y0, y1)) << K << " " << act;
+    }
+  }
+  auto x0 = Random(1001, 12, 21), x1 = x0;
+  Tanh(Isa::kBaseline, x0.data(), x0.size());
+  Tanh(Isa::kAvx2, x1.data(), x1.size());
+  EXPECT_TRUE(SameBits(x0, x1));
+}
+
+// The LSTM's step against torch's LSTMCell formulas in double precision, and the same bits from
+// both builds.
+TEST(FastKernels, LstmStepMatchesTheCellsFormulas) {
+  const size_t n_x = 40, H = 48, n = n_x + H, O = 4 * H;  // O a multiple of kPanel
+  ASSERT_EQ(O % kPanel, 0u);
+  const auto W = Random(O * n, 0.3f, 31), bias = Random(O, 0.5f, 32), u = Random(n, 1.5f, 33),
+             c0 = Random(H, 2, 34);
+  std::vector<float> panels(O * n);
+  for (size_t o = 0; o < O; ++o)
+    for (size_t i = 0; i < n; ++i)
+      panels[((o / kPanel) * n + i) * kPanel + o % kPanel] = W[o * n + i];
+  auto sigmoid = [](double z) { return 1.0 / (1.0 + std::exp(-z)); };
+  std::vector<float> g[2], h[2], c[2];
+  const Isa isas[2] = {Isa::kBaseline, Supported(Isa::kAvx2) ? Isa::kAvx2 : Isa::kBaseline};
+  for (int r = 0; r < 2; ++r) {
+    g[r].resize(O);
+    h[r].resize(H);
+    c[r] = c0;
+    PanelAffine(isas[r], panels.data(), bias.data(), u.data(), n, O, g[r].data());
+    LstmCell(isas[r], g[r].data(), H, h[r].data(), c[r].data());
+  }
+  for (size_t o = 0; o < O; ++o) {
+    double sum = D(bias[o]);
+    for (size_t i = 0; i < n; ++i) sum += D(W[o * n + i]) * D(u[i]);
+    EXPECT_NEAR(g[0][o], sum, 1e-5);
+  }
+  for (size_t k = 0; k < H; ++k) {
+    const double gi = D(g[0][k]), gf = D(g[0][H + k]), gg = D(g[0][2 * H + k]),
+                 go = D(g[0][3 * H + k]);
+    const double c2 = sigmoid(gf) * D(c0[k]) + sigmoid(gi) * std::tanh(gg);
+    EXPECT_NEAR(c[0][k], c2, 2e-6);
+    EXPECT_NEAR(h[0][k], sigmoid(go) * std::tanh(c2), 2e-6);
+  }
+  EXPECT_TRUE(SameBits(g[0], g[1]));
+  EXPECT_TRUE(SameBits(h[0], h[1]));
+  EXPECT_TRUE(SameBits(c[0], c[1]));
+}
+
+}  // namespace
+}  // namespace dodge::kernels
