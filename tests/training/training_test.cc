@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -491,6 +492,68 @@ TEST(Train, TeacherAndStudentArchivesLoadAndRepeat) {
   bad.out = dir.File("x.pt");
   EXPECT_THROW(TrainStudent(LoadTrainConfig(TinyConfig(dir, "student")), Drone(), bad), InputError);
   EXPECT_FALSE(std::filesystem::exists(bad.out));
+}
+
+// Streams (episodes end to end in each row, the memory reset at each start) with as many rows as
+// episodes are one episode a row: the same student as the padded batches. With fewer rows, and
+// with max_train_steps, training differs, and the log says on how many steps it trained.
+TEST(Train, StudentStreamsAndTrainingCap) {
+  testing::TempDir dir;
+  TrainRun run;
+  run.git_commit = "test";
+  run.out = dir.File("teacher.pt");
+  TrainTeacher(LoadTrainConfig(TinyConfig(dir, "teacher")), Drone(), run);
+  auto student = [&](const std::string& name, const std::string& dagger) {
+    std::string text;
+    {
+      std::ifstream in(TinyConfig(dir, "student"));
+      text.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const std::string old =
+        "dagger: {iterations: 2, episodes_per_iteration: 4, chunk: 8, batch: 2, ";
+    const size_t at = text.find(old);
+    EXPECT_NE(at, std::string::npos);
+    text.replace(at, old.size(), "dagger: {" + dagger + ", chunk: 8, ");
+    std::ofstream(dir.File(name + ".yaml")) << text;
+    std::ostringstream log;
+    TrainRun s;
+    s.git_commit = "test";
+    s.teacher = run.out;
+    s.out = dir.File(name + ".pt");
+    s.progress = &log;
+    TrainStudent(LoadTrainConfig(dir.File(name + ".yaml")), Drone(), s);
+    return std::make_pair(LoadPolicy(s.out, Drone()), log.str());
+  };
+  auto commands = [](const std::shared_ptr<const Policy>& p) {
+    auto state = p->NewEpisode();
+    std::vector<double> obs(p->spec().observation.Size());
+    std::vector<double> out;
+    for (int k = 0; k < 10; ++k) {
+      for (size_t i = 0; i < obs.size(); ++i) obs[i] = std::sin(static_cast<double>(i) + 0.7 * k);
+      const Command<double> c = p->Act(obs.data(), state.get());
+      out.insert(out.end(), {c.collective_thrust, c.w_cmd_B.x(), c.w_cmd_B.y(), c.w_cmd_B.z()});
+    }
+    return out;
+  };
+  // (batch 8: the rows outnumber the episodes, however many end in the last step)
+  const auto padded = student("padded", "iterations: 1, episodes_per_iteration: 4, batch: 8");
+  const auto one_each =
+      student("streams8", "iterations: 1, episodes_per_iteration: 4, batch: 8, packing: streams");
+  EXPECT_EQ(commands(padded.first), commands(one_each.first));
+  const auto two_rows =
+      student("streams2", "iterations: 1, episodes_per_iteration: 4, batch: 2, packing: streams");
+  EXPECT_NE(commands(padded.first), commands(two_rows.first));
+  // Iteration 1 trains on its 4 new episodes and on none of the 4 older ones: each of those
+  // would pass the cap of 1 step.
+  const auto capped =
+      student("capped",
+              "iterations: 2, episodes_per_iteration: 4, batch: 2, packing: streams, "
+              "max_train_steps: 1");
+  std::smatch m;
+  const std::regex line("dagger it +1 .*episodes / ([0-9]+) steps.*train [0-9]+ on ([0-9]+) steps");
+  ASSERT_TRUE(std::regex_search(capped.second, m, line)) << capped.second;
+  EXPECT_LT(std::stoul(m[2].str()), std::stoul(m[1].str()));
+  EXPECT_GT(std::stoul(m[2].str()), 0u);
 }
 
 // A teacher with the velocity action: its archive runs the tracker after the network, on the
@@ -1059,6 +1122,16 @@ TEST(Train, ConfigErrorsNameTheField) {
               HasSubstr("n_steps"));
   EXPECT_THAT(ConfigError(dir, "b.yaml", "format: dodgebench-train/1\nkind: tutor\n"),
               HasSubstr("kind"));
+  EXPECT_THAT(ConfigError(dir, "p.yaml",
+                          "format: dodgebench-train/1\nkind: student\n"
+                          "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
+                          "dagger: {packing: rows}\n"),
+              HasSubstr("packing"));
+  EXPECT_THAT(ConfigError(dir, "q.yaml",
+                          "format: dodgebench-train/1\nkind: student\n"
+                          "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
+                          "dagger: {max_train_steps: -5}\n"),
+              HasSubstr("max_train_steps"));
   EXPECT_THAT(ConfigError(dir, "c.yaml",
                           "format: dodgebench-train/1\nkind: teacher\n"
                           "environment: {curriculum: [{levels: [{level: easy}]}]}\n"

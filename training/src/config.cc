@@ -111,6 +111,13 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.epochs = Positive(p, "epochs", o.epochs);
     o.chunk = Positive(p, "chunk", o.chunk);
     o.batch = Positive(p, "batch", o.batch);
+    o.packing = p.String("packing", o.packing);
+    if (o.packing != "episodes" && o.packing != "streams")
+      p.Fail("packing", "episodes or streams", o.packing);
+    const double cap = p.Number("max_train_steps", static_cast<double>(o.max_train_steps));
+    if (!(cap >= 0) || cap != std::floor(cap))
+      p.Fail("max_train_steps", "a whole number of steps, 0 for all", std::to_string(cap));
+    o.max_train_steps = static_cast<int64_t>(cap);
     o.learning_rate = p.Number("learning_rate", o.learning_rate);
     o.hidden = Layers(p, "hidden", o.hidden);
     o.slot_encoder = Layers(p, "slot_encoder", o.slot_encoder);

@@ -60,6 +60,36 @@ struct Student : torch::nn::Module {
     return clearance_at ? nets::CandidateLogits(scorer, x, *clearance_at, candidate_v, *h)
                         : head->forward(*h);
   }
+  // x: [L, B, D] normalised, L consecutive steps; h, c: [B, H] (updated) -> [L, B, outputs]. The
+  // same as L calls of Step, with the MLP and the head over all L x B rows at once. `keep`
+  // ([L, B, 1], or undefined): 0 where a row's episode starts, which clears its memory first.
+  torch::Tensor Steps(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c,
+                      const torch::Tensor& keep) {
+    const int64_t L = x.size(0), B = x.size(1);
+    const torch::Tensor flat = x.reshape({L * B, x.size(2)});
+    const torch::Tensor in = slots ? nets::EncodeSlots(encoder, flat, *slots)
+                             : clearance_at
+                                 ? nets::WithoutClearances(flat, *clearance_at, candidate_v)
+                                 : flat;
+    const torch::Tensor z = mlp->forward(in).reshape({L, B, -1});
+    std::vector<torch::Tensor> hs;
+    hs.reserve(static_cast<size_t>(L));
+    for (int64_t t = 0; t < L; ++t) {
+      if (keep.defined()) {
+        *h = *h * keep[t];
+        *c = *c * keep[t];
+      }
+      auto hc = cell->forward(z[t], std::make_tuple(*h, *c));
+      *h = std::get<0>(hc);
+      *c = std::get<1>(hc);
+      hs.push_back(*h);
+    }
+    const torch::Tensor e = torch::stack(hs).reshape({L * B, hidden});
+    const torch::Tensor out =
+        clearance_at ? nets::CandidateLogits(scorer, flat, *clearance_at, candidate_v, e)
+                     : head->forward(e);
+    return out.reshape({L, B, -1});
+  }
   int hidden;
   bool categorical;
   std::optional<SlotBlock> slots;
@@ -200,6 +230,8 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
 
   for (int it = 0; it < c.iterations && !(c.max_wall_s > 0 && wall() > c.max_wall_s); ++it) {
     const double beta = c.beta0 * std::pow(c.beta_decay, it);
+    const double t_collect = wall();
+    const size_t first_new = data.size();  // this iteration's episodes come after
     // Collect: whole episodes, flown by the teacher (probability beta) or the student.
     int finished = 0, student_episodes = 0, student_successes = 0;
     net.eval();
@@ -247,46 +279,97 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
         ++finished;
       }
     }
-    // Train on the aggregate: batches of episodes, chunk by chunk, memory carried across chunks.
+    // Train on the aggregate (or, with max_train_steps, the newest episodes and a random draw of
+    // the older ones): batches of rows, chunk by chunk, memory carried across chunks.
+    const double t_train = wall();
     net.train();
     SetBlasThreads(2);
     size_t total_steps = 0;
     for (const auto& s : data) total_steps += steps_of(s);
+    std::vector<size_t> chosen;
+    size_t chosen_steps = 0;
+    if (c.max_train_steps <= 0 || total_steps <= static_cast<size_t>(c.max_train_steps)) {
+      for (size_t k = 0; k < data.size(); ++k) chosen.push_back(k);
+      chosen_steps = total_steps;
+    } else {
+      for (size_t k = first_new; k < data.size(); ++k) {
+        chosen.push_back(k);
+        chosen_steps += steps_of(data[k]);
+      }
+      std::vector<size_t> older(first_new);
+      for (size_t k = 0; k < older.size(); ++k) older[k] = k;
+      for (size_t k = older.size(); k > 1; --k) std::swap(older[k - 1], older[rng.Below(k)]);
+      for (const size_t k : older) {
+        if (chosen_steps + steps_of(data[k]) > static_cast<size_t>(c.max_train_steps)) continue;
+        chosen.push_back(k);
+        chosen_steps += steps_of(data[k]);
+      }
+    }
     double loss_sum = 0;
     int loss_n = 0;
+    const bool streams = c.packing == "streams";
+    struct Row {
+      std::vector<size_t> episodes;  // indices into data, flown one after the other
+      size_t length = 0;
+    };
     for (int e = 0; e < c.epochs; ++e) {
-      std::vector<size_t> order(data.size());
-      for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::vector<size_t> order = chosen;
       for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.Below(k)]);
-      for (size_t b0 = 0; b0 < order.size(); b0 += static_cast<size_t>(c.batch)) {
-        const size_t B = std::min(order.size() - b0, static_cast<size_t>(c.batch));
+      std::vector<std::vector<Row>> batches;
+      if (streams) {
+        std::vector<Row> rows(std::min(order.size(), static_cast<size_t>(c.batch)));
+        for (const size_t k : order) {
+          Row& r = *std::min_element(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+            return a.length < b.length;
+          });
+          r.episodes.push_back(k);
+          r.length += steps_of(data[k]);
+        }
+        batches.push_back(std::move(rows));
+      } else {
+        for (size_t b0 = 0; b0 < order.size(); b0 += static_cast<size_t>(c.batch)) {
+          std::vector<Row> rows;
+          for (size_t k = b0; k < std::min(order.size(), b0 + static_cast<size_t>(c.batch)); ++k)
+            rows.push_back({{order[k]}, steps_of(data[order[k]])});
+          batches.push_back(std::move(rows));
+        }
+      }
+      for (const std::vector<Row>& rows : batches) {
+        const size_t B = rows.size();
         size_t longest = 0;
-        for (size_t k = 0; k < B; ++k) longest = std::max(longest, steps_of(data[order[b0 + k]]));
+        for (const Row& r : rows) longest = std::max(longest, r.length);
         torch::Tensor bh = torch::zeros({static_cast<int64_t>(B), net.hidden});
         torch::Tensor bc = torch::zeros({static_cast<int64_t>(B), net.hidden});
+        std::vector<size_t> at_episode(B, 0), at_step(B, 0);  // each row's position
         for (size_t t0c = 0; t0c < longest; t0c += static_cast<size_t>(c.chunk)) {
           const size_t L = std::min(static_cast<size_t>(c.chunk), longest - t0c);
-          torch::Tensor x = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), D});
-          torch::Tensor y = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), A});
-          torch::Tensor mask = torch::zeros({static_cast<int64_t>(L), static_cast<int64_t>(B), 1});
+          const auto l = static_cast<int64_t>(L), b = static_cast<int64_t>(B);
+          torch::Tensor x = torch::zeros({l, b, D});
+          torch::Tensor y = torch::zeros({l, b, A});
+          torch::Tensor mask = torch::zeros({l, b, 1});
+          torch::Tensor keep = streams ? torch::ones({l, b, 1}) : torch::Tensor();
           float* xp = x.data_ptr<float>();
           float* yp = y.data_ptr<float>();
           float* mp = mask.data_ptr<float>();
+          float* kp = streams ? keep.data_ptr<float>() : nullptr;
           for (size_t k = 0; k < B; ++k) {
-            const Sequence& s = data[order[b0 + k]];
             const size_t a = static_cast<size_t>(A);
-            for (size_t t = 0; t < L && t0c + t < steps_of(s); ++t) {
-              std::copy_n(s.obs.data() + (t0c + t) * static_cast<size_t>(D), D,
+            for (size_t t = 0; t < L && at_episode[k] < rows[k].episodes.size(); ++t) {
+              const Sequence& s = data[rows[k].episodes[at_episode[k]]];
+              const size_t step = at_step[k];
+              std::copy_n(s.obs.data() + step * static_cast<size_t>(D), D,
                           xp + (t * B + k) * static_cast<size_t>(D));
-              std::copy_n(s.labels.data() + (t0c + t) * a, a, yp + (t * B + k) * a);
+              std::copy_n(s.labels.data() + step * a, a, yp + (t * B + k) * a);
               mp[t * B + k] = 1.0f;
+              if (kp != nullptr && step == 0) kp[t * B + k] = 0.0f;
+              if (++at_step[k] == steps_of(s)) {
+                ++at_episode[k];
+                at_step[k] = 0;
+              }
             }
           }
           x = norm.Apply(x);
-          std::vector<torch::Tensor> outs;
-          for (size_t t = 0; t < L; ++t)
-            outs.push_back(net.Step(x[static_cast<int64_t>(t)], &bh, &bc));
-          const torch::Tensor out = torch::stack(outs);
+          const torch::Tensor out = net.Steps(x, &bh, &bc, keep);
           // Regression on CTBR labels; cross-entropy on candidate labels (masked steps only).
           const torch::Tensor loss =
               net.categorical
@@ -305,6 +388,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       }
     }
     // Validate with the evaluator, keep the best.
+    const double t_validate = wall();
     ValidationResult v;
     SaveStudent(net, norm, map, env.layout(), metadata(it, v), tmp_policy);
     v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
@@ -318,13 +402,15 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     const double sflown =
         student_episodes ? static_cast<double>(student_successes) / student_episodes : 0.0;
     if (log) {
-      char line[400];
+      char line[500];
       std::snprintf(line, sizeof line,
                     "dagger it %2d  beta %.3f  %zu episodes / %zu steps  loss %.5f  "
-                    "student-flown success %.1f %% (%d)  validation %s %d/%d at %.2f m/s  %.0f s\n",
+                    "student-flown success %.1f %% (%d)  validation %s %d/%d at %.2f m/s  %.0f s "
+                    "(collect %.0f, train %.0f on %zu steps, validate %.0f)\n",
                     it, beta, data.size(), total_steps, loss_sum / std::max(1, loss_n),
                     100.0 * sflown, student_episodes, config.validation.level.c_str(), v.successes,
-                    v.episodes, v.average_speed, wall());
+                    v.episodes, v.average_speed, wall(), t_train - t_collect, t_validate - t_train,
+                    chosen_steps, wall() - t_validate);
       *log << line << std::flush;
     }
     if (curve.is_open())

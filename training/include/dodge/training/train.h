@@ -70,7 +70,14 @@ struct DaggerConfig {
   double beta_decay = 0.5;          // beta_k = beta0 * decay^k
   int epochs = 3;                   // passes over the aggregated data per iteration
   int chunk = 50;                   // truncated BPTT length (steps)
-  int batch = 32;                   // sequences per gradient step
+  int batch = 32;                   // sequences (rows) per gradient step
+  // How episodes fill the rows: "episodes" (one episode a row, a batch padded to its longest)
+  // or "streams" (episodes end to end in each row, the LSTM's memory reset at each one's start,
+  // each episode to the shortest row: one batch an epoch, padded only at its end).
+  std::string packing = "episodes";
+  // The most steps trained on per iteration (0: the whole aggregate): the newest iteration's
+  // episodes and, drawn at random, older ones up to it.
+  int64_t max_train_steps = 0;
   double learning_rate = 1e-3;
   std::vector<int> hidden = {256, 256};  // the MLP before the LSTM
   std::vector<int> slot_encoder;         // as PpoConfig's, before the MLP; empty: none
