@@ -1,8 +1,8 @@
-# A student of teacher-clearance-head-env.pt: student-clearance-env.yaml (no obstacle
-# velocities: candidate_clearance with obstacle_velocities: false; MLP, 256-unit LSTM; 6 DAgger
-# iterations in the open field and the four environments) with the candidate head
-# (dagger.candidate_head [32, 32]: the shared scorer reads the LSTM's output), and 8 iterations
-# in place of 6 (the loss of student-clearance-env-still was still falling at its last).
+# student-clearance-head-env.yaml (the student shipped before: the LSTM student of
+# teacher-clearance-head-env.pt, no obstacle velocities, the candidate head) trained for the
+# 15-minute goal: episodes end to end in 16 rows (dagger.packing: streams; the padded batches of
+# 32 computed about twice the real steps), at most 100 000 steps trained on per iteration
+# (dagger.max_train_steps; the aggregate grows to 380 000), 7 iterations in place of 8.
 # Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
@@ -35,13 +35,15 @@ environment:
         - {level: easy, environment: wasteland, weight: 0.075}
         - {level: medium, environment: wasteland, weight: 0.075}
 dagger:
-  iterations: 8
+  iterations: 7
   episodes_per_iteration: 64
   beta0: 1.0
   beta_decay: 0.5
   epochs: 3
   chunk: 50
-  batch: 32
+  batch: 16
+  packing: streams                  # episodes end to end in each row: no padding
+  max_train_steps: 100000           # per iteration: the newest episodes and older ones drawn
   learning_rate: 0.001
   hidden: [256, 256]
   lstm: 256
