@@ -74,6 +74,8 @@ size_t EpisodeStepper::observation_size() const { return builder_->size(); }
 
 void EpisodeStepper::Observe(double* out) { builder_->Build(s_, t_, out); }
 
+void EpisodeStepper::ShareNearest(NearestMemo* memo) { builder_->ShareNearest(memo); }
+
 void EpisodeStepper::FailPolicy(const std::string& error) {
   DODGE_CHECK(!done_, "the episode has ended");
   r_.end = EpisodeEnd::kPolicyError;

@@ -607,7 +607,13 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
   scratch_.clear();
   std::vector<ObjectDistance> nearest;
   if (c.sort == ObservationComponent::Sort::kSurfaceDistance) {
-    nearest = world_.Nearest(s.p_WB, s.q_WB, t, slots);
+    if (memo_ != nullptr && memo_->world == &world_ && memo_->k == slots && memo_->t == t &&
+        memo_->p_WB == s.p_WB && memo_->q_WB == s.q_WB.coeffs()) {
+      nearest = memo_->nearest;
+    } else {
+      nearest = world_.Nearest(s.p_WB, s.q_WB, t, slots);
+      if (memo_ != nullptr) *memo_ = {&world_, s.p_WB, s.q_WB.coeffs(), t, slots, nearest};
+    }
     for (size_t k = 0; k < nearest.size(); ++k)
       scratch_.push_back({nearest[k].distance, k, nearest[k].object});
   } else {

@@ -114,6 +114,42 @@ TEST(Observation, TeacherAndStudentUseSurfaceDistanceAndPad) {
   EXPECT_EQ(std::vector<double>(slot2, slot2 + 8), (std::vector<double>{10, 0, 0, 10, 0, 0, 0, 0}));
 }
 
+// Two builders sharing a NearestMemo: the second asking the same question (pose, time, count)
+// reads the first one's answer, which is what makes the shared query the same bits; another
+// instant, or another count, searches again.
+TEST(Observation, SharedNearestMemoAnswersOnlyTheSameQuery) {
+  const Scenario s = Spheres({{{12, 0, 1}, 0.5}, {{0, 3, 1}, 0.25}}, {{{5, 0, 1}, {0, 1, 0}}});
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const CollisionWorld world(WorldObjects(s), vehicle);
+  const ObservationLayout teacher = ObservationPreset("teacher-v1");
+  ObservationBuilder a(teacher, s, world), b(teacher, s, world), alone(teacher, s, world);
+  NearestMemo memo;
+  a.ShareNearest(&memo);
+  b.ShareNearest(&memo);
+  QuadState<double> q;
+  q.p_WB = Eigen::Vector3d(0, 0, 1);
+  std::vector<double> oa(a.size()), ob(b.size()), o(alone.size());
+  a.Build(q, 0.0, oa.data());
+  b.Build(q, 0.0, ob.data());
+  alone.Build(q, 0.0, o.data());
+  EXPECT_EQ(oa, o);
+  EXPECT_EQ(ob, o);
+  ASSERT_EQ(memo.world, &world);
+  ASSERT_FALSE(memo.nearest.empty());
+  // The stored answer is what b reads: mark its first object's distance.
+  memo.nearest[0].distance += 1.0;
+  b.Build(q, 0.0, ob.data());
+  EXPECT_NE(ob, o);
+  // At another instant the memo does not match and is replaced by a fresh search.
+  memo.nearest[0].distance += 1.0;
+  a.Build(q, 0.5, oa.data());
+  b.Build(q, 0.5, ob.data());
+  alone.Build(q, 0.5, o.data());
+  EXPECT_EQ(oa, o);
+  EXPECT_EQ(ob, o);
+  EXPECT_EQ(memo.t, 0.5);
+}
+
 TEST(Observation, MetadataLayoutsAreChecked) {
   const YAML::Node list = YAML::Load(R"([
     {component: goal_velocity, value: [3, 0, 0], size: 3},

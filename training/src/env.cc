@@ -394,6 +394,7 @@ struct VecEnv::Slot {
   double x_start = 0.0;
   std::vector<double> obs, label;
   std::unique_ptr<ObservationBuilder> label_builder;
+  NearestMemo memo;  // the observation's and the labels' shared nearest-obstacle query
 };
 
 VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
@@ -464,9 +465,13 @@ void VecEnv::Reset(int i, double total_steps) {
   s.accel_prev.setZero();
   s.reward = 0.0;
   s.x_start = s.episode->state().p_WB.x();
-  if (label_size_ > 0)
+  if (label_size_ > 0) {
     s.label_builder =
         std::make_unique<ObservationBuilder>(label_layout_, s.entry->scenario, *s.entry->world);
+    s.memo = NearestMemo();
+    s.episode->ShareNearest(&s.memo);
+    s.label_builder->ShareNearest(&s.memo);
+  }
   Observe(i);
 }
 

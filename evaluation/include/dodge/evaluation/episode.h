@@ -16,6 +16,10 @@
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/collision_world.h"
 #include "dodge/physics/simulation.h"
+
+namespace dodge {
+struct NearestMemo;  // observation.h
+}  // namespace dodge
 #include "dodge/physics/vehicle.h"
 
 namespace dodge {
@@ -85,6 +89,8 @@ class EpisodeStepper {
   size_t observation_size() const;
   // The observation of the current state at time(), in the constructor's layout.
   void Observe(double* out);
+  // Shares its nearest-obstacle queries with other builders of this episode (observation.h).
+  void ShareNearest(NearestMemo* memo);
   // Applies the command (computed from the latest observation) for one control step through the
   // delay line; returns done(). A non-finite command ends the episode as a policy error.
   bool Step(const Command<double>& command);

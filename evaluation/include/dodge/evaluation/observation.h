@@ -13,6 +13,19 @@
 
 namespace dodge {
 
+// The last CollisionWorld::Nearest query an observation made and its answer, shared by the
+// builders that observe one episode at the same instants (training: the student's observation
+// and the teacher's labels): a builder asking exactly the same question (world, pose, time,
+// count) takes the stored list instead of searching again, so the values are the same bits.
+struct NearestMemo {
+  const CollisionWorld* world = nullptr;
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Vector4d q_WB = Eigen::Vector4d::Zero();  // the quaternion's coefficients
+  double t = 0.0;
+  size_t k = 0;
+  std::vector<ObjectDistance> nearest;
+};
+
 class ObservationBuilder {
  public:
   ObservationBuilder(const ObservationLayout& layout, const Scenario& scenario,
@@ -20,6 +33,9 @@ class ObservationBuilder {
   size_t size() const { return size_; }
   // Writes size() values for the drone state `s` at time t.
   void Build(const QuadState<double>& s, double t, double* out);
+  // Reads and writes `memo` (which must outlive the builder, or be reset with nullptr) for its
+  // nearest-obstacle queries.
+  void ShareNearest(NearestMemo* memo) { memo_ = memo; }
 
  private:
   void Obstacles(const ObservationComponent& c, const QuadState<double>& s,
@@ -46,6 +62,7 @@ class ObservationBuilder {
   std::vector<Fan> fans_;  // one per component
   std::vector<double> fan_slots_;
   FanClearance fan_model_;
+  NearestMemo* memo_ = nullptr;
 };
 
 }  // namespace dodge
