@@ -94,7 +94,7 @@ class FastNet {
       f->ch_wc_ = Vec(m, "ch_wc");
       const RowMat v = Mat(m, "ch_v").transpose();  // [H, K]
       if (v.cols() != f->head_count_) return nullptr;
-      f->ch_v_ = RowMat::Zero(v.rows(), (v.cols() + 7) / 8 * 8);  // one row per unit, padded
+      f->ch_v_ = RowMat::Zero(v.rows(), PaddedCandidates(v.cols()));  // one row per unit
       f->ch_v_.leftCols(v.cols()) = v;
       f->ch_we_ = Mat(m, "ch_we");
       for (int k = 1; m.hasattr("ch" + std::to_string(k) + "_w"); ++k) {
@@ -158,7 +158,8 @@ class FastNet {
     if (!ch_w_.empty()) {
       const Eigen::Index H = ch_wc_.size();
       if (head_at_ + head_count_ > mean_.size() || ch_v_.rows() != H ||
-          ch_v_.cols() != (head_count_ + 7) / 8 * 8 || ch_we_.rows() != H || ch_we_.cols() != width)
+          ch_v_.cols() != PaddedCandidates(head_count_) || ch_we_.rows() != H ||
+          ch_we_.cols() != width)
         return false;
       Eigen::Index e = H;
       for (size_t k = 0; k < ch_w_.size(); ++k) {
@@ -251,6 +252,8 @@ class FastNet {
 
  private:
   using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The candidate head's columns: K padded to a multiple of 8 (the kernels' fastest width).
+  static Eigen::Index PaddedCandidates(Eigen::Index K) { return (K + 7) / 8 * 8; }
   static Eigen::VectorXf Vec(const torch::jit::Module& m, const std::string& name) {
     const torch::Tensor t = m.attr(name).toTensor().to(torch::kFloat32).contiguous();
     return Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.numel());

@@ -51,18 +51,11 @@ struct Student : torch::nn::Module {
   }
   // x: [B, D] normalised; h, c: [B, H] (updated).
   torch::Tensor Step(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c) {
-    const torch::Tensor in = slots          ? nets::EncodeSlots(encoder, x, *slots)
-                             : clearance_at ? nets::WithoutClearances(x, *clearance_at, candidate_v)
-                                            : x;
-    auto hc = cell->forward(mlp->forward(in), std::make_tuple(*h, *c));
-    *h = std::get<0>(hc);
-    *c = std::get<1>(hc);
-    return clearance_at ? nets::CandidateLogits(scorer, x, *clearance_at, candidate_v, *h)
-                        : head->forward(*h);
+    return Steps(x.unsqueeze(0), h, c, torch::Tensor()).squeeze(0);
   }
-  // x: [L, B, D] normalised, L consecutive steps; h, c: [B, H] (updated) -> [L, B, outputs]. The
-  // same as L calls of Step, with the MLP and the head over all L x B rows at once. `keep`
-  // ([L, B, 1], or undefined): 0 where a row's episode starts, which clears its memory first.
+  // x: [L, B, D] normalised, L consecutive steps; h, c: [B, H] (updated) -> [L, B, outputs], with
+  // the MLP and the head over all L x B rows at once. `keep` ([L, B, 1], or undefined): 0 where a
+  // row's episode starts, which clears its memory first.
   torch::Tensor Steps(const torch::Tensor& x, torch::Tensor* h, torch::Tensor* c,
                       const torch::Tensor& keep) {
     const int64_t L = x.size(0), B = x.size(1);

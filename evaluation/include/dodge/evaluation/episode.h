@@ -16,15 +16,12 @@
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/collision_world.h"
 #include "dodge/physics/simulation.h"
-
-namespace dodge {
-struct NearestMemo;  // observation.h
-}  // namespace dodge
 #include "dodge/physics/vehicle.h"
 
 namespace dodge {
 
 class ObservationBuilder;
+struct NearestMemo;  // observation.h
 
 enum class EpisodeEnd { kGoal, kContact, kOutOfBounds, kTimeout, kPolicyError, kDiverged };
 const char* ToString(EpisodeEnd end);
