@@ -1137,6 +1137,27 @@ TEST(Train, ConfigErrorsNameTheField) {
                           "environment: {curriculum: [{levels: [{level: easy}]}]}\n"
                           "validation: {first_seed: 1000000}\n"),
               HasSubstr("training-split seeds"));
+  // Validation suites: one form or the other, each suite's level and environment known.
+  const std::string teacher =
+      "format: dodgebench-train/1\nkind: teacher\n"
+      "environment: {curriculum: [{levels: [{level: easy}]}]}\n";
+  EXPECT_THAT(ConfigError(dir, "s1.yaml",
+                          teacher + "validation: {level: easy, suites: "
+                                    "[{level: medium}]}\n"),
+              HasSubstr("either suites or level/environment/episodes"));
+  EXPECT_THAT(ConfigError(dir, "s2.yaml",
+                          teacher + "validation: {suites: [{level: medium, "
+                                    "environment: jungle}]}\n"),
+              HasSubstr("'jungle'"));
+  EXPECT_THAT(ConfigError(dir, "s3.yaml", teacher + "validation: {suites: [{level: medum}]}\n"),
+              HasSubstr("medum"));
+  EXPECT_THAT(ConfigError(dir, "s4.yaml", teacher + "validation: {suites: []}\n"),
+              HasSubstr("at least one suite"));
+  EXPECT_THAT(
+      ConfigError(dir, "s5.yaml", teacher + "validation: {suites: [{level: easy, episodes: 0}]}\n"),
+      HasSubstr("episodes"));
+  EXPECT_THAT(ConfigError(dir, "s6.yaml", teacher + "validation: {environment: forrest}\n"),
+              HasSubstr("'forrest'"));
   // A custom observation is read with the layout vocabulary, errors named by field.
   EXPECT_THAT(ConfigError(dir, "d.yaml",
                           "format: dodgebench-train/1\nkind: teacher\n"
@@ -1183,6 +1204,41 @@ TEST(Train, ConfigErrorsNameTheField) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("needs rotation_matrix (column-major) and velocity"));
   }
+}
+
+// Several validation suites: each flies its own episodes, exactly as that suite alone would.
+TEST(Train, ValidationSuitesAddUpTheirOwnEpisodes) {
+  testing::TempDir dir;
+  auto config = [&](const std::string& validation) {
+    std::ofstream(dir.File("v.yaml"))
+        << "format: dodgebench-train/1\nkind: teacher\n"
+           "environment: {curriculum: [{levels: [{level: easy}]}]}\nvalidation: "
+        << validation << "\n";
+    return LoadTrainConfig(dir.File("v.yaml")).validation;
+  };
+  const ValidationConfig both = config(
+      "{first_seed: 900010, suites: [{level: hard, episodes: 3}, "
+      "{level: easy, environment: street, episodes: 2}]}");
+  ASSERT_EQ(both.suites.size(), 2u);
+  EXPECT_EQ(both.Name(), "hard+street-easy");
+  const ValidationConfig hard = config("{first_seed: 900010, level: hard, episodes: 3}");
+  const ValidationConfig street =
+      config("{first_seed: 900010, level: easy, environment: street, episodes: 2}");
+  EXPECT_EQ(street.Name(), "street-easy");
+  const std::string policy = "builtin:reactive";
+  const ValidationResult vb = Validate(policy, both, Drone(), 2);
+  const ValidationResult vh = Validate(policy, hard, Drone(), 1);
+  const ValidationResult vs = Validate(policy, street, Drone(), 2);
+  EXPECT_EQ(vb.episodes, 5);
+  ASSERT_EQ(vb.suite_successes.size(), 2u);
+  EXPECT_EQ(vb.suite_successes[0], vh.successes);
+  EXPECT_EQ(vb.suite_successes[1], vs.successes);
+  EXPECT_EQ(vb.successes, vh.successes + vs.successes);
+  EXPECT_NEAR(vb.progress, (3 * vh.progress + 2 * vs.progress) / 5, 1e-9);
+  EXPECT_EQ(ValidationSummary(both, vb), std::to_string(vb.successes) + "/5 (hard " +
+                                             std::to_string(vh.successes) + "/3, street-easy " +
+                                             std::to_string(vs.successes) + "/2)");
+  EXPECT_EQ(ValidationSummary(hard, vh), std::to_string(vh.successes) + "/3");
 }
 
 }  // namespace

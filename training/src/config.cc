@@ -1,10 +1,13 @@
+#include <algorithm>
 #include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
+#include "dodge/evaluation/scenario.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/yaml_reader.h"
@@ -135,11 +138,40 @@ TrainConfig LoadTrainConfig(const std::string& file) {
   if (f.Has("validation")) {
     YamlFields v = f.Map("validation");
     ValidationConfig& o = c.validation;
-    o.level = v.String("level", o.level);
-    o.environment = v.String("environment", o.environment);
-    o.episodes = Positive(v, "episodes", o.episodes);
+    auto check_suite = [](YamlFields& y, const ValidationSuite& s) {
+      LoadLevelByName(s.level);  // throws InputError for an unknown level
+      const auto& builtin = BuiltinEnvironments();
+      if (s.environment != "none" &&
+          std::find(builtin.begin(), builtin.end(), s.environment) == builtin.end() &&
+          !std::filesystem::is_regular_file(s.environment))
+        y.Fail("environment", "none, warehouse, street, forest, wasteland or a mesh file",
+               "'" + s.environment + "'");
+    };
+    if (v.Has("suites")) {
+      for (const char* key : {"level", "environment", "episodes"})
+        if (v.Has(key)) v.Fail(key, "either suites or level/environment/episodes", "both");
+      o.suites.clear();
+      for (YamlFields& y : v.MapList("suites")) {
+        ValidationSuite s;
+        s.level = y.String("level", s.level);
+        s.environment = y.String("environment", s.environment);
+        s.episodes = Positive(y, "episodes", s.episodes);
+        check_suite(y, s);
+        y.Finish();
+        o.suites.push_back(s);
+      }
+      if (o.suites.empty()) v.Fail("suites", "at least one suite", "an empty list");
+    } else {
+      ValidationSuite& s = o.suites.front();
+      s.level = v.String("level", s.level);
+      s.environment = v.String("environment", s.environment);
+      s.episodes = Positive(v, "episodes", s.episodes);
+      check_suite(v, s);
+    }
     o.first_seed = static_cast<uint64_t>(v.Number("first_seed", static_cast<double>(o.first_seed)));
-    if (o.first_seed + static_cast<uint64_t>(o.episodes) > kFirstTestSeed)
+    int most = 0;
+    for (const ValidationSuite& s : o.suites) most = std::max(most, s.episodes);
+    if (o.first_seed + static_cast<uint64_t>(most) > kFirstTestSeed)
       v.Fail("first_seed", "training-split seeds (below 1000000)", std::to_string(o.first_seed));
     o.every = Positive(v, "every", o.every);
     v.Finish();
@@ -161,24 +193,45 @@ TrainConfig LoadTrainConfig(const std::string& file) {
   return c;
 }
 
+std::string ValidationSuite::Name() const {
+  return environment == "none" ? level : environment + "-" + level;
+}
+
+std::string ValidationConfig::Name() const {
+  std::string name;
+  for (const ValidationSuite& s : suites) name += (name.empty() ? "" : "+") + s.Name();
+  return name;
+}
+
 ValidationResult Validate(const std::string& policy_file, const ValidationConfig& config,
                           const VehicleParams& vehicle, int threads) {
   // Validation flies from the level's own start (the test start: hover at (0, 0, 1)).
   const auto policy = LoadPolicy(policy_file, vehicle);
-  const LevelConfig level = LoadLevelByName(config.level);
-  std::vector<EpisodeResult> results(static_cast<size_t>(config.episodes));
-  std::atomic<int> next{0};
+  std::vector<LevelConfig> levels;
+  struct Job {
+    size_t suite;
+    uint64_t seed;
+  };
+  std::vector<Job> jobs;
+  for (size_t k = 0; k < config.suites.size(); ++k) {
+    levels.push_back(LoadLevelByName(config.suites[k].level));
+    for (int i = 0; i < config.suites[k].episodes; ++i)
+      jobs.push_back({k, config.first_seed + static_cast<uint64_t>(i)});
+  }
+  std::vector<EpisodeResult> results(jobs.size());
+  std::atomic<size_t> next{0};
   auto work = [&] {
-    for (int i = next++; i < config.episodes; i = next++) {
+    for (size_t i = next++; i < jobs.size(); i = next++) {
+      const ValidationSuite& suite = config.suites[jobs[i].suite];
       GenerateOptions g;
-      g.seed = config.first_seed + static_cast<uint64_t>(i);
-      g.environment = config.environment;
+      g.seed = jobs[i].seed;
+      g.environment = suite.environment;
       g.summarize = false;
-      const Scenario s = GenerateScenario(level, g);
+      const Scenario s = GenerateScenario(levels[jobs[i].suite], g);
       const CollisionWorld world(WorldObjects(s), vehicle);
       EpisodeConfig ec;
       ec.action_delay_steps = policy->spec().action_delay_steps.value_or(1);
-      results[static_cast<size_t>(i)] = RunEpisode(s, world, vehicle, *policy, ec, 0);
+      results[i] = RunEpisode(s, world, vehicle, *policy, ec, 0);
     }
   };
   std::vector<std::thread> pool;
@@ -186,19 +239,33 @@ ValidationResult Validate(const std::string& policy_file, const ValidationConfig
   work();
   for (auto& t : pool) t.join();
   ValidationResult v;
-  for (const auto& r : results) {
+  v.suite_successes.assign(config.suites.size(), 0);
+  for (size_t i = 0; i < results.size(); ++i) {
+    const EpisodeResult& r = results[i];
     ++v.episodes;
     double mark = 0.0;
     for (size_t k = 0; k < r.segment_times.size(); ++k)
       if (r.segment_times[k]) mark = 10.0 * static_cast<double>(k + 1);
-    v.progress += mark / config.episodes;
+    v.progress += mark;
     if (r.success) {
       ++v.successes;
+      ++v.suite_successes[jobs[i].suite];
       v.average_speed += r.average_speed;
     }
   }
+  if (v.episodes > 0) v.progress /= v.episodes;
   if (v.successes > 0) v.average_speed /= v.successes;
   return v;
+}
+
+std::string ValidationSummary(const ValidationConfig& config, const ValidationResult& v) {
+  std::string out = std::to_string(v.successes) + "/" + std::to_string(v.episodes);
+  if (config.suites.size() < 2 || v.suite_successes.size() != config.suites.size()) return out;
+  out += " (";
+  for (size_t k = 0; k < config.suites.size(); ++k)
+    out += (k ? ", " : "") + config.suites[k].Name() + " " + std::to_string(v.suite_successes[k]) +
+           "/" + std::to_string(config.suites[k].episodes);
+  return out + ")";
 }
 
 }  // namespace dodge

@@ -395,15 +395,15 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     const double sflown =
         student_episodes ? static_cast<double>(student_successes) / student_episodes : 0.0;
     if (log) {
-      char line[500];
+      char line[800];
       std::snprintf(line, sizeof line,
                     "dagger it %2d  beta %.3f  %zu episodes / %zu steps  loss %.5f  "
-                    "student-flown success %.1f %% (%d)  validation %s %d/%d at %.2f m/s  %.0f s "
+                    "student-flown success %.1f %% (%d)  validation %s %s at %.2f m/s  %.0f s "
                     "(collect %.0f, train %.0f on %zu steps, validate %.0f)\n",
                     it, beta, data.size(), total_steps, loss_sum / std::max(1, loss_n),
-                    100.0 * sflown, student_episodes, config.validation.level.c_str(), v.successes,
-                    v.episodes, v.average_speed, wall(), t_train - t_collect, t_validate - t_train,
-                    chosen_steps, wall() - t_validate);
+                    100.0 * sflown, student_episodes, config.validation.Name().c_str(),
+                    ValidationSummary(config.validation, v).c_str(), v.average_speed, wall(),
+                    t_train - t_collect, t_validate - t_train, chosen_steps, wall() - t_validate);
       *log << line << std::flush;
     }
     if (curve.is_open())

@@ -362,9 +362,22 @@ inline std::string ArchiveMetadata(const ArchiveInfo& a, const VehicleParams& ve
     << ", \"mass_kg\": " << vehicle.dynamics().mass << "}, \"training\": {" << a.training_fields
     << ", \"git_commit\": " << JsonString(a.git_commit) << ", \"steps\": " << a.steps
     << ", \"wall_time_s\": " << a.wall_time_s << ", \"iteration\": " << a.iteration
-    << ", \"validation\": {\"level\": " << JsonString(config.validation.level)
-    << ", \"environment\": " << JsonString(config.validation.environment)
-    << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
+    << ", \"validation\": {";
+  // One suite: its level and environment; several: the list, with each one's successes.
+  const auto& suites = config.validation.suites;
+  if (suites.size() == 1) {
+    m << "\"level\": " << JsonString(suites[0].level)
+      << ", \"environment\": " << JsonString(suites[0].environment);
+  } else {
+    m << "\"suites\": [";
+    for (size_t k = 0; k < suites.size(); ++k)
+      m << (k ? ", " : "") << "{\"level\": " << JsonString(suites[k].level)
+        << ", \"environment\": " << JsonString(suites[k].environment)
+        << ", \"episodes\": " << suites[k].episodes
+        << ", \"successes\": " << (k < v.suite_successes.size() ? v.suite_successes[k] : 0) << "}";
+    m << "]";
+  }
+  m << ", \"episodes\": " << v.episodes << ", \"successes\": " << v.successes
     << ", \"average_speed\": " << v.average_speed
     << "}, \"config_file\": " << JsonString(config.source)
     << ", \"config\": " << JsonString(config.text) << "}}";

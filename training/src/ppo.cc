@@ -275,7 +275,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   };
   torch::manual_seed(config.env.seed);
   SetTorchThreads(c.torch_threads);  // OpenBLAS's threads are set by each phase below
-  std::optional<SlotBlock> slots;  // checked before the pool is built
+  std::optional<SlotBlock> slots;    // checked before the pool is built
   if (!c.slot_encoder.empty()) slots = FindSlotBlock(config.env.observation);
   std::optional<size_t> clearance;
   if (!c.candidate_head.empty())
@@ -489,8 +489,9 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     if (log && (validated || wall() - last_print > 10.0)) {
       *log << line;
       if (validated)
-        *log << "  | validation " << config.validation.level << ": " << v.successes << "/"
-             << v.episodes << " at " << v.average_speed << " m/s, reaches " << v.progress << " m";
+        *log << "  | validation " << config.validation.Name() << ": "
+             << ValidationSummary(config.validation, v) << " at " << v.average_speed
+             << " m/s, reaches " << v.progress << " m";
       *log << "\n" << std::flush;
       last_print = wall();
     }
@@ -511,8 +512,8 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   }
   if (log)
     *log << "train teacher: " << steps << " steps in " << wall() << " s; " << run.out
-         << " is iteration " << selected_iteration << " (validation " << selected.successes << "/"
-         << selected.episodes << ")\n";
+         << " is iteration " << selected_iteration << " (validation "
+         << ValidationSummary(config.validation, selected) << ")\n";
 }
 
 }  // namespace dodge

@@ -23,7 +23,8 @@
 #    candidates); teacher-clearance-head-env: teacher-clearance-env with it;
 #    student-clearance-head-env: its student (no obstacle velocities), with the head as well;
 #    student-clearance-head-env-streams: the same student, trained without padding and with at
-#    most 100 000 steps per iteration (for the 15-minute goal)
+#    most 100 000 steps per iteration (for the 15-minute goal);
+#    student-clearance-head-env-streams-envval: that with a validation covering the environments
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -37,7 +38,8 @@ if [ ${#names[@]} -eq 0 ]; then
          teacher-48-slots teacher-48-slots-wide teacher-48-slots-soft teacher-48-slots-long
          teacher-clearance teacher-clearance-env student-clearance student-clearance-env
          teacher-clearance-still teacher-clearance-head teacher-clearance-head-env
-         student-clearance-head-env student-clearance-head-env-streams)
+         student-clearance-head-env student-clearance-head-env-streams
+         student-clearance-head-env-streams-envval)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -48,16 +50,16 @@ for name in "${names[@]}"; do
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
     teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams)
+    teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
       done ;;
   esac
   case "$name" in
-    student-*)  # the student of the teacher of the same name (less a -streams suffix)
+    student-*)  # the student of the teacher of the same name (less a -streams... suffix)
       teacher=${name#student-}
-      "$bin" train student --config "$name.yaml" --teacher "teacher-${teacher%-streams}.pt" \
+      "$bin" train student --config "$name.yaml" --teacher "teacher-${teacher%%-streams*}.pt" \
           --out "$name.pt" --curve "$name-curve.csv" 2> "$name.log" ;;
     *)
       "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \

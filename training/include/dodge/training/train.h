@@ -93,13 +93,20 @@ struct DaggerConfig {
 };
 
 // Validation during training: the current policy, exported, flown by the evaluator itself
-// (RunEpisode, swept, the test start) on training-split seeds set apart from the pool.
-struct ValidationConfig {
+// (RunEpisode, swept, the test start) on training-split seeds set apart from the pool. One suite
+// (`level`, `environment`, `episodes`) or several (`suites`); the archive kept is the one with the
+// most successes over all of them (ties: the faster).
+struct ValidationSuite {
   std::string level = "medium";
   std::string environment = "none";
   int episodes = 32;
-  uint64_t first_seed = 900000;
-  int every = 20;  // iterations (teacher) / every iteration (student)
+  std::string Name() const;  // "medium", "warehouse-medium"
+};
+struct ValidationConfig {
+  std::vector<ValidationSuite> suites{ValidationSuite{}};
+  uint64_t first_seed = 900000;  // each suite's episodes fly seeds first_seed, first_seed + 1, ...
+  int every = 20;                // iterations (teacher) / every iteration (student)
+  std::string Name() const;      // the suites' names joined by '+'
 };
 
 struct TrainConfig {
@@ -114,13 +121,16 @@ struct TrainConfig {
 TrainConfig LoadTrainConfig(const std::string& file);
 
 struct ValidationResult {
-  int episodes = 0, successes = 0;
-  double average_speed = 0;  // mean over successful episodes, m/s
-  double progress = 0;       // mean furthest 10 m mark passed, m
+  int episodes = 0, successes = 0;   // over all the suites
+  std::vector<int> suite_successes;  // per suite, in the config's order
+  double average_speed = 0;          // mean over successful episodes, m/s
+  double progress = 0;               // mean furthest 10 m mark passed, m
 };
 // Flies `policy_file` through the validation scenarios with the evaluator.
 ValidationResult Validate(const std::string& policy_file, const ValidationConfig& config,
                           const VehicleParams& vehicle, int threads);
+// "26/32" for one suite; "60/96 (medium 26/32, warehouse-medium 9/16, ...)" for several.
+std::string ValidationSummary(const ValidationConfig& config, const ValidationResult& v);
 
 struct TrainRun {
   std::string out;         // the policy archive to write
