@@ -49,6 +49,8 @@ const char* FieldName(ObstacleField f) {
       return "relative_velocity_body";
     case ObstacleField::kVelocityDirection:
       return "velocity_direction";
+    case ObstacleField::kEstimatedVelocityWorld:
+      return "estimated_velocity_world";
   }
   return "?";
 }
@@ -56,6 +58,19 @@ const char* FieldName(ObstacleField f) {
 bool Privileged(ObstacleField f) {
   return f == ObstacleField::kVelocityWorld || f == ObstacleField::kRelativeVelocityBody ||
          f == ObstacleField::kVelocityDirection;
+}
+
+std::string FanVelocitiesText(const ObservationComponent& c) {
+  switch (c.fan_velocities) {
+    case ObservationComponent::FanVelocities::kTrue:
+      return "moving at their velocities [privileged]";
+    case ObservationComponent::FanVelocities::kStill:
+      return "as if they stood still";
+    case ObservationComponent::FanVelocities::kEstimated:
+      return "moving at the velocities estimated from their centres " +
+             FormatDouble(c.velocity_interval) + " s apart";
+  }
+  return "?";
 }
 
 const char* kFaces[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
@@ -115,7 +130,9 @@ size_t ObservationLayout::Size() const {
 
 bool ObservationLayout::Privileged() const {
   for (const auto& c : components) {
-    if (c.kind == Kind::kCandidateClearance && c.fan_moving) return true;  // obstacle velocities
+    if (c.kind == Kind::kCandidateClearance &&
+        c.fan_velocities == ObservationComponent::FanVelocities::kTrue)
+      return true;  // obstacle velocities
     for (ObstacleField f : c.fields)
       if (dodge::Privileged(f)) return true;
   }
@@ -161,6 +178,10 @@ std::string ObservationLayout::Describe() const {
                std::to_string(FieldSize(field)) + ")";
         if (c.clamp_velocity_direction)
           f += " [velocity_direction: negative components clamped to 0]";
+        if (std::find(c.fields.begin(), c.fields.end(), ObstacleField::kEstimatedVelocityWorld) !=
+            c.fields.end())
+          f += " [estimated_velocity_world: from the centres " + FormatDouble(c.velocity_interval) +
+               " s apart]";
         std::string sort = c.sort == ObservationComponent::Sort::kSurfaceDistance
                                ? "nearest by signed surface distance"
                                : "nearest by centre distance clipped at " +
@@ -183,9 +204,7 @@ std::string ObservationLayout::Describe() const {
                            FormatDouble(c.fan_heading_step_deg) + " deg x " +
                            std::to_string(c.fan_climbs) + " climbs every " +
                            FormatDouble(c.fan_climb_step_deg) + " deg (innermost), from the " +
-                           std::to_string(c.count) + " nearest obstacles " +
-                           (c.fan_moving ? "moving at their velocities [privileged]"
-                                         : "as if they stood still"));
+                           std::to_string(c.count) + " nearest obstacles " + FanVelocitiesText(c));
         break;
       }
     }
@@ -366,6 +385,9 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
         e += std::string(", \"beyond_range\": ") +
              (c.pad_beyond_range ? "\"pad\"" : "\"true_value\"") +
              ", \"padding\": " + numbers(c.padding);
+        if (std::find(c.fields.begin(), c.fields.end(), ObstacleField::kEstimatedVelocityWorld) !=
+            c.fields.end())
+          e += ", \"velocity_interval\": " + FormatDouble(c.velocity_interval);
         break;
       }
       case Kind::kCandidateClearance:
@@ -375,8 +397,18 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
             ", \"heading_step_deg\": " + FormatDouble(c.fan_heading_step_deg) +
             ", \"climbs\": " + std::to_string(c.fan_climbs) +
             ", \"climb_step_deg\": " + FormatDouble(c.fan_climb_step_deg) +
-            ", \"clip\": " + FormatDouble(c.clearance_clip) +
-            ", \"obstacle_velocities\": " + (c.fan_moving ? "true" : "false");
+            ", \"clip\": " + FormatDouble(c.clearance_clip) + ", \"obstacle_velocities\": ";
+        switch (c.fan_velocities) {
+          case ObservationComponent::FanVelocities::kTrue:
+            e += "true";
+            break;
+          case ObservationComponent::FanVelocities::kStill:
+            e += "false";
+            break;
+          case ObservationComponent::FanVelocities::kEstimated:
+            e += "\"estimated\", \"velocity_interval\": " + FormatDouble(c.velocity_interval);
+            break;
+        }
         break;
     }
     out += std::string(k ? ", " : "") + "{" + e + ", \"size\": " + std::to_string(c.Size()) + "}";
@@ -439,7 +471,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       c.kind = Kind::kObstacles;
       OnlyKeys(n,
                {"count", "fields", "sort", "clip_range", "tie_order", "beyond_range", "padding",
-                "candidates"},
+                "candidates", "velocity_interval"},
                at);
       FixedValue(n, "candidates", "all", at);
       c.count = Whole(n, "count", 1, 1000, "slots", at);
@@ -454,7 +486,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
             c.clamp_velocity_direction = f.begin()->second["clamp"].as<bool>();
         }
         bool found = false;
-        for (int k = 0; k <= static_cast<int>(ObstacleField::kVelocityDirection); ++k) {
+        for (int k = 0; k <= static_cast<int>(ObstacleField::kEstimatedVelocityWorld); ++k) {
           if (name == FieldName(static_cast<ObstacleField>(k))) {
             c.fields.push_back(static_cast<ObstacleField>(k));
             found = true;
@@ -479,6 +511,9 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       if (beyond != "pad" && beyond != "true_value")
         Bad(at + ".beyond_range", "expected pad or true_value, found '" + beyond + "'");
       c.pad_beyond_range = beyond == "pad";
+      c.velocity_interval = Number(n, "velocity_interval", c.velocity_interval, at);
+      if (!(c.velocity_interval > 0))
+        Bad(at + ".velocity_interval", "expected a positive time (s)");
       c.padding = n["padding"] ? Doubles(n["padding"], at + ".padding")
                                : std::vector<double>(c.SlotSize(), 0.0);
       if (c.padding.size() != c.SlotSize())
@@ -488,7 +523,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       c.kind = Kind::kCandidateClearance;
       OnlyKeys(n,
                {"count", "speeds", "headings", "heading_step_deg", "climbs", "climb_step_deg",
-                "clip", "obstacle_velocities"},
+                "clip", "obstacle_velocities", "velocity_interval"},
                at);
       c.count = Whole(n, "count", 1, kFanMaxSlots, "obstacle slots", at);
       if (n["speeds"]) c.fan_speeds = Doubles(n["speeds"], at + ".speeds");
@@ -504,10 +539,19 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       if (!(c.clearance_clip > 0)) Bad(at + ".clip", "expected a positive clearance (m)");
       if (n["obstacle_velocities"]) {
         const std::string moving = n["obstacle_velocities"].Scalar();
-        if (moving != "true" && moving != "false")
-          Bad(at + ".obstacle_velocities", "expected true or false, found '" + moving + "'");
-        c.fan_moving = moving == "true";
+        if (moving != "true" && moving != "false" && moving != "estimated")
+          Bad(at + ".obstacle_velocities",
+              "expected true, false or estimated, found '" + moving + "'");
+        c.fan_velocities = moving == "true"    ? ObservationComponent::FanVelocities::kTrue
+                           : moving == "false" ? ObservationComponent::FanVelocities::kStill
+                                               : ObservationComponent::FanVelocities::kEstimated;
       }
+      if (n["velocity_interval"] &&
+          c.fan_velocities != ObservationComponent::FanVelocities::kEstimated)
+        Bad(at + ".velocity_interval", "only with obstacle_velocities: estimated");
+      c.velocity_interval = Number(n, "velocity_interval", c.velocity_interval, at);
+      if (!(c.velocity_interval > 0))
+        Bad(at + ".velocity_interval", "expected a positive time (s)");
     } else {
       Bad(at + ".component", "unknown component '" + kind +
                                  "' (goal_velocity, rotation_matrix, position, velocity, "
@@ -541,6 +585,11 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
     Fan fan;
     if (c.kind == Kind::kCandidateClearance) {
       fan.obstacles = FanObstacles(c.count);
+      if (c.fan_velocities == ObservationComponent::FanVelocities::kEstimated) {
+        std::replace(fan.obstacles.fields.begin(), fan.obstacles.fields.end(),
+                     ObstacleField::kVelocityWorld, ObstacleField::kEstimatedVelocityWorld);
+        fan.obstacles.velocity_interval = c.velocity_interval;
+      }
       fan.velocities = CandidateFan(c.fan_speeds, c.fan_headings, c.fan_heading_step_deg,
                                     c.fan_climbs, c.fan_climb_step_deg);
       fan_slots_.resize(std::max(fan_slots_.size(), fan.obstacles.Size()));
@@ -586,7 +635,7 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
       case Kind::kCandidateClearance: {
         const Fan& fan = fans_[index];
         Obstacles(fan.obstacles, s, R, t, fan_slots_.data());
-        if (!c.fan_moving)  // the slots' velocities (values 4-6 of each)
+        if (c.fan_velocities == ObservationComponent::FanVelocities::kStill)  // values 4-6
           for (int k = 0; k < c.count; ++k)
             std::fill_n(fan_slots_.begin() + kFanSlotSize * k + 4, 3, 0.0);
         fan_model_.See(fan_slots_.data(), c.count);
@@ -688,6 +737,18 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
         case ObstacleField::kRelativeVelocityBody:
           put3(Rt * (st.v_WO - s.v_WB));
           break;
+        case ObstacleField::kEstimatedVelocityWorld: {
+          // What a tracker sees: the centre's displacement over the last interval.
+          Eigen::Vector3d v = Eigen::Vector3d::Zero();
+          const double h = c.velocity_interval;
+          if (t >= h * (1 - 1e-9)) {
+            const ObstacleState past = o.motion->At(std::max(0.0, t - h));
+            if (past.present)
+              v = (centre - (past.p_WO + past.q_WO * o.shape.bounding_centre())) / h;
+          }
+          put3(v);
+          break;
+        }
         case ObstacleField::kVelocityDirection: {
           const double speed = st.v_WO.norm();
           Eigen::Vector3d d =

@@ -183,7 +183,7 @@ TEST(Observation, MetadataLayoutsAreChecked) {
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, speeds: [3, -1]}]"),
               HasSubstr("p.json[0].speeds: expected a list of speeds >= 0"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, obstacle_velocities: maybe}]"),
-              HasSubstr("obstacle_velocities: expected true or false, found 'maybe'"));
+              HasSubstr("obstacle_velocities: expected true, false or estimated, found 'maybe'"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, clip: 0}]"),
               HasSubstr("p.json[0].clip: expected a positive clearance"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, heading_step_deg: x}]"),
@@ -320,6 +320,88 @@ TEST(Observation, CandidateClearanceIsTheClosestApproachAlongEachCandidate) {
   EXPECT_GE(differ, 3);  // the moving sphere is nearest to a few candidates only
 }
 
+// Estimated obstacle velocities: the centre's displacement over the last interval, from
+// positions only. Oracles: the closed-form paths of a constant-velocity and a circling sphere.
+TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
+  ObstacleSpec circler{"c", Shape::Sphere(0.4), "", {}, {}, nullptr};
+  circler.motion_spec.type = MotionSpec::Type::kPeriodic;
+  circler.motion_spec.position = Eigen::Vector3d(5, 0, 3);
+  circler.motion_spec.amplitude = Eigen::Vector3d(0, 2, 1);
+  circler.motion_spec.angular_frequency = Eigen::Vector3d(0, 3, 3);
+  circler.motion_spec.phase = Eigen::Vector3d(0, 0.3, 0.3 + M_PI / 2);
+  circler.motion = MakeMotion(circler.motion_spec, circler.id);
+  Scenario sc = Spheres({}, {{{3, -2, 3}, {0, 2, 0}}});
+  sc.obstacles.push_back(circler);
+  const CollisionWorld world(WorldObjects(sc), VehicleParams::Preset("dodgedrone"));
+  const ObservationLayout layout = ParseObservationLayout(
+      YAML::Load("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
+                 "tie_order: scene_list, fields: [estimated_velocity_world, velocity_world], "
+                 "velocity_interval: 0.05}]"),
+      "t");
+  EXPECT_TRUE(layout.Privileged());  // velocity_world (the oracle's truth) is
+  EXPECT_FALSE(ParseObservationLayout(YAML::Load("[{component: obstacles, count: 2, "
+                                                 "fields: [estimated_velocity_world]}]"),
+                                      "t")
+                   .Privileged());
+  QuadState<double> q;
+  q.p_WB = Eigen::Vector3d(0, 0, 3);
+  ObservationBuilder b(layout, sc, world);
+  std::vector<double> o(b.size());
+  auto centre = [&](double t) {  // the circler's closed form
+    return Eigen::Vector3d(5, 2 * std::sin(3 * t + 0.3), 3 + std::sin(3 * t + 0.3 + M_PI / 2));
+  };
+  for (double t : {0.0, 0.03, 0.05, 0.7, 2.0}) {
+    b.Build(q, t, o.data());
+    // Slot order: the mover (2.5 m or so), then the circler (5 m or so) at every t here.
+    const Eigen::Vector3d mover(o[0], o[1], o[2]), circling(o[6], o[7], o[8]);
+    if (t < 0.05) {
+      EXPECT_EQ(mover, Eigen::Vector3d::Zero()) << t;  // nothing seen an interval before
+      EXPECT_EQ(circling, Eigen::Vector3d::Zero()) << t;
+      continue;
+    }
+    EXPECT_NEAR((mover - Eigen::Vector3d(0, 2, 0)).norm(), 0.0, 1e-9) << t;
+    const Eigen::Vector3d oracle = (centre(t) - centre(t - 0.05)) / 0.05;
+    EXPECT_NEAR((circling - oracle).norm(), 0.0, 1e-9) << t;
+    // Off the true velocity by the path's curvature over the interval, and no more.
+    const Eigen::Vector3d truth(o[9], o[10], o[11]);
+    EXPECT_GT((circling - truth).norm(), 1e-3) << t;
+    EXPECT_LT((circling - truth).norm(), 0.5 * 0.05 * 3 * 3 * std::sqrt(5.0)) << t;
+  }
+
+  // The clearances with estimated velocities: those of the obstacles standing still before the
+  // first interval, those with the true velocities once a constant velocity has been seen.
+  Scenario straight = Spheres({{{6, 1.5, 3.5}, 0.8}}, {{{4, -2, 3}, {0, 2, 0}}});
+  const CollisionWorld straight_world(WorldObjects(straight), VehicleParams::Preset("dodgedrone"));
+  auto clearances = [&](const std::string& velocities, double t) {
+    const ObservationLayout l =
+        ParseObservationLayout(YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, "
+                                          "obstacle_velocities: " +
+                                          velocities + "}]"),
+                               "t");
+    ObservationBuilder fb(l, straight, straight_world);
+    std::vector<double> c(fb.size());
+    fb.Build(q, t, c.data());
+    return c;
+  };
+  EXPECT_EQ(clearances("estimated", 0.0), clearances("false", 0.0));
+  EXPECT_NE(clearances("true", 0.0), clearances("false", 0.0));
+  const auto estimated = clearances("estimated", 0.4), truth = clearances("true", 0.4);
+  for (size_t k = 0; k < truth.size(); ++k) EXPECT_NEAR(estimated[k], truth[k], 1e-9) << k;
+  const ObservationLayout l = ParseObservationLayout(
+      YAML::Load("[{component: candidate_clearance, count: 8, obstacle_velocities: estimated}]"),
+      "t");
+  EXPECT_FALSE(l.Privileged());
+  EXPECT_THAT(l.Describe(), HasSubstr("estimated from their centres 0.02 s apart"));
+  try {
+    ParseObservationLayout(YAML::Load("[{component: candidate_clearance, count: 8, "
+                                      "obstacle_velocities: false, velocity_interval: 0.1}]"),
+                           "t");
+    ADD_FAILURE() << "an interval for velocities that are not estimated";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("velocity_interval: only with obstacle_velocities: estimated"));
+  }
+}
+
 // Training archives with a custom layout write it as JSON: it reads back as the same layout.
 TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   EXPECT_EQ(ObservationLayoutJson(ObservationPreset("teacher-v1")), "\"teacher-v1\"");
@@ -362,8 +444,15 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   fan.fan_climbs = 1;
   fan.fan_climb_step_deg = 0;
   fan.clearance_clip = 2.5;
-  fan.fan_moving = false;
+  fan.fan_velocities = ObservationComponent::FanVelocities::kStill;
   odd.components.push_back(fan);
+  fan.fan_velocities = ObservationComponent::FanVelocities::kEstimated;
+  fan.velocity_interval = 0.05;
+  odd.components.push_back(fan);
+  dir.fields.push_back(ObstacleField::kEstimatedVelocityWorld);
+  dir.padding = std::vector<double>(dir.SlotSize(), 0.5);
+  dir.velocity_interval = 0.04;
+  odd.components.push_back(dir);
   const std::string json = ObservationLayoutJson(odd);
   const ObservationLayout back = ParseObservationLayout(YAML::Load(json), "json");
   EXPECT_EQ(back.Describe(), odd.Describe()) << json;

@@ -33,6 +33,10 @@ enum class ObstacleField {
   kVelocityWorld,          // obstacle velocity, world axes (3) [privileged]
   kRelativeVelocityBody,   // obstacle minus drone velocity, body axes (3) [privileged]
   kVelocityDirection,      // unit obstacle velocity, world axes, 0 when still (3) [privileged]
+  // (centre now - centre `velocity_interval` before) / velocity_interval, world axes (3): the
+  // velocity a tracker estimates from the positions it saw one step apart; 0 before the first
+  // interval has passed and while the obstacle was absent then. Not privileged.
+  kEstimatedVelocityWorld,
 };
 
 struct ObservationComponent {
@@ -58,16 +62,18 @@ struct ObservationComponent {
   enum class Sort { kClippedCentreDistance, kSurfaceDistance } sort = Sort::kSurfaceDistance;
   double clip_range = 1e9;  // m
   enum class TieOrder { kSceneList, kDynamicFirst } tie_order = TieOrder::kDynamicFirst;
-  bool pad_beyond_range = true;  // false: DodgeDrone's "true_value"
-  std::vector<double> padding;   // one slot's values when there is no obstacle (or beyond range)
+  double velocity_interval = 0.02;  // s, for estimated velocities (one control step at 50 Hz)
+  bool pad_beyond_range = true;     // false: DodgeDrone's "true_value"
+  std::vector<double> padding;      // one slot's values when there is no obstacle (or beyond range)
   // candidate_clearance: for each velocity of a candidate fan (candidate_fan.h), FanClearance's
   // clearance from the nearest `count` obstacles and the bounds, at most `clearance_clip` (m);
-  // the obstacles move at their velocities [privileged], or (fan_moving false) stand still
+  // the obstacles move at their velocities [privileged], at the velocities estimated from their
+  // positions `velocity_interval` apart (as kEstimatedVelocityWorld), or stand still
   std::vector<double> fan_speeds{6.0, 3.6, 1.8};  // m/s
   int fan_headings = 9, fan_climbs = 5;
   double fan_heading_step_deg = 15.0, fan_climb_step_deg = 15.0;
   double clearance_clip = 3.0;
-  bool fan_moving = true;
+  enum class FanVelocities { kTrue, kStill, kEstimated } fan_velocities = FanVelocities::kTrue;
 
   size_t Size() const;
   size_t SlotSize() const;  // obstacles: values per slot
