@@ -24,7 +24,8 @@
 #    student-clearance-head-env: its student (no obstacle velocities), with the head as well;
 #    student-clearance-head-env-streams: the same student, trained without padding and with at
 #    most 100 000 steps per iteration (for the 15-minute goal);
-#    student-clearance-head-env-streams-envval: that with a validation covering the environments
+#    student-clearance-head-env-streams-envval: that with a validation covering the environments;
+#    student-clearance-head-env-streams-estimated: that reading estimated obstacle velocities
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -39,7 +40,7 @@ if [ ${#names[@]} -eq 0 ]; then
          teacher-clearance teacher-clearance-env student-clearance student-clearance-env
          teacher-clearance-still teacher-clearance-head teacher-clearance-head-env
          student-clearance-head-env student-clearance-head-env-streams
-         student-clearance-head-env-streams-envval)
+         student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated)
 fi
 for name in "${names[@]}"; do
   extra=()
