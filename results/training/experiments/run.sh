@@ -25,7 +25,8 @@
 #    student-clearance-head-env-streams: the same student, trained without padding and with at
 #    most 100 000 steps per iteration (for the 15-minute goal);
 #    student-clearance-head-env-streams-envval: that with a validation covering the environments;
-#    student-clearance-head-env-streams-estimated: that reading estimated obstacle velocities
+#    student-clearance-head-env-streams-estimated: that reading estimated obstacle velocities;
+#    teacher-clearance-head-env-still: the shipped teacher's config without obstacle velocities
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -40,7 +41,8 @@ if [ ${#names[@]} -eq 0 ]; then
          teacher-clearance teacher-clearance-env student-clearance student-clearance-env
          teacher-clearance-still teacher-clearance-head teacher-clearance-head-env
          student-clearance-head-env student-clearance-head-env-streams
-         student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated)
+         student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated
+         teacher-clearance-head-env-still)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -51,7 +53,7 @@ for name in "${names[@]}"; do
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
     teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*)
+    teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
