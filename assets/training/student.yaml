@@ -1,9 +1,7 @@
-# student-clearance-head-env.yaml (the student shipped before: the LSTM student of
-# teacher-clearance-head-env.pt, no obstacle velocities, the candidate head) trained for the
-# 15-minute goal: episodes end to end in 16 rows (dagger.packing: streams; the padded batches of
-# 32 computed about twice the real steps), at most 100 000 steps trained on per iteration
-# (dagger.max_train_steps; the aggregate grows to 380 000), 7 iterations in place of 8.
-# Made by results/training/experiments/run.sh.
+# student-clearance-head-env-streams.yaml (the shipped student) reading estimated obstacle
+# velocities: candidate_clearance with obstacle_velocities: estimated, each obstacle moving at its
+# centre's displacement over the last control step (0.02 s), from positions only. Nothing else
+# differs. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
 environment:
@@ -17,7 +15,7 @@ environment:
     - {component: velocity, frame: world}
     - {component: body_rates}
     - {component: world_box_distance, faces: [x_min, x_max, y_min, y_max, z_min, z_max]}
-    - {component: candidate_clearance, count: 48, clip: 3, obstacle_velocities: false}
+    - {component: candidate_clearance, count: 48, clip: 3, obstacle_velocities: estimated}
   scenarios_per_level: 40           # training seeds 0..39 of each level and environment (as the teacher)
   action_delay_steps: 1
   start: {position_min: [-1, -2, 1], position_max: [0.5, 2, 3], motors: hover}
