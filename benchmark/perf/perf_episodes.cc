@@ -103,7 +103,7 @@ void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
 }
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
-// The student shipped before (the same LSTM with a linear output layer, no candidate head).
+// The student before those two (the same LSTM with a linear output layer, no candidate head).
 void BM_ActPreviousStudentFastPath(benchmark::State& state) {
   Act(state, "../../results/training/attempts/student-clearance-still.pt", false);
 }
@@ -117,7 +117,7 @@ BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 // Building one observation component at the start of the first medium test scenario, flying
 // at 6 m/s: the 48 nearest obstacles as slots, and the clearance of the 135 candidates from them
 // (which queries the same 48 and scores every candidate against each).
-void Observe(benchmark::State& state, const std::string& layout_yaml) {
+void Observe(benchmark::State& state, const std::string& layout_yaml, double t = 0.0) {
   const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
   const dodge::ObservationLayout layout =
       dodge::ParseObservationLayout(YAML::Load(layout_yaml), "benchmark");
@@ -130,7 +130,7 @@ void Observe(benchmark::State& state, const std::string& layout_yaml) {
   s.v_WB = Eigen::Vector3d(6, 0, 0);
   std::vector<double> obs(builder.size());
   for (auto _ : state) {
-    builder.Build(s, 0.0, obs.data());
+    builder.Build(s, t, obs.data());
     benchmark::DoNotOptimize(obs.data());
   }
 }
@@ -142,8 +142,19 @@ void BM_Observe48Slots(benchmark::State& state) {
 void BM_Observe135CandidateClearances(benchmark::State& state) {
   Observe(state, "[{component: candidate_clearance, count: 48}]");
 }
+// The same 1 s into the episode, with the obstacles' velocities and with the velocities
+// estimated from their positions 0.02 s before (the shipped student's).
+void BM_Observe135CandidateClearancesAt1s(benchmark::State& state) {
+  Observe(state, "[{component: candidate_clearance, count: 48}]", 1.0);
+}
+void BM_Observe135CandidateClearancesEstimatedAt1s(benchmark::State& state) {
+  Observe(state, "[{component: candidate_clearance, count: 48, obstacle_velocities: estimated}]",
+          1.0);
+}
 BENCHMARK(BM_Observe48Slots)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearances)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Observe135CandidateClearancesAt1s)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Observe135CandidateClearancesEstimatedAt1s)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
