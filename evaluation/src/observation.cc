@@ -511,6 +511,10 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       if (beyond != "pad" && beyond != "true_value")
         Bad(at + ".beyond_range", "expected pad or true_value, found '" + beyond + "'");
       c.pad_beyond_range = beyond == "pad";
+      if (n["velocity_interval"] &&
+          std::find(c.fields.begin(), c.fields.end(), ObstacleField::kEstimatedVelocityWorld) ==
+              c.fields.end())
+        Bad(at + ".velocity_interval", "only with the estimated_velocity_world field");
       c.velocity_interval = Number(n, "velocity_interval", c.velocity_interval, at);
       if (!(c.velocity_interval > 0))
         Bad(at + ".velocity_interval", "expected a positive time (s)");

@@ -400,6 +400,15 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("velocity_interval: only with obstacle_velocities: estimated"));
   }
+  try {
+    ParseObservationLayout(YAML::Load("[{component: obstacles, count: 2, fields: [radius], "
+                                      "velocity_interval: 0.1}]"),
+                           "t");
+    ADD_FAILURE() << "an interval for slots without estimated velocities";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("velocity_interval: only with the estimated_velocity_world field"));
+  }
 }
 
 // Training archives with a custom layout write it as JSON: it reads back as the same layout.
