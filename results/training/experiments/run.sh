@@ -26,7 +26,9 @@
 #    most 100 000 steps per iteration (for the 15-minute goal);
 #    student-clearance-head-env-streams-envval: that with a validation covering the environments;
 #    student-clearance-head-env-streams-estimated: that reading estimated obstacle velocities;
-#    teacher-clearance-head-env-still: the shipped teacher's config without obstacle velocities
+#    teacher-clearance-head-env-still: the shipped teacher's config without obstacle velocities;
+#    student-clearance-head-env-streams-estimated-envval: the shipped student with the environment
+#    validation
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
@@ -42,7 +44,7 @@ if [ ${#names[@]} -eq 0 ]; then
          teacher-clearance-still teacher-clearance-head teacher-clearance-head-env
          student-clearance-head-env student-clearance-head-env-streams
          student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated
-         teacher-clearance-head-env-still)
+         teacher-clearance-head-env-still student-clearance-head-env-streams-estimated-envval)
 fi
 for name in "${names[@]}"; do
   extra=()
