@@ -30,6 +30,8 @@
 #    student-clearance-head-env-streams-estimated-envval: the shipped student with the environment
 #    validation
 set -euo pipefail
+# The body is one block, read whole before it runs: editing this file during a run is safe.
+{
 cd "$(dirname "${BASH_SOURCE[0]}")"
 bin=${DODGEBENCH:-../../../build/bin/dodgebench}
 names=("$@")
@@ -73,3 +75,5 @@ for name in "${names[@]}"; do
   "$bin" run --policy "$name.pt" "${suites[@]}" --quiet --out "$name-run" > /dev/null
   grep -v '^#' "$name-run/summary.csv" | cut -d, -f1-9 | tail -n +2
 done
+exit
+}
