@@ -338,6 +338,19 @@ std::vector<MeshNode> EnvironmentNodes(const std::optional<EnvironmentSpec>& env
 
 }  // namespace
 
+std::optional<EnvironmentSpec> ResolveEnvironment(const std::string& name) {
+  const auto& builtin = BuiltinEnvironments();
+  if (std::find(builtin.begin(), builtin.end(), name) != builtin.end()) {
+    const std::string file = AssetDir() + "/environments/" + name + ".glb";
+    if (!std::filesystem::exists(file))
+      throw InputError("environment '" + name + "': no file " + file);
+    return EnvironmentSpec{name, file, {}};
+  }
+  if (name == "none") return std::nullopt;
+  if (!std::filesystem::exists(name)) throw InputError("environment: no file '" + name + "'");
+  return EnvironmentSpec{"", name, {}};
+}
+
 Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& options) {
   Scenario s;
   const std::string env_name = options.environment;
@@ -349,17 +362,7 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
   s.start = level.start;
   s.goal_x = 60.0;
   s.time_limit = 30.0;
-  const auto& builtin = BuiltinEnvironments();
-  if (std::find(builtin.begin(), builtin.end(), env_name) != builtin.end()) {
-    const std::string file = AssetDir() + "/environments/" + env_name + ".glb";
-    if (!std::filesystem::exists(file))
-      throw InputError("environment '" + env_name + "': no file " + file);
-    s.environment = EnvironmentSpec{env_name, file, {}};
-  } else if (env_name != "none") {
-    if (!std::filesystem::exists(env_name))
-      throw InputError("environment: no file '" + env_name + "'");
-    s.environment = EnvironmentSpec{"", env_name, {}};
-  }
+  s.environment = ResolveEnvironment(env_name);
   const EnvironmentClearance env(EnvironmentNodes(s.environment));
   s.provenance["generator"] = "dodgebench generate";
   s.provenance["level"] =

@@ -184,6 +184,15 @@ TEST(Observation, MetadataLayoutsAreChecked) {
               HasSubstr("p.json[0].speeds: expected a list of speeds >= 0"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, obstacle_velocities: maybe}]"),
               HasSubstr("obstacle_velocities: expected true, false or estimated, found 'maybe'"));
+  // An interval for velocities that are not estimated is refused, not ignored.
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, obstacle_velocities: false, "
+                    "velocity_interval: 0.1}]"),
+              HasSubstr("velocity_interval: only with obstacle_velocities: estimated"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], velocity_interval: 0.1}]"),
+              HasSubstr("velocity_interval: only with the estimated_velocity_world field"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [estimated_velocity_world], "
+                    "velocity_interval: 0}]"),
+              HasSubstr("velocity_interval: expected a positive time (s)"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, clip: 0}]"),
               HasSubstr("p.json[0].clip: expected a positive clearance"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, heading_step_deg: x}]"),
@@ -392,23 +401,6 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
       "t");
   EXPECT_FALSE(l.Privileged());
   EXPECT_THAT(l.Describe(), HasSubstr("estimated from their centres 0.02 s apart"));
-  try {
-    ParseObservationLayout(YAML::Load("[{component: candidate_clearance, count: 8, "
-                                      "obstacle_velocities: false, velocity_interval: 0.1}]"),
-                           "t");
-    ADD_FAILURE() << "an interval for velocities that are not estimated";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(), HasSubstr("velocity_interval: only with obstacle_velocities: estimated"));
-  }
-  try {
-    ParseObservationLayout(YAML::Load("[{component: obstacles, count: 2, fields: [radius], "
-                                      "velocity_interval: 0.1}]"),
-                           "t");
-    ADD_FAILURE() << "an interval for slots without estimated velocities";
-  } catch (const InputError& e) {
-    EXPECT_THAT(e.what(),
-                HasSubstr("velocity_interval: only with the estimated_velocity_world field"));
-  }
 }
 
 // Training archives with a custom layout write it as JSON: it reads back as the same layout.

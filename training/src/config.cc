@@ -1,13 +1,11 @@
 #include <algorithm>
 #include <atomic>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
-#include "dodge/evaluation/scenario.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/yaml_reader.h"
@@ -138,14 +136,19 @@ TrainConfig LoadTrainConfig(const std::string& file) {
   if (f.Has("validation")) {
     YamlFields v = f.Map("validation");
     ValidationConfig& o = c.validation;
-    auto check_suite = [](YamlFields& y, const ValidationSuite& s) {
-      LoadLevelByName(s.level);  // throws InputError for an unknown level
-      const auto& builtin = BuiltinEnvironments();
-      if (s.environment != "none" &&
-          std::find(builtin.begin(), builtin.end(), s.environment) == builtin.end() &&
-          !std::filesystem::is_regular_file(s.environment))
+    // One suite's keys, from a `suites` entry or from `validation` itself; its level and
+    // environment are resolved now (an unknown one would otherwise fail after an iteration).
+    auto read_suite = [](YamlFields& y, ValidationSuite* s) {
+      s->level = y.String("level", s->level);
+      s->environment = y.String("environment", s->environment);
+      s->episodes = Positive(y, "episodes", s->episodes);
+      LoadLevelByName(s->level);  // throws InputError for an unknown level
+      try {
+        ResolveEnvironment(s->environment);
+      } catch (const InputError&) {
         y.Fail("environment", "none, warehouse, street, forest, wasteland or a mesh file",
-               "'" + s.environment + "'");
+               "'" + s->environment + "'");
+      }
     };
     if (v.Has("suites")) {
       for (const char* key : {"level", "environment", "episodes"})
@@ -153,20 +156,13 @@ TrainConfig LoadTrainConfig(const std::string& file) {
       o.suites.clear();
       for (YamlFields& y : v.MapList("suites")) {
         ValidationSuite s;
-        s.level = y.String("level", s.level);
-        s.environment = y.String("environment", s.environment);
-        s.episodes = Positive(y, "episodes", s.episodes);
-        check_suite(y, s);
+        read_suite(y, &s);
         y.Finish();
         o.suites.push_back(s);
       }
       if (o.suites.empty()) v.Fail("suites", "at least one suite", "an empty list");
     } else {
-      ValidationSuite& s = o.suites.front();
-      s.level = v.String("level", s.level);
-      s.environment = v.String("environment", s.environment);
-      s.episodes = Positive(v, "episodes", s.episodes);
-      check_suite(v, s);
+      read_suite(v, &o.suites.front());
     }
     o.first_seed = static_cast<uint64_t>(v.Number("first_seed", static_cast<double>(o.first_seed)));
     int most = 0;

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,9 @@ struct LevelConfig {
 LevelConfig LoadLevel(const std::string& file);
 // A built-in level ("easy", "medium", "hard") from assets/levels/, or a file path.
 LevelConfig LoadLevelByName(const std::string& name_or_file);
+// The environment an option names: "none" (nullopt), a built-in environment (its asset) or a mesh
+// file; throws InputError for a name that is none of these.
+std::optional<EnvironmentSpec> ResolveEnvironment(const std::string& name);
 
 struct GenerateOptions {
   uint64_t seed = 0;
