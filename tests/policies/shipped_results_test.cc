@@ -67,7 +67,7 @@ void ExpectLeaderboardRows(const std::string& policy, int first_scenarios) {
   for (char& c : folder)
     if (c == '/') c = '-';
   const auto committed = Rows(root + "/results/leaderboard/swept/" + folder + "/episodes.csv");
-  ASSERT_EQ(now.size(), static_cast<size_t>(3 * first_scenarios));
+  ASSERT_EQ(now.size(), config.suites.size() * static_cast<size_t>(first_scenarios));
   int successes = 0;
   for (const auto& [key, row] : now) {
     const auto it = committed.find(key);
