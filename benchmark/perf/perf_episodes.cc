@@ -156,6 +156,59 @@ BENCHMARK(BM_Observe135CandidateClearances)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearancesAt1s)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearancesEstimatedAt1s)->Unit(benchmark::kMicrosecond);
 
+// The 48-nearest query the observations make every control step, in the first medium test
+// scenario of an environment: 200 drone poses along the straight line from the start to the
+// goal at 1.5 m height, 1 s into the episode (meshes are the environment's nodes; the moving
+// obstacles are primitives). And one episode of the shipped student in the same suite.
+void Nearest48(benchmark::State& state, const std::string& suite_name) {
+  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  const dodge::Scenario scenario =
+      dodge::SuiteScenario(dodge::LoadSuiteByName(suite_name), 0).scenario;
+  const dodge::CollisionWorld world(dodge::WorldObjects(scenario), vehicle);
+  const Eigen::Vector3d a = dodge::SampleStart(scenario.start, 0).p_WB;
+  const Eigen::Vector3d b(scenario.goal_x, a.y(), a.z());
+  std::vector<Eigen::Vector3d> poses;
+  for (int i = 0; i < 200; ++i) poses.push_back(a + (b - a) * (i / 199.0));
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        world.Nearest(poses[i++ % poses.size()], Eigen::Quaterniond::Identity(), 1.0, 48));
+  }
+}
+void BM_Nearest48ForestMedium(benchmark::State& state) { Nearest48(state, "forest-medium"); }
+void BM_Nearest48WarehouseMedium(benchmark::State& state) { Nearest48(state, "warehouse-medium"); }
+void BM_Nearest48OpenFieldMedium(benchmark::State& state) { Nearest48(state, "dodgedrone-medium"); }
+BENCHMARK(BM_Nearest48ForestMedium)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Nearest48WarehouseMedium)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Nearest48OpenFieldMedium)->Unit(benchmark::kMicrosecond);
+
+void BM_EpisodeStudentForestMedium(benchmark::State& state) {
+  dodge::SetTorchThreads(1);
+  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  const auto policy =
+      dodge::LoadPolicy(std::string(DODGE_SOURCE_DIR) + "/assets/policies/student.pt", vehicle);
+  const dodge::Suite suite = dodge::LoadSuiteByName("forest-medium");
+  std::vector<World> worlds;
+  for (size_t k = 0; k < 4; ++k) {
+    World w{dodge::SuiteScenario(suite, k).scenario, nullptr};
+    w.world = std::make_unique<dodge::CollisionWorld>(dodge::WorldObjects(w.scenario), vehicle);
+    worlds.push_back(std::move(w));
+  }
+  dodge::EpisodeConfig config;
+  size_t i = 0;
+  double steps = 0, wall = 0;
+  for (auto _ : state) {
+    const World& w = worlds[i % worlds.size()];
+    const auto begin = std::chrono::steady_clock::now();
+    const dodge::EpisodeResult r =
+        dodge::RunEpisode(w.scenario, *w.world, vehicle, *policy, config, i++);
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    steps += r.policy_calls;
+  }
+  state.counters["steps_per_s"] = steps / wall;
+}
+BENCHMARK(BM_EpisodeStudentForestMedium)->Unit(benchmark::kMillisecond)->Iterations(8);
+
 }  // namespace
 
 BENCHMARK_MAIN();

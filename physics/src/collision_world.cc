@@ -285,9 +285,13 @@ struct CollisionWorld::Impl {
   ~Impl() { static_tree.clear(); }
 
   // Signed distance between one convex or FCL geometry at X_WA (the drone side) and object j.
+  // With an `upper` bound, a mesh's BVH search starts from it (FCL keeps the smaller of it and
+  // each triangle's distance, and prunes against that): the result is the same as without the
+  // bound when the distance is below it, and +infinity otherwise. Convex pairs ignore it.
   PairResult PairDistance(const ConvexGeometry& a_convex,
                           const std::shared_ptr<fcl::CollisionGeometryd>& a_fcl,
-                          const Isometry& X_WA, size_t j, const Isometry& X_WO) const {
+                          const Isometry& X_WA, size_t j, const Isometry& X_WO,
+                          double upper = std::numeric_limits<double>::infinity()) const {
     PairResult r;
     if (fcl_mesh[j] != nullptr) {
       fcl::DistanceRequestd request;
@@ -298,8 +302,20 @@ struct CollisionWorld::Impl {
       request.rel_err = kFclRelativeError;
       request.abs_err = kFclAbsoluteError;
       fcl::DistanceResultd result;
+      // Bounds at or below 0 are not given to FCL: it would return at once (its "satisfied"
+      // test is min_distance <= 0), and a mesh distance is never below 0 here anyway.
+      const bool bounded = upper > 0.0 && upper < std::numeric_limits<double>::infinity();
+      if (upper <= 0.0) {
+        r.distance = std::numeric_limits<double>::infinity();
+        return r;
+      }
+      if (bounded) result.min_distance = upper;
       // The geometry overload: a CollisionObject would recompute the mesh's AABB every call.
       fcl::distance(a_fcl.get(), ToFcl(X_WA), fcl_mesh[j].get(), ToFcl(X_WO), request, result);
+      if (bounded && !(result.min_distance < upper)) {  // no triangle nearer than the bound
+        r.distance = std::numeric_limits<double>::infinity();
+        return r;
+      }
       r.distance = std::max(0.0, result.min_distance);
       // FCL 0.7's shape-vs-mesh distance (libccd's shapeTriangleDistance) hands back the
       // nearest points in the other order: [0] on the mesh, [1] on the shape, both in world
@@ -332,8 +348,12 @@ struct CollisionWorld::Impl {
   }
 
   // The body's distance is the smallest over its parts; parts are taken nearest first by
-  // bounding spheres, and a part whose sphere is farther than the best so far is skipped.
-  PairResult BodyDistance(const Isometry& X_WB, size_t j, const Isometry& X_WO) const {
+  // bounding spheres, and a part whose sphere is farther than the best so far is skipped; a
+  // mesh's search for a later part is bounded by the best so far. With an `upper` bound (the
+  // caller needs the distance only when below it), the result is exact when the distance is
+  // below `upper` and has distance +infinity otherwise.
+  PairResult BodyDistance(const Isometry& X_WB, size_t j, const Isometry& X_WO,
+                          double upper = std::numeric_limits<double>::infinity()) const {
     const Shape& shape = objects[j].shape;
     const Eigen::Vector3d c_W = X_WO * shape.bounding_centre();
     std::array<std::pair<double, size_t>, 1 + kNumRotors> order;
@@ -343,13 +363,30 @@ struct CollisionWorld::Impl {
     }
     std::sort(order.begin(), order.begin() + static_cast<long>(parts.size()));
     PairResult best;
-    best.distance = std::numeric_limits<double>::infinity();
+    best.distance = upper;
+    bool found = false;
+    const bool boxed = static_sphere_radius[j] >= 0.0;  // static: its world box is known
     for (size_t n = 0; n < parts.size(); ++n) {
       if (order[n].first >= best.distance) break;
       const BodyPart& part = parts[order[n].second];
-      const PairResult r = PairDistance(part.convex, part.fcl_shape, X_WB * part.X_BP, j, X_WO);
-      if (r.distance < best.distance) best = r;
+      if (boxed) {
+        // A second lower bound, from the object's world box (the order stays the spheres'):
+        // the gap between the part's sphere and the box. It bounds a signed distance only
+        // while positive (a penetration can be deeper), and a mesh's distance (never < 0).
+        const Eigen::Vector3d part_W = X_WB * part.X_BP.translation();
+        const Eigen::Vector3d outside =
+            (static_box_lo[j] - part_W).cwiseMax(part_W - static_box_hi[j]).cwiseMax(0.0);
+        const double gap = outside.norm() - part.bounding_radius;
+        if ((gap > 0.0 || fcl_mesh[j] != nullptr) && gap >= best.distance) continue;
+      }
+      const PairResult r =
+          PairDistance(part.convex, part.fcl_shape, X_WB * part.X_BP, j, X_WO, best.distance);
+      if (r.distance < best.distance) {
+        best = r;
+        found = true;
+      }
     }
+    if (!found) best.distance = std::numeric_limits<double>::infinity();
     return best;
   }
 
@@ -468,6 +505,7 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
                                                     const Eigen::Quaterniond& q_WB, double t,
                                                     size_t k) const {
   const Impl& w = *impl_;
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
   std::vector<ObjectDistance> best;
   if (k == 0) return best;
   // Best-first search: one queue holds Bullet tree nodes (keyed by the distance to their box)
@@ -512,7 +550,12 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
       continue;
     }
     const ObstacleState state = w.objects[e.object].motion->At(t);
-    const PairResult r = w.BodyDistance(X_WB, e.object, Pose(state.p_WO, state.q_WO));
+    // Once k are known, an object matters only if no farther than the k-th (ties go by object
+    // order): its distance is needed only when below the next double above the k-th's.
+    const double upper =
+        best.size() >= k ? std::nextafter(best.back().distance, kInfinity) : kInfinity;
+    const PairResult r = w.BodyDistance(X_WB, e.object, Pose(state.p_WO, state.q_WO), upper);
+    if (!(r.distance < upper)) continue;
     ObjectDistance d;
     d.object = e.object;
     d.distance = r.distance;

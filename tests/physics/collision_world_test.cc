@@ -421,6 +421,117 @@ TEST(Nearest, KNearestBySurfaceDistanceMatchTheOracle) {
 // origin and tilted, seen from a drone 1-3 m above it. The oracle is the plane (and a thin box
 // under it for the mesh's distance): the object's witness lies on it, at the drone's foot point
 // (within the drone's reach), and the two witnesses are `distance` apart along the normal.
+// A closed box of 12 triangles, centred on the origin.
+std::shared_ptr<TriangleMesh> BoxMesh(const Eigen::Vector3d& size) {
+  auto m = std::make_shared<TriangleMesh>();
+  for (int i = 0; i < 8; ++i)
+    m->vertices.push_back(0.5 * Eigen::Vector3d(i & 1 ? size.x() : -size.x(),
+                                                i & 2 ? size.y() : -size.y(),
+                                                i & 4 ? size.z() : -size.z()));
+  m->triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return m;
+}
+
+// The k-nearest search bounds each mesh's BVH search by the k-th distance found so far, and
+// each drone part's by the best part so far: what it returns must be, bit for bit, the first k
+// of every object's own distance sorted (ties by object order), in a world of static mesh
+// boxes (some twice, for exact ties), a mesh floor, and primitives (a quarter moving); and each
+// mesh box's distance must match the oracle's for the box. Poses are near the objects, so most
+// queries reach several parts and many meshes.
+TEST(Nearest, MeshWorldsGiveEveryObjectsOwnDistanceBitForBit) {
+  std::mt19937_64 rng(53);
+  std::uniform_real_distribution<double> u(-5.0, 5.0), size(0.1, 2.5);
+  std::vector<WorldObject> objects;
+  struct Tessellated {
+    size_t object;
+    Shape box;
+    Eigen::Isometry3d pose;
+  };
+  std::vector<Tessellated> boxes;  // the mesh boxes, for the oracle
+  auto floor = std::make_shared<TriangleMesh>();
+  floor->vertices = {{-20, -20, -5}, {20, -20, -5}, {20, 20, -5}, {-20, 20, -5}};
+  floor->triangles = {{0, 1, 2}, {0, 2, 3}};
+  objects.push_back({"floor", Shape::Mesh(floor),
+                     MakeStaticMotion(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity())});
+  for (int i = 0; i < 120; ++i) {
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    const Eigen::Quaterniond q = RandomRotation(rng);
+    if (i % 2 == 0) {
+      const Eigen::Vector3d extent(size(rng), size(rng), size(rng));
+      boxes.push_back({objects.size(), Shape::Box(extent), Pose(p, q)});
+      objects.push_back(
+          {"mesh" + std::to_string(i), Shape::Mesh(BoxMesh(extent)), MakeStaticMotion(p, q)});
+      // A third of them twice, at the same pose: exact ties, also at the k-th place.
+      if (i % 6 == 0) objects.push_back(objects.back());
+      continue;
+    }
+    const Shape shape = RandomShape(i % 4 == 1 ? Shape::Type::kSphere : Shape::Type::kBox, rng);
+    const Eigen::Vector3d v(u(rng), u(rng), u(rng));
+    objects.push_back(
+        {"o" + std::to_string(i), shape,
+         i % 8 == 1 ? MakeConstantVelocityMotion(p, v, Spin{q, Eigen::Vector3d::Zero()}, nullptr)
+                    : MakeStaticMotion(p, q)});
+  }
+  const CollisionWorld world(objects, Drone());
+  int meshes_among_nearest = 0, overlapping = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Eigen::Vector3d p(u(rng), u(rng), u(rng));
+    const Eigen::Quaterniond q = RandomRotation(rng);
+    const double t = 0.5;
+    std::vector<ObjectDistance> all;
+    for (size_t j = 0; j < world.num_objects(); ++j) all.push_back(world.Distance(j, p, q, t));
+    for (const Tessellated& b : boxes) {  // each part's own search is exact too
+      const double truth = OracleDistance(Pose(p, q), b.box, b.pose);
+      if (truth > 1e-6) {
+        EXPECT_NEAR(all[b.object].distance, truth, 1e-6) << "mesh " << b.object;
+      }
+    }
+    std::stable_sort(all.begin(), all.end(), [](const ObjectDistance& a, const ObjectDistance& b) {
+      return a.distance < b.distance;
+    });
+    for (const size_t k : {size_t{1}, size_t{12}, size_t{48}}) {
+      const auto nearest = world.Nearest(p, q, t, k);
+      ASSERT_EQ(nearest.size(), k);
+      for (size_t i = 0; i < k; ++i) {
+        const std::string what = "trial " + std::to_string(trial) + " k " + std::to_string(k) +
+                                 " rank " + std::to_string(i);
+        EXPECT_EQ(nearest[i].object, all[i].object) << what;
+        EXPECT_EQ(nearest[i].distance, all[i].distance) << what;
+        EXPECT_EQ(nearest[i].point_on_object_W, all[i].point_on_object_W) << what;
+        EXPECT_EQ(nearest[i].point_on_drone_W, all[i].point_on_drone_W) << what;
+        EXPECT_EQ(nearest[i].v_object_W, all[i].v_object_W) << what;
+        if (k == 48) {
+          meshes_among_nearest += world.object(all[i].object).shape.type() == Shape::Type::kMesh;
+          overlapping += all[i].distance <= 0.0;
+        }
+      }
+    }
+  }
+  EXPECT_GT(meshes_among_nearest, 60 * 48 / 3);  // the test is about meshes
+  EXPECT_GT(overlapping, 10);                    // and reaches overlaps (mesh 0, convex < 0)
+}
+
+// A tie at the k-th place found after it: the drone overlaps two meshes (both at distance 0).
+// The second, moving and large, has the smaller bound and is searched first; the first, static,
+// still wins the single place by object order, as in the sorted list of every distance.
+TEST(Nearest, ATieFoundLaterGoesByObjectOrder) {
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+  std::vector<WorldObject> objects = {
+      {"small", Shape::Mesh(BoxMesh(Eigen::Vector3d(0.3, 0.3, 0.3))),
+       MakeStaticMotion(Eigen::Vector3d(0.1, 0, 0), identity)},
+      {"large", Shape::Mesh(BoxMesh(Eigen::Vector3d(8, 8, 0.01))),
+       MakeConstantVelocityMotion(Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                  Spin{identity, Eigen::Vector3d::Zero()}, nullptr)}};
+  const CollisionWorld world(std::move(objects), Drone());
+  const Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  ASSERT_EQ(world.Distance(0, p, identity, 0.0).distance, 0.0);
+  ASSERT_EQ(world.Distance(1, p, identity, 0.0).distance, 0.0);
+  const auto nearest = world.Nearest(p, identity, 0.0, 1);
+  ASSERT_EQ(nearest.size(), 1u);
+  EXPECT_EQ(nearest[0].object, 0u);
+}
+
 TEST(CollisionWorld, WitnessPointsAreOnTheObjectInWorldAxes) {
   auto floor = std::make_shared<TriangleMesh>();
   floor->vertices = {{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}};
