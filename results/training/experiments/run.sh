@@ -28,7 +28,8 @@
 #    student-clearance-head-env-streams-estimated: that reading estimated obstacle velocities;
 #    teacher-clearance-head-env-still: the shipped teacher's config without obstacle velocities;
 #    student-clearance-head-env-streams-estimated-envval: the shipped student with the environment
-#    validation
+#    validation; student-clearance-head-env-streams-estimated-envval-hard: that with hard levels in
+#    its curriculum and validation, and 8 iterations
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -46,7 +47,8 @@ if [ ${#names[@]} -eq 0 ]; then
          teacher-clearance-still teacher-clearance-head teacher-clearance-head-env
          student-clearance-head-env student-clearance-head-env-streams
          student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated
-         teacher-clearance-head-env-still student-clearance-head-env-streams-estimated-envval)
+         teacher-clearance-head-env-still student-clearance-head-env-streams-estimated-envval
+         student-clearance-head-env-streams-estimated-envval-hard)
 fi
 for name in "${names[@]}"; do
   extra=()
