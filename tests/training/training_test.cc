@@ -17,6 +17,7 @@
 #include "dodge/evaluation/generator.h"
 #include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
+#include "dodge/training/archive_metadata.h"
 #include "dodge/training/env.h"
 #include "dodge/training/train.h"
 
@@ -1239,6 +1240,66 @@ TEST(Train, ValidationSuitesAddUpTheirOwnEpisodes) {
                                              std::to_string(vh.successes) + "/3, street-easy " +
                                              std::to_string(vs.successes) + "/2)");
   EXPECT_EQ(ValidationSummary(hard, vh), std::to_string(vh.successes) + "/3");
+}
+
+// The archive's metadata gives the validation it was kept by: one suite as its level and
+// environment; several as the list, each with its episodes and successes, then the totals. It
+// stays metadata the policy loader accepts.
+TEST(Train, ArchiveMetadataGivesEachValidationSuite) {
+  testing::TempDir dir;
+  auto config = [&](const std::string& validation) {
+    std::ofstream(dir.File("v.yaml"))
+        << "format: dodgebench-train/1\nkind: student\n"
+           "environment: {observation: student-v1, curriculum: [{levels: [{level: easy}]}]}\n"
+           "validation: "
+        << validation << "\n";
+    return LoadTrainConfig(dir.File("v.yaml"));
+  };
+  const TrainConfig several = config(
+      "{suites: [{level: hard, episodes: 3}, {level: easy, environment: street, episodes: 2}]}");
+  ArchiveInfo info;
+  info.name = "a student";
+  info.observation = several.env.observation;
+  info.obs_dim = static_cast<int64_t>(several.env.observation.Size());
+  info.lstm = 8;
+  info.training_fields = "\"method\": \"dagger\"";
+  info.git_commit = "abc";
+  info.iteration = 4;
+  ValidationResult v;
+  v.episodes = 5;
+  v.successes = 4;
+  v.suite_successes = {3, 1};
+  v.average_speed = 4.25;
+  const std::string text = ArchiveMetadata(info, Drone(), several, v);
+  const YAML::Node validation = YAML::Load(text)["training"]["validation"];
+  ASSERT_TRUE(validation["suites"].IsSequence()) << text;
+  ASSERT_EQ(validation["suites"].size(), 2u);
+  const YAML::Node first = validation["suites"][0], second = validation["suites"][1];
+  EXPECT_EQ(first["level"].as<std::string>(), "hard");
+  EXPECT_EQ(first["environment"].as<std::string>(), "none");
+  EXPECT_EQ(first["episodes"].as<int>(), 3);
+  EXPECT_EQ(first["successes"].as<int>(), 3);
+  EXPECT_EQ(second["level"].as<std::string>(), "easy");
+  EXPECT_EQ(second["environment"].as<std::string>(), "street");
+  EXPECT_EQ(second["episodes"].as<int>(), 2);
+  EXPECT_EQ(second["successes"].as<int>(), 1);
+  EXPECT_EQ(validation["episodes"].as<int>(), 5);
+  EXPECT_EQ(validation["successes"].as<int>(), 4);
+  EXPECT_EQ(validation["average_speed"].as<double>(), 4.25);
+  EXPECT_FALSE(validation["level"]);
+  EXPECT_EQ(YAML::Load(text)["training"]["iteration"].as<int>(), 4);
+  const PolicySpec spec = ParsePolicyMetadata(text, "test");
+  EXPECT_EQ(spec.name, "a student");
+  EXPECT_TRUE(spec.recurrent);
+
+  const TrainConfig one = config("{level: medium, environment: forest, episodes: 6}");
+  v.suite_successes = {4};
+  const YAML::Node single =
+      YAML::Load(ArchiveMetadata(info, Drone(), one, v))["training"]["validation"];
+  EXPECT_FALSE(single["suites"]);
+  EXPECT_EQ(single["level"].as<std::string>(), "medium");
+  EXPECT_EQ(single["environment"].as<std::string>(), "forest");
+  EXPECT_EQ(single["successes"].as<int>(), 4);
 }
 
 }  // namespace
