@@ -74,6 +74,7 @@ for name in "${names[@]}"; do
       "$bin" train teacher --config "$name.yaml" --out "$name.pt" --curve "$name-curve.csv" \
           "${extra[@]}" 2> "$name.log" ;;
   esac
+  rm -rf "$name-run"  # a rerun replaces the run before
   "$bin" run --policy "$name.pt" "${suites[@]}" --quiet --out "$name-run" > /dev/null
   grep -v '^#' "$name-run/summary.csv" | cut -d, -f1-9 | tail -n +2
 done
