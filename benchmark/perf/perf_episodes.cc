@@ -23,26 +23,29 @@ struct World {
   std::unique_ptr<dodge::CollisionWorld> world;
 };
 
-const std::vector<World>& Worlds() {
-  static const std::vector<World> worlds = [] {
-    const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
-    const dodge::Suite suite = dodge::LoadSuiteByName("dodgedrone-hard");
-    std::vector<World> out;
-    for (size_t i = 0; i < 10; ++i) {
-      World w{dodge::SuiteScenario(suite, i).scenario, nullptr};
-      w.world = std::make_unique<dodge::CollisionWorld>(dodge::WorldObjects(w.scenario), vehicle);
-      out.push_back(std::move(w));
-    }
-    return out;
-  }();
+// The first `count` scenarios of a test suite, with their worlds.
+std::vector<World> MakeWorlds(const std::string& suite_name, size_t count) {
+  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  const dodge::Suite suite = dodge::LoadSuiteByName(suite_name);
+  std::vector<World> out;
+  for (size_t i = 0; i < count; ++i) {
+    World w{dodge::SuiteScenario(suite, i).scenario, nullptr};
+    w.world = std::make_unique<dodge::CollisionWorld>(dodge::WorldObjects(w.scenario), vehicle);
+    out.push_back(std::move(w));
+  }
+  return out;
+}
+
+const std::vector<World>& HardWorlds() {
+  static const std::vector<World> worlds = MakeWorlds("dodgedrone-hard", 10);
   return worlds;
 }
 
-void Episodes(benchmark::State& state, const std::string& policy_spec) {
+void Episodes(benchmark::State& state, const std::string& policy_spec,
+              const std::vector<World>& worlds = HardWorlds()) {
   dodge::SetTorchThreads(1);
   const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
   const auto policy = dodge::LoadPolicy(policy_spec, vehicle);
-  const auto& worlds = Worlds();
   dodge::EpisodeConfig config;
   size_t i = 0;
   double simulated = 0, steps = 0, wall = 0;
@@ -183,29 +186,8 @@ BENCHMARK(BM_Nearest48WarehouseMedium)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Nearest48OpenFieldMedium)->Unit(benchmark::kMicrosecond);
 
 void BM_EpisodeStudentForestMedium(benchmark::State& state) {
-  dodge::SetTorchThreads(1);
-  const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
-  const auto policy =
-      dodge::LoadPolicy(std::string(DODGE_SOURCE_DIR) + "/assets/policies/student.pt", vehicle);
-  const dodge::Suite suite = dodge::LoadSuiteByName("forest-medium");
-  std::vector<World> worlds;
-  for (size_t k = 0; k < 4; ++k) {
-    World w{dodge::SuiteScenario(suite, k).scenario, nullptr};
-    w.world = std::make_unique<dodge::CollisionWorld>(dodge::WorldObjects(w.scenario), vehicle);
-    worlds.push_back(std::move(w));
-  }
-  dodge::EpisodeConfig config;
-  size_t i = 0;
-  double steps = 0, wall = 0;
-  for (auto _ : state) {
-    const World& w = worlds[i % worlds.size()];
-    const auto begin = std::chrono::steady_clock::now();
-    const dodge::EpisodeResult r =
-        dodge::RunEpisode(w.scenario, *w.world, vehicle, *policy, config, i++);
-    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
-    steps += r.policy_calls;
-  }
-  state.counters["steps_per_s"] = steps / wall;
+  static const std::vector<World> worlds = MakeWorlds("forest-medium", 4);
+  Episodes(state, std::string(DODGE_SOURCE_DIR) + "/assets/policies/student.pt", worlds);
 }
 BENCHMARK(BM_EpisodeStudentForestMedium)->Unit(benchmark::kMillisecond)->Iterations(8);
 

@@ -1207,15 +1207,21 @@ TEST(Train, ConfigErrorsNameTheField) {
   }
 }
 
+// A student's configuration, easy open field, with the given `validation` (YAML flow text).
+TrainConfig ConfigWithValidation(const testing::TempDir& dir, const std::string& validation) {
+  std::ofstream(dir.File("v.yaml"))
+      << "format: dodgebench-train/1\nkind: student\n"
+         "environment: {observation: student-v1, curriculum: [{levels: [{level: easy}]}]}\n"
+         "validation: "
+      << validation << "\n";
+  return LoadTrainConfig(dir.File("v.yaml"));
+}
+
 // Several validation suites: each flies its own episodes, exactly as that suite alone would.
 TEST(Train, ValidationSuitesAddUpTheirOwnEpisodes) {
   testing::TempDir dir;
   auto config = [&](const std::string& validation) {
-    std::ofstream(dir.File("v.yaml"))
-        << "format: dodgebench-train/1\nkind: teacher\n"
-           "environment: {curriculum: [{levels: [{level: easy}]}]}\nvalidation: "
-        << validation << "\n";
-    return LoadTrainConfig(dir.File("v.yaml")).validation;
+    return ConfigWithValidation(dir, validation).validation;
   };
   const ValidationConfig both = config(
       "{first_seed: 900010, suites: [{level: hard, episodes: 3}, "
@@ -1247,15 +1253,8 @@ TEST(Train, ValidationSuitesAddUpTheirOwnEpisodes) {
 // stays metadata the policy loader accepts.
 TEST(Train, ArchiveMetadataGivesEachValidationSuite) {
   testing::TempDir dir;
-  auto config = [&](const std::string& validation) {
-    std::ofstream(dir.File("v.yaml"))
-        << "format: dodgebench-train/1\nkind: student\n"
-           "environment: {observation: student-v1, curriculum: [{levels: [{level: easy}]}]}\n"
-           "validation: "
-        << validation << "\n";
-    return LoadTrainConfig(dir.File("v.yaml"));
-  };
-  const TrainConfig several = config(
+  const TrainConfig several = ConfigWithValidation(
+      dir,
       "{suites: [{level: hard, episodes: 3}, {level: easy, environment: street, episodes: 2}]}");
   ArchiveInfo info;
   info.name = "a student";
@@ -1292,7 +1291,8 @@ TEST(Train, ArchiveMetadataGivesEachValidationSuite) {
   EXPECT_EQ(spec.name, "a student");
   EXPECT_TRUE(spec.recurrent);
 
-  const TrainConfig one = config("{level: medium, environment: forest, episodes: 6}");
+  const TrainConfig one =
+      ConfigWithValidation(dir, "{level: medium, environment: forest, episodes: 6}");
   v.suite_successes = {4};
   const YAML::Node single =
       YAML::Load(ArchiveMetadata(info, Drone(), one, v))["training"]["validation"];
