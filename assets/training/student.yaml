@@ -1,6 +1,7 @@
-# student-clearance-head-env-streams.yaml (the shipped student) reading estimated obstacle
-# velocities: candidate_clearance with obstacle_velocities: estimated, each obstacle moving at its
-# centre's displacement over the last control step (0.02 s), from positions only. Nothing else
+# student-clearance-head-env-streams-estimated-envval.yaml with hard levels among the flights:
+# the open field's hard level (a share of 0.15) and the street's (0.075) added to the curriculum
+# (the teacher never trained on them; it labels what the student meets there), 16 open-field
+# hard episodes added to the validation, and 8 DAgger iterations in place of 7. Nothing else
 # differs. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
@@ -32,8 +33,10 @@ environment:
         - {level: medium, environment: forest, weight: 0.075}
         - {level: easy, environment: wasteland, weight: 0.075}
         - {level: medium, environment: wasteland, weight: 0.075}
+        - {level: hard, weight: 0.15}
+        - {level: hard, environment: street, weight: 0.075}
 dagger:
-  iterations: 7
+  iterations: 8
   episodes_per_iteration: 64
   beta0: 1.0
   beta_decay: 0.5
@@ -47,7 +50,12 @@ dagger:
   lstm: 256
   candidate_head: [32, 32]
   torch_threads: 1
-validation:                         # selects the archive written (the best validation)
-  level: medium
-  episodes: 32
+validation:                         # selects the archive written (the most successes over all)
   first_seed: 900000
+  suites:
+    - {level: medium, episodes: 32}
+    - {level: medium, environment: warehouse, episodes: 16}
+    - {level: medium, environment: street, episodes: 16}
+    - {level: medium, environment: wasteland, episodes: 16}
+    - {level: easy, environment: forest, episodes: 16}
+    - {level: hard, episodes: 16}
