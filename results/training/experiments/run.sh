@@ -29,7 +29,8 @@
 #    teacher-clearance-head-env-still: the shipped teacher's config without obstacle velocities;
 #    student-clearance-head-env-streams-estimated-envval: the shipped student with the environment
 #    validation; student-clearance-head-env-streams-estimated-envval-hard: that with hard levels in
-#    its curriculum and validation, and 8 iterations
+#    its curriculum and validation, and 8 iterations (the shipped student);
+#    student-clearance-head-env-streams-estimated-envval-hard-chunk100: that with 100-step chunks
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -48,7 +49,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env student-clearance-head-env-streams
          student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated
          teacher-clearance-head-env-still student-clearance-head-env-streams-estimated-envval
-         student-clearance-head-env-streams-estimated-envval-hard)
+         student-clearance-head-env-streams-estimated-envval-hard
+         student-clearance-head-env-streams-estimated-envval-hard-chunk100)
 fi
 for name in "${names[@]}"; do
   extra=()
