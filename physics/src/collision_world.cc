@@ -271,12 +271,16 @@ struct CollisionWorld::Impl {
   std::vector<Eigen::Vector3d> static_box_lo, static_box_hi;  // world AABBs of static objects
 
   // Lower bound on the body-object surface distance for a static object: the larger of the
-  // bounding-sphere and bounding-box gaps.
+  // bounding-sphere and bounding-box gaps. With the drone's centre inside the box, the box gives
+  // no bound on a convex object's penetration (it can be deeper than the drone's radius): the
+  // sphere's alone then. A mesh's distance is never below 0.
   double StaticGap(const Eigen::Vector3d& p_WB, size_t j) const {
     const double sphere = (static_sphere_centre[j] - p_WB).norm() - static_sphere_radius[j];
     const Eigen::Vector3d outside =
         (static_box_lo[j] - p_WB).cwiseMax(p_WB - static_box_hi[j]).cwiseMax(0.0);
-    return std::max(sphere, outside.norm()) - drone_radius;
+    const double box = outside.norm();
+    if (box == 0.0 && fcl_mesh[j] == nullptr) return sphere - drone_radius;
+    return std::max(sphere, box) - drone_radius;
   }
   btDbvt static_tree;
   std::vector<size_t> static_index_storage;  // stable addresses for the tree's leaf data
@@ -522,9 +526,12 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
     }
   };
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  // A tree node's bound holds for every object below it; with the drone's centre inside the
+  // node's box, one of them may hold the centre, however deep: no bound (searched first).
   const auto box_gap = [&](const btDbvtVolume& v) {
     const Eigen::Vector3d lo = FromBt(v.Mins()), hi = FromBt(v.Maxs());
-    return (lo - p_WB).cwiseMax(p_WB - hi).cwiseMax(0.0).norm() - w.drone_radius;
+    const double outside = (lo - p_WB).cwiseMax(p_WB - hi).cwiseMax(0.0).norm();
+    return outside > 0.0 ? outside - w.drone_radius : -kInfinity;
   };
   if (w.static_tree.m_root != nullptr) {
     queue.push({box_gap(w.static_tree.m_root->volume), w.static_tree.m_root, 0});

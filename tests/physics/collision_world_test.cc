@@ -532,6 +532,25 @@ TEST(Nearest, ATieFoundLaterGoesByObjectOrder) {
   EXPECT_EQ(nearest[0].object, 0u);
 }
 
+// Deep inside static boxes (as when contacts do not end the episode): penetrations deeper than
+// the drone's size must still rank. Three boxes hold the drone's centre, 1.0, 0.6 and 0.9 m
+// deep; the two nearest are the first and the third.
+TEST(Nearest, DeepPenetrationsRankByTheirDepth) {
+  const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+  std::vector<WorldObject> objects;
+  for (const double depth : {1.0, 0.6, 0.9})  // the centre this far above each box's floor
+    objects.push_back({"box", Shape::Box(Eigen::Vector3d(8, 8, 4)),
+                       MakeStaticMotion(Eigen::Vector3d(0, 0, 2.0 - depth), identity)});
+  const CollisionWorld world(std::move(objects), Drone());
+  const Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  ASSERT_LT(world.Distance(1, p, identity, 0.0).distance, -world.drone_bounding_radius());
+  const auto nearest = world.Nearest(p, identity, 0.0, 2);
+  ASSERT_EQ(nearest.size(), 2u);
+  EXPECT_EQ(nearest[0].object, 0u);
+  EXPECT_EQ(nearest[1].object, 2u);
+  EXPECT_EQ(nearest[1].distance, world.Distance(2, p, identity, 0.0).distance);
+}
+
 TEST(CollisionWorld, WitnessPointsAreOnTheObjectInWorldAxes) {
   auto floor = std::make_shared<TriangleMesh>();
   floor->vertices = {{-10, -10, 0}, {10, -10, 0}, {10, 10, 0}, {-10, 10, 0}};
