@@ -1,7 +1,8 @@
 // Episode throughput on the dodgedrone-hard test suite, one core: builtin:straight (the goal:
 // at least 1000x real time) and DodgeDrone's own TorchScript MLP baseline (55 -> 256 -> 256 -> 4);
 // and the cost of one control step of the shipped policies (assets/policies/), on the Eigen fast
-// path and through the TorchScript interpreter; and the cost of building two observations.
+// path and through the TorchScript interpreter; the cost of building two observations; and the
+// 48-nearest query in the environments, with one forest episode of the shipped student.
 // Each iteration flies one episode of the next scenario; `x_realtime` is simulated seconds per
 // wall second, `steps_per_s` control steps per second. The README quotes the medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

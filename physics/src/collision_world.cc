@@ -255,6 +255,13 @@ RayGeometry MakeRayGeometry(const Shape& s) {
 
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(btScalar), "mesh vertices are read in place");
 
+namespace {
+// Distance from x to the axis-aligned box [lo, hi]; 0 when x is inside.
+double BoxGap(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const Eigen::Vector3d& x) {
+  return (lo - x).cwiseMax(x - hi).cwiseMax(0.0).norm();
+}
+}  // namespace
+
 struct CollisionWorld::Impl {
   std::vector<WorldObject> objects;
   std::vector<ConvexGeometry> convex;                              // per object (non-mesh)
@@ -276,9 +283,7 @@ struct CollisionWorld::Impl {
   // sphere's alone then. A mesh's distance is never below 0.
   double StaticGap(const Eigen::Vector3d& p_WB, size_t j) const {
     const double sphere = (static_sphere_centre[j] - p_WB).norm() - static_sphere_radius[j];
-    const Eigen::Vector3d outside =
-        (static_box_lo[j] - p_WB).cwiseMax(p_WB - static_box_hi[j]).cwiseMax(0.0);
-    const double box = outside.norm();
+    const double box = BoxGap(static_box_lo[j], static_box_hi[j], p_WB);
     if (box == 0.0 && fcl_mesh[j] == nullptr) return sphere - drone_radius;
     return std::max(sphere, box) - drone_radius;
   }
@@ -308,11 +313,11 @@ struct CollisionWorld::Impl {
       fcl::DistanceResultd result;
       // Bounds at or below 0 are not given to FCL: it would return at once (its "satisfied"
       // test is min_distance <= 0), and a mesh distance is never below 0 here anyway.
-      const bool bounded = upper > 0.0 && upper < std::numeric_limits<double>::infinity();
       if (upper <= 0.0) {
         r.distance = std::numeric_limits<double>::infinity();
         return r;
       }
+      const bool bounded = upper < std::numeric_limits<double>::infinity();
       if (bounded) result.min_distance = upper;
       // The geometry overload: a CollisionObject would recompute the mesh's AABB every call.
       fcl::distance(a_fcl.get(), ToFcl(X_WA), fcl_mesh[j].get(), ToFcl(X_WO), request, result);
@@ -368,7 +373,6 @@ struct CollisionWorld::Impl {
     std::sort(order.begin(), order.begin() + static_cast<long>(parts.size()));
     PairResult best;
     best.distance = upper;
-    bool found = false;
     const bool boxed = static_sphere_radius[j] >= 0.0;  // static: its world box is known
     for (size_t n = 0; n < parts.size(); ++n) {
       if (order[n].first >= best.distance) break;
@@ -377,20 +381,17 @@ struct CollisionWorld::Impl {
         // A second lower bound, from the object's world box (the order stays the spheres'):
         // the gap between the part's sphere and the box. It bounds a signed distance only
         // while positive (a penetration can be deeper), and a mesh's distance (never < 0).
-        const Eigen::Vector3d part_W = X_WB * part.X_BP.translation();
-        const Eigen::Vector3d outside =
-            (static_box_lo[j] - part_W).cwiseMax(part_W - static_box_hi[j]).cwiseMax(0.0);
-        const double gap = outside.norm() - part.bounding_radius;
+        const double gap =
+            BoxGap(static_box_lo[j], static_box_hi[j], X_WB * part.X_BP.translation()) -
+            part.bounding_radius;
         if ((gap > 0.0 || fcl_mesh[j] != nullptr) && gap >= best.distance) continue;
       }
       const PairResult r =
           PairDistance(part.convex, part.fcl_shape, X_WB * part.X_BP, j, X_WO, best.distance);
-      if (r.distance < best.distance) {
-        best = r;
-        found = true;
-      }
+      if (r.distance < best.distance) best = r;
     }
-    if (!found) best.distance = std::numeric_limits<double>::infinity();
+    // No part below `upper` (only a finite bound can leave it so).
+    if (!(best.distance < upper)) best.distance = std::numeric_limits<double>::infinity();
     return best;
   }
 
@@ -529,8 +530,7 @@ std::vector<ObjectDistance> CollisionWorld::Nearest(const Eigen::Vector3d& p_WB,
   // A tree node's bound holds for every object below it; with the drone's centre inside the
   // node's box, one of them may hold the centre, however deep: no bound (searched first).
   const auto box_gap = [&](const btDbvtVolume& v) {
-    const Eigen::Vector3d lo = FromBt(v.Mins()), hi = FromBt(v.Maxs());
-    const double outside = (lo - p_WB).cwiseMax(p_WB - hi).cwiseMax(0.0).norm();
+    const double outside = BoxGap(FromBt(v.Mins()), FromBt(v.Maxs()), p_WB);
     return outside > 0.0 ? outside - w.drone_radius : -kInfinity;
   };
   if (w.static_tree.m_root != nullptr) {

@@ -14,6 +14,7 @@
 #include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
+#include "dodge/training/archive_metadata.h"
 #include "dodge/training/train.h"
 #include "nets.h"
 
@@ -205,7 +206,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   int selected_iteration = -1;
   const std::string tmp_policy = run.out + ".validating.pt";
   auto metadata = [&](int it, const ValidationResult& v) {
-    nets::ArchiveInfo info;
+    ArchiveInfo info;
     info.name = "dodgebench student (DAgger LSTM, " + config.env.observation.name + ")";
     info.observation = config.env.observation;
     info.obs_dim = D;
@@ -218,7 +219,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     info.steps = env_steps;
     info.wall_time_s = wall();
     info.iteration = it;
-    return nets::ArchiveMetadata(info, vehicle, config, v);
+    return ArchiveMetadata(info, vehicle, config, v);
   };
 
   for (int it = 0; it < c.iterations && !(c.max_wall_s > 0 && wall() > c.max_wall_s); ++it) {

@@ -12,7 +12,6 @@
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/physics/tracking.h"
-#include "dodge/training/archive_metadata.h"
 #include "dodge/training/env.h"
 #include "dodge/training/train.h"
 
@@ -334,9 +333,5 @@ inline std::string ToCommandCode(const ActionMap& map, const ObservationLayout& 
   c += "    rates = torch.max(torch.min(rates, self.rate_scale), -self.rate_scale)\n";
   return c;
 }
-
-// The archives' metadata (archive_metadata.h), under the names the trainers use.
-using dodge::ArchiveInfo;
-using dodge::ArchiveMetadata;
 
 }  // namespace dodge::nets

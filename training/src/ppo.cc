@@ -13,6 +13,7 @@
 #include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
+#include "dodge/training/archive_metadata.h"
 #include "dodge/training/train.h"
 #include "nets.h"
 
@@ -317,7 +318,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   ValidationResult selected;
   const std::string tmp_policy = run.out + ".validating.pt";
   auto metadata = [&](int it, const ValidationResult& v) {
-    nets::ArchiveInfo info;
+    ArchiveInfo info;
     info.name = "dodgebench teacher (PPO, " + config.env.observation.name + ")";
     info.observation = config.env.observation;
     info.obs_dim = D;
@@ -331,7 +332,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     info.steps = steps;
     info.wall_time_s = wall();
     info.iteration = it;
-    return nets::ArchiveMetadata(info, vehicle, config, v);
+    return ArchiveMetadata(info, vehicle, config, v);
   };
 
   double last_print = -1e9;
