@@ -108,6 +108,8 @@ class FastNet {
       f->w_hh_ = Mat(m, "w_hh");
       f->b_ih_ = Vec(m, "b_ih");
       f->b_hh_ = Vec(m, "b_hh");
+      f->skip_ = m.hasattr("lstm_skip");  // the head reads the MLP's output beside the LSTM's
+      if (f->skip_ && f->ch_w_.empty()) return nullptr;
       if (f->ch_w_.empty()) {  // else the candidate head reads the LSTM's output
         f->head_w_ = Mat(m, "head_w");
         f->head_b_ = Vec(m, "head_b");
@@ -149,7 +151,7 @@ class FastNet {
       if (w_ih_.cols() != width || w_ih_.rows() != 4 * H || w_hh_.rows() != 4 * H ||
           b_ih_.size() != 4 * H || b_hh_.size() != 4 * H)
         return false;
-      width = H;
+      width = H + (skip_ ? width : 0);
       if (ch_w_.empty()) {
         if (head_w_.cols() != H || head_b_.size() != head_w_.rows()) return false;
         width = head_w_.rows();
@@ -220,7 +222,14 @@ class FastNet {
       kernels::PanelAffine(isa, lstm_panels_.data(), lstm_bias_.data(), u.data(), u.size(),
                            lstm_outputs_, g.data());
       kernels::LstmCell(isa, g.data(), H, h->data(), c->data());
-      x = ch_w_.empty() ? Eigen::VectorXf(head_w_ * *h + head_b_) : CandidateLogits(normalised, *h);
+      if (!ch_w_.empty() && skip_) {
+        Eigen::VectorXf e(x.size() + h->size());
+        e << x, *h;
+        x = CandidateLogits(normalised, e);
+      } else {
+        x = ch_w_.empty() ? Eigen::VectorXf(head_w_ * *h + head_b_)
+                          : CandidateLogits(normalised, *h);
+      }
     }
     Eigen::Vector4f out;
     if (velocity_) {
@@ -304,6 +313,7 @@ class FastNet {
     return Eigen::Map<const Eigen::VectorXf>(a.data(), head_count_);  // width 1: the logits
   }
   bool recurrent_ = false;
+  bool skip_ = false;  // recurrent with a candidate head: it reads [MLP output, LSTM output]
   Eigen::Index head_at_ = 0, head_count_ = 0;
   Eigen::VectorXf ch_wc_;
   RowMat ch_v_;

@@ -1031,6 +1031,112 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
     }
     EXPECT_GT(student_moved, 1e-3) << "the clearances do not reach the student's command";
   }
+  // A student warm-started from the teacher, its head reading the MLP's output beside the
+  // LSTM's (skip): untrained (learning rate 0) it commands what the teacher does, step after step;
+  // trained, the fast path still equals TorchScript, and its memory reaches the command.
+  {
+    std::string obs = observation;
+    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: estimated}");
+    auto warm = [&](const std::string& name, const std::string& rate) {
+      std::ofstream(dir.File(name + ".yaml"))
+          << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+             "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
+                 obs +
+                 "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+                 "  action: {mode: " +
+                 fan +
+                 "}\n"
+                 "dagger: {iterations: 2, episodes_per_iteration: 4, epochs: 6, chunk: 10, "
+                 "batch: 4, learning_rate: " +
+                 rate +
+                 ", hidden: [16, 16], lstm: 8, candidate_head: [8, 6], skip: true, "
+                 "warm_start: teacher}\n"
+                 "validation: {level: easy, episodes: 1}\n";
+      TrainRun wrun;
+      wrun.git_commit = "test";
+      wrun.teacher = run.out;
+      wrun.out = dir.File(name + ".pt");
+      TrainStudent(LoadTrainConfig(dir.File(name + ".yaml")), Drone(), wrun);
+      return wrun.out;
+    };
+    auto observation_k = [](int k) {
+      std::vector<double> o(45);
+      for (size_t i = 0; i < o.size(); ++i) o[i] = 2.5 * std::sin(static_cast<double>(i) * 0.7 + k);
+      const Eigen::Matrix3d R =
+          Eigen::AngleAxisd(0.3 * k, Eigen::Vector3d(0.5, 1.0, std::sin(k)).normalized())
+              .toRotationMatrix();
+      for (int c = 0; c < 9; ++c) o[3 + static_cast<size_t>(c)] = R(c % 3, c / 3);
+      for (size_t j = 0; j < 18; ++j)
+        o[27 + j] = 1.5 + 1.5 * std::sin(1.3 * static_cast<double>(j) + 0.7 * k);
+      return o;
+    };
+    const std::string untrained = warm("w0", "0");
+    for (const auto& p : {LoadPolicy(untrained, Drone()), LoadInterpreted(untrained)}) {
+      auto s = p->NewEpisode();
+      for (int k = 0; k < 16; ++k) {
+        const std::vector<double> o = observation_k(k);
+        auto ts = fast->NewEpisode();
+        const Command<double> a = p->Act(o.data(), s.get());
+        const Command<double> t = fast->Act(o.data(), ts.get());
+        EXPECT_NEAR(a.collective_thrust, t.collective_thrust, 1e-5) << k;
+        EXPECT_NEAR((a.w_cmd_B - t.w_cmd_B).norm(), 0.0, 1e-5) << k;
+      }
+    }
+    const std::string trained = warm("w1", "0.05");
+    const auto wfast = LoadPolicy(trained, Drone()), wslow = LoadInterpreted(trained);
+    EXPECT_EQ(wfast->spec().runtime, "eigen fast path");
+    double memory = 0;
+    for (int history = 0; history < 2; ++history) {
+      auto f = wfast->NewEpisode(), w = wslow->NewEpisode(), again = wfast->NewEpisode();
+      for (int k = 0; k < 8; ++k) {
+        const std::vector<double> o = observation_k(history == 0 ? k : 7 - k);
+        const Command<double> a = wfast->Act(o.data(), f.get());
+        const Command<double> b = wslow->Act(o.data(), w.get());
+        EXPECT_NEAR(a.collective_thrust, b.collective_thrust, 1e-4) << k;
+        EXPECT_NEAR((a.w_cmd_B - b.w_cmd_B).norm(), 0.0, 1e-4) << k;
+        // The same observation on the first step of an episode: only the memory differs.
+        const Command<double> c = wfast->Act(o.data(), again.get());
+        again = wfast->NewEpisode();
+        memory +=
+            std::abs(a.collective_thrust - c.collective_thrust) + (a.w_cmd_B - c.w_cmd_B).norm();
+      }
+    }
+    EXPECT_GT(memory, 1e-3) << "the trained student's memory does not reach its command";
+  }
+  // Warm starts need an archive of the same shapes: named, and nothing written.
+  {
+    std::string obs = observation;
+    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: estimated}");
+    auto refused = [&](const std::string& teacher, const std::string& widths) {
+      std::ofstream(dir.File("r.yaml"))
+          << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+             "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
+                 obs +
+                 "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+                 "  action: {mode: " +
+                 fan + "}\ndagger: {iterations: 1, episodes_per_iteration: 4, lstm: 8, " + widths +
+                 ", skip: true, warm_start: teacher}\nvalidation: {level: easy, episodes: 1}\n";
+      TrainRun r;
+      r.git_commit = "test";
+      r.teacher = teacher;
+      r.out = dir.File("r.pt");
+      try {
+        TrainStudent(LoadTrainConfig(dir.File("r.yaml")), Drone(), r);
+        ADD_FAILURE() << "warm-started from " << teacher << " with " << widths;
+      } catch (const InputError& e) {
+        EXPECT_FALSE(std::filesystem::exists(r.out));
+        return std::string(e.what());
+      }
+      return std::string();
+    };
+    EXPECT_THAT(refused(run.out, "hidden: [16, 12], candidate_head: [8, 6]"),
+                HasSubstr("dagger.warm_start: teacher needs pi1_w of the student's shape"));
+    EXPECT_THAT(refused(run.out, "hidden: [16, 16], candidate_head: [8]"),
+                HasSubstr("ch1_w of the student's shape [1, 8] (found [6, 8])"));
+    EXPECT_THAT(refused("builtin:reactive", "hidden: [16, 16], candidate_head: [8, 6]"),
+                HasSubstr("builtin:reactive: dagger.warm_start: teacher needs the teacher to be "
+                          "a dodgebench archive"));
+  }
   // The head needs the clearances of the action's own fan, and the candidates action.
   std::ofstream(dir.File("m.yaml")) << config("5", fan);
   TrainRun bad = run;
@@ -1194,6 +1300,13 @@ TEST(Train, ConfigErrorsNameTheField) {
   EXPECT_EQ(ConfigError(dir, "y.yaml", with("teacher-v1", "dagger: {privileged: true}\n")), "");
   EXPECT_THAT(ConfigError(dir, "z.yaml", with("teacher-v1", "dagger: {privileged: maybe}\n")),
               HasSubstr("privileged"));
+  // A skip connection needs the candidate head; the warm start needs the skip connection.
+  EXPECT_THAT(ConfigError(dir, "k1.yaml", with("student-v1", "dagger: {skip: true}\n")),
+              HasSubstr("dagger.skip"));
+  EXPECT_THAT(ConfigError(dir, "k2.yaml", with("student-v1", "dagger: {warm_start: teacher}\n")),
+              HasSubstr("a setting of a student with skip: true"));
+  EXPECT_THAT(ConfigError(dir, "k3.yaml", with("student-v1", "dagger: {warm_start: planner}\n")),
+              HasSubstr("none or teacher"));
   // The velocity action needs the rotation and world velocity in the observation.
   std::ofstream(dir.File("e.yaml"))
       << "format: dodgebench-train/1\nkind: teacher\nenvironment: {num_envs: 1, "

@@ -3,12 +3,14 @@
 // student (MLP -> LSTM -> linear) is trained on the aggregate by truncated back-propagation
 // through time over consecutive chunks of each episode, its memory carried between the chunks of
 // one episode and reset at every episode's start.
+#include <Eigen/QR>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <sstream>
 
 #include "dodge/evaluation/random.h"
 #include "dodge/physics/errors.h"
@@ -25,12 +27,15 @@ namespace {
 // MLP -> LSTM -> linear head (4 CTBR values, or one logit per candidate); with a slot encoder
 // (DaggerConfig::slot_encoder, as the teacher's) the MLP reads the pooled slots in their place.
 // With a candidate head (DaggerConfig::candidate_head) the MLP reads the observation without the
-// clearances and the shared scorer reads the LSTM's output in place of the linear head.
+// clearances and the shared scorer reads the LSTM's output in place of the linear head; with
+// DaggerConfig::skip it reads the MLP's output beside it.
 struct Student : torch::nn::Module {
   Student(int obs, const DaggerConfig& c, const ActionMap& map, std::optional<SlotBlock> block,
           std::optional<size_t> clearance)
       : hidden(c.lstm),
         categorical(map.config.mode == ActionConfig::Mode::kCandidates),
+        skip(c.skip),
+        mlp_width(c.hidden.back()),
         slots(block),
         clearance_at(clearance) {
     int in = obs;
@@ -42,7 +47,8 @@ struct Student : torch::nn::Module {
     mlp = register_module("mlp", nets::Mlp(in, c.hidden, 0, 1.0));
     cell = register_module("cell", torch::nn::LSTMCell(c.hidden.back(), c.lstm));
     if (clearance_at) {
-      scorer = register_module("candidate_head", nets::CandidateHead(c.lstm, c.candidate_head));
+      const int features = c.lstm + (skip ? c.hidden.back() : 0);
+      scorer = register_module("candidate_head", nets::CandidateHead(features, c.candidate_head));
       candidate_v = register_buffer("candidate_v", nets::CandidateVelocities(map));
     } else {
       head = register_module("head", torch::nn::Linear(c.lstm, map.network_outputs()));
@@ -78,7 +84,8 @@ struct Student : torch::nn::Module {
       *c = std::get<1>(hc);
       hs.push_back(*h);
     }
-    const torch::Tensor e = torch::stack(hs).reshape({L * B, hidden});
+    torch::Tensor e = torch::stack(hs).reshape({L * B, hidden});
+    if (skip) e = torch::cat({z.reshape({L * B, -1}), e}, 1);
     const torch::Tensor out =
         clearance_at ? nets::CandidateLogits(scorer, flat, *clearance_at, candidate_v, e)
                      : head->forward(e);
@@ -86,6 +93,8 @@ struct Student : torch::nn::Module {
   }
   int hidden;
   bool categorical;
+  bool skip;
+  int mlp_width;
   std::optional<SlotBlock> slots;
   std::optional<size_t> clearance_at;
   torch::Tensor candidate_v;
@@ -128,7 +137,8 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
           "]) * torch.tanh(g[:, " + H2 + ":" + H3 + "])\n";
   code += "    h2 = torch.sigmoid(g[:, " + H3 + ":" + H4 + "]) * torch.tanh(c2)\n";
   if (net.clearance_at) {
-    code += "    e = h2\n";
+    if (net.skip) m.register_buffer("lstm_skip", torch::ones({1}));
+    code += net.skip ? "    e = torch.cat([z, h2], 1)\n" : "    e = h2\n";
     code += nets::RegisterCandidateHead(m, net.scorer, net.candidate_v, *net.clearance_at);
   } else {
     code += "    a = torch.matmul(h2, self.head_w.t()) + self.head_b\n";
@@ -140,6 +150,103 @@ void SaveStudent(Student& net, const nets::RunningNorm& norm, const ActionMap& m
   const std::string tmp = file + ".tmp";
   m.save(tmp, extra);
   std::filesystem::rename(tmp, file);
+}
+
+// DaggerConfig::warm_start "teacher": the MLP and the candidate head from the teacher archive's
+// buffers, the head's weights on the LSTM's output zero, and the teacher's normalisation. The
+// archive keeps the head's first layer as ch_wc (the clearance's column), ch_we (the state
+// features') and ch_v = vk W_v^T + b (one row per candidate): W_v and b are recovered from ch_v
+// by least squares over the candidates.
+void WarmStartFromTeacher(Student& net, nets::RunningNorm& norm, const std::string& file,
+                          int64_t obs_size, const ActionMap& map) {
+  torch::NoGradGuard no_grad;
+  auto fail = [&](const std::string& what) {
+    throw InputError(file + ": dagger.warm_start: teacher needs " + what);
+  };
+  torch::jit::Module m;
+  try {
+    m = torch::jit::load(file);
+  } catch (const std::exception&) {
+    fail("the teacher to be a dodgebench archive (TorchScript)");
+  }
+  if (!m.hasattr("candidate_head") || m.hasattr("w_ih") || m.hasattr("slot_block"))
+    fail("a teacher with an MLP and a candidate head (no LSTM, no slot encoder)");
+  auto buffer = [&](const std::string& name) {
+    if (!m.hasattr(name)) fail("the buffer " + name);
+    return m.attr(name).toTensor().to(torch::kFloat32).contiguous();
+  };
+  auto same = [&](const torch::Tensor& ours, const torch::Tensor& theirs, const std::string& name) {
+    if (!ours.sizes().equals(theirs.sizes())) {
+      std::ostringstream what;
+      what << name << " of the student's shape " << ours.sizes() << " (found " << theirs.sizes()
+           << ")";
+      fail(what.str());
+    }
+  };
+  const torch::Tensor head = buffer("candidate_head");
+  const int64_t K = net.candidate_v.size(0);
+  if (head.numel() != 2 || head[0].item<float>() != static_cast<float>(*net.clearance_at) ||
+      head[1].item<float>() != static_cast<float>(K))
+    fail("its clearances where the student's are, " + std::to_string(K) + " of them");
+  const torch::Tensor mean = buffer("obs_mean"), std = buffer("obs_std");
+  if (mean.numel() != obs_size)
+    fail("an observation of " + std::to_string(obs_size) + " values (found " +
+         std::to_string(mean.numel()) + ")");
+  const torch::Tensor candidates = buffer("candidates");
+  torch::Tensor ours = torch::zeros({K, 3});
+  for (int64_t k = 0; k < K; ++k)
+    for (int i = 0; i < 3; ++i)
+      ours[k][i] = static_cast<float>(map.candidates[static_cast<size_t>(k)](i));
+  if (!candidates.sizes().equals(ours.sizes()) || !torch::equal(candidates, ours))
+    fail("the student's candidates action (the same fan of wanted velocities)");
+  const auto mlp = nets::Linears(net.mlp);
+  for (size_t k = 0; k < mlp.size(); ++k) {
+    const std::string n = "pi" + std::to_string(k);
+    const torch::Tensor w = buffer(n + "_w"), b = buffer(n + "_b");
+    same(mlp[k]->weight, w, n + "_w");
+    same(mlp[k]->bias, b, n + "_b");
+    mlp[k]->weight.copy_(w);
+    mlp[k]->bias.copy_(b);
+  }
+  if (m.hasattr("pi" + std::to_string(mlp.size()) + "_w"))
+    fail("as many MLP layers as dagger.hidden (it has more)");
+  const auto layers = nets::Linears(net.scorer);
+  const torch::Tensor wc = buffer("ch_wc"), we = buffer("ch_we"), cv = buffer("ch_v");
+  const torch::Tensor& w0 = layers[0]->weight;  // [H, 4 + E + LSTM]
+  const int64_t H = w0.size(0), E = net.mlp_width;
+  same(w0.select(1, 0), wc, "ch_wc");
+  same(w0.slice(1, 4, 4 + E), we, "ch_we");
+  same(torch::zeros({K, H}), cv, "ch_v");
+  // ch_v = [vk 1] [W_v b]^T: solved in double, and the fit checked.
+  Eigen::MatrixXd a(K, 4), y(K, H);
+  for (int64_t k = 0; k < K; ++k) {
+    for (int i = 0; i < 3; ++i) a(k, i) = net.candidate_v[k][i].item<double>();
+    a(k, 3) = 1.0;
+    for (int64_t j = 0; j < H; ++j) y(k, j) = cv[k][j].item<double>();
+  }
+  const Eigen::MatrixXd x = a.colPivHouseholderQr().solve(y);  // [4, H]
+  if (!((a * x - y).cwiseAbs().maxCoeff() <= 1e-4 * (1.0 + y.cwiseAbs().maxCoeff())))
+    fail("a candidate head whose first layer is affine in the candidates' velocities");
+  w0.zero_();
+  w0.select(1, 0).copy_(wc);
+  for (int64_t j = 0; j < H; ++j) {
+    for (int i = 0; i < 3; ++i) w0[j][1 + i] = static_cast<float>(x(i, j));
+    layers[0]->bias[j] = static_cast<float>(x(3, j));
+  }
+  w0.slice(1, 4, 4 + E).copy_(we);
+  for (size_t k = 1; k < layers.size(); ++k) {
+    const std::string n = "ch" + std::to_string(k);
+    const torch::Tensor w = buffer(n + "_w"), b = buffer(n + "_b");
+    same(layers[k]->weight, w, n + "_w");
+    same(layers[k]->bias, b, n + "_b");
+    layers[k]->weight.copy_(w);
+    layers[k]->bias.copy_(b);
+  }
+  if (m.hasattr("ch" + std::to_string(layers.size()) + "_w"))
+    fail("as many candidate-head layers as dagger.candidate_head (it has more)");
+  // Std() = sqrt(var + 1e-8) gives the teacher's obs_std back.
+  norm.mean = mean.to(torch::kFloat64);
+  norm.var = std.to(torch::kFloat64).pow(2) - 1e-8;
 }
 
 struct Sequence {
@@ -186,6 +293,8 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   nets::RunningNorm norm(D);
   if (slots) norm.Tie(*slots);
   if (clearance) norm.Tie(SlotBlock{*clearance, map.candidates.size(), 1, 0});
+  const bool warm = c.warm_start == "teacher";
+  if (warm) WarmStartFromTeacher(net, norm, run.teacher, D, map);
   auto steps_of = [&](const Sequence& s) { return s.labels.size() / static_cast<size_t>(A); };
   std::ofstream curve;
   if (!run.curve_csv.empty()) {
@@ -234,7 +343,7 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       torch::NoGradGuard no_grad;
       const torch::Tensor raw =
           torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
-      if (it == 0) norm.Update(raw);
+      if (it == 0 && !warm) norm.Update(raw);  // warm: the teacher's, frozen
       torch::Tensor sa = net.Step(norm.Apply(raw), &h, &cs);
       if (net.categorical) sa = sa.argmax(-1, true).to(torch::kFloat32);
       sa = sa.contiguous();

@@ -31,6 +31,8 @@
 #    validation; student-clearance-head-env-streams-estimated-envval-hard: that with hard levels in
 #    its curriculum and validation, and 8 iterations (the shipped student);
 #    student-clearance-head-env-streams-estimated-envval-hard-chunk100: that with 100-step chunks
+#    student-clearance-head-env-streams-estimated-envval-hard-warm: that started from the teacher's
+#    networks (dagger.skip and dagger.warm_start: teacher)
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -50,7 +52,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-envval student-clearance-head-env-streams-estimated
          teacher-clearance-head-env-still student-clearance-head-env-streams-estimated-envval
          student-clearance-head-env-streams-estimated-envval-hard
-         student-clearance-head-env-streams-estimated-envval-hard-chunk100)
+         student-clearance-head-env-streams-estimated-envval-hard-chunk100
+         student-clearance-head-env-streams-estimated-envval-hard-warm)
 fi
 for name in "${names[@]}"; do
   extra=()

@@ -85,6 +85,15 @@ struct DaggerConfig {
   // scorer reads, and the MLP before the LSTM reads the observation without the clearances.
   std::vector<int> candidate_head;
   int lstm = 256;
+  // The candidate head reads the MLP's features beside the LSTM's output (a connection around
+  // the LSTM; needs candidate_head).
+  bool skip = false;
+  // "teacher": the MLP and the candidate head start as the teacher archive's (a dodgebench MLP
+  // teacher with a candidate head of these widths on an observation of this size), the head's
+  // weights on the LSTM's output at zero, and the teacher's observation normalisation is used,
+  // frozen: before any training the student commands what the teacher would on its inputs.
+  // Needs skip. "none": a fresh initialisation, the normalisation of the first iteration's data.
+  std::string warm_start = "none";
   int torch_threads = 2;
   double max_wall_s = 0;
   // A student reads no obstacle velocities; a privileged observation is refused unless this is
