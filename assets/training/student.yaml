@@ -1,8 +1,8 @@
-# student-clearance-head-env-streams-estimated-envval.yaml with hard levels among the flights:
-# the open field's hard level (a share of 0.15) and the street's (0.075) added to the curriculum
-# (the teacher never trained on them; it labels what the student meets there), 16 open-field
-# hard episodes added to the validation, and 8 DAgger iterations in place of 7. Nothing else
-# differs. Made by results/training/experiments/run.sh.
+# student-clearance-head-env-streams-estimated-envval-hard.yaml (the shipped student before) with
+# the teacher's networks as its start: dagger.skip (the candidate head reads the MLP's output
+# beside the LSTM's) and dagger.warm_start: teacher (the MLP and the head start as the teacher's,
+# the head's weights on the LSTM's output at zero, the teacher's observation normalisation).
+# Nothing else differs. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
 environment:
@@ -49,6 +49,8 @@ dagger:
   hidden: [256, 256]
   lstm: 256
   candidate_head: [32, 32]
+  skip: true                        # the head reads [MLP output, LSTM output]
+  warm_start: teacher               # the MLP and the head start as the teacher's
   torch_threads: 1
 validation:                         # selects the archive written (the most successes over all)
   first_seed: 900000
