@@ -116,7 +116,7 @@ class FastNet {
       }
     }
     if (!f->ShapesFit()) return nullptr;
-    if (f->recurrent_) f->PackLstm();
+    f->PackLayers();
     return f;
   }
   // Every product is defined and the output has 4 values (3 for a velocity action, one per
@@ -174,19 +174,45 @@ class FastNet {
     return width == (!velocity_ ? 4 : candidates_.rows() > 0 ? candidates_.rows() : 3);
   }
   int hidden() const { return static_cast<int>(w_hh_.cols()); }
-  // The LSTM's weights [w_ih w_hh] as fast_kernels.h's panels, and b_ih + b_hh; the 4H outputs
-  // padded with zero weights to a multiple of kernels::kPanel.
-  void PackLstm() {
-    const Eigen::Index n_x = w_ih_.cols(), H = w_hh_.cols(), n = n_x + H, P = kernels::kPanel;
-    lstm_outputs_ = static_cast<size_t>((4 * H + P - 1) / P * P);
-    lstm_panels_.assign(lstm_outputs_ * static_cast<size_t>(n), 0.0f);
-    for (Eigen::Index o = 0; o < 4 * H; ++o)
-      for (Eigen::Index i = 0; i < n; ++i)
-        lstm_panels_[static_cast<size_t>(((o / P) * n + i) * P + o % P)] =
-            i < n_x ? w_ih_(o, i) : w_hh_(o, i - n_x);
-    lstm_bias_.assign(lstm_outputs_, 0.0f);
-    for (Eigen::Index o = 0; o < 4 * H; ++o)
-      lstm_bias_[static_cast<size_t>(o)] = b_ih_(o) + b_hh_(o);
+  // An affine layer as fast_kernels.h's panels: its outputs padded with zero weights to a
+  // multiple of kernels::kPanel (the padding's values are computed and dropped).
+  struct Panels {
+    std::vector<float> weights, bias;
+    size_t inputs = 0, outputs = 0, padded = 0;
+  };
+  // `weight(o, i)` of `rows` outputs and `cols` inputs; `bias(o)`.
+  template <typename W, typename B>
+  static Panels Pack(Eigen::Index rows, Eigen::Index cols, W weight, B bias) {
+    const Eigen::Index P = kernels::kPanel;
+    Panels p;
+    p.inputs = static_cast<size_t>(cols);
+    p.outputs = static_cast<size_t>(rows);
+    p.padded = static_cast<size_t>((rows + P - 1) / P * P);
+    p.weights.assign(p.padded * p.inputs, 0.0f);
+    p.bias.assign(p.padded, 0.0f);
+    for (Eigen::Index o = 0; o < rows; ++o) {
+      for (Eigen::Index i = 0; i < cols; ++i)
+        p.weights[static_cast<size_t>(((o / P) * cols + i) * P + o % P)] = weight(o, i);
+      p.bias[static_cast<size_t>(o)] = bias(o);
+    }
+    return p;
+  }
+  // y = the layer at u (y: p.padded values).
+  static void Apply(kernels::Isa isa, const Panels& p, const float* u, float* y) {
+    kernels::PanelAffine(isa, p.weights.data(), p.bias.data(), u, p.inputs, p.padded, y);
+  }
+  // The MLP's layers, and the LSTM's weights [w_ih w_hh] with the bias b_ih + b_hh.
+  void PackLayers() {
+    for (size_t k = 0; k < w_.size(); ++k)
+      mlp_.push_back(Pack(
+          w_[k].rows(), w_[k].cols(), [&](Eigen::Index o, Eigen::Index i) { return w_[k](o, i); },
+          [&](Eigen::Index o) { return b_[k](o); }));
+    if (!recurrent_) return;
+    const Eigen::Index n_x = w_ih_.cols(), H = w_hh_.cols();
+    lstm_ = Pack(
+        4 * H, n_x + H,
+        [&](Eigen::Index o, Eigen::Index i) { return i < n_x ? w_ih_(o, i) : w_hh_(o, i - n_x); },
+        [&](Eigen::Index o) { return b_ih_(o) + b_hh_(o); });
   }
   Eigen::Index inputs() const { return mean_.size(); }
   // Whether the network's output is a wanted velocity flown by the tracker.
@@ -205,10 +231,15 @@ class FastNet {
       x = std::move(state);
     }
     if (!enc_w_.empty()) x = EncodeSlots(x);
-    for (size_t k = 0; k < w_.size(); ++k) {
-      Eigen::VectorXf y = w_[k] * x + b_[k];
-      if (k + 1 < w_.size() || recurrent_ || !ch_w_.empty()) y = y.array().tanh();
-      x = std::move(y);
+    const kernels::Isa isa = kernels::Selected();
+    for (size_t k = 0; k < mlp_.size(); ++k) {  // in fast_kernels.h's arithmetic
+      thread_local std::vector<float> y;
+      const Panels& layer = mlp_[k];
+      y.resize(layer.padded);
+      Apply(isa, layer, x.data(), y.data());
+      if (k + 1 < mlp_.size() || recurrent_ || !ch_w_.empty())
+        kernels::Tanh(isa, y.data(), layer.outputs);
+      x = Eigen::Map<const Eigen::VectorXf>(y.data(), static_cast<Eigen::Index>(layer.outputs));
     }
     if (!ch_w_.empty() && !recurrent_) x = CandidateLogits(normalised, x);
     if (recurrent_) {  // in fast_kernels.h's arithmetic
@@ -217,10 +248,8 @@ class FastNet {
       u.resize(static_cast<size_t>(x.size()) + H);
       std::copy_n(x.data(), x.size(), u.begin());
       std::copy_n(h->data(), H, u.begin() + x.size());
-      g.resize(lstm_outputs_);
-      const kernels::Isa isa = kernels::Selected();
-      kernels::PanelAffine(isa, lstm_panels_.data(), lstm_bias_.data(), u.data(), u.size(),
-                           lstm_outputs_, g.data());
+      g.resize(lstm_.padded);
+      Apply(isa, lstm_, u.data(), g.data());
       kernels::LstmCell(isa, g.data(), H, h->data(), c->data());
       if (!ch_w_.empty() && skip_) {
         Eigen::VectorXf e(x.size() + h->size());
@@ -334,8 +363,8 @@ class FastNet {
   std::vector<RowMat> w_;
   std::vector<Eigen::VectorXf> b_;
   RowMat w_ih_, w_hh_, head_w_;
-  std::vector<float> lstm_panels_, lstm_bias_;  // PackLstm
-  size_t lstm_outputs_ = 0;
+  std::vector<Panels> mlp_;  // PackLayers: w_ and b_
+  Panels lstm_;              // PackLayers: w_ih_, w_hh_, b_ih_ + b_hh_
 };
 
 std::string Shape(const torch::Tensor& t) {
