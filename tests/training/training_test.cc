@@ -976,21 +976,24 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
     EXPECT_NEAR((f.w_cmd_B - w.w_cmd_B).norm(), 0.0, 1e-4) << k;
   }
   EXPECT_GT(moved, 1e-3) << "the clearances do not reach the command";
+  // A student's configuration on the fan with `velocities` (candidate_clearance's
+  // obstacle_velocities) and `dagger` (the flow map's contents).
+  auto student_config = [&](const std::string& velocities, const std::string& dagger) {
+    std::string obs = observation;
+    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: " + velocities + "}");
+    return "format: dodgebench-train/1\nkind: student\nenvironment:\n"
+           "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
+           obs +
+           "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
+           "  action: {mode: " +
+           fan + "}\ndagger: {" + dagger + "}\nvalidation: {level: easy, episodes: 1}\n";
+  };
   // The student's candidate head reads the LSTM's output: the same over a whole sequence.
   {
-    std::string obs = observation;
-    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: false}");
-    std::ofstream(dir.File("s.yaml"))
-        << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
-           "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
-               obs +
-               "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
-               "  action: {mode: " +
-               fan +
-               "}\n"
-               "dagger: {iterations: 2, episodes_per_iteration: 4, epochs: 4, chunk: 10, "
-               "batch: 4, learning_rate: 0.01, hidden: [8], lstm: 8, candidate_head: [6]}\n"
-               "validation: {level: easy, episodes: 1}\n";
+    std::ofstream(dir.File("s.yaml")) << student_config(
+        "false",
+        "iterations: 2, episodes_per_iteration: 4, epochs: 4, chunk: 10, batch: 4, "
+        "learning_rate: 0.01, hidden: [8], lstm: 8, candidate_head: [6]");
     TrainRun srun;
     srun.git_commit = "test";
     srun.teacher = run.out;
@@ -1035,23 +1038,14 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
   // LSTM's (skip): untrained (learning rate 0) it commands what the teacher does, step after step;
   // trained, the fast path still equals TorchScript, and its memory reaches the command.
   {
-    std::string obs = observation;
-    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: estimated}");
     auto warm = [&](const std::string& name, const std::string& rate) {
-      std::ofstream(dir.File(name + ".yaml"))
-          << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
-             "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
-                 obs +
-                 "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
-                 "  action: {mode: " +
-                 fan +
-                 "}\n"
-                 "dagger: {iterations: 2, episodes_per_iteration: 4, epochs: 6, chunk: 10, "
-                 "batch: 4, learning_rate: " +
-                 rate +
-                 ", hidden: [16, 16], lstm: 8, candidate_head: [8, 6], skip: true, "
-                 "warm_start: teacher}\n"
-                 "validation: {level: easy, episodes: 1}\n";
+      std::ofstream(dir.File(name + ".yaml")) << student_config(
+          "estimated",
+          "iterations: 2, episodes_per_iteration: 4, epochs: 6, chunk: 10, batch: 4, "
+          "learning_rate: " +
+              rate +
+              ", hidden: [16, 16], lstm: 8, candidate_head: [8, 6], skip: true, "
+              "warm_start: teacher");
       TrainRun wrun;
       wrun.git_commit = "test";
       wrun.teacher = run.out;
@@ -1105,17 +1099,10 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
   }
   // Warm starts need an archive of the same shapes: named, and nothing written.
   {
-    std::string obs = observation;
-    obs.replace(obs.find("HEADINGS}"), 9, "3, obstacle_velocities: estimated}");
     auto refused = [&](const std::string& teacher, const std::string& widths) {
       std::ofstream(dir.File("r.yaml"))
-          << "format: dodgebench-train/1\nkind: student\nenvironment:\n"
-             "  num_envs: 4\n  threads: 2\n  seed: 6\n" +
-                 obs +
-                 "  scenarios_per_level: 2\n  curriculum: [{levels: [{level: easy}]}]\n"
-                 "  action: {mode: " +
-                 fan + "}\ndagger: {iterations: 1, episodes_per_iteration: 4, lstm: 8, " + widths +
-                 ", skip: true, warm_start: teacher}\nvalidation: {level: easy, episodes: 1}\n";
+          << student_config("estimated", "iterations: 1, episodes_per_iteration: 4, lstm: 8, " +
+                                             widths + ", skip: true, warm_start: teacher");
       TrainRun r;
       r.git_commit = "test";
       r.teacher = teacher;

@@ -199,17 +199,22 @@ void WarmStartFromTeacher(Student& net, nets::RunningNorm& norm, const std::stri
       ours[k][i] = static_cast<float>(map.candidates[static_cast<size_t>(k)](i));
   if (!candidates.sizes().equals(ours.sizes()) || !torch::equal(candidates, ours))
     fail("the student's candidates action (the same fan of wanted velocities)");
-  const auto mlp = nets::Linears(net.mlp);
-  for (size_t k = 0; k < mlp.size(); ++k) {
-    const std::string n = "pi" + std::to_string(k);
-    const torch::Tensor w = buffer(n + "_w"), b = buffer(n + "_b");
-    same(mlp[k]->weight, w, n + "_w");
-    same(mlp[k]->bias, b, n + "_b");
-    mlp[k]->weight.copy_(w);
-    mlp[k]->bias.copy_(b);
-  }
-  if (m.hasattr("pi" + std::to_string(mlp.size()) + "_w"))
-    fail("as many MLP layers as dagger.hidden (it has more)");
+  // Layers `first`.. of `s` from the buffers <prefix><k>_w / _b, and no more of them there.
+  auto copy_layers = [&](const torch::nn::Sequential& s, const std::string& prefix, size_t first,
+                         const std::string& setting) {
+    const auto layers = nets::Linears(s);
+    for (size_t k = first; k < layers.size(); ++k) {
+      const std::string n = prefix + std::to_string(k);
+      const torch::Tensor w = buffer(n + "_w"), b = buffer(n + "_b");
+      same(layers[k]->weight, w, n + "_w");
+      same(layers[k]->bias, b, n + "_b");
+      layers[k]->weight.copy_(w);
+      layers[k]->bias.copy_(b);
+    }
+    if (m.hasattr(prefix + std::to_string(layers.size()) + "_w"))
+      fail("as many layers as " + setting + " (it has more)");
+  };
+  copy_layers(net.mlp, "pi", 0, "dagger.hidden");
   const auto layers = nets::Linears(net.scorer);
   const torch::Tensor wc = buffer("ch_wc"), we = buffer("ch_we"), cv = buffer("ch_v");
   const torch::Tensor& w0 = layers[0]->weight;  // [H, 4 + E + LSTM]
@@ -234,16 +239,7 @@ void WarmStartFromTeacher(Student& net, nets::RunningNorm& norm, const std::stri
     layers[0]->bias[j] = static_cast<float>(x(3, j));
   }
   w0.slice(1, 4, 4 + E).copy_(we);
-  for (size_t k = 1; k < layers.size(); ++k) {
-    const std::string n = "ch" + std::to_string(k);
-    const torch::Tensor w = buffer(n + "_w"), b = buffer(n + "_b");
-    same(layers[k]->weight, w, n + "_w");
-    same(layers[k]->bias, b, n + "_b");
-    layers[k]->weight.copy_(w);
-    layers[k]->bias.copy_(b);
-  }
-  if (m.hasattr("ch" + std::to_string(layers.size()) + "_w"))
-    fail("as many candidate-head layers as dagger.candidate_head (it has more)");
+  copy_layers(net.scorer, "ch", 1, "dagger.candidate_head");
   // Std() = sqrt(var + 1e-8) gives the teacher's obs_std back.
   norm.mean = mean.to(torch::kFloat64);
   norm.var = std.to(torch::kFloat64).pow(2) - 1e-8;
