@@ -33,6 +33,7 @@
 #    student-clearance-head-env-streams-estimated-envval-hard-chunk100: that with 100-step chunks
 #    student-clearance-head-env-streams-estimated-envval-hard-warm: that started from the teacher's
 #    networks (dagger.skip and dagger.warm_start: teacher)
+#    student-clearance-head-env-streams-estimated-envval-hard-skip: that without the warm start
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -53,7 +54,8 @@ if [ ${#names[@]} -eq 0 ]; then
          teacher-clearance-head-env-still student-clearance-head-env-streams-estimated-envval
          student-clearance-head-env-streams-estimated-envval-hard
          student-clearance-head-env-streams-estimated-envval-hard-chunk100
-         student-clearance-head-env-streams-estimated-envval-hard-warm)
+         student-clearance-head-env-streams-estimated-envval-hard-warm
+         student-clearance-head-env-streams-estimated-envval-hard-skip)
 fi
 for name in "${names[@]}"; do
   extra=()
