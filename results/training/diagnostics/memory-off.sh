@@ -4,15 +4,19 @@
 # to zero (columns 256-511 of ch_we; every other byte the same, " [diagnostic: memory off]"
 # added to its name): a memoryless policy of the same MLP and head. Prints the two column
 # blocks' norms, then flies every test suite, swept. Writes memory-off/student-memory-off.pt
-# (not committed) and memory-off/student-memory-off-run/.
-# Run from anywhere; uses build/bin/dodgebench (or $DODGEBENCH) and python3.
+# (not committed) and memory-off/student-memory-off-run/. `memory-off.sh ARCHIVE NAME` does the
+# same for another such student, writing memory-off/NAME.pt and memory-off/NAME-run/.
+# Run from anywhere (ARCHIVE relative to the repository); uses build/bin/dodgebench (or
+# $DODGEBENCH) and python3.
 set -euo pipefail
 {
 cd "$(dirname "${BASH_SOURCE[0]}")/../../.."
 bin=${DODGEBENCH:-build/bin/dodgebench}
 out=results/training/diagnostics/memory-off
+archive=${1:-assets/policies/student.pt}
+name=${2:-student-memory-off}
 mkdir -p "$out"
-python3 - assets/policies/student.pt "$out/student-memory-off.pt" <<'PY'
+python3 - "$archive" "$out/$name.pt" <<'PY'
 import io, json, math, pickle, struct, sys, zipfile
 src, dst = sys.argv[1], sys.argv[2]
 
@@ -65,8 +69,8 @@ suites=(dodgedrone-easy dodgedrone-medium dodgedrone-hard)
 for e in warehouse street forest wasteland; do for l in easy medium hard; do suites+=("$e-$l"); done; done
 args=()
 for s in "${suites[@]}"; do args+=(--suite "$s"); done
-rm -rf "$out/student-memory-off-run"
-"$bin" run --policy "$out/student-memory-off.pt" "${args[@]}" --collision swept \
-    --threads "${THREADS:-2}" --out "$out/student-memory-off-run" --quiet > /dev/null
+rm -rf "$out/$name-run"
+"$bin" run --policy "$out/$name.pt" "${args[@]}" --collision swept \
+    --threads "${THREADS:-2}" --out "$out/$name-run" --quiet > /dev/null
 exit
 }

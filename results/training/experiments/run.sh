@@ -34,6 +34,8 @@
 #    student-clearance-head-env-streams-estimated-envval-hard-warm: that started from the teacher's
 #    networks (dagger.skip and dagger.warm_start: teacher)
 #    student-clearance-head-env-streams-estimated-envval-hard-skip: that without the warm start
+#    student-clearance-head-env-streams-estimated-envval-hard-warm-still: the warm start with
+#    obstacle_velocities: false (the motion only through the memory)
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -55,7 +57,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard
          student-clearance-head-env-streams-estimated-envval-hard-chunk100
          student-clearance-head-env-streams-estimated-envval-hard-warm
-         student-clearance-head-env-streams-estimated-envval-hard-skip)
+         student-clearance-head-env-streams-estimated-envval-hard-skip
+         student-clearance-head-env-streams-estimated-envval-hard-warm-still)
 fi
 for name in "${names[@]}"; do
   extra=()
