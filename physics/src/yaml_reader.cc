@@ -123,6 +123,12 @@ std::string YamlFields::String(const std::string& key, const std::string& defaul
   return Has(key) ? String(key) : (read_.insert(key), default_value);
 }
 
+bool YamlFields::Bool(const std::string& key, bool default_value) {
+  const std::string v = String(key, default_value ? "true" : "false");
+  if (v != "true" && v != "false") Fail(key, "true or false", v);
+  return v == "true";
+}
+
 YamlFields YamlFields::Map(const std::string& key) {
   return YamlFields(Get(key), source_, FieldPath(key));
 }

@@ -28,13 +28,6 @@ std::vector<int> Layers(YamlFields& f, const std::string& key, std::vector<int> 
   return out;
 }
 
-bool Flag(YamlFields& f, const std::string& key, bool fallback) {
-  if (!f.Has(key)) return fallback;
-  const std::string v = f.String(key);
-  if (v != "true" && v != "false") f.Fail(key, "true or false", v);
-  return v == "true";
-}
-
 int Positive(YamlFields& f, const std::string& key, int fallback) {
   const double v = f.Number(key, fallback);
   if (!(v >= 1 && v == static_cast<int>(v))) f.Fail(key, "a positive integer", std::to_string(v));
@@ -133,8 +126,8 @@ TrainConfig LoadTrainConfig(const std::string& file) {
     o.lstm = Positive(p, "lstm", o.lstm);
     o.torch_threads = Positive(p, "torch_threads", o.torch_threads);
     o.max_wall_s = p.Number("max_wall_s", o.max_wall_s);
-    o.privileged = Flag(p, "privileged", o.privileged);
-    o.skip = Flag(p, "skip", o.skip);
+    o.privileged = p.Bool("privileged", o.privileged);
+    o.skip = p.Bool("skip", o.skip);
     if (o.skip && o.candidate_head.empty())
       p.Fail("skip", "a setting of a student with a candidate_head", "no candidate_head");
     o.warm_start = p.String("warm_start", o.warm_start);

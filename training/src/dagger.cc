@@ -166,8 +166,9 @@ void WarmStartFromTeacher(Student& net, nets::RunningNorm& norm, const std::stri
   torch::jit::Module m;
   try {
     m = torch::jit::load(file);
-  } catch (const std::exception&) {
-    fail("the teacher to be a dodgebench archive (TorchScript)");
+  } catch (const std::exception& e) {
+    fail("the teacher to be a dodgebench archive (TorchScript; loading it said: " +
+         std::string(e.what()).substr(0, 200) + ")");
   }
   if (!m.hasattr("candidate_head") || m.hasattr("w_ih") || m.hasattr("slot_block"))
     fail("a teacher with an MLP and a candidate head (no LSTM, no slot encoder)");
@@ -193,10 +194,7 @@ void WarmStartFromTeacher(Student& net, nets::RunningNorm& norm, const std::stri
     fail("an observation of " + std::to_string(obs_size) + " values (found " +
          std::to_string(mean.numel()) + ")");
   const torch::Tensor candidates = buffer("candidates");
-  torch::Tensor ours = torch::zeros({K, 3});
-  for (int64_t k = 0; k < K; ++k)
-    for (int i = 0; i < 3; ++i)
-      ours[k][i] = static_cast<float>(map.candidates[static_cast<size_t>(k)](i));
+  const torch::Tensor ours = nets::CandidateTable(map);
   if (!candidates.sizes().equals(ours.sizes()) || !torch::equal(candidates, ours))
     fail("the student's candidates action (the same fan of wanted velocities)");
   // Layers `first`.. of `s` from the buffers <prefix><k>_w / _b, and no more of them there.

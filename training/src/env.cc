@@ -225,10 +225,7 @@ RewardConfig RewardConfig::FromYaml(const YAML::Node& node, const std::string& w
   c.proximity_scale = f.Number("proximity_scale", c.proximity_scale);
   if (c.proximity_scale <= 0) f.Fail("proximity_scale", "a positive length (m)", "<= 0");
   if (c.proximity_count < 0) f.Fail("proximity_count", "a count >= 0", "a negative number");
-  const std::string ahead =
-      f.String("proximity_ahead_only", c.proximity_ahead_only ? "true" : "false");
-  if (ahead != "true" && ahead != "false") f.Fail("proximity_ahead_only", "true or false", ahead);
-  c.proximity_ahead_only = ahead == "true";
+  c.proximity_ahead_only = f.Bool("proximity_ahead_only", c.proximity_ahead_only);
   c.course = f.Number("course", c.course);
   c.course_horizon = f.Number("course_horizon", c.course_horizon);
   c.course_scale = f.Number("course_scale", c.course_scale);

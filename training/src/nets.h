@@ -121,6 +121,14 @@ inline torch::Tensor EncodeSlots(torch::nn::Sequential& encoder, const torch::Te
 inline torch::nn::Sequential CandidateHead(int state_features, const std::vector<int>& widths) {
   return Mlp(4 + state_features, widths, 1, 0.01);
 }
+// The candidates' wanted velocities [K, 3] (m/s), as an archive's `candidates` buffer holds them.
+inline torch::Tensor CandidateTable(const ActionMap& map) {
+  torch::Tensor t = torch::zeros({static_cast<int64_t>(map.candidates.size()), 3});
+  for (size_t k = 0; k < map.candidates.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      t[static_cast<int64_t>(k)][i] = static_cast<float>(map.candidates[k](i));
+  return t;
+}
 inline torch::Tensor CandidateVelocities(const ActionMap& map) {
   double top = 0;
   for (const Eigen::Vector3d& v : map.candidates) top = std::max(top, v.norm());
@@ -248,10 +256,7 @@ inline void RegisterInputAndAction(torch::jit::Module& m, const RunningNorm& nor
     m.register_buffer("tracker_inputs", torch::tensor({static_cast<float>(in.rotation),
                                                        static_cast<float>(in.velocity)}));
     if (map.config.mode == ActionConfig::Mode::kCandidates) {
-      torch::Tensor table = torch::zeros({static_cast<int64_t>(map.candidates.size()), 3});
-      for (size_t k = 0; k < map.candidates.size(); ++k)
-        table[static_cast<int64_t>(k)] = vec3(map.candidates[k]);
-      m.register_buffer("candidates", table);
+      m.register_buffer("candidates", CandidateTable(map));
     } else {
       m.register_buffer("velocity_centre", vec3(map.config.velocity_centre));
       m.register_buffer("velocity_scale", vec3(map.config.velocity_scale));

@@ -42,6 +42,8 @@ class YamlFields {
   }
   std::string String(const std::string& key);
   std::string String(const std::string& key, const std::string& default_value);
+  // `true` or `false` (anything else fails, naming the field); `default_value` when absent.
+  bool Bool(const std::string& key, bool default_value);
   YamlFields Map(const std::string& key);
   std::vector<YamlFields> MapList(const std::string& key);
   // The raw node, marked as read (for fields with several accepted forms).
