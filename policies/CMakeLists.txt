@@ -1,5 +1,5 @@
 # dodge::policies: built-in policies, the TorchScript and plugin loaders, training (LibTorch).
-add_library(dodge_policies src/torch_runtime.cc src/builtin.cc src/load.cc src/plugin.cc
+add_library(dodge_policies src/torch_runtime.cc src/builtin.cc src/lookahead.cc src/load.cc src/plugin.cc
   src/torchscript.cc src/fast_kernels.cc)
 add_library(dodge::policies ALIAS dodge_policies)
 # The fast path's kernels give the same bits for every instruction set (fast_kernels.h): no fused

@@ -280,15 +280,18 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
   if (name == "straight")
     return std::make_shared<Straight>(vehicle,
                                       Get(Options(options, {"speed"}, spec), "speed", 5.0));
-  if (name == "reactive") {
+  if (name == "reactive" || name == "lookahead") {
     const auto o = Options(options, {"speed", "slots"}, spec);
-    const double slots = Get(o, "slots", kReactiveDefaultSlots);
+    const double slots = Get(o, "slots", name == "reactive" ? kReactiveDefaultSlots : 160);
     if (slots != std::floor(slots) || slots > kReactiveMaxSlots)
       throw InputError("policy '" + spec + "': slots must be a whole number from 1 to " +
                        std::to_string(kReactiveMaxSlots));
+    if (name == "lookahead")
+      return MakeLookaheadPolicy(vehicle, Get(o, "speed", 16.0), static_cast<int>(slots));
     return std::make_shared<Reactive>(vehicle, Get(o, "speed", 6.0), static_cast<int>(slots));
   }
-  throw InputError("policy '" + spec + "': unknown built-in (hover, straight, reactive)");
+  throw InputError("policy '" + spec +
+                   "': unknown built-in (hover, straight, reactive, lookahead)");
 }
 
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file) {

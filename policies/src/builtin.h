@@ -12,6 +12,9 @@ namespace dodge {
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
                                                 const std::string& spec,
                                                 const VehicleParams& vehicle);
+// builtin:lookahead (lookahead.cc).
+std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
+                                                  int slots);
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);
