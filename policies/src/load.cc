@@ -83,7 +83,8 @@ std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleP
   if (!std::filesystem::exists(spec)) {
     throw InputError("policy '" + spec +
                      "': no such file (expected a TorchScript .pt, plugin:LIB.so, replay:CMDS.csv, "
-                     "builtin:hover, builtin:straight[:speed=S] or builtin:reactive[:speed=S])");
+                     "builtin:hover, builtin:straight[:speed=S], builtin:reactive[:speed=S] or "
+                     "builtin:lookahead[:speed=S])");
   }
   return LoadTorchScriptPolicy(spec);
 }

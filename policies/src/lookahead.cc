@@ -25,7 +25,8 @@ namespace {
 using Kind = ObservationComponent::Kind;
 
 // The closed-loop model: after kDelay at the current velocity, a = kGain (c - v), at most
-// kAccelLimit long, integrated in kSubsteps steps between samples; kSteps1 samples over the first
+// kAccelLimit long, integrated in kSubsteps steps between samples (exactly while within the
+// limit, at constant acceleration while at it); kSteps1 samples over the first
 // segment, kSteps2 over the second. Between samples the path to an obstacle is taken as straight.
 constexpr double kGain = 4.0;         // 1/s, the velocity loop's gain (Act uses the same)
 constexpr double kAccelLimit = 30.0;  // m/s^2
@@ -140,15 +141,20 @@ class Lookahead final : public Policy {
   // `steps` samples of `dt`; returns the velocity at its end.
   static Eigen::Vector3d Fly(Path& path, size_t from, size_t steps, double dt, Eigen::Vector3d v,
                              const Eigen::Vector3d& c) {
-    const double h = dt / kSubsteps;
+    const double h = dt / kSubsteps, decay = std::exp(-kGain * h);
     for (size_t i = from; i < from + steps; ++i) {
       Eigen::Vector3d p = path.p[i];
       for (int j = 0; j < kSubsteps; ++j) {
-        Eigen::Vector3d a = kGain * (c - v);
-        const double n = a.norm();
-        if (n > kAccelLimit) a *= kAccelLimit / n;
-        p += v * h + 0.5 * a * h * h;
-        v += a * h;
+        const Eigen::Vector3d e = c - v;
+        const double n = kGain * e.norm();
+        if (n > kAccelLimit) {  // at the limit: constant acceleration over the substep
+          const Eigen::Vector3d a = e * (kAccelLimit / e.norm());
+          p += v * h + 0.5 * a * h * h;
+          v += a * h;
+        } else {  // within it: the loop's exponential, exactly
+          p += c * h - e * ((1.0 - decay) / kGain);
+          v = c - e * decay;
+        }
       }
       path.p[i + 1] = p;
       path.t[i + 1] = path.t[i] + dt;

@@ -225,6 +225,113 @@ TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
   EXPECT_GT(unsafe, 100);
 }
 
+// builtin:lookahead's path model as its source states it, integrated every 0.1 ms: `delay` s at
+// the current velocity, then a = 4 (c - v), at most 30 m/s^2 long, for `duration` s. Calls
+// `visit` with each position.
+template <typename Visit>
+void LookaheadPath(Eigen::Vector3d p, Eigen::Vector3d v, const Eigen::Vector3d& c, double delay,
+                   double duration, Visit visit) {
+  p += delay * v;
+  visit(p);
+  const double h = 1e-4;
+  for (int i = 0; i < static_cast<int>(std::lround(duration / h)); ++i) {
+    Eigen::Vector3d a = 4.0 * (c - v);
+    if (a.norm() > 30.0) a *= 30.0 / a.norm();
+    p += v * h + 0.5 * a * h * h;
+    v += a * h;
+    visit(p);
+  }
+}
+
+// builtin:lookahead's first-segment clearance (0.1 s of delay, then 0.8 s) against that model:
+// the sphere's surface less the drone's 0.25 m reach, and the bounds at the segment's end less
+// their margins (0.5 m, 0.3 m more from the floor). Compared for the candidates whose first
+// segment misses the margin (0.4 m): their preference is that clearance.
+TEST(Builtins, LookaheadClearanceFollowsItsPathModel) {
+  Scenario s = Empty();
+  const Eigen::Vector3d centre(6, 0.5, 2.4);
+  const double radius = 0.8;
+  s.obstacles.push_back({"ahead",
+                         Shape::Sphere(radius),
+                         "",
+                         {},
+                         {},
+                         MakeStaticMotion(centre, Eigen::Quaterniond::Identity())});
+  const CollisionWorld world(WorldObjects(s), Drone());
+  const auto planner = LoadPolicy("builtin:lookahead:speed=10", Drone());
+  ObservationBuilder builder(planner->spec().observation, s, world);
+  std::vector<double> o(builder.size());
+  QuadState<double> x;
+  x.p_WB = Eigen::Vector3d(0, 0, 2.5);
+  x.v_WB = Eigen::Vector3d(6, 1, 0);
+  builder.Build(x, 0.0, o.data());
+  auto state = planner->NewEpisode();
+  const std::vector<Policy::VelocityOption> options =
+      planner->VelocityPreferences(o.data(), state.get());
+  ASSERT_EQ(options.size(), 225u);  // 5 speeds x 9 headings x 5 climbs
+  int compared = 0, by_sphere = 0;
+  for (const Policy::VelocityOption& option : options) {
+    if (option.preference >= 0.4) continue;
+    double nearest = 1e9;
+    Eigen::Vector3d end;
+    LookaheadPath(x.p_WB, x.v_WB, option.velocity, 0.1, 0.8, [&](const Eigen::Vector3d& p) {
+      nearest = std::min(nearest, (p - centre).norm());
+      end = p;
+    });
+    const double sphere = nearest - radius - 0.25;
+    const double bounds = std::min({end.y() + 9.5, 9.5 - end.y(), end.z() - 0.8, 9.5 - end.z()});
+    EXPECT_NEAR(option.preference, std::min(sphere, bounds), 0.01) << option.velocity.transpose();
+    ++compared;
+    by_sphere += sphere < bounds;
+  }
+  EXPECT_GT(by_sphere, 10);  // both limits are compared
+  EXPECT_GT(compared - by_sphere, 10);
+}
+
+// A wall across the whole course, its face 8 m ahead (the planner takes it as the plane at its
+// nearest point). Toward it at 4 m/s, the 8 m/s straight candidate keeps the margin over its first
+// segment (by the model above), but no second candidate flown from where it leaves the drone
+// can: builtin:lookahead refuses it and flies on slower.
+TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
+  Scenario s = Empty();
+  s.obstacles.push_back(
+      {"wall",
+       Shape::Box(Eigen::Vector3d(0.6, 20.0, 10.0)),
+       "",
+       {},
+       {},
+       MakeStaticMotion(Eigen::Vector3d(8.3, 0, 5), Eigen::Quaterniond::Identity())});
+  const CollisionWorld world(WorldObjects(s), Drone());
+  QuadState<double> x;
+  x.p_WB = Eigen::Vector3d(0, 0, 2.5);
+  x.v_WB = Eigen::Vector3d(4, 0, 0);
+  const auto planner = LoadPolicy("builtin:lookahead:speed=8", Drone());
+  ObservationBuilder builder(planner->spec().observation, s, world);
+  std::vector<double> o(builder.size());
+  builder.Build(x, 0.0, o.data());
+  auto state = planner->NewEpisode();
+  const std::vector<Policy::VelocityOption> options =
+      planner->VelocityPreferences(o.data(), state.get());
+  const Eigen::Vector3d wanted = *planner->WantedVelocity(o.data(), state.get());
+  EXPECT_LT(wanted.x(), 6.5) << wanted.transpose();
+  EXPECT_GT(wanted.x(), 1.0) << wanted.transpose();  // it still flies on
+  const Eigen::Vector3d straight(8, 0, 0);
+  double farthest = 0;
+  LookaheadPath(x.p_WB, x.v_WB, straight, 0.1, 0.8,
+                [&](const Eigen::Vector3d& p) { farthest = std::max(farthest, p.x()); });
+  EXPECT_GT(8.0 - farthest - 0.25, 0.4);  // the first segment alone keeps the margin
+  bool seen = false;
+  for (const Policy::VelocityOption& option : options) {
+    if ((option.velocity - straight).norm() > 1e-9) continue;
+    seen = true;
+    // Refused for its second segment: from the first one's end (about 5.8 m on, at 7.8 m/s) even
+    // the slowest, widest candidate closes in on the wall by 2.9 m more.
+    EXPECT_LT(option.preference, -0.5);
+    EXPECT_GT(option.preference, -1.5);
+  }
+  EXPECT_TRUE(seen);
+}
+
 TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_EQ(LoadPolicy("builtin:reactive:speed=4,slots=32", Drone())->spec().name,
             "reactive (4 m/s, 32 slots)");
@@ -238,6 +345,8 @@ TEST(Builtins, OptionsAreCheckedByName) {
               HasSubstr("expected options 'speed=<number>', 'slots=<number>' (comma-separated), "
                         "found 'range=3'"));
   EXPECT_THAT(LoadError("builtin:straight:slots=3"), HasSubstr("found 'slots=3'"));
+  EXPECT_EQ(LoadPolicy("builtin:lookahead", Drone())->spec().name, "lookahead (16 m/s, 160 slots)");
+  EXPECT_THAT(LoadError("builtin:lookahead:slots=300"), HasSubstr("from 1 to 256"));
 }
 
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
