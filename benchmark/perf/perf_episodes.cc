@@ -1,10 +1,11 @@
 // Episode throughput on the dodgedrone-hard test suite, one core: builtin:straight (the goal:
-// at least 1000x real time) and DodgeDrone's own TorchScript MLP baseline (55 -> 256 -> 256 -> 4);
-// and the cost of one control step of the shipped policies (assets/policies/), on the Eigen fast
-// path and through the TorchScript interpreter; the cost of building two observations; and the
-// 48-nearest query in the environments, with one forest episode of the shipped student.
-// Each iteration flies one episode of the next scenario; `x_realtime` is simulated seconds per
-// wall second, `steps_per_s` control steps per second. The README quotes the medians from:
+// at least 1000x real time), the reactive and lookahead planners and DodgeDrone's own TorchScript
+// MLP baseline (55 -> 256 -> 256 -> 4); and the cost of one control step of the shipped policies
+// (assets/policies/), on the Eigen fast path and through the TorchScript interpreter; the cost of
+// building two observations; and the 48-nearest query in the environments, with one forest episode
+// of the shipped student. Each iteration flies one episode of the next scenario; `x_realtime` is
+// simulated seconds per wall second, `steps_per_s` control steps per second. The README quotes the
+// medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
@@ -65,12 +66,14 @@ void Episodes(benchmark::State& state, const std::string& policy_spec,
 
 void BM_EpisodeStraightHard(benchmark::State& state) { Episodes(state, "builtin:straight"); }
 void BM_EpisodeReactiveHard(benchmark::State& state) { Episodes(state, "builtin:reactive"); }
+void BM_EpisodeLookaheadHard(benchmark::State& state) { Episodes(state, "builtin:lookahead"); }
 void BM_EpisodeTorchScriptMlpHard(benchmark::State& state) {
   Episodes(state,
            std::string(DODGE_SOURCE_DIR) + "/tests/data/policies/dodgedrone_ppo_iter00800.pt");
 }
 BENCHMARK(BM_EpisodeStraightHard)->Unit(benchmark::kMillisecond)->Iterations(40);
 BENCHMARK(BM_EpisodeReactiveHard)->Unit(benchmark::kMillisecond)->Iterations(40);
+BENCHMARK(BM_EpisodeLookaheadHard)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_EpisodeTorchScriptMlpHard)->Unit(benchmark::kMillisecond)->Iterations(40);
 
 // One Act call on the observation of the first medium test scenario's start.
@@ -143,6 +146,12 @@ void BM_Observe48Slots(benchmark::State& state) {
           "[{component: obstacles, count: 48, fields: [relative_position_world, radius, "
           "velocity_world, surface_distance, closest_point_world], clip_range: 12}]");
 }
+// builtin:lookahead's slots: the 160 nearest.
+void BM_Observe160Slots(benchmark::State& state) {
+  Observe(state,
+          "[{component: obstacles, count: 160, fields: [relative_position_world, radius, "
+          "velocity_world, surface_distance, closest_point_world], clip_range: 12}]");
+}
 void BM_Observe135CandidateClearances(benchmark::State& state) {
   Observe(state, "[{component: candidate_clearance, count: 48}]");
 }
@@ -156,6 +165,7 @@ void BM_Observe135CandidateClearancesEstimatedAt1s(benchmark::State& state) {
           1.0);
 }
 BENCHMARK(BM_Observe48Slots)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Observe160Slots)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearances)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearancesAt1s)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearancesEstimatedAt1s)->Unit(benchmark::kMicrosecond);
