@@ -132,12 +132,7 @@ class Reactive final : public Policy {
                  (slots == kReactiveDefaultSlots ? "" : ", " + std::to_string(slots) + " slots") +
                  ")";
     spec_.source = "builtin:reactive";
-    spec_.observation.name = "builtin-reactive";
-    spec_.observation.components = StateComponents();
-    ObservationComponent box = Component(Kind::kWorldBoxDistance);
-    box.faces = {0, 1, 2, 3, 4, 5};
-    spec_.observation.components.push_back(box);
-    spec_.observation.components.push_back(FanObstacles(slots));
+    spec_.observation = PlannerObservation(slots);
   }
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
@@ -269,6 +264,17 @@ double Get(const std::map<std::string, double>& options, const std::string& key,
 }
 
 }  // namespace
+
+ObservationLayout PlannerObservation(int slots) {
+  ObservationLayout layout;
+  layout.name = "builtin-reactive";
+  layout.components = StateComponents();
+  ObservationComponent box = Component(Kind::kWorldBoxDistance);
+  box.faces = {0, 1, 2, 3, 4, 5};
+  layout.components.push_back(box);
+  layout.components.push_back(FanObstacles(slots));
+  return layout;
+}
 
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
                                                 const std::string& spec,

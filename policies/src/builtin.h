@@ -12,6 +12,9 @@ namespace dodge {
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
                                                 const std::string& spec,
                                                 const VehicleParams& vehicle);
+// The observation of the planners: the state (position, world velocity, R_WB column-major, body
+// rates: 18 values), the distances to the six bounds and `slots` FanObstacles slots.
+ObservationLayout PlannerObservation(int slots);
 // builtin:lookahead (lookahead.cc).
 std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
                                                   int slots);

@@ -22,8 +22,6 @@ namespace dodge {
 
 namespace {
 
-using Kind = ObservationComponent::Kind;
-
 // The closed-loop model: after kDelay at the current velocity, a = kGain (c - v), at most
 // kAccelLimit long, integrated in kSubsteps steps between samples (exactly while within the
 // limit, at constant acceleration while at it); kSteps1 samples over the first
@@ -46,12 +44,6 @@ constexpr double kBody = FanClearance::kBody;
 constexpr double kCruiseZ = 2.5;
 constexpr size_t kStateSize = 18;
 
-struct Obstacle {
-  Eigen::Vector3d rel, vo, n;  // centre minus drone, velocity, unit normal toward a plane part
-  double radius = 0, reach = 0;
-  bool plane = false;
-};
-
 struct Path {
   std::array<Eigen::Vector3d, kSteps1 + kSteps2 + 2> p;  // relative to the drone's position now
   std::array<double, kSteps1 + kSteps2 + 2> t;
@@ -72,17 +64,7 @@ class Lookahead final : public Policy {
       : vehicle_(vehicle), speed_(speed), slots_(slots) {
     spec_.name = "lookahead (" + FormatDouble(speed) + " m/s, " + std::to_string(slots) + " slots)";
     spec_.source = "builtin:lookahead";
-    spec_.observation.name = "builtin-reactive";
-    for (Kind k : {Kind::kPosition, Kind::kVelocity, Kind::kRotationMatrix, Kind::kBodyRates}) {
-      ObservationComponent c;
-      c.kind = k;
-      spec_.observation.components.push_back(c);
-    }
-    ObservationComponent box;
-    box.kind = Kind::kWorldBoxDistance;
-    box.faces = {0, 1, 2, 3, 4, 5};
-    spec_.observation.components.push_back(box);
-    spec_.observation.components.push_back(FanObstacles(slots));
+    spec_.observation = PlannerObservation(slots);
     std::vector<double> speeds;
     for (double f : kSpeedFractions) speeds.push_back(f * speed);
     fan_ = CandidateFan(speeds, 9, 15.0, 5, 15.0);
@@ -105,7 +87,7 @@ class Lookahead final : public Policy {
 
  private:
   struct Scene {
-    std::vector<Obstacle> obstacles;
+    FanClearance obstacles;  // read by its See: the same spheres and planes as builtin:reactive
     Eigen::Vector3d p;
     double y_min, y_max, z_min, z_max;  // bounds minus the drone's position, margins in
   };
@@ -114,28 +96,13 @@ class Lookahead final : public Policy {
     Scene sc;
     sc.p = Eigen::Vector3d(o[0], o[1], o[2]);
     const double* box = o + kStateSize;
-    sc.y_min = box[2] + kBoundMargin();
-    sc.y_max = box[3] - kBoundMargin();
-    sc.z_min = box[4] + kBoundMargin() + FanClearance::kFloorMargin;
-    sc.z_max = box[5] - kBoundMargin();
-    const double* slots = box + 6;
-    for (int k = 0; k < slots_; ++k) {
-      const double* f = slots + kFanSlotSize * k;
-      if (f[7] > kFanEmptySlot / 10) break;
-      Obstacle ob;
-      ob.rel = Eigen::Vector3d(f[0], f[1], f[2]);
-      ob.radius = f[3];
-      ob.vo = Eigen::Vector3d(f[4], f[5], f[6]);
-      const Eigen::Vector3d cp(f[8], f[9], f[10]);
-      ob.reach = cp.norm();
-      ob.plane = ob.radius > FanClearance::kLargest ||
-                 ob.rel.norm() - ob.radius < ob.reach - FanClearance::kSphereTolerance;
-      if (ob.plane && ob.reach >= 1e-9) ob.n = cp / ob.reach;
-      sc.obstacles.push_back(ob);
-    }
+    sc.y_min = box[2] + FanClearance::kBoundMargin;
+    sc.y_max = box[3] - FanClearance::kBoundMargin;
+    sc.z_min = box[4] + FanClearance::kBoundMargin + FanClearance::kFloorMargin;
+    sc.z_max = box[5] - FanClearance::kBoundMargin;
+    sc.obstacles.See(box + 6, slots_);
     return sc;
   }
-  static constexpr double kBoundMargin() { return FanClearance::kBoundMargin; }
 
   // The path from velocity v0 toward c, from sample `from` (position and time already set) over
   // `steps` samples of `dt`; returns the velocity at its end.
@@ -165,7 +132,8 @@ class Lookahead final : public Policy {
   // The least clearance (m, beyond the reach) along samples from..to of the path.
   static double Clearance(const Scene& sc, const Path& path, size_t from, size_t to) {
     double clearance = 1e9;
-    for (const Obstacle& ob : sc.obstacles) {
+    for (int k = 0; k < sc.obstacles.count(); ++k) {
+      const FanClearance::Seen& ob = sc.obstacles.seen(k);
       if (ob.plane) {
         if (ob.reach < 1e-9) return -1.0;
         for (size_t i = from; i <= to; ++i)
@@ -173,9 +141,9 @@ class Lookahead final : public Policy {
               std::min(clearance, ob.reach - kBody - ob.n.dot(path.p[i] - ob.vo * path.t[i]));
         continue;
       }
-      Eigen::Vector3d prev = ob.rel + ob.vo * path.t[from] - path.p[from];
+      Eigen::Vector3d prev = ob.rel0 + ob.vo * path.t[from] - path.p[from];
       for (size_t i = from + 1; i <= to; ++i) {
-        const Eigen::Vector3d rel = ob.rel + ob.vo * path.t[i] - path.p[i];
+        const Eigen::Vector3d rel = ob.rel0 + ob.vo * path.t[i] - path.p[i];
         clearance = std::min(clearance, SegmentDistance(prev, rel) - ob.radius - kBody);
         prev = rel;
       }

@@ -60,12 +60,16 @@ class FanClearance {
     return p + v_now * kLag + v * kHorizon;
   }
 
- private:
+  // What See read: each obstacle as the model takes it.
   struct Seen {
     Eigen::Vector3d rel0, vo, n;  // centre minus drone, velocity, unit normal toward a plane
     double radius = 0.0, reach = 0.0;
     bool plane = false;  // seen as the plane tangent at its nearest surface point
   };
+  int count() const { return count_; }
+  const Seen& seen(int k) const { return seen_[static_cast<size_t>(k)]; }
+
+ private:
   std::array<Seen, kFanMaxSlots> seen_;
   int count_ = 0;
 };
