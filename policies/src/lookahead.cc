@@ -88,6 +88,7 @@ class Lookahead final : public Policy {
  private:
   struct Scene {
     FanClearance obstacles;  // read by its See: the same spheres and planes as builtin:reactive
+    bool touching = false;   // a part seen as a plane has its nearest point at the drone's centre
     Eigen::Vector3d p;
     double y_min, y_max, z_min, z_max;  // bounds minus the drone's position, margins in
   };
@@ -101,6 +102,8 @@ class Lookahead final : public Policy {
     sc.z_min = box[4] + FanClearance::kBoundMargin + FanClearance::kFloorMargin;
     sc.z_max = box[5] - FanClearance::kBoundMargin;
     sc.obstacles.See(box + 6, slots_);
+    for (int k = 0; k < sc.obstacles.count(); ++k)
+      sc.touching |= sc.obstacles.seen(k).plane && sc.obstacles.seen(k).reach < 1e-9;
     return sc;
   }
 
@@ -129,13 +132,18 @@ class Lookahead final : public Policy {
     return v;
   }
 
-  // The least clearance (m, beyond the reach) along samples from..to of the path.
-  static double Clearance(const Scene& sc, const Path& path, size_t from, size_t to) {
-    double clearance = 1e9;
-    for (int k = 0; k < sc.obstacles.count(); ++k) {
+  // The least clearance (m, beyond the reach) along samples from..to of the path; once it is at
+  // most `floor`, what it has found so far (at most `floor`), so that a caller taking the
+  // largest over paths, `floor` the largest yet, gets the same without scoring every obstacle.
+  static double Clearance(const Scene& sc, const Path& path, size_t from, size_t to,
+                          double floor = -1e18) {
+    if (sc.touching) return -1.0;
+    const Eigen::Vector3d& end = path.p[to];  // the bounds are relative to the drone
+    double clearance =
+        std::min({end.y() - sc.y_min, sc.y_max - end.y(), end.z() - sc.z_min, sc.z_max - end.z()});
+    for (int k = 0; k < sc.obstacles.count() && clearance > floor; ++k) {
       const FanClearance::Seen& ob = sc.obstacles.seen(k);
       if (ob.plane) {
-        if (ob.reach < 1e-9) return -1.0;
         for (size_t i = from; i <= to; ++i)
           clearance =
               std::min(clearance, ob.reach - kBody - ob.n.dot(path.p[i] - ob.vo * path.t[i]));
@@ -148,9 +156,7 @@ class Lookahead final : public Policy {
         prev = rel;
       }
     }
-    const Eigen::Vector3d& end = path.p[to];  // the bounds are relative to the drone
-    return std::min({clearance, end.y() - sc.y_min, sc.y_max - end.y(), end.z() - sc.z_min,
-                     sc.z_max - end.z()});
+    return clearance;
   }
 
   Eigen::Vector3d Plan(const double* o, std::vector<VelocityOption>* options = nullptr) const {
@@ -187,7 +193,7 @@ class Lookahead final : public Policy {
       double best = -1e9;
       for (int j = 0; j < n; ++j) {
         Fly(path, end1, kSteps2, kSecond / kSteps2, path.v_end, fan_[static_cast<size_t>(j)]);
-        best = std::max(best, Clearance(sc, path, end1, end2));
+        best = std::max(best, Clearance(sc, path, end1, end2, best));
         if (!all && best >= kMargin2) break;
       }
       return best;
