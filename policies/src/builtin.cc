@@ -33,17 +33,6 @@ std::vector<ObservationComponent> StateComponents() {
   return {Component(Kind::kPosition), Component(Kind::kVelocity), Component(Kind::kRotationMatrix),
           Component(Kind::kBodyRates)};
 }
-constexpr size_t kStateSize = 18;
-
-struct StateView {
-  Eigen::Vector3d p, v;
-  Eigen::Matrix3d R;
-  explicit StateView(const double* o) {
-    p = Eigen::Vector3d(o[0], o[1], o[2]);
-    v = Eigen::Vector3d(o[3], o[4], o[5]);
-    for (int k = 0; k < 9; ++k) R(k % 3, k / 3) = o[6 + k];
-  }
-};
 
 // The acceleration tracker (physics/tracking.h) from the observed state.
 Command<double> TrackAcceleration(const VehicleParams& vehicle, const StateView& s,

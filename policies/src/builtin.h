@@ -1,6 +1,8 @@
 // Built-in policies (builtin.cc) and the loaders behind LoadPolicy (load.h).
 #pragma once
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -12,6 +14,19 @@ namespace dodge {
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
                                                 const std::string& spec,
                                                 const VehicleParams& vehicle);
+// The state part every built-in reads first, as the state components write it: position (3),
+// world velocity (3), R_WB column-major (9), body rates (3).
+constexpr size_t kStateSize = 18;
+struct StateView {
+  Eigen::Vector3d p, v;
+  Eigen::Matrix3d R;
+  explicit StateView(const double* o) {
+    p = Eigen::Vector3d(o[0], o[1], o[2]);
+    v = Eigen::Vector3d(o[3], o[4], o[5]);
+    for (int k = 0; k < 9; ++k) R(k % 3, k / 3) = o[6 + k];
+  }
+};
+
 // The observation of the planners: the state (position, world velocity, R_WB column-major, body
 // rates: 18 values), the distances to the six bounds and `slots` FanObstacles slots.
 ObservationLayout PlannerObservation(int slots);

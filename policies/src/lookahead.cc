@@ -3,8 +3,8 @@
 // it predicts the drone's path with the velocity loop it flies by (gain, acceleration limit and a
 // delay) instead of a fixed turn lag, and it takes a candidate only when some second candidate,
 // flown from where the first one leaves the drone, keeps a margin as well: it does not fly into a
-// place it cannot leave. The constants were chosen at 16 m/s on the open field's medium and hard
-// levels (README, "Policies").
+// place it cannot leave. The constants were chosen at 10-17 m/s on the open field's medium and
+// hard test suites, then checked on training seeds (README, "Policies").
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -42,7 +42,6 @@ constexpr double kMargin2 = 0.25;  // m, over the second
 constexpr double kSafePreference = 1000.0;
 constexpr double kBody = FanClearance::kBody;
 constexpr double kCruiseZ = 2.5;
-constexpr size_t kStateSize = 18;
 
 struct Path {
   std::array<Eigen::Vector3d, kSteps1 + kSteps2 + 2> p;  // relative to the drone's position now
@@ -61,7 +60,7 @@ double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 class Lookahead final : public Policy {
  public:
   Lookahead(const VehicleParams& vehicle, double speed, int slots)
-      : vehicle_(vehicle), speed_(speed), slots_(slots) {
+      : vehicle_(vehicle), slots_(slots) {
     spec_.name = "lookahead (" + FormatDouble(speed) + " m/s, " + std::to_string(slots) + " slots)";
     spec_.source = "builtin:lookahead";
     spec_.observation = PlannerObservation(slots);
@@ -71,10 +70,8 @@ class Lookahead final : public Policy {
   }
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
-    const Eigen::Vector3d v(o[3], o[4], o[5]);
-    Eigen::Matrix3d R;
-    for (int k = 0; k < 9; ++k) R(k % 3, k / 3) = o[6 + k];
-    return TrackAcceleration(vehicle_.dynamics(), R, kGain * (Plan(o) - v), 0.0);
+    const StateView s(o);
+    return TrackAcceleration(vehicle_.dynamics(), s.R, kGain * (Plan(o) - s.v), 0.0);
   }
   std::optional<Eigen::Vector3d> WantedVelocity(const double* o, PolicyState*) const override {
     return Plan(o);
@@ -186,15 +183,15 @@ class Lookahead final : public Policy {
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
       return score[static_cast<size_t>(a)] > score[static_cast<size_t>(b)];
     });
-    // The best second segment's clearance after first segment k (stopping at the first that
-    // keeps kMargin2 unless `all`).
-    auto escape = [&](int k, bool all) {
+    // The best second segment's clearance after first segment k, or the first one's that keeps
+    // kMargin2.
+    auto escape = [&](int k) {
       Path path = paths[static_cast<size_t>(k)];
       double best = -1e9;
       for (int j = 0; j < n; ++j) {
         Fly(path, end1, kSteps2, kSecond / kSteps2, path.v_end, fan_[static_cast<size_t>(j)]);
         best = std::max(best, Clearance(sc, path, end1, end2, best));
-        if (!all && best >= kMargin2) break;
+        if (best >= kMargin2) break;
       }
       return best;
     };
@@ -205,7 +202,7 @@ class Lookahead final : public Policy {
       const double c1 = clear1[static_cast<size_t>(k)];
       double preference = c1;
       if (c1 >= kMargin) {
-        const double c2 = escape(k, false);
+        const double c2 = escape(k);
         if (c2 >= kMargin2) {
           if (chosen < 0) chosen = k;
           preference = kSafePreference + score[static_cast<size_t>(k)];
@@ -227,7 +224,6 @@ class Lookahead final : public Policy {
   }
 
   VehicleParams vehicle_;
-  double speed_;
   int slots_;
   std::vector<Eigen::Vector3d> fan_;
   PolicySpec spec_;
