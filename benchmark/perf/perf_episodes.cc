@@ -164,6 +164,20 @@ void BM_Observe135CandidateClearancesEstimatedAt1s(benchmark::State& state) {
   Observe(state, "[{component: candidate_clearance, count: 48, obstacle_velocities: estimated}]",
           1.0);
 }
+// builtin:lookahead's two-segment model for its 225 candidates (at 16 m/s, from the 160 nearest
+// not more than 1 m behind), and the same slots alone.
+void BM_Observe160SlotsAhead(benchmark::State& state) {
+  Observe(state,
+          "[{component: obstacles, count: 160, fields: [relative_position_world, radius, "
+          "velocity_world, surface_distance, closest_point_world], clip_range: 12, behind: 1}]");
+}
+void BM_Observe225LookaheadClearances(benchmark::State& state) {
+  Observe(state,
+          "[{component: candidate_clearance, count: 160, behind: 1, model: lookahead, "
+          "speeds: [16, 13.6, 11.2, 8, 4.8]}]");
+}
+BENCHMARK(BM_Observe160SlotsAhead)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Observe225LookaheadClearances)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe48Slots)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe160Slots)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe135CandidateClearances)->Unit(benchmark::kMicrosecond);

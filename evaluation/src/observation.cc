@@ -186,6 +186,8 @@ std::string ObservationLayout::Describe() const {
                                ? "nearest by signed surface distance"
                                : "nearest by centre distance clipped at " +
                                      FormatDouble(c.clip_range) + " m (stable sort)";
+        if (std::isfinite(c.behind))
+          sort += ", those more than " + FormatDouble(c.behind) + " m behind along x left out";
         std::string beyond = c.pad_beyond_range
                                  ? "slots beyond " + FormatDouble(c.clip_range) + " m padded"
                                  : "slots beyond the range keep true values";
@@ -204,7 +206,14 @@ std::string ObservationLayout::Describe() const {
                            FormatDouble(c.fan_heading_step_deg) + " deg x " +
                            std::to_string(c.fan_climbs) + " climbs every " +
                            FormatDouble(c.fan_climb_step_deg) + " deg (innermost), from the " +
-                           std::to_string(c.count) + " nearest obstacles " + FanVelocitiesText(c));
+                           std::to_string(c.count) + " nearest obstacles " +
+                           (std::isfinite(c.behind)
+                                ? "(none more than " + FormatDouble(c.behind) + " m behind) "
+                                : "") +
+                           FanVelocitiesText(c) +
+                           (c.fan_model == ObservationComponent::FanModel::kLookahead
+                                ? "; builtin:lookahead's two-segment model"
+                                : ""));
         break;
       }
     }
@@ -379,7 +388,9 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
         e += "], \"sort\": ";
         e += c.sort == ObservationComponent::Sort::kSurfaceDistance ? "\"surface_distance\""
                                                                     : "\"clipped_centre_distance\"";
-        e += ", \"clip_range\": " + FormatDouble(c.clip_range) + ", \"tie_order\": ";
+        e += ", \"clip_range\": " + FormatDouble(c.clip_range);
+        if (std::isfinite(c.behind)) e += ", \"behind\": " + FormatDouble(c.behind);
+        e += ", \"tie_order\": ";
         e += c.tie_order == ObservationComponent::TieOrder::kSceneList ? "\"scene_list\""
                                                                        : "\"dynamic_first\"";
         e += std::string(", \"beyond_range\": ") +
@@ -397,7 +408,12 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
             ", \"heading_step_deg\": " + FormatDouble(c.fan_heading_step_deg) +
             ", \"climbs\": " + std::to_string(c.fan_climbs) +
             ", \"climb_step_deg\": " + FormatDouble(c.fan_climb_step_deg) +
-            ", \"clip\": " + FormatDouble(c.clearance_clip) + ", \"obstacle_velocities\": ";
+            ", \"clip\": " + FormatDouble(c.clearance_clip) +
+            (c.fan_model == ObservationComponent::FanModel::kLookahead
+                 ? ", \"model\": \"lookahead\""
+                 : "") +
+            (std::isfinite(c.behind) ? ", \"behind\": " + FormatDouble(c.behind) : "") +
+            ", \"obstacle_velocities\": ";
         switch (c.fan_velocities) {
           case ObservationComponent::FanVelocities::kTrue:
             e += "true";
@@ -470,8 +486,8 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
     } else if (kind == "obstacles") {
       c.kind = Kind::kObstacles;
       OnlyKeys(n,
-               {"count", "fields", "sort", "clip_range", "tie_order", "beyond_range", "padding",
-                "candidates", "velocity_interval"},
+               {"count", "fields", "sort", "clip_range", "behind", "tie_order", "beyond_range",
+                "padding", "candidates", "velocity_interval"},
                at);
       FixedValue(n, "candidates", "all", at);
       c.count = Whole(n, "count", 1, 1000, "slots", at);
@@ -502,6 +518,13 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
             "expected clipped_centre_distance or surface_distance, found '" + sort + "'");
       if (n["clip_range"]) c.clip_range = n["clip_range"].as<double>();
       if (!(c.clip_range > 0)) Bad(at + ".clip_range", "expected a positive range (m)");
+      if (n["behind"]) {
+        if (c.sort != ObservationComponent::Sort::kSurfaceDistance)
+          Bad(at + ".behind", "only with sort: surface_distance");
+        c.behind = Number(n, "behind", c.behind, at);
+        if (!(c.behind >= 0) || !std::isfinite(c.behind))
+          Bad(at + ".behind", "expected a distance >= 0 (m)");
+      }
       const std::string tie = Text(n, "tie_order", "dynamic_first", at);
       if (tie == "scene_list")
         c.tie_order = ObservationComponent::TieOrder::kSceneList;
@@ -527,8 +550,17 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       c.kind = Kind::kCandidateClearance;
       OnlyKeys(n,
                {"count", "speeds", "headings", "heading_step_deg", "climbs", "climb_step_deg",
-                "clip", "obstacle_velocities", "velocity_interval"},
+                "clip", "obstacle_velocities", "velocity_interval", "model", "behind"},
                at);
+      const std::string model = Text(n, "model", "reactive", at);
+      if (model == "lookahead")
+        c.fan_model = ObservationComponent::FanModel::kLookahead;
+      else if (model != "reactive")
+        Bad(at + ".model", "expected reactive or lookahead, found '" + model + "'");
+      if (n["behind"]) {
+        c.behind = Number(n, "behind", c.behind, at);
+        if (!(c.behind >= 0)) Bad(at + ".behind", "expected a distance >= 0 (m)");
+      }
       c.count = Whole(n, "count", 1, kFanMaxSlots, "obstacle slots", at);
       if (n["speeds"]) c.fan_speeds = Doubles(n["speeds"], at + ".speeds");
       if (c.fan_speeds.empty() || *std::min_element(c.fan_speeds.begin(), c.fan_speeds.end()) < 0)
@@ -589,6 +621,7 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
     Fan fan;
     if (c.kind == Kind::kCandidateClearance) {
       fan.obstacles = FanObstacles(c.count);
+      fan.obstacles.behind = c.behind;
       if (c.fan_velocities == ObservationComponent::FanVelocities::kEstimated) {
         std::replace(fan.obstacles.fields.begin(), fan.obstacles.fields.end(),
                      ObstacleField::kVelocityWorld, ObstacleField::kEstimatedVelocityWorld);
@@ -596,6 +629,8 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
       }
       fan.velocities = CandidateFan(c.fan_speeds, c.fan_headings, c.fan_heading_step_deg,
                                     c.fan_climbs, c.fan_climb_step_deg);
+      if (c.fan_model == ObservationComponent::FanModel::kLookahead)
+        fan.lookahead.emplace(fan.velocities);
       fan_slots_.resize(std::max(fan_slots_.size(), fan.obstacles.Size()));
     }
     fans_.push_back(std::move(fan));
@@ -637,14 +672,20 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
         out += c.Size();
         break;
       case Kind::kCandidateClearance: {
-        const Fan& fan = fans_[index];
+        Fan& fan = fans_[index];
         Obstacles(fan.obstacles, s, R, t, fan_slots_.data());
         if (c.fan_velocities == ObservationComponent::FanVelocities::kStill)  // values 4-6
           for (int k = 0; k < c.count; ++k)
             std::fill_n(fan_slots_.begin() + kFanSlotSize * k + 4, 3, 0.0);
-        fan_model_.See(fan_slots_.data(), c.count);
         double box[6];
         for (int face = 0; face < 6; ++face) box[face] = bound_gap(face);
+        if (fan.lookahead) {
+          fan.lookahead->See(box, fan_slots_.data(), c.count, s.v_WB);
+          for (size_t k = 0; k < fan.velocities.size(); ++k)
+            *out++ = std::min(fan.lookahead->Value(k), c.clearance_clip);
+          break;
+        }
+        fan_model_.See(fan_slots_.data(), c.count);
         for (const Eigen::Vector3d& v : fan.velocities)
           *out++ = std::min(fan_model_.Clearance(s.p_WB, s.v_WB, box, v), c.clearance_clip);
         break;
@@ -660,12 +701,27 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
   scratch_.clear();
   std::vector<ObjectDistance> nearest;
   if (c.sort == ObservationComponent::Sort::kSurfaceDistance) {
-    if (memo_ != nullptr && memo_->world == &world_ && memo_->k == slots && memo_->t == t &&
-        memo_->p_WB == s.p_WB && memo_->q_WB == s.q_WB.coeffs()) {
-      nearest = memo_->nearest;
+    auto query = [&](size_t k) {
+      if (memo_ != nullptr && memo_->world == &world_ && memo_->k == k && memo_->t == t &&
+          memo_->p_WB == s.p_WB && memo_->q_WB == s.q_WB.coeffs())
+        return memo_->nearest;
+      std::vector<ObjectDistance> found = world_.Nearest(s.p_WB, s.q_WB, t, k);
+      if (memo_ != nullptr) *memo_ = {&world_, s.p_WB, s.q_WB.coeffs(), t, k, found};
+      return found;
+    };
+    if (std::isfinite(c.behind)) {
+      // The nearest `slots` of those not behind: ask for twice as many as still wanted until
+      // enough are left or the world has no more.
+      for (size_t k = 2 * slots;; k *= 2) {
+        std::vector<ObjectDistance> found = query(k);
+        nearest.clear();
+        for (const ObjectDistance& d : found)
+          if (nearest.size() < slots && d.point_on_object_W.x() >= s.p_WB.x() - c.behind)
+            nearest.push_back(d);
+        if (nearest.size() == slots || found.size() < k) break;
+      }
     } else {
-      nearest = world_.Nearest(s.p_WB, s.q_WB, t, slots);
-      if (memo_ != nullptr) *memo_ = {&world_, s.p_WB, s.q_WB.coeffs(), t, slots, nearest};
+      nearest = query(slots);
     }
     for (size_t k = 0; k < nearest.size(); ++k)
       scratch_.push_back({nearest[k].distance, k, nearest[k].object});

@@ -254,7 +254,7 @@ double Get(const std::map<std::string, double>& options, const std::string& key,
 
 }  // namespace
 
-ObservationLayout PlannerObservation(int slots) {
+ObservationLayout PlannerObservation(int slots, double behind) {
   ObservationLayout layout;
   layout.name = "builtin-reactive";
   layout.components = StateComponents();
@@ -262,6 +262,7 @@ ObservationLayout PlannerObservation(int slots) {
   box.faces = {0, 1, 2, 3, 4, 5};
   layout.components.push_back(box);
   layout.components.push_back(FanObstacles(slots));
+  layout.components.back().behind = behind;
   return layout;
 }
 
@@ -276,13 +277,19 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
     return std::make_shared<Straight>(vehicle,
                                       Get(Options(options, {"speed"}, spec), "speed", 5.0));
   if (name == "reactive" || name == "lookahead") {
-    const auto o = Options(options, {"speed", "slots"}, spec);
+    const auto o =
+        Options(options,
+                name == "lookahead" ? std::vector<std::string>{"speed", "slots", "behind"}
+                                    : std::vector<std::string>{"speed", "slots"},
+                spec);
     const double slots = Get(o, "slots", name == "reactive" ? kReactiveDefaultSlots : 160);
     if (slots != std::floor(slots) || slots > kReactiveMaxSlots)
       throw InputError("policy '" + spec + "': slots must be a whole number from 1 to " +
                        std::to_string(kReactiveMaxSlots));
-    if (name == "lookahead")
-      return MakeLookaheadPolicy(vehicle, Get(o, "speed", 16.0), static_cast<int>(slots));
+    if (name == "lookahead") {
+      return MakeLookaheadPolicy(vehicle, Get(o, "speed", 16.0), static_cast<int>(slots),
+                                 Get(o, "behind", kLookaheadDefaultBehind));
+    }
     return std::make_shared<Reactive>(vehicle, Get(o, "speed", 6.0), static_cast<int>(slots));
   }
   throw InputError("policy '" + spec +

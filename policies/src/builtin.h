@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -28,11 +29,14 @@ struct StateView {
 };
 
 // The observation of the planners: the state (position, world velocity, R_WB column-major, body
-// rates: 18 values), the distances to the six bounds and `slots` FanObstacles slots.
-ObservationLayout PlannerObservation(int slots);
+// rates: 18 values), the distances to the six bounds and `slots` FanObstacles slots (those more
+// than `behind` m behind the drone along x left out).
+ObservationLayout PlannerObservation(int slots,
+                                     double behind = std::numeric_limits<double>::infinity());
 // builtin:lookahead (lookahead.cc).
+constexpr double kLookaheadDefaultBehind = std::numeric_limits<double>::infinity();
 std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
-                                                  int slots);
+                                                  int slots, double behind);
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);

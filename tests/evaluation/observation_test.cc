@@ -150,6 +150,42 @@ TEST(Observation, SharedNearestMemoAnswersOnlyTheSameQuery) {
   EXPECT_EQ(memo.t, 0.5);
 }
 
+// Three spheres behind the drone are nearer than the two others. With `behind: 1` one slot holds
+// the nearest of those two, whose nearest point is 0.44 m behind: the first query (the 2 nearest)
+// finds only spheres behind, the second (4) finds it. Two slots take a third query (8, which the
+// world cannot fill). With `behind: 0` only the farthest counts.
+TEST(Observation, ObstaclesBehindAreLeftOutWhenAsked) {
+  const Scenario s = Spheres({{Eigen::Vector3d(-3, 0, 5), 0.5},
+                              {Eigen::Vector3d(-3.2, 0.5, 5), 0.5},
+                              {Eigen::Vector3d(-3.4, -0.5, 5), 0.5},
+                              {Eigen::Vector3d(6, 0, 5), 0.5},
+                              {Eigen::Vector3d(-0.5, 0, 9), 0.5}},
+                             {});
+  const CollisionWorld world(WorldObjects(s), VehicleParams::Preset("dodgedrone"));
+  auto first_slot_x = [&](const std::string& extra, int count) {
+    const ObservationLayout l = ParseObservationLayout(
+        YAML::Load("[{component: obstacles, count: " + std::to_string(count) +
+                   ", fields: [relative_position_world]" + extra + "}]"),
+        "t");
+    ObservationBuilder b(l, s, world);
+    std::vector<double> o(b.size());
+    QuadState<double> x;
+    x.p_WB = Eigen::Vector3d(0, 0, 5);
+    b.Build(x, 0.0, o.data());
+    std::vector<double> xs;
+    for (int k = 0; k < count; ++k) xs.push_back(o[3 * static_cast<size_t>(k)]);
+    return xs;
+  };
+  EXPECT_DOUBLE_EQ(first_slot_x("", 1)[0], -3.0);
+  EXPECT_DOUBLE_EQ(first_slot_x(", behind: 1", 1)[0], -0.5);
+  const std::vector<double> two = first_slot_x(", behind: 1", 2);  // the two, nearest first
+  EXPECT_DOUBLE_EQ(two[0], -0.5);
+  EXPECT_DOUBLE_EQ(two[1], 6.0);
+  const std::vector<double> none = first_slot_x(", behind: 0", 3);  // only the one ahead; padded
+  EXPECT_DOUBLE_EQ(none[0], 6.0);
+  EXPECT_DOUBLE_EQ(none[1], 0.0);
+}
+
 TEST(Observation, MetadataLayoutsAreChecked) {
   const YAML::Node list = YAML::Load(R"([
     {component: goal_velocity, value: [3, 0, 0], size: 3},
@@ -193,6 +229,15 @@ TEST(Observation, MetadataLayoutsAreChecked) {
   EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [estimated_velocity_world], "
                     "velocity_interval: 0}]"),
               HasSubstr("velocity_interval: expected a positive time (s)"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, model: planner}]"),
+              HasSubstr("p.json[0].model: expected reactive or lookahead, found 'planner'"));
+  EXPECT_THAT(error("[{component: candidate_clearance, count: 4, behind: -1}]"),
+              HasSubstr("p.json[0].behind: expected a distance >= 0 (m)"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], behind: x}]"),
+              HasSubstr("p.json[0].behind: expected a number"));
+  EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], "
+                    "sort: clipped_centre_distance, behind: 1}]"),
+              HasSubstr("p.json[0].behind: only with sort: surface_distance"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, clip: 0}]"),
               HasSubstr("p.json[0].clip: expected a positive clearance"));
   EXPECT_THAT(error("[{component: candidate_clearance, count: 4, heading_step_deg: x}]"),
@@ -450,6 +495,12 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   fan.fan_velocities = ObservationComponent::FanVelocities::kEstimated;
   fan.velocity_interval = 0.05;
   odd.components.push_back(fan);
+  fan.fan_model = ObservationComponent::FanModel::kLookahead;
+  fan.behind = 1.5;
+  odd.components.push_back(fan);
+  dd = odd.components[6];
+  dd.behind = 0.5;
+  odd.components.push_back(dd);
   dir.fields.push_back(ObstacleField::kEstimatedVelocityWorld);
   dir.padding = std::vector<double>(dir.SlotSize(), 0.5);
   dir.velocity_interval = 0.04;

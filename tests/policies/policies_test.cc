@@ -6,6 +6,7 @@
 
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/episode.h"
+#include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
@@ -332,6 +333,71 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
   EXPECT_TRUE(seen);
 }
 
+// candidate_clearance's `model: lookahead` carries builtin:lookahead's rule: a candidate's value
+// keeps 0.4 m exactly when the planner takes it as safe; a candidate the planner refuses has its
+// first clearance as value when that breaks the margin (equal to the planner's preference, whose
+// first clearances the test above checks), or else its escape (the planner's preference then)
+// plus 0.15 m. Checked on states in
+// the wall test's scene and in a generated hard scene.
+TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
+  Scenario wall = Empty();
+  wall.obstacles.push_back(
+      {"wall",
+       Shape::Box(Eigen::Vector3d(0.6, 20.0, 10.0)),
+       "",
+       {},
+       {},
+       MakeStaticMotion(Eigen::Vector3d(8.3, 0, 5), Eigen::Quaterniond::Identity())});
+  GenerateOptions generate;
+  generate.seed = 7;
+  const Scenario hard = GenerateScenario(LoadLevelByName("hard"), generate);
+  const auto planner = LoadPolicy("builtin:lookahead:speed=8,behind=1", Drone());
+  ObservationLayout layout;
+  layout.name = "custom";
+  ObservationComponent fan;
+  fan.kind = ObservationComponent::Kind::kCandidateClearance;
+  fan.count = 160;
+  fan.fan_speeds = {8 * 1.0, 8 * 0.85, 8 * 0.7, 8 * 0.5, 8 * 0.3};  // the planner's
+  fan.fan_model = ObservationComponent::FanModel::kLookahead;
+  fan.behind = 1;
+  fan.clearance_clip = 50;
+  layout.components.push_back(fan);
+  int safe = 0, refused_first = 0, refused_escape = 0;
+  auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    const CollisionWorld world(WorldObjects(s), Drone());
+    ObservationBuilder plan_obs(planner->spec().observation, s, world), obs(layout, s, world);
+    std::vector<double> o(plan_obs.size()), values(obs.size());
+    QuadState<double> x;
+    x.p_WB = p;
+    x.v_WB = v;
+    plan_obs.Build(x, 1.0, o.data());
+    obs.Build(x, 1.0, values.data());
+    auto state = planner->NewEpisode();
+    const auto options = planner->VelocityPreferences(o.data(), state.get());
+    ASSERT_EQ(options.size(), values.size());
+    for (size_t k = 0; k < options.size(); ++k) {
+      const double pref = options[k].preference, value = values[k];
+      if (pref >= 1000) {
+        EXPECT_GE(value, 0.4) << k;
+        ++safe;
+      } else if (std::abs(value - pref) < 1e-12) {
+        EXPECT_LT(value, 0.4) << k;
+        ++refused_first;
+      } else {
+        // min(c1, c2 + 0.15) against the planner's min(c1, c2), with c1 >= 0.4 > c2 + 0.15
+        EXPECT_NEAR(value, pref + 0.15, 1e-12) << k;
+        ++refused_escape;
+      }
+    }
+  };
+  check(wall, Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(4, 0, 0));
+  for (double px : {4.0, 12.0, 20.0, 28.0, 36.0})
+    check(hard, Eigen::Vector3d(px, 0.5, 2.5), Eigen::Vector3d(7, 0.5, 0));
+  EXPECT_GT(safe, 50);  // every case is met
+  EXPECT_GT(refused_first, 50);
+  EXPECT_GT(refused_escape, 10);
+}
+
 TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_EQ(LoadPolicy("builtin:reactive:speed=4,slots=32", Drone())->spec().name,
             "reactive (4 m/s, 32 slots)");
@@ -347,6 +413,11 @@ TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_THAT(LoadError("builtin:straight:slots=3"), HasSubstr("found 'slots=3'"));
   EXPECT_EQ(LoadPolicy("builtin:lookahead", Drone())->spec().name, "lookahead (16 m/s, 160 slots)");
   EXPECT_THAT(LoadError("builtin:lookahead:slots=300"), HasSubstr("from 1 to 256"));
+  EXPECT_EQ(LoadPolicy("builtin:lookahead:behind=1.5", Drone())->spec().name,
+            "lookahead (16 m/s, 160 slots, none more than 1.5 m behind)");
+  EXPECT_THAT(LoadError("builtin:lookahead:behind=-1"),
+              HasSubstr("expected a positive number after 'behind='"));
+  EXPECT_THAT(LoadError("builtin:reactive:behind=1"), HasSubstr("found 'behind=1'"));
 }
 
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {

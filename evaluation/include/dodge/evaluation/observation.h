@@ -4,9 +4,11 @@
 // still gets a fresh list from CollisionWorld::Nearest each step).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "dodge/evaluation/candidate_fan.h"
+#include "dodge/evaluation/lookahead_fan.h"
 #include "dodge/evaluation/policy.h"
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/collision_world.h"
@@ -58,6 +60,7 @@ class ObservationBuilder {
   struct Fan {
     ObservationComponent obstacles;
     std::vector<Eigen::Vector3d> velocities;
+    std::optional<LookaheadFan> lookahead;  // when it is the model
   };
   std::vector<Fan> fans_;  // one per component
   std::vector<double> fan_slots_;

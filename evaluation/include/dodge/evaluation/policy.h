@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,10 @@ struct ObservationComponent {
   bool clamp_velocity_direction = false;  // velocity_direction {clamp: true}: negatives -> 0
   enum class Sort { kClippedCentreDistance, kSurfaceDistance } sort = Sort::kSurfaceDistance;
   double clip_range = 1e9;  // m
+  // surface_distance only: obstacles whose nearest surface point lies more than `behind` m behind
+  // the drone along world x (the flight direction) are not observed; the slots hold the nearest
+  // of the rest (off when infinite)
+  double behind = std::numeric_limits<double>::infinity();
   enum class TieOrder { kSceneList, kDynamicFirst } tie_order = TieOrder::kDynamicFirst;
   double velocity_interval = 0.02;  // s, for estimated velocities (one control step at 50 Hz)
   bool pad_beyond_range = true;     // false: DodgeDrone's "true_value"
@@ -74,6 +79,9 @@ struct ObservationComponent {
   double fan_heading_step_deg = 15.0, fan_climb_step_deg = 15.0;
   double clearance_clip = 3.0;
   enum class FanVelocities { kTrue, kStill, kEstimated } fan_velocities = FanVelocities::kTrue;
+  // reactive: FanClearance's clearance; lookahead: LookaheadFan::Value (lookahead_fan.h), the
+  // two-segment model of builtin:lookahead. The obstacles are read as `behind` says (above).
+  enum class FanModel { kReactive, kLookahead } fan_model = FanModel::kReactive;
 
   size_t Size() const;
   size_t SlotSize() const;  // obstacles: values per slot

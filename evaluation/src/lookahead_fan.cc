@@ -1,0 +1,116 @@
+#include "dodge/evaluation/lookahead_fan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace dodge {
+
+namespace {
+
+// Closest distance from the origin to the segment a-b.
+double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  const Eigen::Vector3d d = b - a;
+  const double dd = d.squaredNorm();
+  const double s = dd > 1e-12 ? std::clamp(-a.dot(d) / dd, 0.0, 1.0) : 0.0;
+  return (a + s * d).norm();
+}
+
+}  // namespace
+
+LookaheadFan::LookaheadFan(std::vector<Eigen::Vector3d> fan)
+    : fan_(std::move(fan)), paths_(fan_.size()), clear1_(fan_.size()) {}
+
+void LookaheadFan::See(const double* box, const double* slots, int count,
+                       const Eigen::Vector3d& v_now) {
+  y_min_ = box[2] + FanClearance::kBoundMargin;
+  y_max_ = box[3] - FanClearance::kBoundMargin;
+  z_min_ = box[4] + FanClearance::kBoundMargin + FanClearance::kFloorMargin;
+  z_max_ = box[5] - FanClearance::kBoundMargin;
+  obstacles_.See(slots, count);
+  touching_ = false;
+  for (int k = 0; k < obstacles_.count(); ++k)
+    touching_ |= obstacles_.seen(k).plane && obstacles_.seen(k).reach < 1e-9;
+  for (size_t k = 0; k < fan_.size(); ++k) {
+    Path& path = paths_[k];
+    path.p[0] = Eigen::Vector3d::Zero();
+    path.t[0] = 0;
+    path.p[1] = v_now * kDelay;
+    path.t[1] = kDelay;
+    path.v_end = Fly(path, 1, kSteps1, kFirst / kSteps1, v_now, fan_[k]);
+    clear1_[k] = Clearance(path, 0, kEnd1, -1e18);
+  }
+}
+
+// The path from velocity v toward c, from sample `from` (position and time already set) over
+// `steps` samples of `dt`, integrated in kSubsteps steps between samples (exactly while within
+// the acceleration limit, at constant acceleration while at it); returns the velocity at its end.
+Eigen::Vector3d LookaheadFan::Fly(Path& path, size_t from, size_t steps, double dt,
+                                  Eigen::Vector3d v, const Eigen::Vector3d& c) {
+  const double h = dt / kSubsteps, decay = std::exp(-kGain * h);
+  for (size_t i = from; i < from + steps; ++i) {
+    Eigen::Vector3d p = path.p[i];
+    for (int j = 0; j < kSubsteps; ++j) {
+      const Eigen::Vector3d e = c - v;
+      const double n = kGain * e.norm();
+      if (n > kAccelLimit) {  // at the limit: constant acceleration over the substep
+        const Eigen::Vector3d a = e * (kAccelLimit / e.norm());
+        p += v * h + 0.5 * a * h * h;
+        v += a * h;
+      } else {  // within it: the loop's exponential, exactly
+        p += c * h - e * ((1.0 - decay) / kGain);
+        v = c - e * decay;
+      }
+    }
+    path.p[i + 1] = p;
+    path.t[i + 1] = path.t[i] + dt;
+  }
+  return v;
+}
+
+// The least clearance (m, beyond the reach) along samples from..to of the path, the path taken
+// as straight between samples; once it is at most `floor`, what it has found so far (at most
+// `floor`), so that a caller taking the largest over paths, `floor` the largest yet, gets the
+// same without scoring every obstacle.
+double LookaheadFan::Clearance(const Path& path, size_t from, size_t to, double floor) const {
+  if (touching_) return -1.0;
+  const Eigen::Vector3d& end = path.p[to];  // the bounds are relative to the drone
+  double clearance =
+      std::min({end.y() - y_min_, y_max_ - end.y(), end.z() - z_min_, z_max_ - end.z()});
+  const double body = FanClearance::kBody;
+  for (int k = 0; k < obstacles_.count() && clearance > floor; ++k) {
+    const FanClearance::Seen& ob = obstacles_.seen(k);
+    if (ob.plane) {
+      for (size_t i = from; i <= to; ++i)
+        clearance = std::min(clearance, ob.reach - body - ob.n.dot(path.p[i] - ob.vo * path.t[i]));
+      continue;
+    }
+    Eigen::Vector3d prev = ob.rel0 + ob.vo * path.t[from] - path.p[from];
+    for (size_t i = from + 1; i <= to; ++i) {
+      const Eigen::Vector3d rel = ob.rel0 + ob.vo * path.t[i] - path.p[i];
+      clearance = std::min(clearance, SegmentDistance(prev, rel) - ob.radius - body);
+      prev = rel;
+    }
+  }
+  return clearance;
+}
+
+double LookaheadFan::Escape(size_t k, double enough) const {
+  Path path = paths_[k];
+  double best = -1e9;
+  const size_t n = fan_.size();
+  for (size_t i = 0; i < n && best < enough; ++i) {
+    Fly(path, kEnd1, kSteps2, kSecond / kSteps2, path.v_end, fan_[(k + i) % n]);
+    best = std::max(best, Clearance(path, kEnd1, kEnd2, best));
+  }
+  return best;
+}
+
+double LookaheadFan::Value(size_t k) const {
+  const double c1 = clear1_[k];
+  if (c1 < kMargin) return c1;
+  const double c2 = Escape(k, kMargin2);
+  return c2 >= kMargin2 ? c1 : std::min(c1, c2 + (kMargin - kMargin2));
+}
+
+}  // namespace dodge
