@@ -36,6 +36,8 @@
 #    student-clearance-head-env-streams-estimated-envval-hard-skip: that without the warm start
 #    student-clearance-head-env-streams-estimated-envval-hard-warm-still: the warm start with
 #    obstacle_velocities: false (the motion only through the memory)
+#  teacher-lookahead: the fast teacher, imitation of builtin:lookahead (open field, scored on
+#    easy, medium and hard)
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -58,7 +60,7 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-chunk100
          student-clearance-head-env-streams-estimated-envval-hard-warm
          student-clearance-head-env-streams-estimated-envval-hard-skip
-         student-clearance-head-env-streams-estimated-envval-hard-warm-still)
+         student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -68,7 +70,7 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
     teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
