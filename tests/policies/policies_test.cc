@@ -293,7 +293,7 @@ TEST(Builtins, LookaheadClearanceFollowsItsPathModel) {
 // nearest point). Toward it at 4 m/s, the 8 m/s straight candidate keeps the margin over its first
 // segment (by the model above), but no second candidate flown from where it leaves the drone
 // can: builtin:lookahead refuses it and flies on slower.
-TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
+Scenario WallAhead() {
   Scenario s = Empty();
   s.obstacles.push_back(
       {"wall",
@@ -302,6 +302,11 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
        {},
        {},
        MakeStaticMotion(Eigen::Vector3d(8.3, 0, 5), Eigen::Quaterniond::Identity())});
+  return s;
+}
+
+TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
+  const Scenario s = WallAhead();
   const CollisionWorld world(WorldObjects(s), Drone());
   QuadState<double> x;
   x.p_WB = Eigen::Vector3d(0, 0, 2.5);
@@ -340,14 +345,7 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
 // plus 0.15 m. Checked on states in
 // the wall test's scene and in a generated hard scene.
 TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
-  Scenario wall = Empty();
-  wall.obstacles.push_back(
-      {"wall",
-       Shape::Box(Eigen::Vector3d(0.6, 20.0, 10.0)),
-       "",
-       {},
-       {},
-       MakeStaticMotion(Eigen::Vector3d(8.3, 0, 5), Eigen::Quaterniond::Identity())});
+  const Scenario wall = WallAhead();
   GenerateOptions generate;
   generate.seed = 7;
   const Scenario hard = GenerateScenario(LoadLevelByName("hard"), generate);
