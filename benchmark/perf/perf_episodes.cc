@@ -108,6 +108,10 @@ void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt"
 void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
   Act(state, "../../results/training/attempts/teacher-clearance-env.pt", false);
 }
+// The fast teacher, imitation of builtin:lookahead (225 candidates, the same head).
+void BM_ActFastTeacherFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/experiments/teacher-lookahead.pt", false);
+}
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
 // The student before those two (the same LSTM with a linear output layer, no candidate head).
@@ -117,6 +121,7 @@ void BM_ActPreviousStudentFastPath(benchmark::State& state) {
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);

@@ -37,7 +37,7 @@
 #    student-clearance-head-env-streams-estimated-envval-hard-warm-still: the warm start with
 #    obstacle_velocities: false (the motion only through the memory)
 #  teacher-lookahead: the fast teacher, imitation of builtin:lookahead (open field, scored on
-#    easy, medium and hard)
+#    easy, medium and hard); student-lookahead: its student
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -60,7 +60,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-chunk100
          student-clearance-head-env-streams-estimated-envval-hard-warm
          student-clearance-head-env-streams-estimated-envval-hard-skip
-         student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead)
+         student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
+         student-lookahead)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -70,7 +71,7 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead*|student-lookahead*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
     teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
