@@ -112,6 +112,10 @@ void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
 void BM_ActFastTeacherFastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/teacher-lookahead.pt", false);
 }
+// Its student (225 candidates, the same LSTM and head as the shipped student).
+void BM_ActFastStudentFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/experiments/student-lookahead.pt", false);
+}
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
 // The student before those two (the same LSTM with a linear output layer, no candidate head).
@@ -122,6 +126,7 @@ BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActFastStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
