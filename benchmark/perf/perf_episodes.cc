@@ -151,17 +151,16 @@ void Observe(benchmark::State& state, const std::string& layout_yaml, double t =
     benchmark::DoNotOptimize(obs.data());
   }
 }
-void BM_Observe48Slots(benchmark::State& state) {
-  Observe(state,
-          "[{component: obstacles, count: 48, fields: [relative_position_world, radius, "
-          "velocity_world, surface_distance, closest_point_world], clip_range: 12}]");
+// The planners' slots (FanObstacles): `count` of them, and `extra` keys.
+std::string FanSlots(int count, const std::string& extra = "") {
+  return "[{component: obstacles, count: " + std::to_string(count) +
+         ", fields: [relative_position_world, radius, velocity_world, surface_distance, "
+         "closest_point_world], clip_range: 12" +
+         extra + "}]";
 }
+void BM_Observe48Slots(benchmark::State& state) { Observe(state, FanSlots(48)); }
 // builtin:lookahead's slots: the 160 nearest.
-void BM_Observe160Slots(benchmark::State& state) {
-  Observe(state,
-          "[{component: obstacles, count: 160, fields: [relative_position_world, radius, "
-          "velocity_world, surface_distance, closest_point_world], clip_range: 12}]");
-}
+void BM_Observe160Slots(benchmark::State& state) { Observe(state, FanSlots(160)); }
 void BM_Observe135CandidateClearances(benchmark::State& state) {
   Observe(state, "[{component: candidate_clearance, count: 48}]");
 }
@@ -177,9 +176,7 @@ void BM_Observe135CandidateClearancesEstimatedAt1s(benchmark::State& state) {
 // builtin:lookahead's two-segment model for its 225 candidates (at 16 m/s, from the 160 nearest
 // not more than 1 m behind), and the same slots alone.
 void BM_Observe160SlotsAhead(benchmark::State& state) {
-  Observe(state,
-          "[{component: obstacles, count: 160, fields: [relative_position_world, radius, "
-          "velocity_world, surface_distance, closest_point_world], clip_range: 12, behind: 1}]");
+  Observe(state, FanSlots(160, ", behind: 1"));
 }
 void BM_Observe225LookaheadClearances(benchmark::State& state) {
   Observe(state,
