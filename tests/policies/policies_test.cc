@@ -10,6 +10,7 @@
 #include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
+#include "dodge/physics/tracking.h"
 #include "dodge/policies/load.h"
 
 namespace dodge {
@@ -242,6 +243,57 @@ void LookaheadPath(Eigen::Vector3d p, Eigen::Vector3d v, const Eigen::Vector3d& 
     v += a * h;
     visit(p);
   }
+}
+
+// builtin:lookahead's path model against the simulator (the independent oracle): the drone flies
+// straight at v0 (8, 12, 16 m/s, 3 s of the planner's own loop), then the loop toward c for 0.9 s
+// through the evaluator's episode (1-step action delay). Where it ends, against where the model
+// (0.1 s at v, then a = 4 (c - v), at most 30 m/s^2, for 0.8 s) says. Measured: 0.21 to 0.55 m
+// over these 18 cases (turns end up to 0.38 m short to the side and up to 0.48 m low; the model's
+// acceleration limit is more than the vehicle gives while it holds its height), as much as the
+// planner's 0.4 m margin: a measured limit of the planner, stated in the README. The bound below
+// guards it from growing; holding the cruise velocity it is exact.
+TEST(Builtins, LookaheadPathModelAgainstTheSimulator) {
+  Scenario s = Empty();
+  s.bounds = AxisBox{Eigen::Vector3d(-5, -50, -50), Eigen::Vector3d(200, 50, 50)};
+  s.goal_x = 190;
+  s.start.position_min = s.start.position_max = Eigen::Vector3d(0, 0, 5);
+  const CollisionWorld world(WorldObjects(s), Drone());
+  const ObservationLayout layout = LoadPolicy("builtin:lookahead", Drone())->spec().observation;
+  const double deg = M_PI / 180;
+  auto dir = [&](double yaw, double climb) {
+    return Eigen::Vector3d(std::cos(climb * deg) * std::cos(yaw * deg),
+                           std::cos(climb * deg) * std::sin(yaw * deg), std::sin(climb * deg));
+  };
+  double worst = 0, cruise = 1e9;
+  for (double v0 : {8.0, 12.0, 16.0}) {
+    for (const Eigen::Vector3d& c :
+         {Eigen::Vector3d(16 * dir(0, 0)), Eigen::Vector3d(13.6 * dir(45, 0)),
+          Eigen::Vector3d(16 * dir(60, 0)), Eigen::Vector3d(4.8 * dir(0, 0)),
+          Eigen::Vector3d(11.2 * dir(30, 30)), Eigen::Vector3d(8 * dir(-60, -30))}) {
+      EpisodeConfig ec;
+      ec.action_delay_steps = 1;
+      EpisodeStepper ep(s, world, Drone(), layout, 50.0, ec, 0);
+      auto fly = [&](const Eigen::Vector3d& want, int steps) {
+        for (int k = 0; k < steps; ++k)
+          ep.Step(TrackAcceleration(Drone().dynamics(), ep.state().q_WB.toRotationMatrix(),
+                                    4.0 * (want - ep.state().v_WB), 0.0));
+      };
+      fly(Eigen::Vector3d(v0, 0, 0), 150);
+      const Eigen::Vector3d p0 = ep.state().p_WB, v = ep.state().v_WB;
+      ASSERT_LT((v - Eigen::Vector3d(v0, 0, 0)).norm(), 0.05);
+      fly(c, 45);
+      ASSERT_FALSE(ep.done());
+      Eigen::Vector3d model;
+      LookaheadPath(p0, v, c, 0.1, 0.8, [&](const Eigen::Vector3d& p) { model = p; });
+      const double error = (ep.state().p_WB - model).norm();
+      worst = std::max(worst, error);
+      if ((c - Eigen::Vector3d(v0, 0, 0)).norm() < 1e-9) cruise = error;
+    }
+  }
+  EXPECT_LT(worst, 0.6);
+  EXPECT_GT(worst, 0.3);  // the limit stated above is still there
+  EXPECT_LT(cruise, 0.01);
 }
 
 // builtin:lookahead's first-segment clearance (0.1 s of delay, then 0.8 s) against that model:
