@@ -249,10 +249,9 @@ void LookaheadPath(Eigen::Vector3d p, Eigen::Vector3d v, const Eigen::Vector3d& 
 // straight at v0 (8, 12, 16 m/s, 3 s of the planner's own loop), then the loop toward c for 0.9 s
 // through the evaluator's episode (1-step action delay). Where it ends, against where the model
 // (0.1 s at v, then a = 4 (c - v), at most 30 m/s^2, for 0.8 s) says. Measured: 0.21 to 0.55 m
-// over these 18 cases (turns end up to 0.38 m short to the side and up to 0.48 m low; the model's
-// acceleration limit is more than the vehicle gives while it holds its height), as much as the
-// planner's 0.4 m margin: a measured limit of the planner, stated in the README. The bound below
-// guards it from growing; holding the cruise velocity it is exact.
+// over these 18 cases (turns end up to 0.38 m short to the side and up to 0.48 m low), as much as
+// the planner's 0.4 m margin: a measured limit of the planner, stated in the README. The bounds
+// below keep that statement true; holding the cruise velocity the model is exact.
 TEST(Builtins, LookaheadPathModelAgainstTheSimulator) {
   Scenario s = Empty();
   s.bounds = AxisBox{Eigen::Vector3d(-5, -50, -50), Eigen::Vector3d(200, 50, 50)};
