@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <sstream>
 
 #include "dodge/evaluation/candidate_fan.h"
@@ -311,6 +312,13 @@ double Number(const YAML::Node& n, const std::string& key, double fallback,
   Bad(where + "." + key, "expected a number, found " + DescribeYaml(n[key]));
 }
 
+// `behind` (obstacles, candidate_clearance): a distance >= 0 (m); infinite (off) when absent.
+double Behind(const YAML::Node& n, const std::string& where) {
+  const double behind = Number(n, "behind", std::numeric_limits<double>::infinity(), where);
+  if (!(behind >= 0)) Bad(where + ".behind", "expected a distance >= 0 (m)");
+  return behind;
+}
+
 // A component's keys are its own: a key this benchmark does not know is refused, not ignored
 // (a layout that silently drops `obstacle_velocities: false` trains a privileged policy). A few
 // descriptive keys of the plugin format are accepted with the one value the benchmark implements.
@@ -518,13 +526,9 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
             "expected clipped_centre_distance or surface_distance, found '" + sort + "'");
       if (n["clip_range"]) c.clip_range = n["clip_range"].as<double>();
       if (!(c.clip_range > 0)) Bad(at + ".clip_range", "expected a positive range (m)");
-      if (n["behind"]) {
-        if (c.sort != ObservationComponent::Sort::kSurfaceDistance)
-          Bad(at + ".behind", "only with sort: surface_distance");
-        c.behind = Number(n, "behind", c.behind, at);
-        if (!(c.behind >= 0) || !std::isfinite(c.behind))
-          Bad(at + ".behind", "expected a distance >= 0 (m)");
-      }
+      if (n["behind"] && c.sort != ObservationComponent::Sort::kSurfaceDistance)
+        Bad(at + ".behind", "only with sort: surface_distance");
+      c.behind = Behind(n, at);
       const std::string tie = Text(n, "tie_order", "dynamic_first", at);
       if (tie == "scene_list")
         c.tie_order = ObservationComponent::TieOrder::kSceneList;
@@ -557,10 +561,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
         c.fan_model = ObservationComponent::FanModel::kLookahead;
       else if (model != "reactive")
         Bad(at + ".model", "expected reactive or lookahead, found '" + model + "'");
-      if (n["behind"]) {
-        c.behind = Number(n, "behind", c.behind, at);
-        if (!(c.behind >= 0)) Bad(at + ".behind", "expected a distance >= 0 (m)");
-      }
+      c.behind = Behind(n, at);
       c.count = Whole(n, "count", 1, kFanMaxSlots, "obstacle slots", at);
       if (n["speeds"]) c.fan_speeds = Doubles(n["speeds"], at + ".speeds");
       if (c.fan_speeds.empty() || *std::min_element(c.fan_speeds.begin(), c.fan_speeds.end()) < 0)
@@ -710,8 +711,8 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
       return found;
     };
     if (std::isfinite(c.behind)) {
-      // The nearest `slots` of those not behind: ask for twice as many as still wanted until
-      // enough are left or the world has no more.
+      // The nearest `slots` of those not behind: ask for twice as many, then twice as many again,
+      // until enough are left or the world has no more.
       for (size_t k = 2 * slots;; k *= 2) {
         std::vector<ObjectDistance> found = query(k);
         nearest.clear();

@@ -393,8 +393,7 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
 // keeps 0.4 m exactly when the planner takes it as safe; a candidate the planner refuses has its
 // first clearance as value when that breaks the margin (equal to the planner's preference, whose
 // first clearances the test above checks), or else its escape (the planner's preference then)
-// plus 0.15 m. Checked on states in
-// the wall test's scene and in a generated hard scene.
+// plus 0.15 m. Checked on states in the wall test's scene and in a generated hard scene.
 TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
   const Scenario wall = WallAhead();
   GenerateOptions generate;

@@ -32,7 +32,6 @@ class LookaheadFan {
   static constexpr double kMargin2 = 0.25;           // m, its wanted escape
 
   explicit LookaheadFan(std::vector<Eigen::Vector3d> fan);
-  const std::vector<Eigen::Vector3d>& fan() const { return fan_; }
 
   // Reads `box` (the six distances world_box_distance gives) and the first `count` FanObstacles
   // slots, and flies every candidate's first segment from velocity v_now.
