@@ -18,11 +18,14 @@ double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
 
 }  // namespace
 
-LookaheadFan::LookaheadFan(std::vector<Eigen::Vector3d> fan)
-    : fan_(std::move(fan)), paths_(fan_.size()), clear1_(fan_.size()) {}
+LookaheadFan::LookaheadFan(std::vector<Eigen::Vector3d> fan, const DynamicsParams<double>& d)
+    : fan_(std::move(fan)),
+      loop_(d, kGain, kControlDt),
+      paths_(fan_.size()),
+      clear1_(fan_.size()) {}
 
-void LookaheadFan::See(const double* box, const double* slots, int count,
-                       const Eigen::Vector3d& v_now) {
+void LookaheadFan::See(const double* box, const double* slots, int count, const Eigen::Vector3d& v,
+                       const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B) {
   y_min_ = box[2] + FanClearance::kBoundMargin;
   y_max_ = box[3] - FanClearance::kBoundMargin;
   z_min_ = box[4] + FanClearance::kBoundMargin + FanClearance::kFloorMargin;
@@ -31,13 +34,18 @@ void LookaheadFan::See(const double* box, const double* slots, int count,
   touching_ = false;
   for (int k = 0; k < obstacles_.count(); ++k)
     touching_ |= obstacles_.seen(k).plane && obstacles_.seen(k).reach < 1e-9;
+  const TrackingPredictor::State start = loop_.Start(Eigen::Vector3d::Zero(), v, R_WB, w_B);
   for (size_t k = 0; k < fan_.size(); ++k) {
     Path& path = paths_[k];
-    path.p[0] = Eigen::Vector3d::Zero();
+    TrackingPredictor::State s = start;
+    path.p[0] = s.p;
     path.t[0] = 0;
-    path.p[1] = v_now * kDelay;
-    path.t[1] = kDelay;
-    path.v_end = Fly(path, 1, kSteps1, kFirst / kSteps1, v_now, fan_[k]);
+    for (size_t i = 1; i <= kSteps1; ++i) {
+      for (int j = 0; j < kStepsPerSample1; ++j) loop_.Step(s, fan_[k]);
+      path.p[i] = s.p;
+      path.t[i] = kControlDt * kStepsPerSample1 * static_cast<double>(i);
+    }
+    path.v_end = s.v;
     clear1_[k] = Clearance(path, 0, kEnd1, -1e18);
   }
 }

@@ -631,7 +631,7 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
       fan.velocities = CandidateFan(c.fan_speeds, c.fan_headings, c.fan_heading_step_deg,
                                     c.fan_climbs, c.fan_climb_step_deg);
       if (c.fan_model == ObservationComponent::FanModel::kLookahead)
-        fan.lookahead.emplace(fan.velocities);
+        fan.lookahead.emplace(fan.velocities, world_.dynamics());
       fan_slots_.resize(std::max(fan_slots_.size(), fan.obstacles.Size()));
     }
     fans_.push_back(std::move(fan));
@@ -681,7 +681,7 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
         double box[6];
         for (int face = 0; face < 6; ++face) box[face] = bound_gap(face);
         if (fan.lookahead) {
-          fan.lookahead->See(box, fan_slots_.data(), c.count, s.v_WB);
+          fan.lookahead->See(box, fan_slots_.data(), c.count, s.v_WB, R, s.w_WB_B);
           for (size_t k = 0; k < fan.velocities.size(); ++k)
             *out++ = std::min(fan.lookahead->Value(k), c.clearance_clip);
           break;

@@ -271,6 +271,7 @@ struct CollisionWorld::Impl {
   ConvexGeometry drone_centre;  // a point, for `point` mode
   std::shared_ptr<fcl::CollisionGeometryd> fcl_point;
   double drone_radius = 0.0;
+  DynamicsParams<double> dynamics;
   CollisionOptions options;
 
   std::vector<Eigen::Vector3d> static_sphere_centre;  // world bounding spheres of static objects
@@ -409,6 +410,7 @@ CollisionWorld::CollisionWorld(std::vector<WorldObject> objects, const VehiclePa
     : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
   w.options = options;
+  w.dynamics = vehicle.dynamics();
   w.objects = std::move(objects);
   const size_t n = w.objects.size();
   w.convex.resize(n);
@@ -486,6 +488,8 @@ size_t CollisionWorld::num_objects() const { return impl_->objects.size(); }
 const WorldObject& CollisionWorld::object(size_t i) const { return impl_->objects.at(i); }
 const CollisionOptions& CollisionWorld::options() const { return impl_->options; }
 double CollisionWorld::drone_bounding_radius() const { return impl_->drone_radius; }
+
+const DynamicsParams<double>& CollisionWorld::dynamics() const { return impl_->dynamics; }
 
 ObjectDistance CollisionWorld::Distance(size_t j, const Eigen::Vector3d& p_WB,
                                         const Eigen::Quaterniond& q_WB, double t) const {

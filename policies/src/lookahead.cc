@@ -40,7 +40,7 @@ std::vector<Eigen::Vector3d> Fan(double speed) {
 class Lookahead final : public Policy {
  public:
   Lookahead(const VehicleParams& vehicle, double speed, int slots, double behind)
-      : vehicle_(vehicle), slots_(slots), fan_(Fan(speed)) {
+      : vehicle_(vehicle), slots_(slots), model_(Fan(speed), vehicle.dynamics()) {
     spec_.name =
         "lookahead (" + FormatDouble(speed) + " m/s, " + std::to_string(slots) + " slots" +
         (std::isfinite(behind) ? ", none more than " + FormatDouble(behind) + " m behind" : "") +
@@ -65,12 +65,14 @@ class Lookahead final : public Policy {
  private:
   Eigen::Vector3d Plan(const double* o, std::vector<VelocityOption>* options = nullptr) const {
     const StateView s(o);
-    LookaheadFan model(fan_);
-    model.See(o + kStateSize, o + kStateSize + 6, slots_, s.v);
-    const size_t n = fan_.size();
+    LookaheadFan model = model_;
+    const Eigen::Vector3d w(o[15], o[16], o[17]);
+    model.See(o + kStateSize, o + kStateSize + 6, slots_, s.v, s.R, w);
+    const std::vector<Eigen::Vector3d>& fan = model.fan();
+    const size_t n = fan.size();
     std::vector<double> score(n);
     for (size_t k = 0; k < n; ++k) {
-      const Eigen::Vector3d& c = fan_[k];
+      const Eigen::Vector3d& c = fan[k];
       const Eigen::Vector3d end = s.p + model.first_end(k) + c * Model::kSecond;
       score[k] = c.x() - kChangeWeight * (c - s.v).norm() -
                  kHeightWeight * std::abs(end.z() - kCruiseZ) - kSideWeight * std::abs(end.y());
@@ -99,17 +101,17 @@ class Lookahead final : public Policy {
         fallback = k;
       }
       if (options) {
-        (*options)[k] = {fan_[k], preference};
+        (*options)[k] = {fan[k], preference};
       } else if (chosen < n) {
         break;
       }
     }
-    return fan_[chosen < n ? chosen : fallback];
+    return fan[chosen < n ? chosen : fallback];
   }
 
   VehicleParams vehicle_;
   int slots_;
-  std::vector<Eigen::Vector3d> fan_;
+  LookaheadFan model_;  // copied per call (Act is const and may run on several threads)
   PolicySpec spec_;
 };
 

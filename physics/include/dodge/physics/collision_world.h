@@ -100,6 +100,8 @@ class CollisionWorld {
   const CollisionOptions& options() const;
   // Radius of a sphere about the body origin containing the whole drone body.
   double drone_bounding_radius() const;
+  // The vehicle's dynamics, for observations that predict its motion.
+  const DynamicsParams<double>& dynamics() const;
 
   // First contact during the control step spanned by `path` (at least two keyframes).
   std::optional<Contact> FirstContact(const std::vector<DroneKeyframe>& path,

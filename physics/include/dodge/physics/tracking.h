@@ -28,3 +28,42 @@ Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::
                                   const Eigen::Vector3d& a_cmd_W, double yaw_des);
 
 }  // namespace dodge
+
+// A reduced model of flying TrackAcceleration toward a wanted velocity c, the way the built-in
+// planners and the velocity actions fly it: every control step of `dt` the command for
+// a = gain (c - v) (heading 0), held over the step and applied one step late (the evaluator's
+// default action delay). The rate controller and the motors are taken as linear: per body axis
+// w' = u, u' = (K (w_cmd - w) - u) / tau, and the collective thrust T' = (T_cmd - T) / tau (K the
+// rate gain, tau the motor time constant); both are integrated exactly over each step, the
+// attitude by the rotation vector of the step's body rates and the thrust direction at its
+// middle. Left out: drag, the rotors' limits, the gyroscopic term. What the drone's state does
+// not say is taken as steady: the motors at the pending command, which holds the velocity.
+class TrackingPredictor {
+ public:
+  struct State {
+    Eigen::Vector3d p, v;  // m, m/s, world frame
+    Eigen::Matrix3d R;     // R_WB
+    Eigen::Vector3d w;     // rad/s, body rates
+    Eigen::Vector3d w_dot = Eigen::Vector3d::Zero();  // rad/s^2
+    double thrust = 0.0;                              // m/s^2, the collective thrust now
+    Command<double> pending;                          // applied over the next step
+  };
+
+  TrackingPredictor(const DynamicsParams<double>& d, double gain, double dt);
+  double dt() const { return dt_; }
+  State Start(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Matrix3d& R_WB,
+              const Eigen::Vector3d& w_B) const;
+  // One control step toward the wanted velocity c.
+  void Step(State& s, const Eigen::Vector3d& c) const;
+
+ private:
+  DynamicsParams<double> d_;
+  double gain_, dt_;
+  // Per axis, the step's exact transition of (w - w_cmd, u) and the row giving its integral.
+  struct Axis {
+    double phi[2][2];
+    double integral[2];
+  };
+  Axis axis_[3];
+  double thrust_decay_, thrust_integral_, thrust_double_integral_;
+};
