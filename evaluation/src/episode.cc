@@ -72,7 +72,7 @@ EpisodeStepper::~EpisodeStepper() = default;
 
 size_t EpisodeStepper::observation_size() const { return builder_->size(); }
 
-void EpisodeStepper::Observe(double* out) { builder_->Build(s_, t_, out); }
+void EpisodeStepper::Observe(double* out) { builder_->Build(s_, t_, out, delay_.Next()); }
 
 void EpisodeStepper::ShareNearest(NearestMemo* memo) { builder_->ShareNearest(memo); }
 

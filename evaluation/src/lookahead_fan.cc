@@ -24,8 +24,8 @@ LookaheadFan::LookaheadFan(std::vector<Eigen::Vector3d> fan, const DynamicsParam
       paths_(fan_.size()),
       clear1_(fan_.size()) {}
 
-void LookaheadFan::See(const double* box, const double* slots, int count, const Eigen::Vector3d& v,
-                       const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B) {
+void LookaheadFan::See(const double* box, const double* slots, int count,
+                       const QuadState<double>& x, const Command<double>* pending) {
   y_min_ = box[2] + FanClearance::kBoundMargin;
   y_max_ = box[3] - FanClearance::kBoundMargin;
   z_min_ = box[4] + FanClearance::kBoundMargin + FanClearance::kFloorMargin;
@@ -34,7 +34,8 @@ void LookaheadFan::See(const double* box, const double* slots, int count, const 
   touching_ = false;
   for (int k = 0; k < obstacles_.count(); ++k)
     touching_ |= obstacles_.seen(k).plane && obstacles_.seen(k).reach < 1e-9;
-  const TrackingPredictor::State start = loop_.Start(Eigen::Vector3d::Zero(), v, R_WB, w_B);
+  TrackingPredictor::State start = loop_.Start(x, pending);
+  start.p.setZero();  // the path relative to the drone
   for (size_t k = 0; k < fan_.size(); ++k) {
     Path& path = paths_[k];
     TrackingPredictor::State s = start;

@@ -111,6 +111,9 @@ size_t ObservationComponent::Size() const {
     case Kind::kVelocity:
     case Kind::kBodyRates:
       return 3;
+    case Kind::kMotorSpeeds:
+    case Kind::kPendingCommand:
+      return 4;
     case Kind::kRotationMatrix:
       return 9;
     case Kind::kWorldBoxDistance:
@@ -165,6 +168,14 @@ std::string ObservationLayout::Describe() const {
         break;
       case Kind::kBodyRates:
         line(3, "body rates w_WB_B (rad/s)");
+        break;
+      case Kind::kMotorSpeeds:
+        line(4, "motor speeds (rad/s), rotors in the vehicle's order");
+        break;
+      case Kind::kPendingCommand:
+        line(4,
+             "the command applied over the next step (action delay): collective thrust (m/s^2), "
+             "body rates (rad/s); zeros without a delay");
         break;
       case Kind::kWorldBoxDistance: {
         std::string f;
@@ -377,6 +388,12 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
       case Kind::kBodyRates:
         e = "\"component\": \"body_rates\"";
         break;
+      case Kind::kMotorSpeeds:
+        e = "\"component\": \"motor_speeds\"";
+        break;
+      case Kind::kPendingCommand:
+        e = "\"component\": \"pending_command\"";
+        break;
       case Kind::kWorldBoxDistance: {
         e = "\"component\": \"world_box_distance\", \"faces\": [";
         for (size_t i = 0; i < c.faces.size(); ++i)
@@ -478,6 +495,12 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       c.body_frame = frame == "body";
     } else if (kind == "body_rates") {
       c.kind = Kind::kBodyRates;
+      OnlyKeys(n, {}, at);
+    } else if (kind == "motor_speeds") {
+      c.kind = Kind::kMotorSpeeds;
+      OnlyKeys(n, {}, at);
+    } else if (kind == "pending_command") {
+      c.kind = Kind::kPendingCommand;
       OnlyKeys(n, {}, at);
     } else if (kind == "world_box_distance") {
       c.kind = Kind::kWorldBoxDistance;
@@ -592,7 +615,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
     } else {
       Bad(at + ".component", "unknown component '" + kind +
                                  "' (goal_velocity, rotation_matrix, position, velocity, "
-                                 "body_rates, world_box_distance, obstacles, "
+                                 "body_rates, motor_speeds, pending_command, world_box_distance, obstacles, "
                                  "candidate_clearance)");
     }
     if (n["size"]) {
@@ -638,7 +661,8 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
   }
 }
 
-void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out) {
+void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out,
+                               const Command<double>* pending) {
   const Eigen::Matrix3d R = s.q_WB.toRotationMatrix();
   // Bound minus position along a face's axis (faces 0..5: x_min, x_max, ..., z_max).
   auto bound_gap = [&](int face) {
@@ -665,6 +689,13 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
       case Kind::kBodyRates:
         for (int i = 0; i < 3; ++i) *out++ = s.w_WB_B(i);
         break;
+      case Kind::kMotorSpeeds:
+        for (int i = 0; i < 4; ++i) *out++ = s.motor_speeds(i);
+        break;
+      case Kind::kPendingCommand:
+        *out++ = pending ? pending->collective_thrust : 0.0;
+        for (int i = 0; i < 3; ++i) *out++ = pending ? pending->w_cmd_B(i) : 0.0;
+        break;
       case Kind::kWorldBoxDistance:
         for (int face : c.faces) *out++ = bound_gap(face);
         break;
@@ -681,7 +712,7 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
         double box[6];
         for (int face = 0; face < 6; ++face) box[face] = bound_gap(face);
         if (fan.lookahead) {
-          fan.lookahead->See(box, fan_slots_.data(), c.count, s.v_WB, R, s.w_WB_B);
+          fan.lookahead->See(box, fan_slots_.data(), c.count, s, pending);
           for (size_t k = 0; k < fan.velocities.size(); ++k)
             *out++ = std::min(fan.lookahead->Value(k), c.clearance_clip);
           break;

@@ -72,17 +72,20 @@ TrackingPredictor::TrackingPredictor(const DynamicsParams<double>& d, double gai
   thrust_double_integral_ = tau * (dt - thrust_integral_);
 }
 
-TrackingPredictor::State TrackingPredictor::Start(const Eigen::Vector3d& p,
-                                                  const Eigen::Vector3d& v,
-                                                  const Eigen::Matrix3d& R_WB,
-                                                  const Eigen::Vector3d& w_B) const {
+TrackingPredictor::State TrackingPredictor::Start(const QuadState<double>& x,
+                                                  const Command<double>* pending) const {
   State s;
-  s.p = p;
-  s.v = v;
-  s.R = R_WB;
-  s.w = w_B;
-  s.pending = TrackAcceleration(d_, R_WB, Eigen::Vector3d::Zero(), 0.0);
-  s.thrust = s.pending.collective_thrust;
+  s.p = x.p_WB;
+  s.v = x.v_WB;
+  s.R = x.q_WB.toRotationMatrix();
+  s.w = x.w_WB_B;
+  Eigen::Vector4d thrusts;
+  for (int i = 0; i < kNumRotors; ++i) thrusts(i) = model::RotorThrust(d_, x.motor_speeds(i));
+  const Eigen::Vector4d wrench = d_.allocation * thrusts;
+  s.thrust = wrench(0) / d_.mass;
+  const Eigen::Vector3d torque = wrench.tail<3>();
+  s.w_dot = d_.inertia_inv * (torque - s.w.cross(d_.inertia * s.w));
+  s.pending = pending ? *pending : TrackAcceleration(d_, s.R, Eigen::Vector3d::Zero(), 0.0);
   return s;
 }
 

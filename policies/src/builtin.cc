@@ -266,6 +266,14 @@ ObservationLayout PlannerObservation(int slots, double behind) {
   return layout;
 }
 
+ObservationLayout LookaheadObservation(int slots, double behind) {
+  ObservationLayout layout = PlannerObservation(slots, behind);
+  layout.name = "builtin-lookahead";
+  layout.components.push_back(Component(Kind::kMotorSpeeds));
+  layout.components.push_back(Component(Kind::kPendingCommand));
+  return layout;
+}
+
 std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const std::string& options,
                                                 const std::string& spec,
                                                 const VehicleParams& vehicle) {

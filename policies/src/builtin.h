@@ -33,6 +33,9 @@ struct StateView {
 // than `behind` m behind the drone along x left out).
 ObservationLayout PlannerObservation(int slots,
                                      double behind = std::numeric_limits<double>::infinity());
+// builtin:lookahead's: PlannerObservation, then the motor speeds (4) and the pending command (4).
+ObservationLayout LookaheadObservation(int slots,
+                                       double behind = std::numeric_limits<double>::infinity());
 // builtin:lookahead (lookahead.cc).
 constexpr double kLookaheadDefaultBehind = std::numeric_limits<double>::infinity();
 std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,

@@ -6,6 +6,7 @@
 // place it cannot leave. The constants were chosen at 10-17 m/s on the open field's medium and
 // hard test suites, then checked on training seeds (README, "Policies").
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -46,7 +47,7 @@ class Lookahead final : public Policy {
         (std::isfinite(behind) ? ", none more than " + FormatDouble(behind) + " m behind" : "") +
         ")";
     spec_.source = "builtin:lookahead";
-    spec_.observation = PlannerObservation(slots, behind);
+    spec_.observation = LookaheadObservation(slots, behind);
   }
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
@@ -66,8 +67,16 @@ class Lookahead final : public Policy {
   Eigen::Vector3d Plan(const double* o, std::vector<VelocityOption>* options = nullptr) const {
     const StateView s(o);
     LookaheadFan model = model_;
-    const Eigen::Vector3d w(o[15], o[16], o[17]);
-    model.See(o + kStateSize, o + kStateSize + 6, slots_, s.v, s.R, w);
+    // The state, the motor speeds and the pending command (after the box and the slots).
+    QuadState<double> x;
+    x.v_WB = s.v;
+    x.q_WB = Eigen::Quaterniond(s.R);
+    x.w_WB_B = Eigen::Vector3d(o[15], o[16], o[17]);
+    const double* const loop = o + kStateSize + 6 + static_cast<size_t>(slots_ * kFanSlotSize);
+    x.motor_speeds = Eigen::Vector4d(loop[0], loop[1], loop[2], loop[3]);
+    const Command<double> pending =
+        Command<double>::Ctbr(loop[4], Eigen::Vector3d(loop[5], loop[6], loop[7]));
+    model.See(o + kStateSize, o + kStateSize + 6, slots_, x, &pending);
     const std::vector<Eigen::Vector3d>& fan = model.fan();
     const size_t n = fan.size();
     std::vector<double> score(n);

@@ -3,10 +3,12 @@
 #include <torch/script.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/episode.h"
 #include "dodge/evaluation/generator.h"
+#include "dodge/evaluation/lookahead_fan.h"
 #include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
@@ -227,31 +229,44 @@ TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
   EXPECT_GT(unsafe, 100);
 }
 
-// builtin:lookahead's path model as its source states it, integrated every 0.1 ms: `delay` s at
-// the current velocity, then a = 4 (c - v), at most 30 m/s^2 long, for `duration` s. Calls
-// `visit` with each position.
+// A level drone at hover: its motors at the hover speeds; and the command that holds its velocity,
+// given to the lookahead tests' observations as the command pending.
+QuadState<double> Hovering(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  QuadState<double> x;
+  x.p_WB = p;
+  x.v_WB = v;
+  x.motor_speeds = Drone().HoverMotorSpeeds();
+  return x;
+}
+Command<double> Hold(const QuadState<double>& x) {
+  return TrackAcceleration(Drone().dynamics(), x.q_WB.toRotationMatrix(), Eigen::Vector3d::Zero(),
+                           0.0);
+}
+
+// builtin:lookahead's path model as its source states it: TrackingPredictor stepped at 50 Hz
+// toward c for `duration` s from the state x, `pending` applied first. Calls `visit` with each
+// position.
 template <typename Visit>
-void LookaheadPath(Eigen::Vector3d p, Eigen::Vector3d v, const Eigen::Vector3d& c, double delay,
-                   double duration, Visit visit) {
-  p += delay * v;
-  visit(p);
-  const double h = 1e-4;
-  for (int i = 0; i < static_cast<int>(std::lround(duration / h)); ++i) {
-    Eigen::Vector3d a = 4.0 * (c - v);
-    if (a.norm() > 30.0) a *= 30.0 / a.norm();
-    p += v * h + 0.5 * a * h * h;
-    v += a * h;
-    visit(p);
+void LookaheadPath(const QuadState<double>& x, const Command<double>& pending,
+                   const Eigen::Vector3d& c, double duration, Visit visit) {
+  const TrackingPredictor loop(Drone().dynamics(), 4.0, 0.02);
+  TrackingPredictor::State s = loop.Start(x, &pending);
+  visit(s.p);
+  for (int k = 0; k < static_cast<int>(std::lround(duration / 0.02)); ++k) {
+    loop.Step(s, c);
+    visit(s.p);
   }
 }
 
 // builtin:lookahead's path model against the simulator (the independent oracle): the drone flies
-// straight at v0 (8, 12, 16 m/s, 3 s of the planner's own loop), then the loop toward c for 0.9 s
-// through the evaluator's episode (1-step action delay). Where it ends, against where the model
-// (0.1 s at v, then a = 4 (c - v), at most 30 m/s^2, for 0.8 s) says. Measured: 0.21 to 0.55 m
-// over these 18 cases (turns end up to 0.38 m short to the side and up to 0.48 m low), as much as
-// the planner's 0.4 m margin: a measured limit of the planner, stated in the README. The bounds
-// below keep that statement true; holding the cruise velocity the model is exact.
+// straight at v0 (8, 12, 16 m/s, 3 s of the planner's own loop), and, in half the cases, turns
+// toward a first candidate for 0.2 s; then it flies the loop toward c for 0.9 s through the
+// evaluator's episode (1-step action delay). Where it ends, against where the planner's model
+// (LookaheadFan's first segment, from the drone's velocity, attitude and body rates) says.
+// Measured: at most 0.14 m from steady flight, 0.23 m from within a turn (the model takes the
+// motors as steady and the command pending as holding the velocity); the velocity loop alone,
+// which the planner used before, was 0.2 to 0.55 m off on the steady cases.
+std::string Fmt(const Eigen::Vector3d& v) { char b[64]; std::snprintf(b, 64, "%.2f %.2f %.2f", v.x(), v.y(), v.z()); return b; }
 TEST(Builtins, LookaheadPathModelAgainstTheSimulator) {
   Scenario s = Empty();
   s.bounds = AxisBox{Eigen::Vector3d(-5, -50, -50), Eigen::Vector3d(200, 50, 50)};
@@ -264,38 +279,53 @@ TEST(Builtins, LookaheadPathModelAgainstTheSimulator) {
     return Eigen::Vector3d(std::cos(climb * deg) * std::cos(yaw * deg),
                            std::cos(climb * deg) * std::sin(yaw * deg), std::sin(climb * deg));
   };
-  double worst = 0, cruise = 1e9;
+  const double box[6] = {-1e3, 1e3, -1e3, 1e3, -1e3, 1e3};
+  double worst_steady = 0, worst_turning = 0, cruise = 1e9;
+  int cases = 0;
   for (double v0 : {8.0, 12.0, 16.0}) {
-    for (const Eigen::Vector3d& c :
-         {Eigen::Vector3d(16 * dir(0, 0)), Eigen::Vector3d(13.6 * dir(45, 0)),
-          Eigen::Vector3d(16 * dir(60, 0)), Eigen::Vector3d(4.8 * dir(0, 0)),
-          Eigen::Vector3d(11.2 * dir(30, 30)), Eigen::Vector3d(8 * dir(-60, -30))}) {
-      EpisodeConfig ec;
-      ec.action_delay_steps = 1;
-      EpisodeStepper ep(s, world, Drone(), layout, 50.0, ec, 0);
-      auto fly = [&](const Eigen::Vector3d& want, int steps) {
-        for (int k = 0; k < steps; ++k)
-          ep.Step(TrackAcceleration(Drone().dynamics(), ep.state().q_WB.toRotationMatrix(),
-                                    4.0 * (want - ep.state().v_WB), 0.0));
-      };
-      fly(Eigen::Vector3d(v0, 0, 0), 150);
-      const Eigen::Vector3d p0 = ep.state().p_WB, v = ep.state().v_WB;
-      ASSERT_LT((v - Eigen::Vector3d(v0, 0, 0)).norm(), 0.05);
-      fly(c, 45);
-      ASSERT_FALSE(ep.done());
-      Eigen::Vector3d model;
-      LookaheadPath(p0, v, c, 0.1, 0.8, [&](const Eigen::Vector3d& p) { model = p; });
-      const double error = (ep.state().p_WB - model).norm();
-      worst = std::max(worst, error);
-      if ((c - Eigen::Vector3d(v0, 0, 0)).norm() < 1e-9) cruise = error;
+    for (bool turning : {false, true}) {
+      for (const Eigen::Vector3d& c :
+           {Eigen::Vector3d(16 * dir(0, 0)), Eigen::Vector3d(13.6 * dir(45, 0)),
+            Eigen::Vector3d(16 * dir(60, 0)), Eigen::Vector3d(4.8 * dir(0, 0)),
+            Eigen::Vector3d(11.2 * dir(30, 30)), Eigen::Vector3d(8 * dir(-60, -30)),
+            Eigen::Vector3d(16 * dir(-90, 0)), Eigen::Vector3d(8 * dir(0, -30))}) {
+        EpisodeConfig ec;
+        ec.action_delay_steps = 1;
+        EpisodeStepper ep(s, world, Drone(), layout, 50.0, ec, 0);
+        auto fly = [&](const Eigen::Vector3d& want, int steps) {
+          for (int k = 0; k < steps; ++k)
+            ep.Step(TrackAcceleration(Drone().dynamics(), ep.state().q_WB.toRotationMatrix(),
+                                      4.0 * (want - ep.state().v_WB), 0.0));
+        };
+        fly(Eigen::Vector3d(v0, 0, 0), 150);
+        ASSERT_LT((ep.state().v_WB - Eigen::Vector3d(v0, 0, 0)).norm(), 0.05);
+        if (turning) fly(v0 * dir(-40, 15), 10);
+        const QuadState<double> x = ep.state();
+        ASSERT_TRUE(ep.pending());
+        const Command<double> pending = *ep.pending();
+        double wmax = 0, wmin = 1e9;
+        for (int k = 0; k < 45; ++k) { fly(c, 1); wmax = std::max(wmax, ep.state().motor_speeds.maxCoeff()); wmin = std::min(wmin, ep.state().motor_speeds.minCoeff()); }
+        if (getenv("PDEBUG")) std::printf("motors %.0f..%.0f  ", wmin, wmax);
+        ASSERT_FALSE(ep.done());
+        LookaheadFan model({c}, Drone().dynamics());
+        model.See(box, nullptr, 0, x, &pending);
+        const double error = (ep.state().p_WB - (x.p_WB + model.first_end(0))).norm();
+        if (getenv("PDEBUG")) std::printf("v0 %g turning %d c %s err %.3f  w %s\n", v0, turning, Fmt(c).c_str(), error, Fmt(x.w_WB_B).c_str());
+        double& worst = turning ? worst_turning : worst_steady;
+        worst = std::max(worst, error);
+        if (!turning && (c - Eigen::Vector3d(v0, 0, 0)).norm() < 1e-9) cruise = error;
+        ++cases;
+      }
     }
   }
-  EXPECT_LT(worst, 0.6);
-  EXPECT_GT(worst, 0.3);  // the limit stated above is still there
+  std::printf("path model: worst %.3f m steady, %.3f m turning, %.4f m cruise (%d cases)\n",
+              worst_steady, worst_turning, cruise, cases);
+  EXPECT_LT(worst_steady, 0.2);
+  EXPECT_LT(worst_turning, 0.3);
   EXPECT_LT(cruise, 0.01);
 }
 
-// builtin:lookahead's first-segment clearance (0.1 s of delay, then 0.8 s) against that model:
+// builtin:lookahead's first-segment clearance (0.9 s, sampled every 0.1 s) against that model:
 // the sphere's surface less the drone's 0.25 m reach, and the bounds at the segment's end less
 // their margins (0.5 m, 0.3 m more from the floor). Compared for the candidates whose first
 // segment misses the margin (0.4 m): their preference is that clearance.
@@ -313,31 +343,39 @@ TEST(Builtins, LookaheadClearanceFollowsItsPathModel) {
   const auto planner = LoadPolicy("builtin:lookahead:speed=10", Drone());
   ObservationBuilder builder(planner->spec().observation, s, world);
   std::vector<double> o(builder.size());
-  QuadState<double> x;
-  x.p_WB = Eigen::Vector3d(0, 0, 2.5);
-  x.v_WB = Eigen::Vector3d(6, 1, 0);
-  builder.Build(x, 0.0, o.data());
+  const QuadState<double> x = Hovering(Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(6, 1, 0));
+  const Command<double> hold = Hold(x);
+  builder.Build(x, 0.0, o.data(), &hold);
   auto state = planner->NewEpisode();
   const std::vector<Policy::VelocityOption> options =
       planner->VelocityPreferences(o.data(), state.get());
   ASSERT_EQ(options.size(), 225u);  // 5 speeds x 9 headings x 5 climbs
-  int compared = 0, by_sphere = 0;
+  int compared = 0, by_sphere = 0, escapes = 0;
   for (const Policy::VelocityOption& option : options) {
     if (option.preference >= 0.4) continue;
     double nearest = 1e9;
     Eigen::Vector3d end;
-    LookaheadPath(x.p_WB, x.v_WB, option.velocity, 0.1, 0.8, [&](const Eigen::Vector3d& p) {
+    LookaheadPath(x, hold, option.velocity, 0.9, [&](const Eigen::Vector3d& p) {
       nearest = std::min(nearest, (p - centre).norm());
       end = p;
     });
     const double sphere = nearest - radius - 0.25;
     const double bounds = std::min({end.y() + 9.5, 9.5 - end.y(), end.z() - 0.8, 9.5 - end.z()});
-    EXPECT_NEAR(option.preference, std::min(sphere, bounds), 0.01) << option.velocity.transpose();
+    const double first = std::min(sphere, bounds);
+    if (first >= 0.42) {  // kept the margin, refused for its escape: the preference is lower
+      EXPECT_LT(option.preference, first) << option.velocity.transpose();
+      ++escapes;
+      continue;
+    }
+    // The fan samples its path every 0.1 s, this one every control step.
+    EXPECT_NEAR(option.preference, first, 0.02) << option.velocity.transpose();
     ++compared;
     by_sphere += sphere < bounds;
   }
   EXPECT_GT(by_sphere, 10);  // both limits are compared
   EXPECT_GT(compared - by_sphere, 10);
+  std::printf("compared %d (%d by the sphere), %d refused for the escape\n", compared, by_sphere,
+              escapes);
 }
 
 // A wall across the whole course, its face 8 m ahead (the planner takes it as the plane at its
@@ -359,13 +397,12 @@ Scenario WallAhead() {
 TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
   const Scenario s = WallAhead();
   const CollisionWorld world(WorldObjects(s), Drone());
-  QuadState<double> x;
-  x.p_WB = Eigen::Vector3d(0, 0, 2.5);
-  x.v_WB = Eigen::Vector3d(4, 0, 0);
+  const QuadState<double> x = Hovering(Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(4, 0, 0));
+  const Command<double> hold = Hold(x);
   const auto planner = LoadPolicy("builtin:lookahead:speed=8", Drone());
   ObservationBuilder builder(planner->spec().observation, s, world);
   std::vector<double> o(builder.size());
-  builder.Build(x, 0.0, o.data());
+  builder.Build(x, 0.0, o.data(), &hold);
   auto state = planner->NewEpisode();
   const std::vector<Policy::VelocityOption> options =
       planner->VelocityPreferences(o.data(), state.get());
@@ -374,7 +411,7 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
   EXPECT_GT(wanted.x(), 1.0) << wanted.transpose();  // it still flies on
   const Eigen::Vector3d straight(8, 0, 0);
   double farthest = 0;
-  LookaheadPath(x.p_WB, x.v_WB, straight, 0.1, 0.8,
+  LookaheadPath(x, hold, straight, 0.9,
                 [&](const Eigen::Vector3d& p) { farthest = std::max(farthest, p.x()); });
   EXPECT_GT(8.0 - farthest - 0.25, 0.4);  // the first segment alone keeps the margin
   bool seen = false;
@@ -415,11 +452,10 @@ TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
     const CollisionWorld world(WorldObjects(s), Drone());
     ObservationBuilder plan_obs(planner->spec().observation, s, world), obs(layout, s, world);
     std::vector<double> o(plan_obs.size()), values(obs.size());
-    QuadState<double> x;
-    x.p_WB = p;
-    x.v_WB = v;
-    plan_obs.Build(x, 1.0, o.data());
-    obs.Build(x, 1.0, values.data());
+    const QuadState<double> x = Hovering(p, v);
+    const Command<double> hold = Hold(x);
+    plan_obs.Build(x, 1.0, o.data(), &hold);
+    obs.Build(x, 1.0, values.data(), &hold);
     auto state = planner->NewEpisode();
     const auto options = planner->VelocityPreferences(o.data(), state.get());
     ASSERT_EQ(options.size(), values.size());

@@ -99,6 +99,8 @@ class EpisodeStepper {
   double time() const { return t_; }
   double dt() const { return dt_; }
   const QuadState<double>& state() const { return s_; }
+  // The command applied over the next step (sent action_delay_steps ago); nullptr without delay.
+  const Command<double>* pending() const { return delay_.Next(); }
   // Velocity at the start of the last step (for acceleration terms).
   const Eigen::Vector3d& previous_velocity() const { return v_prev_; }
   const CollisionWorld& world() const { return world_; }

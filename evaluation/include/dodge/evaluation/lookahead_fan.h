@@ -40,10 +40,10 @@ class LookaheadFan {
   LookaheadFan(std::vector<Eigen::Vector3d> fan, const DynamicsParams<double>& d);
 
   // Reads `box` (the six distances world_box_distance gives) and the first `count` FanObstacles
-  // slots, and flies every candidate's first segment from the drone's velocity v (world),
-  // attitude R_WB and body rates w_B now.
-  void See(const double* box, const double* slots, int count, const Eigen::Vector3d& v,
-           const Eigen::Matrix3d& R_WB, const Eigen::Vector3d& w_B);
+  // slots, and flies every candidate's first segment from the drone's state x and the command
+  // pending (TrackingPredictor::Start).
+  void See(const double* box, const double* slots, int count, const QuadState<double>& x,
+           const Command<double>* pending);
   const std::vector<Eigen::Vector3d>& fan() const { return fan_; }
   double first_clearance(size_t k) const { return clear1_[k]; }
   // Where candidate k's first segment ends, relative to the drone now.

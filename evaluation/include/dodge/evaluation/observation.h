@@ -33,8 +33,10 @@ class ObservationBuilder {
   ObservationBuilder(const ObservationLayout& layout, const Scenario& scenario,
                      const CollisionWorld& world);
   size_t size() const { return size_; }
-  // Writes size() values for the drone state `s` at time t.
-  void Build(const QuadState<double>& s, double t, double* out);
+  // Writes size() values for the drone state `s` at time t; `pending` is the command the episode
+  // applies over the next step (nullptr without an action delay).
+  void Build(const QuadState<double>& s, double t, double* out,
+             const Command<double>* pending = nullptr);
   // Reads and writes `memo` (which must outlive the builder, or be reset with nullptr) for its
   // nearest-obstacle queries.
   void ShareNearest(NearestMemo* memo) { memo_ = memo; }

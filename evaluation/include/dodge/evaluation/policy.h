@@ -47,6 +47,8 @@ struct ObservationComponent {
     kPosition,
     kVelocity,
     kBodyRates,
+    kMotorSpeeds,     // the four rotors' speeds (rad/s)
+    kPendingCommand,  // the command the episode applies over the next step (its action delay)
     kWorldBoxDistance,
     kObstacles,
     kCandidateClearance

@@ -23,6 +23,8 @@ class CommandDelay {
  public:
   CommandDelay(int steps, const Command<double>& fill);
   Command<double> Push(const Command<double>& next);
+  // The command the next Push returns; nullptr when the line has no delay.
+  const Command<double>* Next() const { return buffer_.empty() ? nullptr : &buffer_[head_]; }
 
  private:
   std::vector<Command<double>> buffer_;  // ring of `steps` pending commands

@@ -27,7 +27,6 @@ struct TrackingGains {
 Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::Matrix3d& R_WB,
                                   const Eigen::Vector3d& a_cmd_W, double yaw_des);
 
-}  // namespace dodge
 
 // A reduced model of flying TrackAcceleration toward a wanted velocity c, the way the built-in
 // planners and the velocity actions fly it: every control step of `dt` the command for
@@ -36,8 +35,8 @@ Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::
 // w' = u, u' = (K (w_cmd - w) - u) / tau, and the collective thrust T' = (T_cmd - T) / tau (K the
 // rate gain, tau the motor time constant); both are integrated exactly over each step, the
 // attitude by the rotation vector of the step's body rates and the thrust direction at its
-// middle. Left out: drag, the rotors' limits, the gyroscopic term. What the drone's state does
-// not say is taken as steady: the motors at the pending command, which holds the velocity.
+// middle. Left out: drag, the rotors' limits and the motors' nonlinearity (the rate controller's
+// gyroscopic feed-forward cancels the gyroscopic term).
 class TrackingPredictor {
  public:
   struct State {
@@ -51,8 +50,9 @@ class TrackingPredictor {
 
   TrackingPredictor(const DynamicsParams<double>& d, double gain, double dt);
   double dt() const { return dt_; }
-  State Start(const Eigen::Vector3d& p, const Eigen::Vector3d& v, const Eigen::Matrix3d& R_WB,
-              const Eigen::Vector3d& w_B) const;
+  // From the drone's state x (its motor speeds give the thrust and the body rates' rate) and the
+  // command applied over the next step; without one, the command that holds the velocity.
+  State Start(const QuadState<double>& x, const Command<double>* pending) const;
   // One control step toward the wanted velocity c.
   void Step(State& s, const Eigen::Vector3d& c) const;
 
@@ -67,3 +67,5 @@ class TrackingPredictor {
   Axis axis_[3];
   double thrust_decay_, thrust_integral_, thrust_double_integral_;
 };
+
+}  // namespace dodge
