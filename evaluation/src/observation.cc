@@ -613,10 +613,11 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       if (!(c.velocity_interval > 0))
         Bad(at + ".velocity_interval", "expected a positive time (s)");
     } else {
-      Bad(at + ".component", "unknown component '" + kind +
-                                 "' (goal_velocity, rotation_matrix, position, velocity, "
-                                 "body_rates, motor_speeds, pending_command, world_box_distance, obstacles, "
-                                 "candidate_clearance)");
+      Bad(at + ".component",
+          "unknown component '" + kind +
+              "' (goal_velocity, rotation_matrix, position, velocity, "
+              "body_rates, motor_speeds, pending_command, world_box_distance, obstacles, "
+              "candidate_clearance)");
     }
     if (n["size"]) {
       const double size = n["size"].as<double>();

@@ -23,7 +23,6 @@ Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::
   return Command<double>::Ctbr(thrust, w);
 }
 
-
 namespace {
 
 // exp(M) of a small matrix, by scaling, a Taylor series and squaring.

@@ -191,6 +191,42 @@ TEST(Episode, ALatencyWithinTheStepLiesBetweenNoDelayAndOneStep) {
   EXPECT_NEAR(finish(0, 1e-5), none, 1e-3);
 }
 
+// motor_speeds is the state's; pending_command the command the delay line applies next: with a
+// delay of 2 steps, the one stepped two steps ago (the line starts with zero commands); without
+// a delay, zeros.
+TEST(Episode, PendingCommandIsTheOneTheDelayAppliesNext) {
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const Scenario s = Course({});
+  const CollisionWorld world(WorldObjects(s), vehicle);
+  ObservationLayout layout;
+  for (auto kind :
+       {ObservationComponent::Kind::kMotorSpeeds, ObservationComponent::Kind::kPendingCommand}) {
+    ObservationComponent c;
+    c.kind = kind;
+    layout.components.push_back(c);
+  }
+  ASSERT_EQ(layout.Size(), 8u);
+  for (int delay : {0, 2}) {
+    EpisodeConfig config;
+    config.action_delay_steps = delay;
+    EpisodeStepper ep(s, world, vehicle, layout, 50.0, config, 0);
+    std::vector<Command<double>> sent;
+    double o[8];
+    for (int k = 0; k < 5; ++k) {
+      ep.Observe(o);
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(o[i], ep.state().motor_speeds(i));
+      const Command<double> expected = delay == 0 || k < delay
+                                           ? Command<double>::Ctbr(0.0, Eigen::Vector3d::Zero())
+                                           : sent[static_cast<size_t>(k - delay)];
+      EXPECT_EQ(o[4], expected.collective_thrust) << delay << " " << k;
+      for (int i = 0; i < 3; ++i) EXPECT_EQ(o[5 + i], expected.w_cmd_B(i)) << delay << " " << k;
+      sent.push_back(Command<double>::Ctbr(9.0 + k, Eigen::Vector3d(0.1 * k, -0.2, 0.3 * k)));
+      ep.Step(sent.back());
+    }
+    EXPECT_EQ(ep.pending() == nullptr, delay == 0);
+  }
+}
+
 TEST(Run, WilsonInterval) {
   // Reference values of the Wilson score interval (95 %).
   auto [lo, hi] = WilsonInterval(25, 100);

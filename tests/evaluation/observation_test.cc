@@ -505,6 +505,12 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   dir.padding = std::vector<double>(dir.SlotSize(), 0.5);
   dir.velocity_interval = 0.04;
   odd.components.push_back(dir);
+  for (auto kind :
+       {ObservationComponent::Kind::kMotorSpeeds, ObservationComponent::Kind::kPendingCommand}) {
+    ObservationComponent c;
+    c.kind = kind;
+    odd.components.push_back(c);
+  }
   const std::string json = ObservationLayoutJson(odd);
   const ObservationLayout back = ParseObservationLayout(YAML::Load(json), "json");
   EXPECT_EQ(back.Describe(), odd.Describe()) << json;

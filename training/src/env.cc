@@ -479,7 +479,7 @@ void VecEnv::Observe(int i) {
             obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
   if (label_size_ > 0) {
     s.label_builder->Build(s.episode->state(), s.episode->time(), s.label.data(),
-                            s.episode->pending());
+                           s.episode->pending());
     std::copy(s.label.begin(), s.label.end(),
               label_obs_.begin() + static_cast<long>(static_cast<size_t>(i) * label_size_));
   }

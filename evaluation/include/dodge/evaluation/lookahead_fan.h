@@ -25,14 +25,14 @@ namespace dodge {
 
 class LookaheadFan {
  public:
-  static constexpr double kGain = 4.0;         // 1/s, the velocity loop's gain
-  static constexpr double kAccelLimit = 30.0;  // m/s^2, in the second segment
-  static constexpr double kControlDt = 0.02;   // s, the loop's step (50 Hz)
-  static constexpr double kFirst = 0.9;        // s, the first segment
-  static constexpr double kSecond = 1.2;       // s, the second segment
+  static constexpr double kGain = 4.0;               // 1/s, the velocity loop's gain
+  static constexpr double kAccelLimit = 30.0;        // m/s^2, in the second segment
+  static constexpr double kControlDt = 0.02;         // s, the loop's step (50 Hz)
+  static constexpr double kFirst = 0.9;              // s, the first segment
+  static constexpr double kSecond = 1.2;             // s, the second segment
   static constexpr size_t kSteps1 = 9, kSteps2 = 8;  // samples over each segment
   static constexpr int kStepsPerSample1 = 5;         // control steps between first samples
-  static constexpr int kSubsteps = 5;  // integration steps between second samples
+  static constexpr int kSubsteps = 5;                // integration steps between second samples
   static constexpr double kMargin = 0.4;             // m, the planner's wanted first clearance
   static constexpr double kMargin2 = 0.25;           // m, its wanted escape
 

@@ -27,7 +27,6 @@ struct TrackingGains {
 Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::Matrix3d& R_WB,
                                   const Eigen::Vector3d& a_cmd_W, double yaw_des);
 
-
 // A reduced model of flying TrackAcceleration toward a wanted velocity c, the way the built-in
 // planners and the velocity actions fly it: every control step of `dt` the command for
 // a = gain (c - v) (heading 0), held over the step and applied one step late (the evaluator's
@@ -40,9 +39,9 @@ Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::
 class TrackingPredictor {
  public:
   struct State {
-    Eigen::Vector3d p, v;  // m, m/s, world frame
-    Eigen::Matrix3d R;     // R_WB
-    Eigen::Vector3d w;     // rad/s, body rates
+    Eigen::Vector3d p, v;                             // m, m/s, world frame
+    Eigen::Matrix3d R;                                // R_WB
+    Eigen::Vector3d w;                                // rad/s, body rates
     Eigen::Vector3d w_dot = Eigen::Vector3d::Zero();  // rad/s^2
     double thrust = 0.0;                              // m/s^2, the collective thrust now
     Command<double> pending;                          // applied over the next step
