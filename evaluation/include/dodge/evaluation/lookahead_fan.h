@@ -2,9 +2,10 @@
 // candidate_clearance observation component's `model: lookahead`.
 //
 // The drone's path toward a candidate velocity c is predicted with the loop the planner flies
-// by (a = kGain (c - v) through TrackAcceleration, 50 Hz, one step of action delay), by
-// TrackingPredictor: the attitude's and the motors' response included, from the drone's
-// attitude and body rates now, for kFirst (the first segment). A candidate's first clearance is
+// by (a = kGain (c - v) through TrackAcceleration, 50 Hz, one step of action delay: the
+// evaluator's default; other delays are not modelled), by TrackingPredictor: the attitude's and
+// the motors' response included, from the drone's state, motor speeds and pending command, for
+// kFirst (the first segment). A candidate's first clearance is
 // the least clearance (beyond the drone's reach FanClearance::kBody) along that path from the
 // observed obstacles, each moving at its current velocity and seen as FanClearance::See sees it
 // (a sphere, or the plane tangent at its nearest point), and from the bounds at the segment's
