@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "dodge/physics/simulation.h"
+#include "dodge/physics/tracking.h"
 #include "test_vehicles.h"
 
 namespace dodge {
@@ -302,6 +303,101 @@ TEST(Simulation, ActionDelayShiftsTheCommandsAndStartsWithZeros) {
   ASSERT_EQ(with_delay.size(), 21u);
   ASSERT_EQ(reference.size(), 21u);
   for (size_t k = 0; k < with_delay.size(); ++k) ExpectSameState(with_delay[k], reference[k]);
+}
+
+// TrackingPredictor against its own model integrated independently: RK4 every 10 us on
+// (p, v, R, w, w', T) with w'' = (K (w_cmd - w) - w') / tau and T' = (T_cmd - T) / tau per step's
+// held command, the next command computed by TrackAcceleration at the step's start. Started
+// tilted, rolling, with unequal motor speeds (its w' and T come from them: checked against the
+// rotor thrusts and a 0.1 us step of the simulator), for 30 steps toward a climbing turn. Over
+// the first step (the same command) the rates and the thrust are exact; the attitude, by the
+// rotation vector of the step's rates, drifts by millimetres over the 0.6 s.
+TEST(TrackingPredictor, StepsItsLinearModel) {
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const DynamicsParams<double>& d = vehicle.dynamics();
+  QuadState<double> x;
+  x.p_WB = Eigen::Vector3d(1, 2, 3);
+  x.v_WB = Eigen::Vector3d(9, -1, 0.5);
+  x.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, 2, 0.5).normalized()));
+  x.w_WB_B = Eigen::Vector3d(2.0, -1.0, 0.3);
+  x.motor_speeds = Eigen::Vector4d(1500, 1100, 1300, 1250);
+  const Command<double> pending = Command<double>::Ctbr(14.0, Eigen::Vector3d(3, 1, 0));
+  const TrackingPredictor loop(d, 4.0, kDt);
+  TrackingPredictor::State s = loop.Start(x, &pending);
+  double thrust = 0;
+  for (int i = 0; i < 4; ++i) thrust += d.thrust_map(0) * x.motor_speeds(i) * x.motor_speeds(i);
+  EXPECT_NEAR(s.thrust, thrust / d.mass, 1e-9);
+  QuadState<double> y = x;
+  const double h = 1e-7;
+  model::SubStep(d, pending, h, std::exp(-h / d.motor_time_constant), &y);
+  EXPECT_LT(((y.w_WB_B - x.w_WB_B) / h - s.w_dot).norm(), 1e-3 * s.w_dot.norm());
+  ASSERT_GT(s.w_dot.norm(), 10.0);
+
+  const Eigen::Vector3d c(10, 4, 2);
+  Eigen::Vector3d p = x.p_WB, v = x.v_WB, w = x.w_WB_B, u = s.w_dot;
+  Eigen::Matrix3d R = x.q_WB.toRotationMatrix();
+  double T = s.thrust;
+  Command<double> apply = pending;
+  double ep = 0, ev = 0, eR = 0, ew = 0, eu = 0, eT = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Command<double> next = TrackAcceleration(d, R, 4.0 * (c - v), 0.0);
+    const int n = 2000;
+    const double dt = kDt / n;
+    auto rate = [&](const Eigen::Vector3d& pv, const Eigen::Vector3d& vv, const Eigen::Matrix3d& Rv,
+                    const Eigen::Vector3d& wv, const Eigen::Vector3d& uv, double Tv,
+                    Eigen::Vector3d* dp, Eigen::Vector3d* dv, Eigen::Matrix3d* dR,
+                    Eigen::Vector3d* dw, Eigen::Vector3d* du, double* dT) {
+      (void)pv;
+      *dp = vv;
+      *dv = Tv * Rv.col(2) - Eigen::Vector3d(0, 0, d.gravity);
+      Eigen::Matrix3d W;
+      W << 0, -wv.z(), wv.y(), wv.z(), 0, -wv.x(), -wv.y(), wv.x(), 0;
+      *dR = Rv * W;
+      *dw = uv;
+      *du = (d.rate_gain.cwiseProduct(apply.w_cmd_B - wv) - uv) / d.motor_time_constant;
+      *dT = (apply.collective_thrust - Tv) / d.motor_time_constant;
+    };
+    for (int j = 0; j < n; ++j) {
+      Eigen::Vector3d dp[4], dv[4], dw[4], du[4];
+      Eigen::Matrix3d dR[4];
+      double dT[4];
+      rate(p, v, R, w, u, T, &dp[0], &dv[0], &dR[0], &dw[0], &du[0], &dT[0]);
+      for (int stage = 1; stage < 4; ++stage) {
+        const double f = stage == 3 ? dt : dt / 2;
+        rate(p + f * dp[stage - 1], v + f * dv[stage - 1], R + f * dR[stage - 1],
+             w + f * dw[stage - 1], u + f * du[stage - 1], T + f * dT[stage - 1], &dp[stage],
+             &dv[stage], &dR[stage], &dw[stage], &du[stage], &dT[stage]);
+      }
+      p += dt / 6 * (dp[0] + 2 * dp[1] + 2 * dp[2] + dp[3]);
+      v += dt / 6 * (dv[0] + 2 * dv[1] + 2 * dv[2] + dv[3]);
+      R += dt / 6 * (dR[0] + 2 * dR[1] + 2 * dR[2] + dR[3]);
+      w += dt / 6 * (dw[0] + 2 * dw[1] + 2 * dw[2] + dw[3]);
+      u += dt / 6 * (du[0] + 2 * du[1] + 2 * du[2] + du[3]);
+      T += dt / 6 * (dT[0] + 2 * dT[1] + 2 * dT[2] + dT[3]);
+    }
+    apply = next;
+    loop.Step(s, c);
+    if (k == 0) {  // the same command over the step: the linear parts are exact
+      EXPECT_LT((s.w - w).norm(), 1e-8);
+      EXPECT_LT((s.w_dot - u).norm(), 1e-6);
+      EXPECT_NEAR(s.thrust, T, 1e-9);
+      EXPECT_LT((s.p - p).norm(), 1e-4);  // the attitude by the rotation vector
+    }
+    ep = std::max(ep, (s.p - p).norm());
+    ev = std::max(ev, (s.v - v).norm());
+    eR = std::max(eR, (s.R - R).norm());
+    ew = std::max(ew, (s.w - w).norm());
+    eu = std::max(eu, (s.w_dot - u).norm());
+    eT = std::max(eT, std::abs(s.thrust - T));
+  }
+  // Measured: 2.2 mm, 7.5 mm/s, 2.1e-3 (R), 8e-3 rad/s, 0.11 rad/s^2, 0.022 m/s^2 at most.
+  EXPECT_LT(ep, 5e-3);
+  EXPECT_LT(ev, 2e-2);
+  EXPECT_LT(eR, 5e-3);
+  EXPECT_LT(ew, 2e-2);
+  EXPECT_LT(eu, 0.3);
+  EXPECT_LT(eT, 0.05);
+  EXPECT_GT((s.p - x.p_WB - 0.6 * x.v_WB).norm(), 0.3);  // it turned and climbed
 }
 
 }  // namespace
