@@ -112,7 +112,11 @@ void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
 void BM_ActFastTeacherFastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/teacher-lookahead.pt", false);
 }
-// Its student (225 candidates, the same LSTM and head as the shipped student).
+// The second fast teacher, imitation of builtin:lookahead:speed=17 with its new path model.
+void BM_ActFastTeacher2FastPath(benchmark::State& state) {
+  Act(state, "../../results/training/experiments/teacher-lookahead-loop.pt", false);
+}
+// The first fast teacher's student (225 candidates, the same LSTM and head as the shipped one).
 void BM_ActFastStudentFastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/student-lookahead.pt", false);
 }
@@ -126,6 +130,7 @@ BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActFastTeacher2FastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
@@ -145,6 +150,7 @@ void Observe(benchmark::State& state, const std::string& layout_yaml, double t =
   dodge::QuadState<double> s;
   s.p_WB = dodge::SampleStart(scenario.start, 0).p_WB + Eigen::Vector3d(8, 0, 1);
   s.v_WB = Eigen::Vector3d(6, 0, 0);
+  s.motor_speeds = vehicle.HoverMotorSpeeds();
   std::vector<double> obs(builder.size());
   for (auto _ : state) {
     builder.Build(s, t, obs.data());

@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Success rate against mean average speed of the built-in planners on the open-field test
-suites, from the runs' summary.csv files, as one SVG (standard library only).
+suites, from the runs' summary.csv files, as one SVG (standard library only): builtin:reactive,
+builtin:lookahead with its old path model (the velocity loop, this folder) and with the new
+one (the attitude and the motors, ../lookahead-loop-open-field).
 
     python3 results/lookahead-open-field/speed.py > results/lookahead-open-field/speed.svg
 """
@@ -11,8 +13,10 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 RUNS = [  # (summary file, policy prefix, label, colour)
     (os.path.join(HERE, "..", "builtins-open-field", "summary.csv"), "builtin:reactive:slots=48",
      "reactive, 48 slots (6, 8, 10 m/s)", "#1f77b4"),
-    (os.path.join(HERE, "summary.csv"), "builtin:lookahead", "lookahead, 160 slots (8-16 m/s)",
+    (os.path.join(HERE, "summary.csv"), "builtin:lookahead", "lookahead, old model (8-16 m/s)",
      "#d62728"),
+    (os.path.join(HERE, "..", "lookahead-loop-open-field", "summary.csv"), "builtin:lookahead",
+     "lookahead, new model (8-17 m/s)", "#9467bd"),
 ]
 PANELS = [("dodgedrone-medium", 10.0, 0.85), ("dodgedrone-hard", 8.0, 0.65)]  # suite, goal
 
@@ -23,7 +27,7 @@ def rows(path):
 
 
 W, H, PAD = 360, 260, 48
-X0, X1 = 3.0, 12.0  # m/s
+X0, X1 = 3.0, 13.0  # m/s
 out = ['<svg xmlns="http://www.w3.org/2000/svg" width="%d" height="%d" font-family="sans-serif" '
        'font-size="11">' % (2 * W, H + 40)]
 for p, (suite, goal_speed, goal_rate) in enumerate(PANELS):
@@ -67,6 +71,6 @@ for p, (suite, goal_speed, goal_rate) in enumerate(PANELS):
             out.append('<circle cx="%.1f" cy="%.1f" r="3" fill="%s"/>' % (sx(v), sy(r), colour))
 for k, (_, _, label, colour) in enumerate(RUNS):
     out.append('<circle cx="%d" cy="%d" r="4" fill="%s"/><text x="%d" y="%d">%s</text>'
-               % (PAD + 300 * k, H + 26, colour, PAD + 300 * k + 8, H + 30, label))
+               % (PAD + 220 * k, H + 26, colour, PAD + 220 * k + 8, H + 30, label))
 out.append("</svg>")
 print("\n".join(out))
