@@ -120,6 +120,10 @@ void BM_ActFastTeacher2FastPath(benchmark::State& state) {
 void BM_ActFastStudentFastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/student-lookahead.pt", false);
 }
+// The second fast teacher's student.
+void BM_ActFastStudent2FastPath(benchmark::State& state) {
+  Act(state, "../../results/training/experiments/student-lookahead-loop.pt", false);
+}
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
 // The student before those two (the same LSTM with a linear output layer, no candidate head).
@@ -132,6 +136,7 @@ BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacher2FastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastStudentFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActFastStudent2FastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
