@@ -83,7 +83,8 @@ TrackingPredictor::State TrackingPredictor::Start(const QuadState<double>& x,
   const Eigen::Vector4d wrench = d_.allocation * thrusts;
   s.thrust = wrench(0) / d_.mass;
   const Eigen::Vector3d torque = wrench.tail<3>();
-  s.w_dot = d_.inertia_inv * (torque - s.w.cross(d_.inertia * s.w));
+  s.w_dot = model::InverseInertiaTimes(
+      d_, Eigen::Vector3d(torque - s.w.cross(model::InertiaTimes(d_, s.w))));
   s.pending = pending ? *pending : TrackAcceleration(d_, s.R, Eigen::Vector3d::Zero(), 0.0);
   return s;
 }
