@@ -16,6 +16,9 @@ double SegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return (a + s * d).norm();
 }
 
+constexpr size_t kRun = 4;       // segments per bounding ball in Clearance
+constexpr double kSlack = 1e-6;  // m, more than Clearance's rounding
+
 }  // namespace
 
 LookaheadFan::LookaheadFan(std::vector<Eigen::Vector3d> fan, const DynamicsParams<double>& d)
@@ -32,8 +35,10 @@ void LookaheadFan::See(const double* box, const double* slots, int count,
   z_max_ = box[5] - FanClearance::kBoundMargin;
   obstacles_.See(slots, count);
   touching_ = false;
-  for (int k = 0; k < obstacles_.count(); ++k)
+  for (int k = 0; k < obstacles_.count(); ++k) {
     touching_ |= obstacles_.seen(k).plane && obstacles_.seen(k).reach < 1e-9;
+    speed_[static_cast<size_t>(k)] = obstacles_.seen(k).vo.norm();
+  }
   TrackingPredictor::State start = loop_.Start(x, pending);
   start.p.setZero();  // the path relative to the drone
   for (size_t k = 0; k < fan_.size(); ++k) {
@@ -81,12 +86,42 @@ Eigen::Vector3d LookaheadFan::Fly(Path& path, size_t from, size_t steps, double 
 // as straight between samples; once it is at most `floor`, what it has found so far (at most
 // `floor`), so that a caller taking the largest over paths, `floor` the largest yet, gets the
 // same without scoring every obstacle.
+//
+// The samples go in runs of kRun segments, each run within a ball (centre m at time tc, radius
+// r). Relative to a sphere obstacle moving at vo, the run's points lie within r + |vo| (half the
+// run's time) of rel0 + vo tc - m, and so do the segments between them; a run whose ball keeps
+// the obstacle farther than the least clearance found so far (by more than kSlack, which covers
+// rounding) cannot lower it and is skipped. The result is the same, bit for bit.
 double LookaheadFan::Clearance(const Path& path, size_t from, size_t to, double floor) const {
   if (touching_) return -1.0;
   const Eigen::Vector3d& end = path.p[to];  // the bounds are relative to the drone
   double clearance =
       std::min({end.y() - y_min_, y_max_ - end.y(), end.z() - z_min_, z_max_ - end.z()});
   const double body = FanClearance::kBody;
+  struct Run {
+    size_t a, b;           // samples a..b
+    Eigen::Vector3d m;     // the ball's centre
+    double reach;          // its radius
+    double tc, half_time;  // the run's middle time and half its duration
+  };
+  std::array<Run, (kEnd2 + kRun - 1) / kRun> runs;
+  size_t n_runs = 0;
+  for (size_t a = from; a < to; a += kRun) {
+    Run& run = runs[n_runs++];
+    run.a = a;
+    run.b = std::min(a + kRun, to);
+    Eigen::Vector3d lo = path.p[a], hi = path.p[a];
+    for (size_t i = a + 1; i <= run.b; ++i) {
+      lo = lo.cwiseMin(path.p[i]);
+      hi = hi.cwiseMax(path.p[i]);
+    }
+    run.m = 0.5 * (lo + hi);
+    double r2 = 0;
+    for (size_t i = run.a; i <= run.b; ++i) r2 = std::max(r2, (path.p[i] - run.m).squaredNorm());
+    run.reach = std::sqrt(r2);
+    run.tc = 0.5 * (path.t[run.a] + path.t[run.b]);
+    run.half_time = 0.5 * (path.t[run.b] - path.t[run.a]);
+  }
   for (int k = 0; k < obstacles_.count() && clearance > floor; ++k) {
     const FanClearance::Seen& ob = obstacles_.seen(k);
     if (ob.plane) {
@@ -94,11 +129,18 @@ double LookaheadFan::Clearance(const Path& path, size_t from, size_t to, double 
         clearance = std::min(clearance, ob.reach - body - ob.n.dot(path.p[i] - ob.vo * path.t[i]));
       continue;
     }
-    Eigen::Vector3d prev = ob.rel0 + ob.vo * path.t[from] - path.p[from];
-    for (size_t i = from + 1; i <= to; ++i) {
-      const Eigen::Vector3d rel = ob.rel0 + ob.vo * path.t[i] - path.p[i];
-      clearance = std::min(clearance, SegmentDistance(prev, rel) - ob.radius - body);
-      prev = rel;
+    const double speed = speed_[static_cast<size_t>(k)];
+    for (size_t h = 0; h < n_runs; ++h) {
+      const Run& run = runs[h];
+      const double near = (ob.rel0 + ob.vo * run.tc - run.m).norm() - run.reach -
+                          speed * run.half_time - ob.radius - body;
+      if (near > clearance + kSlack) continue;
+      Eigen::Vector3d prev = ob.rel0 + ob.vo * path.t[run.a] - path.p[run.a];
+      for (size_t i = run.a + 1; i <= run.b; ++i) {
+        const Eigen::Vector3d rel = ob.rel0 + ob.vo * path.t[i] - path.p[i];
+        clearance = std::min(clearance, SegmentDistance(prev, rel) - ob.radius - body);
+        prev = rel;
+      }
     }
   }
   return clearance;

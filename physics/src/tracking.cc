@@ -17,7 +17,11 @@ Command<double> TrackAcceleration(const DynamicsParams<double>& d, const Eigen::
   const double thrust = std::clamp(a_des.dot(z_b), 0.0, d.collective_thrust_max);
   const Eigen::Vector3d err_B = R_WB.transpose() * z_b.cross(z_des);
   const double yaw = std::atan2(R_WB(1, 0), R_WB(0, 0));
-  const double yaw_err = std::remainder(yaw_des - yaw, 2.0 * M_PI);
+  // remainder(x, 2 pi) is x itself where |x| <= pi (the usual case, yaw_des in [-pi, pi] and
+  // yaw from atan2): skip the call there.
+  const double yaw_diff = yaw_des - yaw;
+  const double yaw_err =
+      std::abs(yaw_diff) <= M_PI ? yaw_diff : std::remainder(yaw_diff, 2.0 * M_PI);
   Eigen::Vector3d w(G::kAttitude * err_B.x(), G::kAttitude * err_B.y(), G::kYaw * yaw_err);
   w = w.cwiseMax(-d.body_rate_limit).cwiseMin(d.body_rate_limit);
   return Command<double>::Ctbr(thrust, w);

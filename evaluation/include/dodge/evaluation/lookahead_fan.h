@@ -71,6 +71,7 @@ class LookaheadFan {
   std::vector<Eigen::Vector3d> fan_;
   TrackingPredictor loop_;
   FanClearance obstacles_;
+  std::array<double, kFanMaxSlots> speed_{};  // |vo| of each obstacle seen
   bool touching_ = false;  // a part seen as a plane has its nearest point at the drone's centre
   double y_min_ = 0, y_max_ = 0, z_min_ = 0, z_max_ = 0;  // bounds minus the drone, margins in
   std::vector<Path> paths_;
