@@ -18,19 +18,42 @@ TorchRuntime GetTorchRuntime() {
 namespace dodge {
 void SetTorchThreads(int threads) { at::set_num_threads(threads); }
 
-bool SetBlasThreads(int threads) {
+namespace {
+
+template <typename Fn>
+Fn Blas(const char* name) {
+  return reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, name));
+}
+
+std::string BlasCore() {
+  const auto fn = Blas<char* (*)()>("openblas_get_corename");
+  return fn != nullptr ? std::string(fn()) : std::string();
+}
+
+// The OpenBLAS kernels whose products are the same for any thread count, as
+// TorchRuntime.BlasProductsAreTheSameForAnyThreadCount checks (measured on an AMD Zen 5 with
+// OPENBLAS_CORETYPE: SkylakeX and Cooperlake, OpenBLAS's own choice there, are; Haswell and Zen,
+// its choice on CPUs without AVX-512, are not).
+bool ThreadCountInvariant(const std::string& core) {
+  return core == "SkylakeX" || core == "Cooperlake";
+}
+
+}  // namespace
+
+int SetBlasThreads(int threads) {
   // OpenBLAS, when it is the BLAS loaded (its own thread pool, apart from LibTorch's).
-  using Fn = void (*)(int);
-  auto fn = reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
-  if (fn == nullptr) return false;
+  const auto fn = Blas<void (*)(int)>("openblas_set_num_threads");
+  if (fn == nullptr) return 0;
+  if (!ThreadCountInvariant(BlasCore())) threads = 1;
   fn(threads);
-  return true;
+  return threads;
 }
 
 std::string BlasName() {
-  using Fn = char* (*)();
-  auto fn = reinterpret_cast<Fn>(dlsym(RTLD_DEFAULT, "openblas_get_config"));
-  return fn != nullptr ? std::string("OpenBLAS ") + fn()
-                       : std::string("not OpenBLAS (reference or ATLAS)");
+  const auto fn = Blas<char* (*)()>("openblas_get_config");
+  if (fn == nullptr) return "not OpenBLAS (reference or ATLAS)";
+  const std::string core = BlasCore();
+  return std::string("OpenBLAS ") + fn() + ", kernels " + core +
+         (ThreadCountInvariant(core) ? "" : " (one thread: their products change with the count)");
 }
 }  // namespace dodge

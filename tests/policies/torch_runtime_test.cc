@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 #include <vector>
 
 namespace dodge {
@@ -20,6 +21,8 @@ TEST(TorchRuntime, LinkedAgainstLibTorch113) {
 // updates. Trained archives are the same for any thread count only if its products are: each
 // output computed by one thread, its sum in the same order. Checked on the products of a
 // 2 x 256 MLP's update over a 512-sample minibatch (forward A B, backward A^T B and A B^T).
+// Where SetBlasThreads keeps one thread (kernels whose products change with the count), that it
+// does.
 TEST(TorchRuntime, BlasProductsAreTheSameForAnyThreadCount) {
   const auto threads = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
   ASSERT_NE(threads, nullptr) << BlasName();  // OpenBLAS is the BLAS loaded
@@ -52,7 +55,11 @@ TEST(TorchRuntime, BlasProductsAreTheSameForAnyThreadCount) {
     SetBlasThreads(1);
     sgemm(kRowMajor, p.ta, p.tb, p.m, p.n, p.k, 1.0f, a.data(), p.lda, rhs, p.ldb, 0.0f, c1.data(),
           p.n);
-    SetBlasThreads(2);
+    if (SetBlasThreads(2) == 1) {
+      EXPECT_EQ(threads(), 1) << BlasName();
+      continue;
+    }
+    EXPECT_EQ(threads(), 2);
     sgemm(kRowMajor, p.ta, p.tb, p.m, p.n, p.k, 1.0f, a.data(), p.lda, rhs, p.ldb, 0.0f, c2.data(),
           p.n);
     EXPECT_EQ(std::memcmp(c1.data(), c2.data(), c1.size() * sizeof(float)), 0)

@@ -1076,14 +1076,17 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
         EXPECT_NEAR((a.w_cmd_B - t.w_cmd_B).norm(), 0.0, 1e-5) << k;
       }
     }
-    const std::string trained = warm("w1", "0.05");
+    // The command is the best-scored candidate's, so the memory shows only where it changes the
+    // choice: 32 observations, and a rate at which some choices change on every BLAS kernel tried
+    // (SkylakeX/Cooperlake on two threads, Haswell on one).
+    const std::string trained = warm("w1", "0.02");
     const auto wfast = LoadPolicy(trained, Drone()), wslow = LoadInterpreted(trained);
     EXPECT_EQ(wfast->spec().runtime, "eigen fast path");
     double memory = 0;
     for (int history = 0; history < 2; ++history) {
       auto f = wfast->NewEpisode(), w = wslow->NewEpisode(), again = wfast->NewEpisode();
-      for (int k = 0; k < 8; ++k) {
-        const std::vector<double> o = observation_k(history == 0 ? k : 7 - k);
+      for (int k = 0; k < 32; ++k) {
+        const std::vector<double> o = observation_k(history == 0 ? k : 31 - k);
         const Command<double> a = wfast->Act(o.data(), f.get());
         const Command<double> b = wslow->Act(o.data(), w.get());
         EXPECT_NEAR(a.collective_thrust, b.collective_thrust, 1e-4) << k;

@@ -19,8 +19,11 @@ TorchRuntime GetTorchRuntime();
 namespace dodge {
 // LibTorch's intra-op threads (the benchmark runs episodes in parallel instead: 1).
 void SetTorchThreads(int threads);
-// OpenBLAS's own threads (the matrix products under LibTorch); false when the BLAS is another.
-bool SetBlasThreads(int threads);
+// OpenBLAS's own threads (the matrix products under LibTorch): how many it runs, 0 when the BLAS
+// is another. One where its kernels' products change with the thread count (its Haswell and Zen
+// kernels, which it takes on CPUs without AVX-512 or when OPENBLAS_CORETYPE says so), so that
+// results stay the same for any count.
+int SetBlasThreads(int threads);
 // Which BLAS LibTorch's matrix products run on.
 std::string BlasName();
 }  // namespace dodge
