@@ -13,37 +13,63 @@ namespace avx2 {
 }  // namespace avx2
 #pragma GCC pop_options
 
-bool Supported(Isa isa) { return isa == Isa::kBaseline || __builtin_cpu_supports("avx2"); }
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")
+namespace avx512 {
+#include "fast_kernels_body.inc"
+}  // namespace avx512
+#pragma GCC pop_options
+
+bool Supported(Isa isa) {
+  switch (isa) {
+    case Isa::kBaseline:
+      return true;
+    case Isa::kAvx2:
+      return __builtin_cpu_supports("avx2");
+    case Isa::kAvx512:
+      return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+             __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
+  }
+  return false;
+}
 
 Isa Selected() {
-  static const Isa isa = Supported(Isa::kAvx2) ? Isa::kAvx2 : Isa::kBaseline;
+  static const Isa isa = Supported(Isa::kAvx512) ? Isa::kAvx512
+                         : Supported(Isa::kAvx2) ? Isa::kAvx2
+                                                 : Isa::kBaseline;
   return isa;
 }
 
-void Tanh(Isa isa, float* x, size_t n) {
-  isa == Isa::kAvx2 ? avx2::Tanh(x, n) : baseline::Tanh(x, n);
-}
+// Calls namespace isa's `fn` with the arguments.
+#define DODGE_DISPATCH(isa, fn, ...)    \
+  switch (isa) {                        \
+    case Isa::kAvx512:                  \
+      return avx512::fn(__VA_ARGS__);   \
+    case Isa::kAvx2:                    \
+      return avx2::fn(__VA_ARGS__);     \
+    case Isa::kBaseline:                \
+      return baseline::fn(__VA_ARGS__); \
+  }
+
+void Tanh(Isa isa, float* x, size_t n) { DODGE_DISPATCH(isa, Tanh, x, n) }
 
 void CandidateFirstLayer(Isa isa, const float* wc, const float* v, const float* s, const float* c,
                          size_t H, size_t K, float* h) {
-  isa == Isa::kAvx2 ? avx2::CandidateFirstLayer(wc, v, s, c, H, K, h)
-                    : baseline::CandidateFirstLayer(wc, v, s, c, H, K, h);
+  DODGE_DISPATCH(isa, CandidateFirstLayer, wc, v, s, c, H, K, h)
 }
 
 void ColumnsAffine(Isa isa, const float* w, const float* b, const float* h, size_t n_out, size_t n,
                    size_t K, bool tanh_after, float* y) {
-  isa == Isa::kAvx2 ? avx2::ColumnsAffine(w, b, h, n_out, n, K, tanh_after, y)
-                    : baseline::ColumnsAffine(w, b, h, n_out, n, K, tanh_after, y);
+  DODGE_DISPATCH(isa, ColumnsAffine, w, b, h, n_out, n, K, tanh_after, y)
 }
 
 void PanelAffine(Isa isa, const float* panels, const float* bias, const float* u, size_t n,
                  size_t n_out, float* y) {
-  isa == Isa::kAvx2 ? avx2::PanelAffine(panels, bias, u, n, n_out, y)
-                    : baseline::PanelAffine(panels, bias, u, n, n_out, y);
+  DODGE_DISPATCH(isa, PanelAffine, panels, bias, u, n, n_out, y)
 }
 
 void LstmCell(Isa isa, const float* g, size_t H, float* h, float* c) {
-  isa == Isa::kAvx2 ? avx2::LstmCell(g, H, h, c) : baseline::LstmCell(g, H, h, c);
+  DODGE_DISPATCH(isa, LstmCell, g, H, h, c)
 }
 
 }  // namespace dodge::kernels

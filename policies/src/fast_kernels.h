@@ -2,16 +2,17 @@
 // so that every output is computed by the same sequence of IEEE float operations whatever the
 // vector width: the loops vectorise across independent outputs, each sum runs in index order, no
 // fused multiply-add is formed (fast_kernels.cc builds with -ffp-contract=off) and tanh is a
-// fixed rational function. The AVX2 build, chosen at run time where the CPU has it, therefore
-// gives the same bits as the baseline x86-64 one; fast_kernels_test checks that.
+// fixed rational function. The AVX-512 and AVX2 builds, chosen at run time where the CPU has
+// them, therefore give the same bits as the baseline x86-64 one; fast_kernels_test checks that.
 #pragma once
 
 #include <cstddef>
 
 namespace dodge::kernels {
 
-enum class Isa { kBaseline, kAvx2 };
-// The best this CPU runs (kAvx2 where it has AVX2).
+enum class Isa { kBaseline, kAvx2, kAvx512 };
+// The best this CPU runs (kAvx512 where it has AVX-512 F, VL, BW and DQ, else kAvx2 where it has
+// AVX2).
 Isa Selected();
 bool Supported(Isa isa);
 

@@ -77,31 +77,42 @@ TEST(FastKernels, ProductsMatchDoublePrecisionSums) {
     }
 }
 
-TEST(FastKernels, Avx2GivesTheBaselinesBits) {
-  if (!Supported(Isa::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2";
+// Every vector build against the baseline one.
+void ExpectTheBaselinesBits(Isa isa) {
   // Odd sizes, so that the vector loops' remainders run too.
-  for (const size_t K : {size_t{135}, size_t{136}, size_t{7}, size_t{15}, size_t{64}}) {
+  for (const size_t K :
+       {size_t{135}, size_t{136}, size_t{7}, size_t{15}, size_t{64}, size_t{225}}) {
     const size_t H = 32, O = 17;
     const auto wc = Random(H, 1, 11), v = Random(H * K, 2, 12), s = Random(H, 2, 13),
                c = Random(K, 3, 14), w = Random(O * H, 0.7f, 15), b = Random(O, 0.5f, 16);
     std::vector<float> h0(H * K), h1(H * K), y0(O * K), y1(O * K);
     CandidateFirstLayer(Isa::kBaseline, wc.data(), v.data(), s.data(), c.data(), H, K, h0.data());
-    CandidateFirstLayer(Isa::kAvx2, wc.data(), v.data(), s.data(), c.data(), H, K, h1.data());
+    CandidateFirstLayer(isa, wc.data(), v.data(), s.data(), c.data(), H, K, h1.data());
     EXPECT_TRUE(SameBits(h0, h1)) << K;
     for (const bool act : {false, true}) {
       ColumnsAffine(Isa::kBaseline, w.data(), b.data(), h0.data(), O, H, K, act, y0.data());
-      ColumnsAffine(Isa::kAvx2, w.data(), b.data(), h0.data(), O, H, K, act, y1.data());
+      ColumnsAffine(isa, w.data(), b.data(), h0.data(), O, H, K, act, y1.data());
       EXPECT_TRUE(SameBits(y0, y1)) << K << " " << act;
     }
   }
   auto x0 = Random(1001, 12, 21), x1 = x0;
   Tanh(Isa::kBaseline, x0.data(), x0.size());
-  Tanh(Isa::kAvx2, x1.data(), x1.size());
+  Tanh(isa, x1.data(), x1.size());
   EXPECT_TRUE(SameBits(x0, x1));
 }
 
+TEST(FastKernels, Avx2GivesTheBaselinesBits) {
+  if (!Supported(Isa::kAvx2)) GTEST_SKIP() << "this CPU has no AVX2";
+  ExpectTheBaselinesBits(Isa::kAvx2);
+}
+
+TEST(FastKernels, Avx512GivesTheBaselinesBits) {
+  if (!Supported(Isa::kAvx512)) GTEST_SKIP() << "this CPU has no AVX-512";
+  ExpectTheBaselinesBits(Isa::kAvx512);
+}
+
 // The LSTM's step against torch's LSTMCell formulas in double precision, and the same bits from
-// both builds.
+// every build.
 TEST(FastKernels, LstmStepMatchesTheCellsFormulas) {
   const size_t n_x = 40, H = 48, n = n_x + H, O = 4 * H;  // O a multiple of kPanel
   ASSERT_EQ(O % kPanel, 0u);
@@ -112,9 +123,10 @@ TEST(FastKernels, LstmStepMatchesTheCellsFormulas) {
     for (size_t i = 0; i < n; ++i)
       panels[((o / kPanel) * n + i) * kPanel + o % kPanel] = W[o * n + i];
   auto sigmoid = [](double z) { return 1.0 / (1.0 + std::exp(-z)); };
-  std::vector<float> g[2], h[2], c[2];
-  const Isa isas[2] = {Isa::kBaseline, Supported(Isa::kAvx2) ? Isa::kAvx2 : Isa::kBaseline};
-  for (int r = 0; r < 2; ++r) {
+  std::vector<float> g[3], h[3], c[3];
+  const Isa isas[3] = {Isa::kBaseline, Supported(Isa::kAvx2) ? Isa::kAvx2 : Isa::kBaseline,
+                       Supported(Isa::kAvx512) ? Isa::kAvx512 : Isa::kBaseline};
+  for (int r = 0; r < 3; ++r) {
     g[r].resize(O);
     h[r].resize(H);
     c[r] = c0;
@@ -133,9 +145,11 @@ TEST(FastKernels, LstmStepMatchesTheCellsFormulas) {
     EXPECT_NEAR(c[0][k], c2, 2e-6);
     EXPECT_NEAR(h[0][k], sigmoid(go) * std::tanh(c2), 2e-6);
   }
-  EXPECT_TRUE(SameBits(g[0], g[1]));
-  EXPECT_TRUE(SameBits(h[0], h[1]));
-  EXPECT_TRUE(SameBits(c[0], c[1]));
+  for (int r = 1; r < 3; ++r) {
+    EXPECT_TRUE(SameBits(g[0], g[r])) << r;
+    EXPECT_TRUE(SameBits(h[0], h[r])) << r;
+    EXPECT_TRUE(SameBits(c[0], c[r])) << r;
+  }
 }
 
 }  // namespace
