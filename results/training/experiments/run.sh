@@ -40,7 +40,7 @@
 #    easy, medium and hard); student-lookahead: its student; teacher-lookahead-loop: the same
 #    from builtin:lookahead:speed=17 with its path model of the attitude and the motors;
 #    student-lookahead-loop: its student; teacher-lookahead-loop-12: that teacher with 12 rounds
-#    of imitation in place of 8
+#    of imitation in place of 8; student-lookahead-loop-12: its student
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -64,7 +64,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-warm
          student-clearance-head-env-streams-estimated-envval-hard-skip
          student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
-         student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12)
+         student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12
+         student-lookahead-loop-12)
 fi
 for name in "${names[@]}"; do
   extra=()
