@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <torch/script.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -380,6 +381,120 @@ TEST(Builtins, LookaheadClearanceFollowsItsPathModel) {
   EXPECT_GT(compared - by_sphere, 10);
   std::printf("compared %d (%d by the sphere), %d refused for the escape\n", compared, by_sphere,
               escapes);
+}
+
+// LookaheadFan's clearances against every segment of every path, with nothing skipped, in 40
+// random scenes: the drone at 4 to 14 m/s, 30 sphere obstacles 2 to 14 m ahead moving at up to 9
+// m/s (many toward the drone), the fan's 225 candidates at 12 m/s. The oracle samples each first
+// segment with TrackingPredictor (every 5 control steps, 0.1 s) and each escape with the velocity
+// loop (8 samples of 0.15 s, 5 substeps each), and takes the least over all segments and
+// obstacles, as lookahead_fan.h defines them: the values must be the same (LookaheadFan skips the
+// runs of a path that an obstacle cannot reach).
+TEST(Builtins, LookaheadClearancesAreTheLeastOverEverySegment) {
+  const DynamicsParams<double> d = Drone().dynamics();
+  const std::vector<Eigen::Vector3d> fan = CandidateFan({12, 10.2, 8.4, 6, 3.6}, 9, 15.0, 5, 15.0);
+  LookaheadFan model(fan, d);
+  const TrackingPredictor loop(d, 4.0, 0.02);
+  struct Ball {
+    Eigen::Vector3d rel, v;
+    double r;
+  };
+  unsigned seed = 7;
+  auto uniform = [&](double lo, double hi) {
+    seed = seed * 1103515245u + 12345u;
+    return lo + (hi - lo) * static_cast<double>((seed >> 8) % 100001) / 100000.0;
+  };
+  const double box[6] = {-10, 100, -9, 9, -3, 7};                // as world_box_distance gives them
+  using Path = std::vector<std::pair<Eigen::Vector3d, double>>;  // (position - p now, time)
+  std::vector<Ball> balls;
+  auto least = [&](const Path& path) {
+    const Eigen::Vector3d end = path.back().first;
+    double c = std::min(
+        {end.y() - (-9 + 0.5), 9 - 0.5 - end.y(), end.z() - (-3 + 0.8), 7 - 0.5 - end.z()});
+    for (const Ball& b : balls)
+      for (size_t i = 1; i < path.size(); ++i) {
+        const Eigen::Vector3d a = b.rel + b.v * path[i - 1].second - path[i - 1].first;
+        const Eigen::Vector3d e = b.rel + b.v * path[i].second - path[i].first;
+        const Eigen::Vector3d ab = e - a;
+        const double t = std::clamp(-a.dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+        c = std::min(c, (a + t * ab).norm() - b.r - 0.25);
+      }
+    return c;
+  };
+  int escaping = 0, refused = 0, below = 0, wrong = 0;
+  for (int scene = 0; scene < 40; ++scene) {
+    const QuadState<double> x = Hovering(
+        Eigen::Vector3d(0, 0, 3), Eigen::Vector3d(uniform(4, 14), uniform(-2, 2), uniform(-1, 1)));
+    const Command<double> hold = Hold(x);
+    balls.clear();
+    std::vector<double> slots;
+    for (int k = 0; k < 30; ++k) {
+      Ball b{Eigen::Vector3d(uniform(2, 14), uniform(-7, 7), uniform(-2, 3)),
+             Eigen::Vector3d(uniform(-9, 3), uniform(-4, 4), uniform(-2, 2)), uniform(0.2, 1.2)};
+      const double dist = b.rel.norm() - b.r;
+      if (dist < 0.5) continue;
+      balls.push_back(b);
+      const Eigen::Vector3d nearest = b.rel * (1.0 - b.r / b.rel.norm());
+      const double slot[kFanSlotSize] = {b.rel.x(),   b.rel.y(),   b.rel.z(),  b.r,
+                                         b.v.x(),     b.v.y(),     b.v.z(),    dist,
+                                         nearest.x(), nearest.y(), nearest.z()};
+      slots.insert(slots.end(), slot, slot + kFanSlotSize);
+    }
+    model.See(box, slots.data(), static_cast<int>(balls.size()), x, &hold);
+    for (size_t k = 0; k < fan.size(); ++k) {
+      TrackingPredictor::State s = loop.Start(x, &hold);
+      const Eigen::Vector3d p0 = s.p;
+      Path first{{Eigen::Vector3d::Zero(), 0.0}};
+      for (int i = 1; i <= 9; ++i) {
+        for (int j = 0; j < 5; ++j) loop.Step(s, fan[k]);
+        first.push_back({s.p - p0, 0.1 * i});
+      }
+      const double c1 = least(first);
+      if (std::abs(model.first_clearance(k) - c1) > 1e-12 && wrong++ == 0)
+        ADD_FAILURE() << "scene " << scene << " candidate " << k << ": first clearance "
+                      << model.first_clearance(k) << ", every segment " << c1;
+      if (c1 < 0.4) {
+        ++below;
+        continue;
+      }
+      // The escape: the first candidate, from k on, whose second segment keeps 0.25 m; else the
+      // best of them.
+      double c2 = -1e9;
+      for (size_t m = 0; m < fan.size() && c2 < 0.25; ++m) {
+        const Eigen::Vector3d c = fan[(k + m) % fan.size()];
+        Path second{first.back()};
+        Eigen::Vector3d p = first.back().first, v = s.v;
+        const double h = 0.15 / 5;
+        for (int i = 1; i <= 8; ++i) {
+          for (int j = 0; j < 5; ++j) {
+            const Eigen::Vector3d e = c - v;
+            if (4.0 * e.norm() > 30.0) {
+              const Eigen::Vector3d a = e * (30.0 / e.norm());
+              p += v * h + 0.5 * a * h * h;
+              v += a * h;
+            } else {
+              p += c * h - e * ((1.0 - std::exp(-4.0 * h)) / 4.0);
+              v = c - e * std::exp(-4.0 * h);
+            }
+          }
+          second.push_back({p, second.back().second + 0.15});
+        }
+        c2 = std::max(c2, least(second));
+      }
+      const double value = c2 >= 0.25 ? c1 : std::min(c1, c2 + 0.15);
+      if (std::abs(model.Value(k) - value) > 1e-9 && wrong++ == 0)
+        ADD_FAILURE() << "scene " << scene << " candidate " << k << ": value " << model.Value(k)
+                      << ", every segment " << value;
+      (c2 >= 0.25 ? escaping : refused) += 1;
+    }
+  }
+  EXPECT_EQ(wrong, 0);
+  // Every kind of candidate is compared.
+  EXPECT_GT(below, 500);
+  EXPECT_GT(escaping, 500);
+  EXPECT_GT(refused, 20);
+  std::printf("%d candidates below the margin, %d with an escape, %d refused for it\n", below,
+              escaping, refused);
 }
 
 // A wall across the whole course, its face 8 m ahead (the planner takes it as the plane at its
