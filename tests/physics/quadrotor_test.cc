@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "dodge/physics/simulation.h"
 #include "dodge/physics/tracking.h"
@@ -303,6 +305,29 @@ TEST(Simulation, ActionDelayShiftsTheCommandsAndStartsWithZeros) {
   ASSERT_EQ(with_delay.size(), 21u);
   ASSERT_EQ(reference.size(), 21u);
   for (size_t k = 0; k < with_delay.size(); ++k) ExpectSameState(with_delay[k], reference[k]);
+}
+
+// TrackAcceleration's yaw rate is kYaw times the heading error wrapped to [-pi, pi] by
+// std::remainder (it skips the call where the error is already within pi): the same bits as the
+// call for headings and wanted headings all round, the edges at +-pi included.
+TEST(TrackAcceleration, YawErrorIsTheRemainderOfTheHeadingDifference) {
+  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
+  const DynamicsParams<double>& d = vehicle.dynamics();
+  const double edges[] = {-M_PI, std::nextafter(-M_PI, 0.0), 0.0, std::nextafter(M_PI, 0.0), M_PI};
+  std::vector<double> yaws(edges, edges + 5);
+  for (int k = 0; k < 400; ++k) yaws.push_back(-M_PI + 2 * M_PI * (k + 0.37) / 400);
+  int wrapped = 0;
+  for (const double yaw : yaws)
+    for (const double yaw_des : yaws) {
+      const Eigen::Matrix3d R = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+      const Command<double> c = TrackAcceleration(d, R, Eigen::Vector3d::Zero(), yaw_des);
+      const double diff = yaw_des - std::atan2(R(1, 0), R(0, 0));
+      const double want = std::clamp(TrackingGains::kYaw * std::remainder(diff, 2.0 * M_PI),
+                                     -d.body_rate_limit(2), d.body_rate_limit(2));
+      ASSERT_EQ(c.w_cmd_B.z(), want) << yaw << " " << yaw_des;
+      wrapped += std::abs(diff) > M_PI && std::abs(want) < d.body_rate_limit(2);
+    }
+  EXPECT_GT(wrapped, 1000);  // errors beyond pi, wrapped and not clamped, are among them
 }
 
 // TrackingPredictor against its own model integrated independently: RK4 every 10 us on
