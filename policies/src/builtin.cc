@@ -287,7 +287,7 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
   if (name == "reactive" || name == "lookahead") {
     const auto o =
         Options(options,
-                name == "lookahead" ? std::vector<std::string>{"speed", "slots", "behind"}
+                name == "lookahead" ? std::vector<std::string>{"speed", "slots", "behind", "slow"}
                                     : std::vector<std::string>{"speed", "slots"},
                 spec);
     const double slots = Get(o, "slots", name == "reactive" ? kReactiveDefaultSlots : 160);
@@ -295,8 +295,13 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
       throw InputError("policy '" + spec + "': slots must be a whole number from 1 to " +
                        std::to_string(kReactiveMaxSlots));
     if (name == "lookahead") {
-      return MakeLookaheadPolicy(vehicle, Get(o, "speed", 16.0), static_cast<int>(slots),
-                                 Get(o, "behind", kLookaheadDefaultBehind));
+      const double speed = Get(o, "speed", 16.0), slow = Get(o, "slow", 0.0);
+      if (slow >= kLookaheadSlowestFraction * speed)
+        throw InputError("policy '" + spec + "': slow must be below the fan's slowest speed, " +
+                         FormatDouble(kLookaheadSlowestFraction * speed) + " m/s (" +
+                         FormatDouble(kLookaheadSlowestFraction) + " x speed)");
+      return MakeLookaheadPolicy(vehicle, speed, static_cast<int>(slots),
+                                 Get(o, "behind", kLookaheadDefaultBehind), slow);
     }
     return std::make_shared<Reactive>(vehicle, Get(o, "speed", 6.0), static_cast<int>(slots));
   }

@@ -38,8 +38,11 @@ ObservationLayout LookaheadObservation(int slots,
                                        double behind = std::numeric_limits<double>::infinity());
 // builtin:lookahead (lookahead.cc).
 constexpr double kLookaheadDefaultBehind = std::numeric_limits<double>::infinity();
+// Its fan's slowest speed as a fraction of the cruise speed; `slow` (m/s, below that speed, or 0
+// for none) adds a sixth.
+constexpr double kLookaheadSlowestFraction = 0.3;
 std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
-                                                  int slots, double behind);
+                                                  int slots, double behind, double slow = 0.0);
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);

@@ -26,24 +26,27 @@ namespace {
 
 // Wanted speeds as fractions of the cruise speed, and the score's weights (per m/s of change, per
 // m off the cruise height, per m off the centre line).
-constexpr std::array<double, 5> kSpeedFractions{1.0, 0.85, 0.7, 0.5, 0.3};
+constexpr std::array<double, 5> kSpeedFractions{1.0, 0.85, 0.7, 0.5, kLookaheadSlowestFraction};
 constexpr double kChangeWeight = 0.1, kHeightWeight = 0.1, kSideWeight = 0.03;
 constexpr double kSafePreference = 1000.0;
 constexpr double kCruiseZ = 2.5;
 using Model = LookaheadFan;
 
-std::vector<Eigen::Vector3d> Fan(double speed) {
+std::vector<Eigen::Vector3d> Fan(double speed, double slow) {
   std::vector<double> speeds;
   for (double f : kSpeedFractions) speeds.push_back(f * speed);
+  if (slow > 0) speeds.push_back(slow);  // a sixth, slower speed (for tight places)
   return CandidateFan(speeds, 9, 15.0, 5, 15.0);
 }
 
 class Lookahead final : public Policy {
  public:
-  Lookahead(const VehicleParams& vehicle, double speed, int slots, double behind)
-      : vehicle_(vehicle), slots_(slots), model_(Fan(speed), vehicle.dynamics()) {
+  Lookahead(const VehicleParams& vehicle, double speed, int slots, double behind, double slow)
+      : vehicle_(vehicle), slots_(slots), model_(Fan(speed, slow), vehicle.dynamics()) {
     spec_.name =
-        "lookahead (" + FormatDouble(speed) + " m/s, " + std::to_string(slots) + " slots" +
+        "lookahead (" + FormatDouble(speed) + " m/s, " +
+        (slow > 0 ? "down to " + FormatDouble(slow) + " m/s, " : "") + std::to_string(slots) +
+        " slots" +
         (std::isfinite(behind) ? ", none more than " + FormatDouble(behind) + " m behind" : "") +
         ")";
     spec_.source = "builtin:lookahead";
@@ -127,8 +130,8 @@ class Lookahead final : public Policy {
 }  // namespace
 
 std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
-                                                  int slots, double behind) {
-  return std::make_shared<Lookahead>(vehicle, speed, slots, behind);
+                                                  int slots, double behind, double slow) {
+  return std::make_shared<Lookahead>(vehicle, speed, slots, behind, slow);
 }
 
 }  // namespace dodge

@@ -550,18 +550,20 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
 // first clearance as value when that breaks the margin (equal to the planner's preference, whose
 // first clearances the test above checks), or else its escape (the planner's preference then)
 // plus 0.15 m. Checked on states in the wall test's scene and in a generated hard scene.
-TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
+void ExpectLookaheadClearancesCarryTheRule(const std::string& policy,
+                                           const std::vector<double>& speeds) {
+  SCOPED_TRACE(policy);
   const Scenario wall = WallAhead();
   GenerateOptions generate;
   generate.seed = 7;
   const Scenario hard = GenerateScenario(LoadLevelByName("hard"), generate);
-  const auto planner = LoadPolicy("builtin:lookahead:speed=8,behind=1", Drone());
+  const auto planner = LoadPolicy(policy, Drone());
   ObservationLayout layout;
   layout.name = "custom";
   ObservationComponent fan;
   fan.kind = ObservationComponent::Kind::kCandidateClearance;
   fan.count = 160;
-  fan.fan_speeds = {8 * 1.0, 8 * 0.85, 8 * 0.7, 8 * 0.5, 8 * 0.3};  // the planner's
+  fan.fan_speeds = speeds;  // the planner's
   fan.fan_model = ObservationComponent::FanModel::kLookahead;
   fan.behind = 1;
   fan.clearance_clip = 50;
@@ -580,7 +582,7 @@ TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
     ASSERT_EQ(options.size(), values.size());
     for (size_t k = 0; k < options.size(); ++k) {
       const double pref = options[k].preference, value = values[k];
-      if (pref >= 1000) {
+      if (pref >= 500) {  // 1000 + its score (a few m/s either way): the planner deems it safe
         EXPECT_GE(value, 0.4) << k;
         ++safe;
       } else if (std::abs(value - pref) < 1e-12) {
@@ -599,6 +601,35 @@ TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
   EXPECT_GT(safe, 50);  // every case is met
   EXPECT_GT(refused_first, 50);
   EXPECT_GT(refused_escape, 10);
+}
+
+TEST(Builtins, LookaheadClearanceComponentCarriesThePlannersRule) {
+  ExpectLookaheadClearancesCarryTheRule("builtin:lookahead:speed=8,behind=1",
+                                        {8 * 1.0, 8 * 0.85, 8 * 0.7, 8 * 0.5, 8 * 0.3});
+  // With a sixth, slower speed (`slow`), the component given the same six speeds.
+  ExpectLookaheadClearancesCarryTheRule("builtin:lookahead:speed=12,behind=1,slow=2",
+                                        {12 * 1.0, 12 * 0.85, 12 * 0.7, 12 * 0.5, 12 * 0.3, 2.0});
+}
+
+// `slow` adds 45 candidates (the fan's 9 headings x 5 climbs) at that speed after the 225 of the
+// plain fan, which keep their order.
+TEST(Builtins, LookaheadSlowAddsASixthSpeed) {
+  const Scenario s = WallAhead();
+  const CollisionWorld world(WorldObjects(s), Drone());
+  const QuadState<double> x = Hovering(Eigen::Vector3d(0, 0, 2.5), Eigen::Vector3d(4, 0, 0));
+  const Command<double> hold = Hold(x);
+  const auto plain = LoadPolicy("builtin:lookahead:speed=8", Drone());
+  const auto slow = LoadPolicy("builtin:lookahead:speed=8,slow=1.5", Drone());
+  ObservationBuilder builder(plain->spec().observation, s, world);
+  std::vector<double> o(builder.size());
+  builder.Build(x, 0.0, o.data(), &hold);
+  auto a = plain->NewEpisode(), b = slow->NewEpisode();
+  const auto p = plain->VelocityPreferences(o.data(), a.get());
+  const auto q = slow->VelocityPreferences(o.data(), b.get());
+  ASSERT_EQ(p.size(), 225u);
+  ASSERT_EQ(q.size(), 270u);
+  for (size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p[k].velocity, q[k].velocity) << k;
+  for (size_t k = p.size(); k < q.size(); ++k) EXPECT_NEAR(q[k].velocity.norm(), 1.5, 1e-12) << k;
 }
 
 TEST(Builtins, OptionsAreCheckedByName) {
@@ -621,6 +652,11 @@ TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_THAT(LoadError("builtin:lookahead:behind=-1"),
               HasSubstr("expected a positive number after 'behind='"));
   EXPECT_THAT(LoadError("builtin:reactive:behind=1"), HasSubstr("found 'behind=1'"));
+  EXPECT_EQ(LoadPolicy("builtin:lookahead:speed=17,slow=2.5", Drone())->spec().name,
+            "lookahead (17 m/s, down to 2.5 m/s, 160 slots)");
+  EXPECT_THAT(LoadError("builtin:lookahead:speed=10,slow=3"),
+              HasSubstr("slow must be below the fan's slowest speed, 3 m/s (0.3 x speed)"));
+  EXPECT_THAT(LoadError("builtin:reactive:slow=1"), HasSubstr("found 'slow=1'"));
 }
 
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
