@@ -40,7 +40,9 @@
 #    easy, medium and hard); student-lookahead: its student; teacher-lookahead-loop: the same
 #    from builtin:lookahead:speed=17 with its path model of the attitude and the motors;
 #    student-lookahead-loop: its student; teacher-lookahead-loop-12: that teacher with 12 rounds
-#    of imitation in place of 8; student-lookahead-loop-12: its student
+#    of imitation in place of 8; student-lookahead-loop-12: its student; teacher-lookahead-env:
+#    that recipe in the open field and the environments, from builtin:lookahead:speed=17,slow=2.5
+#    (scored on every suite)
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -65,7 +67,7 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-skip
          student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
          student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12
-         student-lookahead-loop-12)
+         student-lookahead-loop-12 teacher-lookahead-env)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -75,8 +77,8 @@ for name in "${names[@]}"; do
   esac
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
-    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead*|student-lookahead*) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
+    teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead-loop*|student-lookahead-loop*|teacher-lookahead|student-lookahead) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
+    teacher-environments|*-lookahead-env|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
