@@ -42,7 +42,7 @@
 #    student-lookahead-loop: its student; teacher-lookahead-loop-12: that teacher with 12 rounds
 #    of imitation in place of 8; student-lookahead-loop-12: its student; teacher-lookahead-env:
 #    that recipe in the open field and the environments, from builtin:lookahead:speed=17,slow=2.5
-#    (scored on every suite)
+#    (scored on every suite); student-lookahead-env: its student
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -67,7 +67,7 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-skip
          student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
          student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12
-         student-lookahead-loop-12 teacher-lookahead-env)
+         student-lookahead-loop-12 teacher-lookahead-env student-lookahead-env)
 fi
 for name in "${names[@]}"; do
   extra=()
