@@ -11,6 +11,7 @@
 
 #include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/lookahead_fan.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
@@ -285,11 +286,11 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
     return std::make_shared<Straight>(vehicle,
                                       Get(Options(options, {"speed"}, spec), "speed", 5.0));
   if (name == "reactive" || name == "lookahead") {
-    const auto o =
-        Options(options,
-                name == "lookahead" ? std::vector<std::string>{"speed", "slots", "behind", "slow"}
-                                    : std::vector<std::string>{"speed", "slots"},
-                spec);
+    const auto o = Options(
+        options,
+        name == "lookahead" ? std::vector<std::string>{"speed", "slots", "behind", "slow", "gate"}
+                            : std::vector<std::string>{"speed", "slots"},
+        spec);
     const double slots = Get(o, "slots", name == "reactive" ? kReactiveDefaultSlots : 160);
     if (slots != std::floor(slots) || slots > kReactiveMaxSlots)
       throw InputError("policy '" + spec + "': slots must be a whole number from 1 to " +
@@ -300,8 +301,14 @@ std::shared_ptr<const Policy> MakeBuiltinPolicy(const std::string& name, const s
         throw InputError("policy '" + spec + "': slow must be below the fan's slowest speed, " +
                          FormatDouble(kLookaheadSlowestFraction * speed) + " m/s (" +
                          FormatDouble(kLookaheadSlowestFraction) + " x speed)");
+      const double gate = Get(o, "gate", std::numeric_limits<double>::infinity());
+      if (std::isfinite(gate) && slow <= 0)
+        throw InputError("policy '" + spec + "': gate needs slow (it gates the slow speed)");
+      if (std::isfinite(gate) && gate >= LookaheadFan::kMargin)
+        throw InputError("policy '" + spec + "': gate must be below the planner's margin, " +
+                         FormatDouble(LookaheadFan::kMargin) + " m");
       return MakeLookaheadPolicy(vehicle, speed, static_cast<int>(slots),
-                                 Get(o, "behind", kLookaheadDefaultBehind), slow);
+                                 Get(o, "behind", kLookaheadDefaultBehind), slow, gate);
     }
     return std::make_shared<Reactive>(vehicle, Get(o, "speed", 6.0), static_cast<int>(slots));
   }

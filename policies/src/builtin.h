@@ -39,10 +39,12 @@ ObservationLayout LookaheadObservation(int slots,
 // builtin:lookahead (lookahead.cc).
 constexpr double kLookaheadDefaultBehind = std::numeric_limits<double>::infinity();
 // Its fan's slowest speed as a fraction of the cruise speed; `slow` (m/s, below that speed, or 0
-// for none) adds a sixth.
+// for none) adds a sixth. `gate` (m, below LookaheadFan::kMargin; infinite for none) flies the
+// sixth only when no candidate of the other five has a candidate_clearance value of `gate`.
 constexpr double kLookaheadSlowestFraction = 0.3;
-std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
-                                                  int slots, double behind, double slow = 0.0);
+std::shared_ptr<const Policy> MakeLookaheadPolicy(
+    const VehicleParams& vehicle, double speed, int slots, double behind, double slow = 0.0,
+    double gate = std::numeric_limits<double>::infinity());
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);

@@ -41,12 +41,19 @@ std::vector<Eigen::Vector3d> Fan(double speed, double slow) {
 
 class Lookahead final : public Policy {
  public:
-  Lookahead(const VehicleParams& vehicle, double speed, int slots, double behind, double slow)
-      : vehicle_(vehicle), slots_(slots), model_(Fan(speed, slow), vehicle.dynamics()) {
+  Lookahead(const VehicleParams& vehicle, double speed, int slots, double behind, double slow,
+            double gate)
+      : vehicle_(vehicle),
+        slots_(slots),
+        gate_(gate),
+        fast_(Fan(speed, 0.0).size()),
+        model_(Fan(speed, slow), vehicle.dynamics()) {
     spec_.name =
         "lookahead (" + FormatDouble(speed) + " m/s, " +
-        (slow > 0 ? "down to " + FormatDouble(slow) + " m/s, " : "") + std::to_string(slots) +
-        " slots" +
+        (slow > 0 ? "down to " + FormatDouble(slow) + " m/s" +
+                        (std::isfinite(gate) ? " below " + FormatDouble(gate) + " m" : "") + ", "
+                  : "") +
+        std::to_string(slots) + " slots" +
         (std::isfinite(behind) ? ", none more than " + FormatDouble(behind) + " m behind" : "") +
         ")";
     spec_.source = "builtin:lookahead";
@@ -94,21 +101,42 @@ class Lookahead final : public Policy {
     std::stable_sort(order.begin(), order.end(),
                      [&](size_t a, size_t b) { return score[a] > score[b]; });
     if (options) options->resize(n);
-    size_t chosen = n, fallback = order[0];
-    double fallback_clearance = -1e18;
+    // With a gate, the safe candidates of the slow speed are set aside (slow_safe: the best of
+    // them), even where they score above the faster safe ones: the slow speed is flown only when
+    // no faster candidate is safe and none has a candidate_clearance value that reaches the gate.
+    const bool gated = std::isfinite(gate_);
+    size_t chosen = n, fallback = order[0], slow_safe = n;
+    double fallback_clearance = -1e18, fast_value = -1e18;
+    std::vector<double> held;  // gated: each slow candidate's clearance (c1, or min(c1, c2))
+    if (gated) held.assign(n, 0.0);
     for (size_t k : order) {
+      const bool slow = k >= fast_;
       const double c1 = model.first_clearance(k);
-      double preference = c1;
+      double preference = c1, value = c1;
+      bool safe = false;
       if (c1 >= Model::kMargin) {
         const double c2 = model.Escape(k, Model::kMargin2);
         if (c2 >= Model::kMargin2) {
-          if (chosen == n) chosen = k;
+          safe = true;
           preference = kSafePreference + score[k];
+          value = c1;
+          if (gated && slow) {
+            if (slow_safe == n) slow_safe = k;
+            held[k] = std::min(c1, c2);
+          } else if (chosen == n) {
+            chosen = k;
+          }
         } else {
           preference = std::min(c1, c2);
+          value = std::min(c1, c2 + (Model::kMargin - Model::kMargin2));
         }
       }
-      if (preference < kSafePreference && preference > fallback_clearance) {
+      if (gated) {
+        if (!slow) fast_value = std::max(fast_value, value);
+        if (slow && !safe) held[k] = preference;
+      }
+      // (a safe candidate's preference can fall under kSafePreference: its score can be < 0)
+      if (!safe && preference > fallback_clearance) {
         fallback_clearance = preference;
         fallback = k;
       }
@@ -118,11 +146,25 @@ class Lookahead final : public Policy {
         break;
       }
     }
+    if (gated && slow_safe < n) {
+      const bool open = chosen == n && fast_value < gate_;
+      if (open) {
+        chosen = slow_safe;
+      } else if (options) {
+        // Held back: the slow candidates rank under what is flown (and under the fallback), by
+        // their clearances.
+        for (size_t k = fast_; k < n; ++k)
+          (*options)[k].preference =
+              (fallback_clearance > -1e17 ? std::min(held[k], fallback_clearance) : held[k]) - 1e-6;
+      }
+    }
     return fan[chosen < n ? chosen : fallback];
   }
 
   VehicleParams vehicle_;
   int slots_;
+  double gate_;         // m; infinite: the slow speed is flown whenever it is the best safe one
+  size_t fast_;         // the candidates of the five fractions of the speed come first
   LookaheadFan model_;  // copied per call (Act is const and may run on several threads)
   PolicySpec spec_;
 };
@@ -130,8 +172,9 @@ class Lookahead final : public Policy {
 }  // namespace
 
 std::shared_ptr<const Policy> MakeLookaheadPolicy(const VehicleParams& vehicle, double speed,
-                                                  int slots, double behind, double slow) {
-  return std::make_shared<Lookahead>(vehicle, speed, slots, behind, slow);
+                                                  int slots, double behind, double slow,
+                                                  double gate) {
+  return std::make_shared<Lookahead>(vehicle, speed, slots, behind, slow, gate);
 }
 
 }  // namespace dodge

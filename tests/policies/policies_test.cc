@@ -632,6 +632,90 @@ TEST(Builtins, LookaheadSlowAddsASixthSpeed) {
   for (size_t k = p.size(); k < q.size(); ++k) EXPECT_NEAR(q[k].velocity.norm(), 1.5, 1e-12) << k;
 }
 
+// `gate` holds the slow speed back: the gated planner flies what the plain one flies, except
+// where that is a slow candidate while some faster one's candidate_clearance value (the oracle,
+// computed by the observation component) reaches the gate; there it flies the plain planner's
+// fallback, the refused candidate of the largest clearance. Its preferences rank what it flies
+// first. Checked on states in the wall test's scene and in a generated hard scene.
+TEST(Builtins, LookaheadGateFliesTheSlowSpeedOnlyBelowIt) {
+  const std::string plain_spec = "builtin:lookahead:speed=12,behind=1,slow=2";
+  const auto plain = LoadPolicy(plain_spec, Drone());
+  // Near the wall the faster candidates' values fall to 0.36-0.38 m where only slow ones are safe.
+  const double gate = 0.375;
+  const auto gated = LoadPolicy(plain_spec + ",gate=0.375", Drone());
+  ObservationLayout layout;
+  layout.name = "custom";
+  ObservationComponent fan;
+  fan.kind = ObservationComponent::Kind::kCandidateClearance;
+  fan.count = 160;
+  fan.fan_speeds = {12 * 1.0, 12 * 0.85, 12 * 0.7, 12 * 0.5, 12 * 0.3, 2.0};
+  fan.fan_model = ObservationComponent::FanModel::kLookahead;
+  fan.behind = 1;
+  fan.clearance_clip = 50;
+  layout.components.push_back(fan);
+  const size_t kFast = 225;
+  int plain_choice = 0, slow_passed_over = 0, slow_open = 0, slow_shut = 0;
+  auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+    const CollisionWorld world(WorldObjects(s), Drone());
+    ObservationBuilder plan_obs(plain->spec().observation, s, world), obs(layout, s, world);
+    std::vector<double> o(plan_obs.size()), values(obs.size());
+    const QuadState<double> x = Hovering(p, v);
+    const Command<double> hold = Hold(x);
+    plan_obs.Build(x, 1.0, o.data(), &hold);
+    obs.Build(x, 1.0, values.data(), &hold);
+    auto a = plain->NewEpisode(), b = gated->NewEpisode();
+    const auto u = plain->VelocityPreferences(o.data(), a.get());
+    const auto g = gated->VelocityPreferences(o.data(), b.get());
+    const Eigen::Vector3d flown_plain = *plain->WantedVelocity(o.data(), a.get());
+    const Eigen::Vector3d flown = *gated->WantedVelocity(o.data(), b.get());
+    ASSERT_EQ(u.size(), values.size());
+    ASSERT_EQ(g.size(), values.size());
+    auto argmax = [](const std::vector<Policy::VelocityOption>& options, size_t end, double below) {
+      size_t best = end;
+      for (size_t k = 0; k < end; ++k)
+        if (options[k].preference < below &&
+            (best == end || options[k].preference > options[best].preference))
+          best = k;
+      return best;
+    };
+    const size_t top_plain = argmax(u, u.size(), 1e18), top = argmax(g, g.size(), 1e18);
+    EXPECT_EQ(u[top_plain].velocity, flown_plain);
+    EXPECT_EQ(g[top].velocity, flown);  // the gated preferences rank what it flies first
+    const double best_fast_value = *std::max_element(values.begin(), values.begin() + kFast);
+    if (top_plain < kFast || u[top_plain].preference < 500) {
+      // a faster candidate, or a refused one: no safe slow candidate is flown, none is held back
+      EXPECT_EQ(flown, flown_plain);
+      ++plain_choice;
+    } else if (u[argmax(u, kFast, 1e18)].preference >= 500) {
+      // a safe slow candidate scored above the faster safe ones: the best of those is flown
+      EXPECT_EQ(flown, u[argmax(u, kFast, 1e18)].velocity);
+      ++slow_passed_over;
+    } else if (best_fast_value < gate) {
+      EXPECT_EQ(flown, flown_plain);
+      ++slow_open;
+    } else {
+      EXPECT_EQ(flown, u[argmax(u, u.size(), 500)].velocity);
+      ++slow_shut;
+    }
+  };
+  const Scenario wall = WallAhead();
+  for (double px : {0.0, 2.0, 4.0, 4.5, 5.0, 5.5})
+    for (double vx : {1.0, 2.0, 3.0, 4.0, 5.0, 7.0})
+      check(wall, Eigen::Vector3d(px, 0, 2.5), Eigen::Vector3d(vx, 0, 0));
+  GenerateOptions generate;
+  generate.seed = 7;
+  const Scenario hard = GenerateScenario(LoadLevelByName("hard"), generate);
+  for (double px : {4.0, 12.0, 20.0, 28.0, 36.0})
+    for (double vx : {3.0, 7.0})
+      check(hard, Eigen::Vector3d(px, 0.5, 2.5), Eigen::Vector3d(vx, 0.5, 0));
+  std::printf("the plain choice %d; a safe slow one passed over %d, flown %d, held back %d\n",
+              plain_choice, slow_passed_over, slow_open, slow_shut);
+  EXPECT_GT(plain_choice, 0);  // every case is met
+  EXPECT_GT(slow_passed_over, 0);
+  EXPECT_GT(slow_open, 0);
+  EXPECT_GT(slow_shut, 0);
+}
+
 TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_EQ(LoadPolicy("builtin:reactive:speed=4,slots=32", Drone())->spec().name,
             "reactive (4 m/s, 32 slots)");
@@ -657,6 +741,11 @@ TEST(Builtins, OptionsAreCheckedByName) {
   EXPECT_THAT(LoadError("builtin:lookahead:speed=10,slow=3"),
               HasSubstr("slow must be below the fan's slowest speed, 3 m/s (0.3 x speed)"));
   EXPECT_THAT(LoadError("builtin:reactive:slow=1"), HasSubstr("found 'slow=1'"));
+  EXPECT_EQ(LoadPolicy("builtin:lookahead:speed=17,slow=2.5,gate=0.15", Drone())->spec().name,
+            "lookahead (17 m/s, down to 2.5 m/s below 0.15 m, 160 slots)");
+  EXPECT_THAT(LoadError("builtin:lookahead:gate=0.1"), HasSubstr("gate needs slow"));
+  EXPECT_THAT(LoadError("builtin:lookahead:speed=17,slow=2.5,gate=0.4"),
+              HasSubstr("gate must be below the planner's margin, 0.4 m"));
 }
 
 TEST(Builtins, ReplayPlaysTheFileAndHoldsTheLastRow) {
