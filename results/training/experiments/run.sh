@@ -42,7 +42,8 @@
 #    student-lookahead-loop: its student; teacher-lookahead-loop-12: that teacher with 12 rounds
 #    of imitation in place of 8; student-lookahead-loop-12: its student; teacher-lookahead-env:
 #    that recipe in the open field and the environments, from builtin:lookahead:speed=17,slow=2.5
-#    (scored on every suite); student-lookahead-env: its student
+#    (scored on every suite); student-lookahead-env: its student;
+#    student-lookahead-env-streams-lr4: that student at a tenth of the learning rate
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -67,7 +68,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-skip
          student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
          student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12
-         student-lookahead-loop-12 teacher-lookahead-env student-lookahead-env)
+         student-lookahead-loop-12 teacher-lookahead-env student-lookahead-env
+         student-lookahead-env-streams-lr4)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -78,7 +80,7 @@ for name in "${names[@]}"; do
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
     teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead-loop*|student-lookahead-loop*|teacher-lookahead|student-lookahead) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|*-lookahead-env|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
+    teacher-environments|*-lookahead-env|*-lookahead-env-streams*|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
