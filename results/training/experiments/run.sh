@@ -43,7 +43,9 @@
 #    of imitation in place of 8; student-lookahead-loop-12: its student; teacher-lookahead-env:
 #    that recipe in the open field and the environments, from builtin:lookahead:speed=17,slow=2.5
 #    (scored on every suite); student-lookahead-env: its student;
-#    student-lookahead-env-streams-lr4: that student at a tenth of the learning rate
+#    student-lookahead-env-streams-lr4: that student at a tenth of the learning rate;
+#    student-lookahead-env-streams-untrained: that student before training (open-field hard and
+#    street-hard only)
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -69,7 +71,7 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
          student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12
          student-lookahead-loop-12 teacher-lookahead-env student-lookahead-env
-         student-lookahead-env-streams-lr4)
+         student-lookahead-env-streams-lr4 student-lookahead-env-streams-untrained)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -85,6 +87,9 @@ for name in "${names[@]}"; do
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
       done ;;
+  esac
+  case "$name" in
+    *-untrained) suites=(--suite dodgedrone-hard --suite street-hard) ;;
   esac
   case "$name" in
     student-*)  # the student of the teacher of the same name (less a -streams... suffix)
