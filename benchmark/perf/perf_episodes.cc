@@ -124,6 +124,13 @@ void BM_ActFastStudentFastPath(benchmark::State& state) {
 void BM_ActFastStudent2FastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/student-lookahead-loop.pt", false);
 }
+// The environment teacher (270 candidates: the fan with a sixth speed) and its student.
+void BM_ActEnvTeacherFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/experiments/teacher-lookahead-env.pt", false);
+}
+void BM_ActEnvStudentFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/experiments/student-lookahead-env.pt", false);
+}
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
 // The student before those two (the same LSTM with a linear output layer, no candidate head).
@@ -137,6 +144,8 @@ BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacher2FastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastStudent2FastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActEnvTeacherFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActEnvStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
@@ -194,6 +203,21 @@ void BM_Observe225LookaheadClearances(benchmark::State& state) {
           "[{component: candidate_clearance, count: 160, behind: 1, model: lookahead, "
           "speeds: [16, 13.6, 11.2, 8, 4.8]}]");
 }
+// The environment teacher's: 270 candidates (the fan at 17 m/s and a sixth speed, 2.5 m/s), and
+// its student's, with estimated obstacle velocities.
+void BM_Observe270LookaheadClearances(benchmark::State& state) {
+  Observe(state,
+          "[{component: candidate_clearance, count: 160, model: lookahead, "
+          "speeds: [17, 14.45, 11.9, 8.5, 5.1, 2.5]}]");
+}
+void BM_Observe270LookaheadClearancesEstimatedAt1s(benchmark::State& state) {
+  Observe(state,
+          "[{component: candidate_clearance, count: 160, model: lookahead, "
+          "speeds: [17, 14.45, 11.9, 8.5, 5.1, 2.5], obstacle_velocities: estimated}]",
+          1.0);
+}
+BENCHMARK(BM_Observe270LookaheadClearances)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Observe270LookaheadClearancesEstimatedAt1s)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe160SlotsAhead)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe225LookaheadClearances)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe48Slots)->Unit(benchmark::kMicrosecond);
