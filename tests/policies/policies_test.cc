@@ -545,6 +545,22 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
   EXPECT_TRUE(seen);
 }
 
+// candidate_clearance with `model: lookahead` at these speeds, from the 160 nearest obstacles not
+// more than 1 m behind (as builtin:lookahead:behind=1 sees them), clipped at 50 m.
+ObservationLayout LookaheadClearances(const std::vector<double>& speeds) {
+  ObservationLayout layout;
+  layout.name = "custom";
+  ObservationComponent fan;
+  fan.kind = ObservationComponent::Kind::kCandidateClearance;
+  fan.count = 160;
+  fan.fan_speeds = speeds;
+  fan.fan_model = ObservationComponent::FanModel::kLookahead;
+  fan.behind = 1;
+  fan.clearance_clip = 50;
+  layout.components.push_back(fan);
+  return layout;
+}
+
 // candidate_clearance's `model: lookahead` carries builtin:lookahead's rule: a candidate's value
 // keeps 0.4 m exactly when the planner takes it as safe; a candidate the planner refuses has its
 // first clearance as value when that breaks the margin (equal to the planner's preference, whose
@@ -558,16 +574,7 @@ void ExpectLookaheadClearancesCarryTheRule(const std::string& policy,
   generate.seed = 7;
   const Scenario hard = GenerateScenario(LoadLevelByName("hard"), generate);
   const auto planner = LoadPolicy(policy, Drone());
-  ObservationLayout layout;
-  layout.name = "custom";
-  ObservationComponent fan;
-  fan.kind = ObservationComponent::Kind::kCandidateClearance;
-  fan.count = 160;
-  fan.fan_speeds = speeds;  // the planner's
-  fan.fan_model = ObservationComponent::FanModel::kLookahead;
-  fan.behind = 1;
-  fan.clearance_clip = 50;
-  layout.components.push_back(fan);
+  const ObservationLayout layout = LookaheadClearances(speeds);  // the planner's speeds
   int safe = 0, refused_first = 0, refused_escape = 0;
   auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     const CollisionWorld world(WorldObjects(s), Drone());
@@ -643,16 +650,8 @@ TEST(Builtins, LookaheadGateFliesTheSlowSpeedOnlyBelowIt) {
   // Near the wall the faster candidates' values fall to 0.36-0.38 m where only slow ones are safe.
   const double gate = 0.375;
   const auto gated = LoadPolicy(plain_spec + ",gate=0.375", Drone());
-  ObservationLayout layout;
-  layout.name = "custom";
-  ObservationComponent fan;
-  fan.kind = ObservationComponent::Kind::kCandidateClearance;
-  fan.count = 160;
-  fan.fan_speeds = {12 * 1.0, 12 * 0.85, 12 * 0.7, 12 * 0.5, 12 * 0.3, 2.0};
-  fan.fan_model = ObservationComponent::FanModel::kLookahead;
-  fan.behind = 1;
-  fan.clearance_clip = 50;
-  layout.components.push_back(fan);
+  const ObservationLayout layout =
+      LookaheadClearances({12 * 1.0, 12 * 0.85, 12 * 0.7, 12 * 0.5, 12 * 0.3, 2.0});
   const size_t kFast = 225;
   int plain_choice = 0, slow_passed_over = 0, slow_open = 0, slow_shut = 0;
   auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
