@@ -561,6 +561,21 @@ ObservationLayout LookaheadClearances(const std::vector<double>& speeds) {
   return layout;
 }
 
+// The observation of `planner` and the values of `layout` in scene s, hovering at p with velocity
+// v, 1 s into the episode.
+std::pair<std::vector<double>, std::vector<double>> PlannerAndClearances(
+    const Policy& planner, const ObservationLayout& layout, const Scenario& s,
+    const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  const CollisionWorld world(WorldObjects(s), Drone());
+  ObservationBuilder plan_obs(planner.spec().observation, s, world), obs(layout, s, world);
+  std::vector<double> o(plan_obs.size()), values(obs.size());
+  const QuadState<double> x = Hovering(p, v);
+  const Command<double> hold = Hold(x);
+  plan_obs.Build(x, 1.0, o.data(), &hold);
+  obs.Build(x, 1.0, values.data(), &hold);
+  return {o, values};
+}
+
 // candidate_clearance's `model: lookahead` carries builtin:lookahead's rule: a candidate's value
 // keeps 0.4 m exactly when the planner takes it as safe; a candidate the planner refuses has its
 // first clearance as value when that breaks the margin (equal to the planner's preference, whose
@@ -577,13 +592,7 @@ void ExpectLookaheadClearancesCarryTheRule(const std::string& policy,
   const ObservationLayout layout = LookaheadClearances(speeds);  // the planner's speeds
   int safe = 0, refused_first = 0, refused_escape = 0;
   auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
-    const CollisionWorld world(WorldObjects(s), Drone());
-    ObservationBuilder plan_obs(planner->spec().observation, s, world), obs(layout, s, world);
-    std::vector<double> o(plan_obs.size()), values(obs.size());
-    const QuadState<double> x = Hovering(p, v);
-    const Command<double> hold = Hold(x);
-    plan_obs.Build(x, 1.0, o.data(), &hold);
-    obs.Build(x, 1.0, values.data(), &hold);
+    const auto [o, values] = PlannerAndClearances(*planner, layout, s, p, v);
     auto state = planner->NewEpisode();
     const auto options = planner->VelocityPreferences(o.data(), state.get());
     ASSERT_EQ(options.size(), values.size());
@@ -655,13 +664,7 @@ TEST(Builtins, LookaheadGateFliesTheSlowSpeedOnlyBelowIt) {
   const size_t kFast = 225;
   int plain_choice = 0, slow_passed_over = 0, slow_open = 0, slow_shut = 0;
   auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
-    const CollisionWorld world(WorldObjects(s), Drone());
-    ObservationBuilder plan_obs(plain->spec().observation, s, world), obs(layout, s, world);
-    std::vector<double> o(plan_obs.size()), values(obs.size());
-    const QuadState<double> x = Hovering(p, v);
-    const Command<double> hold = Hold(x);
-    plan_obs.Build(x, 1.0, o.data(), &hold);
-    obs.Build(x, 1.0, values.data(), &hold);
+    const auto [o, values] = PlannerAndClearances(*plain, layout, s, p, v);
     auto a = plain->NewEpisode(), b = gated->NewEpisode();
     const auto u = plain->VelocityPreferences(o.data(), a.get());
     const auto g = gated->VelocityPreferences(o.data(), b.get());
