@@ -1,10 +1,8 @@
-# NOTE: teacher-clearance-head-env-stopped.log is an earlier run of this file with 10 imitation
-# epochs a round: its rounds grew slower with the data (the head's update over 135 x 32 values a
-# sample, 10 epochs over everything gathered), and it was stopped by hand during round 7 (4952 s,
-# much of it beside leaderboard and CI runs), before any archive was written. This file has 4.
-# teacher-clearance-env.yaml with the candidate head (ppo.candidate_head [32, 32]: one scorer
-# shared by the 135 candidates), as teacher-clearance-head.yaml is teacher-clearance.yaml with
-# it. Otherwise identical. Made by results/training/experiments/run.sh.
+# teacher-lookahead-loop-12's recipe in the open field and the four environments, from
+# builtin:lookahead:speed=17,slow=2.5 (its fan with a sixth, slower speed, 2.5 m/s: 270
+# candidates): chosen on the training seeds of results/planner/environments.yaml and fast.yaml.
+# Environment episodes are about twice as long, so 10 rounds of 64 episodes in place of 12 of
+# 128. Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: teacher
 environment:
@@ -18,23 +16,25 @@ environment:
     - {component: velocity, frame: world}
     - {component: body_rates}
     - {component: world_box_distance, faces: [x_min, x_max, y_min, y_max, z_min, z_max]}
-    - {component: candidate_clearance, count: 48, clip: 3}   # builtin:reactive's fan, the action's
+    - {component: candidate_clearance, count: 160, model: lookahead, clip: 3,
+       speeds: [17, 14.45, 11.9, 8.5, 5.1, 2.5]}   # the expert's fan and model, the action's
   scenarios_per_level: 40           # training seeds 0..39 of each level and environment
   action_delay_steps: 1             # as in the evaluation
-  action: {mode: candidates}         # builtin:reactive's fan: 3 speeds x 9 headings x 5 climbs, gain 3
+  action: {mode: candidates, candidate_speeds: [17, 14.45, 11.9, 8.5, 5.1, 2.5], velocity_gain: 4}
   start: {position_min: [-1, -2, 1], position_max: [0.5, 2, 3], motors: hover}
   curriculum:                       # one stage (the imitation used it too)
     - levels:
-        - {level: easy, weight: 0.15}
-        - {level: medium, weight: 0.25}
-        - {level: easy, environment: warehouse, weight: 0.075}
-        - {level: medium, environment: warehouse, weight: 0.075}
-        - {level: easy, environment: street, weight: 0.075}
-        - {level: medium, environment: street, weight: 0.075}
-        - {level: easy, environment: forest, weight: 0.075}
-        - {level: medium, environment: forest, weight: 0.075}
-        - {level: easy, environment: wasteland, weight: 0.075}
-        - {level: medium, environment: wasteland, weight: 0.075}
+        - {level: easy, weight: 0.1}
+        - {level: medium, weight: 0.2}
+        - {level: hard, weight: 0.3}
+        - {level: easy, environment: warehouse, weight: 0.05}
+        - {level: medium, environment: warehouse, weight: 0.05}
+        - {level: easy, environment: street, weight: 0.05}
+        - {level: medium, environment: street, weight: 0.05}
+        - {level: easy, environment: forest, weight: 0.05}
+        - {level: medium, environment: forest, weight: 0.05}
+        - {level: easy, environment: wasteland, weight: 0.05}
+        - {level: medium, environment: wasteland, weight: 0.05}
   reward:
     progress: 0.1                   # per metre toward the goal (ours; the thesis rewards p_x)
     position: 0.0                   # thesis eq. 3 (k_position p_x)
@@ -54,7 +54,7 @@ environment:
     crash: -10.0
     out_of_bounds: -10.0
 ppo:                                # thesis Table 4.2 where it says, else ours
-  total_steps: 288000
+  total_steps: 9600                 # one iteration (the critic's alone)
   n_steps: 150
   epochs: 5
   minibatch: 2400
@@ -69,17 +69,18 @@ ppo:                                # thesis Table 4.2 where it says, else ours
   candidate_head: [32, 32]        # the shared scorer's hidden widths
   init_log_std: -2.3                # std 0.1 of the action range
   warm_start:
-    expert: "builtin:reactive:slots=48"
-    iterations: 8
-    episodes: 128
-    epochs: 4                       # 10 in the stopped run
+    expert: "builtin:lookahead:speed=17,slow=2.5"
+    iterations: 10                  # teacher-lookahead-loop-12: 12
+    episodes: 64                    # teacher-lookahead-loop-12: 128
+    epochs: 4                       # as the shipped teacher's
     minibatch: 512
     learning_rate: 0.001
     critic_iterations: 10
   torch_threads: 1                  # LibTorch intra-op threads (OpenMP spins against the envs)
   blas_threads: 2                   # OpenBLAS threads during the update (1 during rollouts)
-validation:                         # selects the archive written (the best validation)
-  level: medium
-  episodes: 32
+validation:                         # 32 training-seed scenarios of medium and of hard
+  suites:
+    - {level: medium, episodes: 32}
+    - {level: hard, episodes: 32}
   first_seed: 900000
-  every: 10                         # iteration 10: the imitation alone (the critic learns first)
+  every: 1
