@@ -1,9 +1,8 @@
 # student-lookahead-env with a learning rate of 1e-4 in place of 1e-3 and 3 iterations in place
-# of 5 (for the 15-minute goal). Its networks start as the teacher's (the LSTM's weight in the
-# head zero); before any training that student flies open-field hard and street-hard 0-4 points
-# under its teacher (70 and 72 %; student-lookahead-env-streams-untrained), where
-# student-lookahead-env, trained at 1e-3, is 13 and 16 points under. Made by
-# results/training/experiments/run.sh.
+# of 5. Its networks start as the teacher's (the LSTM's weight in the head zero), and before any
+# training that student flies as its teacher less 0-4 points (open-field hard 70 %, street-hard
+# 72 %): the estimated obstacle velocities cost little, and 1e-3 took it 9-16 points under.
+# Made by results/training/experiments/run.sh.
 format: dodgebench-train/1
 kind: student
 environment:

@@ -3,7 +3,7 @@
 // MLP baseline (55 -> 256 -> 256 -> 4); and the cost of one control step of the shipped policies
 // (assets/policies/), on the Eigen fast path and through the TorchScript interpreter; the cost of
 // building two observations; and the 48-nearest query in the environments, with one forest episode
-// of the shipped student. Each iteration flies one episode of the next scenario; `x_realtime` is
+// of the student shipped before the present one. Each iteration flies one episode of the next scenario; `x_realtime` is
 // simulated seconds per wall second, `steps_per_s` control steps per second. The README quotes the
 // medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -103,8 +103,11 @@ void Act(benchmark::State& state, const std::string& file, bool torchscript_only
 }
 void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
 void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
-// The teacher shipped before (an MLP over the same observation, one output per candidate, no
-// candidate head), for comparison.
+// The teacher shipped before the present one (135 clearances, the same head), and the one before
+// that (an MLP over the same observation, one output per candidate, no candidate head).
+void BM_ActClearanceHeadTeacherFastPath(benchmark::State& state) {
+  Act(state, "../../results/training/attempts/teacher-clearance-head-env.pt", false);
+}
 void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
   Act(state, "../../results/training/attempts/teacher-clearance-env.pt", false);
 }
@@ -124,7 +127,8 @@ void BM_ActFastStudentFastPath(benchmark::State& state) {
 void BM_ActFastStudent2FastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/student-lookahead-loop.pt", false);
 }
-// The environment teacher (270 candidates: the fan with a sixth speed) and its student.
+// The environment teacher (270 candidates: the fan with a sixth speed; a copy is
+// assets/policies/teacher.pt) and its student (the networks of the shipped student).
 void BM_ActEnvTeacherFastPath(benchmark::State& state) {
   Act(state, "../../results/training/experiments/teacher-lookahead-env.pt", false);
 }
@@ -133,12 +137,20 @@ void BM_ActEnvStudentFastPath(benchmark::State& state) {
 }
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
-// The student before those two (the same LSTM with a linear output layer, no candidate head).
+// The student shipped before the present one (135 clearances, the same LSTM and head).
+void BM_ActClearanceHeadStudentFastPath(benchmark::State& state) {
+  Act(state,
+      "../../results/training/attempts/"
+      "student-clearance-head-env-streams-estimated-envval-hard-warm.pt",
+      false);
+}
+// The student before that (the same LSTM with a linear output layer, no candidate head).
 void BM_ActPreviousStudentFastPath(benchmark::State& state) {
   Act(state, "../../results/training/attempts/student-clearance-still.pt", false);
 }
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActClearanceHeadTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActFastTeacher2FastPath)->Unit(benchmark::kMicrosecond);
@@ -147,6 +159,7 @@ BENCHMARK(BM_ActFastStudent2FastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActEnvTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActEnvStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ActClearanceHeadStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 
@@ -252,9 +265,14 @@ BENCHMARK(BM_Nearest48ForestMedium)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Nearest48WarehouseMedium)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Nearest48OpenFieldMedium)->Unit(benchmark::kMicrosecond);
 
+// The student shipped when the nearest query was made faster (its figures in the README).
 void BM_EpisodeStudentForestMedium(benchmark::State& state) {
   static const std::vector<World> worlds = MakeWorlds("forest-medium", 4);
-  Episodes(state, std::string(DODGE_SOURCE_DIR) + "/assets/policies/student.pt", worlds);
+  Episodes(state,
+           std::string(DODGE_SOURCE_DIR) +
+               "/results/training/attempts/"
+               "student-clearance-head-env-streams-estimated-envval-hard-warm.pt",
+           worlds);
 }
 BENCHMARK(BM_EpisodeStudentForestMedium)->Unit(benchmark::kMillisecond)->Iterations(8);
 
