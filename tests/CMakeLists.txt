@@ -31,6 +31,9 @@ dodge_test(test_policies
           policies/shipped_results_test.cc
   LIBS dodge::policies ${TORCH_LIBRARIES})
 target_include_directories(test_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+# The kernels' test compares them bit for bit with plain sums: no fused multiply-add in either.
+set_source_files_properties(policies/fast_kernels_test.cc PROPERTIES
+                            COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(test_policies PRIVATE ${PROJECT_SOURCE_DIR}/policies/src)
 target_compile_definitions(test_policies PRIVATE DODGE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
 add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)

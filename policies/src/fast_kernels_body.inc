@@ -31,7 +31,7 @@ void CandidateFirstLayer(const float* __restrict wc, const float* __restrict v,
   }
 }
 
-// kWidth columns at once, so that their sums stay in registers over the whole of j.
+// One output's kWidth columns at once, so that their sums stay in registers over the whole of j.
 template <size_t kWidth>
 inline void AffineColumns(const float* __restrict w, float bias, const float* __restrict h,
                           size_t n, size_t K, float* __restrict y) {
@@ -45,17 +45,45 @@ inline void AffineColumns(const float* __restrict w, float bias, const float* __
   for (size_t k = 0; k < kWidth; ++k) y[k] = acc[k];
 }
 
-void ColumnsAffine(const float* __restrict w, const float* __restrict b,
-                   const float* __restrict h, size_t n_out, size_t n, size_t K, bool tanh_after,
-                   float* __restrict y) {
-  for (size_t o = 0; o < n_out; ++o) {
-    float* yo = y + o * K;
-    size_t k = 0;
-    for (; k + 32 <= K; k += 32) AffineColumns<32>(w + o * n, b[o], h + k, n, K, yo + k);
-    for (; k + 8 <= K; k += 8) AffineColumns<8>(w + o * n, b[o], h + k, n, K, yo + k);
-    for (; k < K; ++k) AffineColumns<1>(w + o * n, b[o], h + k, n, K, yo + k);
-    if (tanh_after) Tanh(yo, K);
+// kOut outputs' kWidth columns at once: each row of h is loaded once for all kOut outputs (8 x 32
+// sums fill 16 AVX-512 registers). Each sum is still b[o], then + w[o*n + j] * h[j*K + k] for j
+// in order: the same operations, so the same bits, as AffineColumns.
+template <size_t kOut, size_t kWidth>
+inline void AffineBlock(const float* __restrict w, const float* __restrict b,
+                        const float* __restrict h, size_t n, size_t K, float* __restrict y) {
+  float acc[kOut][kWidth];
+  for (size_t q = 0; q < kOut; ++q)
+    for (size_t k = 0; k < kWidth; ++k) acc[q][k] = b[q];
+  for (size_t j = 0; j < n; ++j) {
+    const float* hj = h + j * K;
+    for (size_t q = 0; q < kOut; ++q) {
+      const float wq = w[q * n + j];
+      for (size_t k = 0; k < kWidth; ++k) acc[q][k] += wq * hj[k];
+    }
   }
+  for (size_t q = 0; q < kOut; ++q)
+    for (size_t k = 0; k < kWidth; ++k) y[q * K + k] = acc[q][k];
+}
+
+// Outputs in groups of 8 (blocks of 32 columns, then 8, then single ones), the rest one at a time.
+void ColumnsAffine(const float* __restrict w, const float* __restrict b, const float* __restrict h,
+                   size_t n_out, size_t n, size_t K, bool tanh_after, float* __restrict y) {
+  constexpr size_t kOut = 8;
+  size_t o = 0;
+  for (; o + kOut <= n_out; o += kOut) {
+    size_t k = 0;
+    for (; k + 32 <= K; k += 32)
+      AffineBlock<kOut, 32>(w + o * n, b + o, h + k, n, K, y + o * K + k);
+    for (; k + 8 <= K; k += 8) AffineBlock<kOut, 8>(w + o * n, b + o, h + k, n, K, y + o * K + k);
+    for (; k < K; ++k) AffineBlock<kOut, 1>(w + o * n, b + o, h + k, n, K, y + o * K + k);
+  }
+  for (; o < n_out; ++o) {
+    size_t k = 0;
+    for (; k + 32 <= K; k += 32) AffineColumns<32>(w + o * n, b[o], h + k, n, K, y + o * K + k);
+    for (; k + 8 <= K; k += 8) AffineColumns<8>(w + o * n, b[o], h + k, n, K, y + o * K + k);
+    for (; k < K; ++k) AffineColumns<1>(w + o * n, b[o], h + k, n, K, y + o * K + k);
+  }
+  if (tanh_after) Tanh(y, n_out * K);
 }
 
 // kWidth outputs of a panel at once: y[k] = bias[k] + sum over i < n, in order, of

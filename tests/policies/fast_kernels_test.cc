@@ -77,6 +77,30 @@ TEST(FastKernels, ProductsMatchDoublePrecisionSums) {
     }
 }
 
+// The blocked product (8 outputs x 32 columns at a time) against one output and one column at a
+// time, bit for bit: each sum is the bias, then every product added in index order, whichever
+// block it falls in. (This file builds with -ffp-contract=off, as the kernels do.)
+TEST(FastKernels, BlockedProductIsTheColumnByColumnSum) {
+  for (const size_t O : {size_t{1}, size_t{8}, size_t{17}, size_t{32}})
+    for (const size_t K : {size_t{7}, size_t{40}, size_t{135}, size_t{272}}) {
+      const size_t n = 32;
+      const auto w = Random(O * n, 0.7f, 31), b = Random(O, 0.5f, 32), h = Random(n * K, 1, 33);
+      std::vector<float> reference(O * K);
+      for (size_t o = 0; o < O; ++o)
+        for (size_t k = 0; k < K; ++k) {
+          float sum = b[o];
+          for (size_t j = 0; j < n; ++j) sum += w[o * n + j] * h[j * K + k];
+          reference[o * K + k] = sum;
+        }
+      for (const Isa isa : {Isa::kBaseline, Isa::kAvx2, Isa::kAvx512}) {
+        if (!Supported(isa)) continue;
+        std::vector<float> y(O * K);
+        ColumnsAffine(isa, w.data(), b.data(), h.data(), O, n, K, false, y.data());
+        EXPECT_TRUE(SameBits(y, reference)) << O << " x " << K << ", isa " << static_cast<int>(isa);
+      }
+    }
+}
+
 // Every vector build against the baseline one.
 void ExpectTheBaselinesBits(Isa isa) {
   // Odd sizes, so that the vector loops' remainders run too.
