@@ -15,3 +15,5 @@ add_executable(perf_episodes perf_episodes.cc)
 dodge_target_defaults(perf_episodes)
 target_link_libraries(perf_episodes PRIVATE dodge::policies benchmark::benchmark)
 target_compile_definitions(perf_episodes PRIVATE DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The candidate head's kernels are timed alone as well (policies/src/fast_kernels.h).
+target_include_directories(perf_episodes PRIVATE ${PROJECT_SOURCE_DIR}/policies/src)

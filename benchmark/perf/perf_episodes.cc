@@ -3,13 +3,14 @@
 // MLP baseline (55 -> 256 -> 256 -> 4); and the cost of one control step of the shipped policies
 // (assets/policies/), on the Eigen fast path and through the TorchScript interpreter; the cost of
 // building two observations; and the 48-nearest query in the environments, with one forest episode
-// of the student shipped before the present one. Each iteration flies one episode of the next scenario; `x_realtime` is
-// simulated seconds per wall second, `steps_per_s` control steps per second. The README quotes the
-// medians from:
+// of the student shipped before the present one. Each iteration flies one episode of the next
+// scenario; `x_realtime` is simulated seconds per wall second, `steps_per_s` control steps per
+// second. The README quotes the medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 
 #include "dodge/evaluation/episode.h"
@@ -17,6 +18,7 @@
 #include "dodge/evaluation/suite.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
+#include "fast_kernels.h"
 
 namespace {
 
@@ -148,6 +150,57 @@ void BM_ActClearanceHeadStudentFastPath(benchmark::State& state) {
 void BM_ActPreviousStudentFastPath(benchmark::State& state) {
   Act(state, "../../results/training/attempts/student-clearance-still.pt", false);
 }
+// The candidate head's layers alone, at the shipped teacher's sizes: 32 units over 272 columns
+// (270 candidates padded to a multiple of 8), the first layer, the 32 -> 32 layer with its tanh,
+// and the tanh alone; fast_kernels.h's arithmetic on this CPU's widest instruction set.
+struct HeadLayers {
+  static constexpr size_t kUnits = 32, kColumns = 272;
+  std::vector<float> wc, v, s, c, w, b, h, y;
+  HeadLayers() {
+    auto fill = [](std::vector<float>& x, size_t n, float scale, float phase) {
+      x.resize(n);
+      for (size_t i = 0; i < n; ++i) x[i] = scale * std::sin(phase + 0.37f * static_cast<float>(i));
+    };
+    fill(wc, kUnits, 1, 0.1f);
+    fill(v, kUnits * kColumns, 1, 0.2f);
+    fill(s, kUnits, 1, 0.3f);
+    fill(c, kColumns, 2, 0.4f);
+    fill(w, kUnits * kUnits, 0.3f, 0.5f);
+    fill(b, kUnits, 0.1f, 0.6f);
+    h.resize(kUnits * kColumns);
+    y.resize(kUnits * kColumns);
+  }
+};
+void BM_HeadFirstLayer272(benchmark::State& state) {
+  HeadLayers l;
+  for (auto _ : state) {
+    dodge::kernels::CandidateFirstLayer(dodge::kernels::Selected(), l.wc.data(), l.v.data(),
+                                        l.s.data(), l.c.data(), l.kUnits, l.kColumns, l.h.data());
+    benchmark::DoNotOptimize(l.h.data());
+  }
+}
+void BM_HeadSecondLayer272(benchmark::State& state) {
+  HeadLayers l;
+  dodge::kernels::CandidateFirstLayer(dodge::kernels::Selected(), l.wc.data(), l.v.data(),
+                                      l.s.data(), l.c.data(), l.kUnits, l.kColumns, l.h.data());
+  const bool tanh_after = state.range(0) != 0;
+  for (auto _ : state) {
+    dodge::kernels::ColumnsAffine(dodge::kernels::Selected(), l.w.data(), l.b.data(), l.h.data(),
+                                  l.kUnits, l.kUnits, l.kColumns, tanh_after, l.y.data());
+    benchmark::DoNotOptimize(l.y.data());
+  }
+}
+void BM_HeadTanh272(benchmark::State& state) {
+  HeadLayers l;
+  for (auto _ : state) {
+    l.y = l.v;
+    dodge::kernels::Tanh(dodge::kernels::Selected(), l.y.data(), l.y.size());
+    benchmark::DoNotOptimize(l.y.data());
+  }
+}
+BENCHMARK(BM_HeadFirstLayer272)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HeadSecondLayer272)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HeadTanh272)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActClearanceHeadTeacherFastPath)->Unit(benchmark::kMicrosecond);
