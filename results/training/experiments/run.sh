@@ -45,7 +45,8 @@
 #    (scored on every suite); student-lookahead-env: its student;
 #    student-lookahead-env-streams-lr4: that student at a tenth of the learning rate;
 #    student-lookahead-env-streams-untrained: that student before training (open-field hard and
-#    street-hard only)
+#    street-hard only); teacher-lookahead-env-still: the shipped teacher's configuration without
+#    obstacle velocities (the Table 5.1 ablation)
 set -euo pipefail
 # The body is one block, read whole before it runs: editing this file during a run is safe.
 {
@@ -71,7 +72,8 @@ if [ ${#names[@]} -eq 0 ]; then
          student-clearance-head-env-streams-estimated-envval-hard-warm-still teacher-lookahead
          student-lookahead teacher-lookahead-loop student-lookahead-loop teacher-lookahead-loop-12
          student-lookahead-loop-12 teacher-lookahead-env student-lookahead-env
-         student-lookahead-env-streams-lr4 student-lookahead-env-streams-untrained)
+         student-lookahead-env-streams-lr4 student-lookahead-env-streams-untrained
+         teacher-lookahead-env-still)
 fi
 for name in "${names[@]}"; do
   extra=()
@@ -82,7 +84,7 @@ for name in "${names[@]}"; do
   case "$name" in
     candidates-*) suites+=(--suite dodgedrone-medium) ;;
     teacher-candidates-*|teacher-48-slots*|teacher-clearance|teacher-clearance-still|teacher-clearance-head|student-clearance|teacher-lookahead-loop*|student-lookahead-loop*|teacher-lookahead|student-lookahead) suites+=(--suite dodgedrone-medium --suite dodgedrone-hard) ;;
-    teacher-environments|*-lookahead-env|*-lookahead-env-streams*|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
+    teacher-environments|*-lookahead-env|*-lookahead-env-streams*|*-lookahead-env-still|teacher-clearance-env|student-clearance-env|*-head-env|*-head-env-streams*|*-head-env-still)
       suites+=(--suite dodgedrone-medium --suite dodgedrone-hard)
       for e in warehouse street forest wasteland; do
         for l in easy medium hard; do suites+=(--suite "$e-$l"); done
