@@ -26,6 +26,7 @@ void AddVersion(CLI::App* app) {
     std::printf("  %-9s %s (%d intra-op threads, CUDA %s)\n", "libtorch", torch.version.c_str(),
                 torch.intra_op_threads, torch.cuda_available ? "available" : "not available");
     std::printf("  %-9s %s\n", "blas", BlasName().c_str());
+    std::printf("  %-9s %s\n", "kernels", FastPathKernels().c_str());
     std::string presets;
     for (const auto& n : VehicleParams::PresetNames()) presets += " " + n;
     std::printf("vehicle presets:%s\n", presets.c_str());

@@ -1,5 +1,8 @@
 #include "fast_kernels.h"
 
+#include <cstdlib>
+#include <stdexcept>
+
 namespace dodge::kernels {
 
 namespace baseline {
@@ -33,10 +36,39 @@ bool Supported(Isa isa) {
   return false;
 }
 
+const char* Name(Isa isa) {
+  switch (isa) {
+    case Isa::kAvx512:
+      return "avx512";
+    case Isa::kAvx2:
+      return "avx2";
+    case Isa::kBaseline:
+      return "baseline";
+  }
+  return "?";
+}
+
+Isa IsaByName(const std::string& name) {
+  for (const Isa isa : {Isa::kBaseline, Isa::kAvx2, Isa::kAvx512})
+    if (name == Name(isa)) return isa;
+  throw std::invalid_argument("DODGEBENCH_KERNELS: expected baseline, avx2 or avx512, found '" +
+                              name + "'");
+}
+
 Isa Selected() {
-  static const Isa isa = Supported(Isa::kAvx512) ? Isa::kAvx512
-                         : Supported(Isa::kAvx2) ? Isa::kAvx2
-                                                 : Isa::kBaseline;
+  // An exception leaves a static uninitialised, so a bad setting throws on every call.
+  static const Isa isa = [] {
+    const char* wanted = std::getenv("DODGEBENCH_KERNELS");
+    if (wanted == nullptr || *wanted == '\0')
+      return Supported(Isa::kAvx512) ? Isa::kAvx512
+             : Supported(Isa::kAvx2) ? Isa::kAvx2
+                                     : Isa::kBaseline;
+    const Isa chosen = IsaByName(wanted);
+    if (!Supported(chosen))
+      throw std::invalid_argument(std::string("DODGEBENCH_KERNELS=") + wanted +
+                                  ": this CPU cannot run those kernels");
+    return chosen;
+  }();
   return isa;
 }
 

@@ -7,14 +7,20 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 namespace dodge::kernels {
 
 enum class Isa { kBaseline, kAvx2, kAvx512 };
-// The best this CPU runs (kAvx512 where it has AVX-512 F, VL, BW and DQ, else kAvx2 where it has
-// AVX2).
+// What the kernels run: the environment variable DODGEBENCH_KERNELS (baseline, avx2 or avx512)
+// where it is set, else the best this CPU runs (kAvx512 where it has AVX-512 F, VL, BW and DQ,
+// else kAvx2 where it has AVX2). Read once; a name it does not know, or one this CPU cannot run,
+// throws std::invalid_argument (every call, so that the loader reports it).
 Isa Selected();
 bool Supported(Isa isa);
+// "baseline", "avx2" or "avx512"; and back (std::invalid_argument for any other name).
+const char* Name(Isa isa);
+Isa IsaByName(const std::string& name);
 
 // tanh of each x[i] in place: the [11/10] Pade approximant of tanh's continued fraction with its
 // argument clamped to [-9, 9] and its value to [-1, 1]; within 6.2e-7 of tanh everywhere.

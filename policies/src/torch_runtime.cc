@@ -15,6 +15,12 @@ TorchRuntime GetTorchRuntime() {
 
 #include <dlfcn.h>
 
+#include <cstdlib>
+#include <stdexcept>
+
+#include "dodge/physics/errors.h"
+#include "fast_kernels.h"
+
 namespace dodge {
 void SetTorchThreads(int threads) { at::set_num_threads(threads); }
 
@@ -56,4 +62,16 @@ std::string BlasName() {
   return std::string("OpenBLAS ") + fn() + ", kernels " + core +
          (ThreadCountInvariant(core) ? "" : " (one thread: their products change with the count)");
 }
+std::string FastPathKernels() {
+  try {
+    const kernels::Isa isa = kernels::Selected();
+    const char* wanted = std::getenv("DODGEBENCH_KERNELS");
+    return std::string(kernels::Name(isa)) +
+           (wanted != nullptr && *wanted != '\0' ? " (DODGEBENCH_KERNELS)" : " (this CPU's best)") +
+           "; the same bits with baseline, avx2 or avx512";
+  } catch (const std::invalid_argument& e) {
+    throw InputError(e.what());
+  }
+}
+
 }  // namespace dodge

@@ -513,6 +513,11 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
   const char* only = std::getenv("DODGEBENCH_TORCHSCRIPT_ONLY");
   if (only == nullptr || std::string(only) != "1") {
     try {
+      kernels::Selected();  // a bad DODGEBENCH_KERNELS is the user's error, not the module's
+    } catch (const std::invalid_argument& e) {
+      throw InputError(e.what());
+    }
+    try {
       policy->EnableFastPath();
     } catch (const std::exception&) {
       // A module named like ours without our buffers: the interpreter runs it.

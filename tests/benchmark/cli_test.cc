@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -365,6 +366,32 @@ TEST(Cli, VersionCheckPassesForEveryLibrary) {
   EXPECT_THAT(r.output, ::testing::Not(HasSubstr("FAILED")));
   EXPECT_THAT(r.output, HasSubstr("libtorch  1.13"));
   EXPECT_THAT(r.output, HasSubstr("vehicle presets: dodgedrone kingfisher"));
+}
+
+// DODGEBENCH_KERNELS picks the fast path's instruction set; `version` names it, and a name it
+// cannot honour stops any command that loads the kernels, with what was asked.
+TEST(Cli, KernelsAreChosenByTheEnvironment) {
+  unsetenv("DODGEBENCH_KERNELS");
+  Result r = Dodgebench("version");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output,
+              HasSubstr("(this CPU's best); the same bits with baseline, avx2 or avx512"));
+  setenv("DODGEBENCH_KERNELS", "baseline", 1);
+  r = Dodgebench("version");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("kernels   baseline (DODGEBENCH_KERNELS)"));
+  testing::TempDir dir;
+  setenv("DODGEBENCH_KERNELS", "sse9", 1);
+  r = Dodgebench("version");
+  const Result run =
+      Dodgebench("run --policy " + std::string(DODGE_SOURCE_DIR) +
+                 "/assets/policies/teacher.pt --suite dodgedrone-easy --out " + dir.File("run"));
+  unsetenv("DODGEBENCH_KERNELS");
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output,
+              HasSubstr("DODGEBENCH_KERNELS: expected baseline, avx2 or avx512, found 'sse9'"));
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_THAT(run.output, HasSubstr("found 'sse9'")) << run.output;
 }
 
 const std::string kDodgeDroneData = std::string(DODGE_SOURCE_DIR) + "/tests/data/dodgedrone";

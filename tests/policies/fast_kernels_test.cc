@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace dodge::kernels {
@@ -99,6 +100,19 @@ TEST(FastKernels, BlockedProductIsTheColumnByColumnSum) {
         EXPECT_TRUE(SameBits(y, reference)) << O << " x " << K << ", isa " << static_cast<int>(isa);
       }
     }
+}
+
+TEST(FastKernels, InstructionSetsAreNamed) {
+  for (const Isa isa : {Isa::kBaseline, Isa::kAvx2, Isa::kAvx512})
+    EXPECT_EQ(IsaByName(Name(isa)), isa) << Name(isa);
+  EXPECT_STREQ(Name(Isa::kAvx512), "avx512");
+  try {
+    IsaByName("sse9");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "DODGEBENCH_KERNELS: expected baseline, avx2 or avx512, found 'sse9'");
+  }
+  EXPECT_TRUE(Supported(Isa::kBaseline));
 }
 
 // Every vector build against the baseline one.

@@ -26,4 +26,7 @@ void SetTorchThreads(int threads);
 int SetBlasThreads(int threads);
 // Which BLAS LibTorch's matrix products run on.
 std::string BlasName();
+// Which instruction set the fast path's kernels run (DODGEBENCH_KERNELS chooses; the same bits in
+// each). Throws InputError for a DODGEBENCH_KERNELS it cannot honour.
+std::string FastPathKernels();
 }  // namespace dodge
