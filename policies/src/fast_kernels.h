@@ -32,7 +32,7 @@ void Tanh(Isa isa, float* x, size_t n);
 void CandidateFirstLayer(Isa isa, const float* wc, const float* v, const float* s, const float* c,
                          size_t H, size_t K, float* h);
 
-// A later layer over all K candidate columns at once (fastest for K a multiple of 8): y[o*K + k] =
+// A later layer over all K candidate columns at once (fastest for K a multiple of 32): y[o*K + k] =
 // b[o] + sum over j < n, in order, of w[o*n + j] * h[j*K + k] (w row-major [n_out, n]); tanh after
 // it when `tanh_after`.
 void ColumnsAffine(Isa isa, const float* w, const float* b, const float* h, size_t n_out, size_t n,

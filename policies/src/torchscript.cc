@@ -290,8 +290,9 @@ class FastNet {
 
  private:
   using RowMat = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  // The candidate head's columns: K padded to a multiple of 8 (the kernels' fastest width).
-  static Eigen::Index PaddedCandidates(Eigen::Index K) { return (K + 7) / 8 * 8; }
+  // The candidate head's columns: K padded to a multiple of 32 (the kernels' fastest width; their
+  // blocks of 8 and single columns cost far more per column).
+  static Eigen::Index PaddedCandidates(Eigen::Index K) { return (K + 31) / 32 * 32; }
   static Eigen::VectorXf Vec(const torch::jit::Module& m, const std::string& name) {
     const torch::Tensor t = m.attr(name).toTensor().to(torch::kFloat32).contiguous();
     return Eigen::Map<const Eigen::VectorXf>(t.data_ptr<float>(), t.numel());
@@ -321,7 +322,7 @@ class FastNet {
   // in fast_kernels.h's arithmetic (the same bits on every x86-64 CPU, AVX2 where it has it).
   Eigen::VectorXf CandidateLogits(const Eigen::VectorXf& x, const Eigen::VectorXf& e) const {
     const Eigen::VectorXf state = ch_we_ * e;
-    // K padded to a multiple of 8 columns (the padding's logits are computed and dropped).
+    // K padded to a multiple of 32 columns (the padding's logits are computed and dropped).
     const size_t H = static_cast<size_t>(ch_v_.rows()), K = static_cast<size_t>(ch_v_.cols());
     thread_local std::vector<float> a, b, c;  // a, b: [units, K], one row per unit
     c.assign(K, 0.0f);
