@@ -150,57 +150,67 @@ void BM_ActClearanceHeadStudentFastPath(benchmark::State& state) {
 void BM_ActPreviousStudentFastPath(benchmark::State& state) {
   Act(state, "../../results/training/attempts/student-clearance-still.pt", false);
 }
-// The candidate head's layers alone, at the shipped teacher's sizes: 32 units over 272 columns
-// (270 candidates padded to a multiple of 8), the first layer, the 32 -> 32 layer with its tanh,
+// The candidate head's layers alone, at the shipped teacher's sizes: 32 units over 288 columns
+// (270 candidates padded to a multiple of 32), the first layer, the 32 -> 32 layer with its tanh,
 // and the tanh alone; fast_kernels.h's arithmetic on this CPU's widest instruction set.
+// BM_HeadSecondLayer/C/T: the 32 -> 32 layer over C columns, with its tanh when T is 1 (C = 272:
+// the padding to a multiple of 8 used before, whose two blocks of 8 columns cost more than 32).
 struct HeadLayers {
-  static constexpr size_t kUnits = 32, kColumns = 272;
+  static constexpr size_t kUnits = 32;
+  size_t columns;
   std::vector<float> wc, v, s, c, w, b, h, y;
-  HeadLayers() {
+  explicit HeadLayers(size_t k) : columns(k) {
     auto fill = [](std::vector<float>& x, size_t n, float scale, float phase) {
       x.resize(n);
       for (size_t i = 0; i < n; ++i) x[i] = scale * std::sin(phase + 0.37f * static_cast<float>(i));
     };
     fill(wc, kUnits, 1, 0.1f);
-    fill(v, kUnits * kColumns, 1, 0.2f);
+    fill(v, kUnits * columns, 1, 0.2f);
     fill(s, kUnits, 1, 0.3f);
-    fill(c, kColumns, 2, 0.4f);
+    fill(c, columns, 2, 0.4f);
     fill(w, kUnits * kUnits, 0.3f, 0.5f);
     fill(b, kUnits, 0.1f, 0.6f);
-    h.resize(kUnits * kColumns);
-    y.resize(kUnits * kColumns);
+    h.resize(kUnits * columns);
+    y.resize(kUnits * columns);
+  }
+  void First() {
+    dodge::kernels::CandidateFirstLayer(dodge::kernels::Selected(), wc.data(), v.data(), s.data(),
+                                        c.data(), kUnits, columns, h.data());
   }
 };
-void BM_HeadFirstLayer272(benchmark::State& state) {
-  HeadLayers l;
+void BM_HeadFirstLayer(benchmark::State& state) {
+  HeadLayers l(static_cast<size_t>(state.range(0)));
   for (auto _ : state) {
-    dodge::kernels::CandidateFirstLayer(dodge::kernels::Selected(), l.wc.data(), l.v.data(),
-                                        l.s.data(), l.c.data(), l.kUnits, l.kColumns, l.h.data());
+    l.First();
     benchmark::DoNotOptimize(l.h.data());
   }
 }
-void BM_HeadSecondLayer272(benchmark::State& state) {
-  HeadLayers l;
-  dodge::kernels::CandidateFirstLayer(dodge::kernels::Selected(), l.wc.data(), l.v.data(),
-                                      l.s.data(), l.c.data(), l.kUnits, l.kColumns, l.h.data());
-  const bool tanh_after = state.range(0) != 0;
+void BM_HeadSecondLayer(benchmark::State& state) {
+  HeadLayers l(static_cast<size_t>(state.range(0)));
+  l.First();
+  const bool tanh_after = state.range(1) != 0;
   for (auto _ : state) {
     dodge::kernels::ColumnsAffine(dodge::kernels::Selected(), l.w.data(), l.b.data(), l.h.data(),
-                                  l.kUnits, l.kUnits, l.kColumns, tanh_after, l.y.data());
+                                  l.kUnits, l.kUnits, l.columns, tanh_after, l.y.data());
     benchmark::DoNotOptimize(l.y.data());
   }
 }
-void BM_HeadTanh272(benchmark::State& state) {
-  HeadLayers l;
+void BM_HeadTanh(benchmark::State& state) {
+  HeadLayers l(static_cast<size_t>(state.range(0)));
   for (auto _ : state) {
     l.y = l.v;
     dodge::kernels::Tanh(dodge::kernels::Selected(), l.y.data(), l.y.size());
     benchmark::DoNotOptimize(l.y.data());
   }
 }
-BENCHMARK(BM_HeadFirstLayer272)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_HeadSecondLayer272)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_HeadTanh272)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HeadFirstLayer)->Arg(288)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HeadSecondLayer)
+    ->Args({288, 1})
+    ->Args({288, 0})
+    ->Args({272, 0})
+    ->Args({256, 0})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_HeadTanh)->Arg(288)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActClearanceHeadTeacherFastPath)->Unit(benchmark::kMicrosecond);
