@@ -1,7 +1,8 @@
 #include "fast_kernels.h"
 
 #include <cstdlib>
-#include <stdexcept>
+
+#include "dodge/physics/errors.h"
 
 namespace dodge::kernels {
 
@@ -51,8 +52,7 @@ const char* Name(Isa isa) {
 Isa IsaByName(const std::string& name) {
   for (const Isa isa : {Isa::kBaseline, Isa::kAvx2, Isa::kAvx512})
     if (name == Name(isa)) return isa;
-  throw std::invalid_argument("DODGEBENCH_KERNELS: expected baseline, avx2 or avx512, found '" +
-                              name + "'");
+  throw InputError("DODGEBENCH_KERNELS: expected baseline, avx2 or avx512, found '" + name + "'");
 }
 
 Isa Selected() {
@@ -65,8 +65,8 @@ Isa Selected() {
                                      : Isa::kBaseline;
     const Isa chosen = IsaByName(wanted);
     if (!Supported(chosen))
-      throw std::invalid_argument(std::string("DODGEBENCH_KERNELS=") + wanted +
-                                  ": this CPU cannot run those kernels");
+      throw InputError(std::string("DODGEBENCH_KERNELS=") + wanted +
+                       ": this CPU cannot run those kernels");
     return chosen;
   }();
   return isa;

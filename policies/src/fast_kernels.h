@@ -15,10 +15,10 @@ enum class Isa { kBaseline, kAvx2, kAvx512 };
 // What the kernels run: the environment variable DODGEBENCH_KERNELS (baseline, avx2 or avx512)
 // where it is set, else the best this CPU runs (kAvx512 where it has AVX-512 F, VL, BW and DQ,
 // else kAvx2 where it has AVX2). Read once; a name it does not know, or one this CPU cannot run,
-// throws std::invalid_argument (every call, so that the loader reports it).
+// throws InputError (on every call, so that the loader reports it).
 Isa Selected();
 bool Supported(Isa isa);
-// "baseline", "avx2" or "avx512"; and back (std::invalid_argument for any other name).
+// "baseline", "avx2" or "avx512"; and back (InputError for any other name).
 const char* Name(Isa isa);
 Isa IsaByName(const std::string& name);
 

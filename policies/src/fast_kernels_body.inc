@@ -65,7 +65,8 @@ inline void AffineBlock(const float* __restrict w, const float* __restrict b,
     for (size_t k = 0; k < kWidth; ++k) y[q * K + k] = acc[q][k];
 }
 
-// Outputs in groups of 8 (blocks of 32 columns, then 8, then single ones), the rest one at a time.
+// Outputs in groups of 8 (blocks of 32 columns, then 8, then single ones), the rest one at a time
+// (by AffineColumns: AffineBlock<1, ...> measured slower).
 void ColumnsAffine(const float* __restrict w, const float* __restrict b, const float* __restrict h,
                    size_t n_out, size_t n, size_t K, bool tanh_after, float* __restrict y) {
   constexpr size_t kOut = 8;

@@ -16,9 +16,7 @@ TorchRuntime GetTorchRuntime() {
 #include <dlfcn.h>
 
 #include <cstdlib>
-#include <stdexcept>
 
-#include "dodge/physics/errors.h"
 #include "fast_kernels.h"
 
 namespace dodge {
@@ -63,15 +61,11 @@ std::string BlasName() {
          (ThreadCountInvariant(core) ? "" : " (one thread: their products change with the count)");
 }
 std::string FastPathKernels() {
-  try {
-    const kernels::Isa isa = kernels::Selected();
-    const char* wanted = std::getenv("DODGEBENCH_KERNELS");
-    return std::string(kernels::Name(isa)) +
-           (wanted != nullptr && *wanted != '\0' ? " (DODGEBENCH_KERNELS)" : " (this CPU's best)") +
-           "; the same bits with baseline, avx2 or avx512";
-  } catch (const std::invalid_argument& e) {
-    throw InputError(e.what());
-  }
+  const kernels::Isa isa = kernels::Selected();
+  const char* wanted = std::getenv("DODGEBENCH_KERNELS");
+  return std::string(kernels::Name(isa)) +
+         (wanted != nullptr && *wanted != '\0' ? " (DODGEBENCH_KERNELS)" : " (this CPU's best)") +
+         "; the same bits with baseline, avx2 or avx512";
 }
 
 }  // namespace dodge

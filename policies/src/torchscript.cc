@@ -513,11 +513,7 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
   }
   const char* only = std::getenv("DODGEBENCH_TORCHSCRIPT_ONLY");
   if (only == nullptr || std::string(only) != "1") {
-    try {
-      kernels::Selected();  // a bad DODGEBENCH_KERNELS is the user's error, not the module's
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
+    kernels::Selected();  // throws for a bad DODGEBENCH_KERNELS: the user's error, not the module's
     try {
       policy->EnableFastPath();
     } catch (const std::exception&) {

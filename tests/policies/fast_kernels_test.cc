@@ -8,8 +8,9 @@
 #include <cmath>
 #include <cstring>
 #include <random>
-#include <stdexcept>
 #include <vector>
+
+#include "dodge/physics/errors.h"
 
 namespace dodge::kernels {
 namespace {
@@ -109,7 +110,7 @@ TEST(FastKernels, InstructionSetsAreNamed) {
   try {
     IsaByName("sse9");
     ADD_FAILURE() << "no exception";
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "DODGEBENCH_KERNELS: expected baseline, avx2 or avx512, found 'sse9'");
   }
   EXPECT_TRUE(Supported(Isa::kBaseline));
