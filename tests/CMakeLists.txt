@@ -60,3 +60,6 @@ add_test(NAME Report.Browser
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/web)
 set_tests_properties(Report.Browser PROPERTIES
   ENVIRONMENT "DODGEBENCH=$<TARGET_FILE:dodgebench>" TIMEOUT 300)
+
+# The documentation checks (tests/docs/).
+add_subdirectory(docs)
