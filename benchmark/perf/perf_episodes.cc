@@ -2,8 +2,8 @@
 // at least 1000x real time), the reactive and lookahead planners and DodgeDrone's own TorchScript
 // MLP baseline (55 -> 256 -> 256 -> 4); and the cost of one control step of the shipped policies
 // (assets/policies/), on the Eigen fast path and through the TorchScript interpreter; the cost of
-// building two observations; and the 48-nearest query in the environments, with one forest episode
-// of the student shipped before the present one. Each iteration flies one episode of the next
+// building two observations; and the 48-nearest query in the environments, with forest episodes
+// of the shipped student. Each iteration flies one episode of the next
 // scenario; `x_realtime` is simulated seconds per wall second, `steps_per_s` control steps per
 // second. The README quotes the medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
@@ -105,51 +105,8 @@ void Act(benchmark::State& state, const std::string& file, bool torchscript_only
 }
 void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
 void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
-// The teacher shipped before the present one (135 clearances, the same head), and the one before
-// that (an MLP over the same observation, one output per candidate, no candidate head).
-void BM_ActClearanceHeadTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/attempts/teacher-clearance-head-env.pt", false);
-}
-void BM_ActPreviousTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/attempts/teacher-clearance-env.pt", false);
-}
-// The fast teacher, imitation of builtin:lookahead (225 candidates, the same head).
-void BM_ActFastTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/experiments/teacher-lookahead.pt", false);
-}
-// The second fast teacher, imitation of builtin:lookahead:speed=17 with its new path model.
-void BM_ActFastTeacher2FastPath(benchmark::State& state) {
-  Act(state, "../../results/training/experiments/teacher-lookahead-loop.pt", false);
-}
-// The first fast teacher's student (225 candidates, the same LSTM and head as the shipped one).
-void BM_ActFastStudentFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/experiments/student-lookahead.pt", false);
-}
-// The second fast teacher's student.
-void BM_ActFastStudent2FastPath(benchmark::State& state) {
-  Act(state, "../../results/training/experiments/student-lookahead-loop.pt", false);
-}
-// The environment teacher (270 candidates: the fan with a sixth speed; a copy is
-// assets/policies/teacher.pt) and its student (the networks of the shipped student).
-void BM_ActEnvTeacherFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/experiments/teacher-lookahead-env.pt", false);
-}
-void BM_ActEnvStudentFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/experiments/student-lookahead-env.pt", false);
-}
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
-// The student shipped before the present one (135 clearances, the same LSTM and head).
-void BM_ActClearanceHeadStudentFastPath(benchmark::State& state) {
-  Act(state,
-      "../../results/training/attempts/"
-      "student-clearance-head-env-streams-estimated-envval-hard-warm.pt",
-      false);
-}
-// The student before that (the same LSTM with a linear output layer, no candidate head).
-void BM_ActPreviousStudentFastPath(benchmark::State& state) {
-  Act(state, "../../results/training/attempts/student-clearance-still.pt", false);
-}
 // The candidate head's layers alone, at the shipped teacher's sizes: 32 units over 288 columns
 // (270 candidates padded to a multiple of 32), the first layer, the 32 -> 32 layer with its tanh,
 // and the tanh alone; fast_kernels.h's arithmetic on this CPU's widest instruction set.
@@ -213,17 +170,7 @@ BENCHMARK(BM_HeadSecondLayer)
 BENCHMARK(BM_HeadTanh)->Arg(288)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActTeacherTorchScript)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActClearanceHeadTeacherFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActPreviousTeacherFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActFastTeacherFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActFastTeacher2FastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActFastStudentFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActFastStudent2FastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActEnvTeacherFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActEnvStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActClearanceHeadStudentFastPath)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ActPreviousStudentFastPath)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 
 // Building one observation component at the start of the first medium test scenario, flying
@@ -328,14 +275,12 @@ BENCHMARK(BM_Nearest48ForestMedium)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Nearest48WarehouseMedium)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Nearest48OpenFieldMedium)->Unit(benchmark::kMicrosecond);
 
-// The student shipped when the nearest query was made faster (its figures in the README).
+// Episodes of the shipped student (assets/policies/student.pt) in the forest: its observation, its
+// network and the nearest query together. It used to fly the student shipped before this one
+// (135 clearances, a cheaper observation): figures measured with that one are not comparable.
 void BM_EpisodeStudentForestMedium(benchmark::State& state) {
   static const std::vector<World> worlds = MakeWorlds("forest-medium", 4);
-  Episodes(state,
-           std::string(DODGE_SOURCE_DIR) +
-               "/results/training/attempts/"
-               "student-clearance-head-env-streams-estimated-envval-hard-warm.pt",
-           worlds);
+  Episodes(state, std::string(DODGE_SOURCE_DIR) + "/assets/policies/student.pt", worlds);
 }
 BENCHMARK(BM_EpisodeStudentForestMedium)->Unit(benchmark::kMillisecond)->Iterations(8);
 

@@ -11,12 +11,7 @@ bin=${DODGEBENCH:-build/bin/dodgebench}
 out=results/leaderboard
 suites=(dodgedrone-easy dodgedrone-medium dodgedrone-hard)
 for e in warehouse street forest wasteland; do for l in easy medium hard; do suites+=("$e-$l"); done; done
-policies=(assets/policies/teacher.pt assets/policies/student.pt
-          results/training/attempts/teacher-clearance-head-env.pt
-          results/training/attempts/student-clearance-head-env-streams-estimated-envval-hard-warm.pt
-          results/training/attempts/teacher-clearance-env.pt
-          results/training/attempts/teacher-environments.pt assets/policies/teacher-speed-limited.pt
-          results/training/attempts/student-clearance-privileged.pt
+policies=(assets/policies/teacher.pt assets/policies/student.pt assets/policies/teacher-speed-limited.pt
           builtin:straight builtin:reactive builtin:reactive:slots=48)
 redo=("$@")
 for r in "${redo[@]}"; do
