@@ -35,13 +35,15 @@ esac
 
 # Build tools and the libraries: Bullet, FCL, Eigen, LibTorch, assimp, Ceres, GoogleTest, plus
 # yaml-cpp, CLI11 and Google Benchmark; for `dodgebench report`'s tests and PNG charts, Chromium
-# and matplotlib. This list is the single source of truth.
+# and matplotlib; for the user guide's example policies (docs/guide/examples/, test
+# Docs.GuideExamples), Debian's PyTorch for Python, the same version (1.13) as libtorch-dev.
+# This list is the single source of truth.
 packages=(
   build-essential cmake ninja-build pkg-config ccache git
   libeigen3-dev libbullet-dev libfcl-dev libassimp-dev libceres-dev zlib1g-dev
   libtorch-dev libopenblas0-pthread libyaml-cpp-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  chromium python3-matplotlib
+  chromium python3-matplotlib python3-torch
 )
 # `dodgebench report` bundles its browser code with npm (web/); Node.js may already come from
 # elsewhere (NodeSource's nodejs carries its own npm), so Debian's are installed only if absent.
