@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # -O3 -DNDEBUG (our DODGE_CHECK stays on regardless; Eigen's per-coefficient asserts go;
-# -O3 makes the model step ~20 % faster than -O2, see README "Performance").
+# -O3 makes the model step ~20 % faster than -O2, see docs/performance.md).
 # Never -ffast-math (breaks NaN checks) or -march=native (changes FCL's and Eigen's object
 # layout against the Debian libraries).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")

@@ -1,5 +1,5 @@
 # The dodgedrone preset with c0, motor time constant, yaw torque coefficient and inertia moved
-# 10-20 % off: the starting point of the log-fit example in the README.
+# 10-20 % off: the starting point of the log-fit example in docs/reference/fit.md.
 format: dodgebench-vehicle/1
 name: dodgedrone_guess
 description: A deliberately wrong starting point (10-20 % off) for the log-fit example

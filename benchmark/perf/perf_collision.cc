@@ -2,7 +2,7 @@
 // nearest signed distances (what an episode step costs), in two worlds:
 //   - 1000 primitive obstacles over the 60 x 20 x 10 m course, a quarter of them moving;
 //   - a 50k-triangle environment mesh (ground grid + 200 tree trunks, one node each).
-// The README quotes the medians from:
+// docs/performance.md quotes the medians from:
 //   build/bin/perf_collision --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

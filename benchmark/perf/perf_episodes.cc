@@ -5,7 +5,7 @@
 // building two observations; and the 48-nearest query in the environments, with forest episodes
 // of the shipped student. Each iteration flies one episode of the next
 // scenario; `x_realtime` is simulated seconds per wall second, `steps_per_s` control steps per
-// second. The README quotes the medians from:
+// second. docs/performance.md quotes the medians from:
 //   build/bin/perf_episodes --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

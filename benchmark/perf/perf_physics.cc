@@ -1,5 +1,5 @@
 // Speed of the quadrotor model: one 0.02 s control step (8 sub-steps of 2.5 ms) of the
-// dodgedrone preset, from hover and under aggressive random commands. The README quotes
+// dodgedrone preset, from hover and under aggressive random commands. docs/performance.md quotes
 // steps per second from:  build/bin/perf_physics --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 

@@ -1,6 +1,6 @@
 // Speed of the scenario tools: importing the organisers' full DodgeDrone hard scene (988 static
 // + 132 moving spheres, 132 trajectory CSVs), generating a hard scenario in the open field and
-// in the forest, and the difficulty summary. The README quotes the medians from:
+// in the forest, and the difficulty summary. docs/performance.md quotes the medians from:
 //   build/bin/perf_scenarios --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

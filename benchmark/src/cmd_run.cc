@@ -219,7 +219,7 @@ void AddRun(CLI::App* app) {
       "--policy", args->policies,
       "builtin:hover|straight[:speed=S]|reactive[:speed=S,slots=N]|lookahead[:speed=S,slots=N,"
       "behind=D,slow=V,gate=G], replay:CMDS.csv, plugin:LIB.so or a TorchScript .pt "
-      "(repeatable; README, Policies)");
+      "(repeatable; docs/guide/policies.md)");
   sub->add_option("--suite", args->suites, "Built-in suite name or suite file (repeatable)");
   sub->add_option("--scenarios", args->scenarios, "Scenario files or folders of them (repeatable)");
   sub->add_option("--episodes-per-scenario", args->episodes, "Episodes per scenario and policy")

@@ -1,5 +1,5 @@
 // `dodgebench train teacher|student`: trains a policy from a dodgebench-train/1 configuration
-// and writes it as a dodgebench-policy/1 archive (see README "train").
+// and writes it as a dodgebench-policy/1 archive (docs/reference/train.md).
 #include <iostream>
 #include <memory>
 

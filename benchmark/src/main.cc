@@ -1,4 +1,4 @@
-// dodgebench: the command-line tool. See README.md for every subcommand.
+// dodgebench: the command-line tool. docs/reference/ has a page per subcommand.
 #include <malloc.h>
 
 #include <cstdio>

@@ -267,7 +267,7 @@ void LookaheadPath(const QuadState<double>& x, const Command<double>& pending,
 // drone's state, motor speeds and pending command). Measured over these 48 cases: at most
 // 0.14 m from steady flight, exact at cruise; from within the turn 15 of 24 within 0.2 m, but up
 // to 1.55 m where c reverses the roll: there the rotors reach their lowest speed (logged in a
-// temporary build), a limit the linear model leaves out (README, "Policies"). The velocity
+// temporary build), a limit the linear model leaves out (docs/guide/policies.md). The velocity
 // loop alone, which the planner used before, ended 0.21 to 0.55 m off on 18 of the steady cases
 // (this test at commit 998d006).
 TEST(Builtins, LookaheadPathModelAgainstTheSimulator) {

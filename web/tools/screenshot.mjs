@@ -1,4 +1,4 @@
-// Screenshots of a dodgebench report in headless Chromium (the README's pictures).
+// Screenshots of a dodgebench report in headless Chromium (the pictures in docs/report/).
 //   node web/tools/screenshot.mjs REPORT_DIR OUT.png [--select CSS] [--episode K] [--time T|contact]
 //     [--height PX]
 // --select: the element to capture (default: the whole page); --episode: click recording K in

@@ -4,7 +4,7 @@
 // creates a per-episode state and maps an observation to a command. A loaded policy is const and
 // shared by every thread; everything that changes during an episode lives in its PolicyState.
 //
-// Observation layouts are ordered lists of named components (README "Observations" documents
+// Observation layouts are ordered lists of named components (docs/guide/observations.md documents
 // the vocabulary and the presets index by index). Frames: world x toward the goal, y left, z up;
 // R_WB maps body to world; SI units; built from the state after the step, obstacles at the same
 // instant.
@@ -94,14 +94,14 @@ struct ObservationLayout {
   std::vector<ObservationComponent> components;
   size_t Size() const;
   bool Privileged() const;       // any velocity-bearing obstacle field: a teacher layout
-  std::string Describe() const;  // one line per value index, for the README and errors
+  std::string Describe() const;  // one line per value index, for policy-info and errors
 };
 
 // "dodgedrone-v1", "teacher-v1", "student-v1"; throws InputError for other names.
 ObservationLayout ObservationPreset(const std::string& name);
 std::vector<std::string> ObservationPresetNames();
 // A preset name (scalar) or a component list, as in a policy's metadata. Sizes stated in the
-// metadata (`size` per component) are checked. Unknown keys are ignored.
+// metadata (`size` per component) are checked. A key a component does not know is an error.
 ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::string& where);
 // The layout as ParseObservationLayout reads it, in JSON: a preset's name, or the component
 // list (with each component's `size`) for any other layout.

@@ -19,7 +19,7 @@
 
 namespace dodge {
 
-// The built-in environments, in the order the README lists them.
+// The built-in environments, in the order docs/guide/scenarios.md lists them.
 const std::vector<std::string>& BuiltinEnvironments();
 // The folder holding assets/ (vehicle-independent data: environments, levels): the
 // DODGEBENCH_ASSETS environment variable when set, else the source tree's assets/ folder.

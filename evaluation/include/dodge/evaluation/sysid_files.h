@@ -1,4 +1,4 @@
-// Input files of system identification: thrust-stand tables (CSV, documented in the README).
+// Input files of system identification: thrust-stand tables (CSV, documented in docs/reference/fit.md).
 #pragma once
 
 #include <cstdint>

@@ -110,7 +110,7 @@ size_t FindCandidateClearance(const ObservationLayout& layout,
                               const std::vector<Eigen::Vector3d>& candidates);
 
 // The thesis' reward (its equations 2-15), every coefficient a field; `docs/training.md`-style
-// notes are in the README ("Training"). Per control step:
+// notes are in docs/reference/train.md. Per control step:
 //   progress * dx  +  position * p_x
 //   + velocity * || mask (.) log(1 + min(cap, |v_i|)) ||   (x: forward speed only, max(v_x, 0);
 //     with velocity_form goal_error: |v_i - goal_velocity_i| instead)
