@@ -1,7 +1,7 @@
 // `dodgebench compare-modes`: how many true collisions each collision mode detects, for straight
-// passes at 5-30 m/s past spheres of 0.05-1.5 m (the table in docs/reference/compare-modes.md). The truth is exact:
-// a body translating along x touches a sphere iff the sphere's centre, projected on the y-z
-// plane, lies within R of the body's projection (a box and four thin rectangles).
+// passes at 5-30 m/s past spheres of 0.05-1.5 m (the table in docs/reference/compare-modes.md). The
+// truth is exact: a body translating along x touches a sphere iff the sphere's centre, projected on
+// the y-z plane, lies within R of the body's projection (a box and four thin rectangles).
 #include <cmath>
 #include <cstdio>
 #include <memory>

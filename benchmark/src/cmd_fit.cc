@@ -404,7 +404,8 @@ void AddFit(CLI::App* app) {
   auto args = std::make_shared<FitArgs>();
   CLI::App* sub = app->add_subcommand(
       "fit", "Fit vehicle parameters to flight logs or to a thrust-stand table");
-  sub->add_option("--log", args->logs, "Flight log CSV (repeatable); columns: docs/reference/fit.md");
+  sub->add_option("--log", args->logs,
+                  "Flight log CSV (repeatable); columns: docs/reference/fit.md");
   sub->add_option("--also", args->also,
                   "Also fit these (comma-separated): c1, c2, drag_cubic_x, drag_cubic_y, "
                   "drag_cubic_z, motor_speed_min, motor_speed_max")

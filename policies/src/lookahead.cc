@@ -4,7 +4,8 @@
 // delay) instead of a fixed turn lag, and it takes a candidate only when some second candidate,
 // flown from where the first one leaves the drone, keeps a margin as well: it does not fly into a
 // place it cannot leave. The constants were chosen at 10-17 m/s on the open field's medium and
-// hard test suites, then checked on training seeds (docs/guide/policies.md; the runs in docs/experiments/).
+// hard test suites, then checked on training seeds (docs/guide/policies.md; the runs in
+// docs/experiments/).
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>

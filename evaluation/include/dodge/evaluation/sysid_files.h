@@ -1,4 +1,5 @@
-// Input files of system identification: thrust-stand tables (CSV, documented in docs/reference/fit.md).
+// Input files of system identification: thrust-stand tables (CSV, documented in
+// docs/reference/fit.md).
 #pragma once
 
 #include <cstdint>

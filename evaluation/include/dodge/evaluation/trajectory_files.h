@@ -1,5 +1,6 @@
 // The file formats of `dodgebench simulate`: an initial state (YAML), a command sequence (CSV)
-// and the resulting trajectory (CSV, 17 significant digits). Documented in docs/reference/simulate.md.
+// and the resulting trajectory (CSV, 17 significant digits). Documented in
+// docs/reference/simulate.md.
 #pragma once
 
 #include <string>
