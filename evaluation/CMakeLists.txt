@@ -3,8 +3,6 @@
 add_library(dodge_evaluation
   src/csv.cc
   src/dodgedrone.cc
-  src/candidate_fan.cc
-  src/lookahead_fan.cc
   src/environment_clearance.cc
   src/episode.cc
   src/generator.cc

@@ -1,6 +1,7 @@
 # dodge::policies: built-in policies, the TorchScript and plugin loaders, training (LibTorch).
 add_library(dodge_policies src/torch_runtime.cc src/builtin.cc src/lookahead.cc src/load.cc src/plugin.cc
-  src/torchscript.cc src/fast_kernels.cc)
+  src/torchscript.cc src/fast_kernels.cc src/feature_policy.cc
+  src/planning/candidate_fan.cc src/planning/lookahead_fan.cc src/planning/feature_stage.cc)
 add_library(dodge::policies ALIAS dodge_policies)
 # The fast path's kernels give the same bits for every instruction set (fast_kernels.h): no fused
 # multiply-add, even in a build for a CPU that has it; -fno-trapping-math lets GCC turn the

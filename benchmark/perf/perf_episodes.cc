@@ -12,11 +12,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 
 #include "dodge/evaluation/episode.h"
 #include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/policies/load.h"
+#include "dodge/policies/planning/feature_stage.h"
 #include "dodge/policies/torch_runtime.h"
 #include "fast_kernels.h"
 
@@ -175,23 +177,31 @@ BENCHMARK(BM_ActStudentTorchScript)->Unit(benchmark::kMicrosecond);
 
 // Building one observation component at the start of the first medium test scenario, flying
 // at 6 m/s: the 48 nearest obstacles as slots, and the clearance of the 135 candidates from them
-// (which queries the same 48 and scores every candidate against each).
-void Observe(benchmark::State& state, const std::string& layout_yaml, double t = 0.0) {
+// (which queries the same 48 and scores every candidate against each). A feature component
+// (candidate_clearance) is sensed for and computed by the feature stage, as a policy does:
+// `stage_only` times the stage alone, without the sensing.
+void Observe(benchmark::State& state, const std::string& layout_yaml, double t = 0.0,
+             bool stage_only = false) {
   const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
   const dodge::ObservationLayout layout =
       dodge::ParseObservationLayout(YAML::Load(layout_yaml), "benchmark");
   const dodge::Scenario scenario =
       dodge::SuiteScenario(dodge::LoadSuiteByName("dodgedrone-medium"), 0).scenario;
   const dodge::CollisionWorld world(dodge::WorldObjects(scenario), vehicle);
-  dodge::ObservationBuilder builder(layout, scenario, world);
+  std::optional<dodge::FeatureStage> stage;
+  if (layout.HasFeatures()) stage.emplace(layout, vehicle);
+  dodge::ObservationBuilder builder(stage ? stage->sensing() : layout, scenario, world);
   dodge::QuadState<double> s;
   s.p_WB = dodge::SampleStart(scenario.start, 0).p_WB + Eigen::Vector3d(8, 0, 1);
   s.v_WB = Eigen::Vector3d(6, 0, 0);
   s.motor_speeds = vehicle.HoverMotorSpeeds();
-  std::vector<double> obs(builder.size());
+  std::vector<double> sensed(builder.size()), obs(layout.Size());
+  const auto scratch = stage ? stage->NewScratch() : nullptr;
+  if (stage_only) builder.Build(s, t, sensed.data());
   for (auto _ : state) {
-    builder.Build(s, t, obs.data());
-    benchmark::DoNotOptimize(obs.data());
+    if (!stage_only) builder.Build(s, t, sensed.data());
+    if (stage) stage->Compute(sensed.data(), obs.data(), scratch.get());
+    benchmark::DoNotOptimize(stage ? obs.data() : sensed.data());
   }
 }
 // The planners' slots (FanObstacles): `count` of them, and `extra` keys.
@@ -239,6 +249,14 @@ void BM_Observe270LookaheadClearancesEstimatedAt1s(benchmark::State& state) {
           "speeds: [17, 14.45, 11.9, 8.5, 5.1, 2.5], obstacle_velocities: estimated}]",
           1.0);
 }
+// The shipped teacher's feature stage alone, from what it senses.
+void BM_FeatureStage270Lookahead(benchmark::State& state) {
+  Observe(state,
+          "[{component: candidate_clearance, count: 160, model: lookahead, "
+          "speeds: [17, 14.45, 11.9, 8.5, 5.1, 2.5]}]",
+          0.0, true);
+}
+BENCHMARK(BM_FeatureStage270Lookahead)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe270LookaheadClearances)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe270LookaheadClearancesEstimatedAt1s)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Observe160SlotsAhead)->Unit(benchmark::kMicrosecond);

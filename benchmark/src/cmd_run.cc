@@ -204,7 +204,14 @@ void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
   if (s.action_delay_steps)
     std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
   if (s.vehicle_mass) std::printf("  assumes a %.6g kg vehicle\n", *s.vehicle_mass);
-  std::printf("  observation: %s, %zu values%s\n\n| index | value |\n|---|---|\n%s",
+  const std::string stage = DescribeFeatureStage(*policy);
+  if (!stage.empty())
+    std::printf(
+        "  feature stage (computed by the policy, inside its timed decision, from what it "
+        "senses):\n    %s\n  network input: %s (policy-info's table below is what the evaluator "
+        "senses for it)\n",
+        stage.c_str(), s.runtime.c_str());
+  std::printf("  observation (sensed): %s, %zu values%s\n\n| index | value |\n|---|---|\n%s",
               s.observation.name.c_str(), s.observation.Size(),
               s.observation.Privileged() ? " (privileged)" : "", s.observation.Describe().c_str());
 }

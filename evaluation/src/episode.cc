@@ -197,8 +197,9 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
   EpisodeStepper episode(scenario, world, vehicle, spec.observation, spec.control_hz, config, seed);
   std::vector<double> obs(episode.observation_size());
   std::unique_ptr<PolicyState> policy_state = policy.NewEpisode();
-  std::vector<double> latencies;
+  std::vector<double> latencies, features;
   latencies.reserve(static_cast<size_t>(scenario.time_limit * spec.control_hz) + 1);
+  features.reserve(latencies.capacity());
   while (!episode.done()) {
     // The policy acts on the state at t (after the previous step).
     episode.Observe(obs.data());
@@ -213,10 +214,12 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
     latencies.push_back(
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - before)
             .count());
+    features.push_back(policy_state ? policy_state->feature_us : 0.0);
     episode.Step(cmd);
   }
   EpisodeResult r = std::move(episode.mutable_result());
   r.latencies_us = std::move(latencies);
+  r.feature_us = std::move(features);
   return r;
 }
 

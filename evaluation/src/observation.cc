@@ -6,8 +6,8 @@
 #include <limits>
 #include <sstream>
 
-#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
+#include "dodge/physics/check.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/yaml_reader.h"
 
@@ -52,6 +52,10 @@ const char* FieldName(ObstacleField f) {
       return "velocity_direction";
     case ObstacleField::kEstimatedVelocityWorld:
       return "estimated_velocity_world";
+    case ObstacleField::kCentreWorld:
+      return "centre_world";
+    case ObstacleField::kPreviousCentreWorld:
+      return "previous_centre_world";
   }
   return "?";
 }
@@ -112,8 +116,10 @@ size_t ObservationComponent::Size() const {
     case Kind::kBodyRates:
       return 3;
     case Kind::kMotorSpeeds:
-    case Kind::kPendingCommand:
+    case Kind::kQuaternion:
       return 4;
+    case Kind::kPendingCommand:
+      return pending_presence ? 5 : 4;
     case Kind::kRotationMatrix:
       return 9;
     case Kind::kWorldBoxDistance:
@@ -143,6 +149,12 @@ bool ObservationLayout::Privileged() const {
   return false;
 }
 
+bool ObservationLayout::HasFeatures() const {
+  for (const auto& c : components)
+    if (c.kind == Kind::kCandidateClearance) return true;
+  return false;
+}
+
 std::string ObservationLayout::Describe() const {
   std::ostringstream out;
   size_t i = 0;
@@ -169,10 +181,14 @@ std::string ObservationLayout::Describe() const {
       case Kind::kBodyRates:
         line(3, "body rates w_WB_B (rad/s)");
         break;
+      case Kind::kQuaternion:
+        line(4, "attitude q_WB: w, x, y, z");
+        break;
       case Kind::kMotorSpeeds:
         line(4, "motor speeds (rad/s), rotors in the vehicle's order");
         break;
       case Kind::kPendingCommand:
+        if (c.pending_presence) line(1, "1 when a command is pending (an action delay), else 0");
         line(4,
              "the command applied over the next step (action delay): collective thrust (m/s^2), "
              "body rates (rad/s); zeros without a delay");
@@ -194,6 +210,9 @@ std::string ObservationLayout::Describe() const {
             c.fields.end())
           f += " [estimated_velocity_world: from the centres " + FormatDouble(c.velocity_interval) +
                " s apart]";
+        if (std::find(c.fields.begin(), c.fields.end(), ObstacleField::kPreviousCentreWorld) !=
+            c.fields.end())
+          f += " [previous_centre_world: " + FormatDouble(c.velocity_interval) + " s before]";
         std::string sort = c.sort == ObservationComponent::Sort::kSurfaceDistance
                                ? "nearest by signed surface distance"
                                : "nearest by centre distance clipped at " +
@@ -212,20 +231,20 @@ std::string ObservationLayout::Describe() const {
       case Kind::kCandidateClearance: {
         std::string speeds;
         for (double v : c.fan_speeds) speeds += (speeds.empty() ? "" : ", ") + FormatDouble(v);
-        line(c.Size(), "clearance (m, at most " + FormatDouble(c.clearance_clip) +
-                           ") of each candidate velocity, speeds (" + speeds + ") m/s x " +
-                           std::to_string(c.fan_headings) + " headings every " +
-                           FormatDouble(c.fan_heading_step_deg) + " deg x " +
-                           std::to_string(c.fan_climbs) + " climbs every " +
-                           FormatDouble(c.fan_climb_step_deg) + " deg (innermost), from the " +
-                           std::to_string(c.count) + " nearest obstacles " +
-                           (std::isfinite(c.behind)
-                                ? "(none more than " + FormatDouble(c.behind) + " m behind) "
-                                : "") +
-                           FanVelocitiesText(c) +
-                           (c.fan_model == ObservationComponent::FanModel::kLookahead
-                                ? "; builtin:lookahead's two-segment model"
-                                : ""));
+        line(c.Size(),
+             "[feature, computed by the policy] clearance (m, at most " +
+                 FormatDouble(c.clearance_clip) + ") of each candidate velocity, speeds (" +
+                 speeds + ") m/s x " + std::to_string(c.fan_headings) + " headings every " +
+                 FormatDouble(c.fan_heading_step_deg) + " deg x " + std::to_string(c.fan_climbs) +
+                 " climbs every " + FormatDouble(c.fan_climb_step_deg) +
+                 " deg (innermost), from the " + std::to_string(c.count) + " nearest obstacles " +
+                 (std::isfinite(c.behind)
+                      ? "(none more than " + FormatDouble(c.behind) + " m behind) "
+                      : "") +
+                 FanVelocitiesText(c) +
+                 (c.fan_model == ObservationComponent::FanModel::kLookahead
+                      ? "; builtin:lookahead's two-segment model"
+                      : ""));
         break;
       }
     }
@@ -388,11 +407,15 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
       case Kind::kBodyRates:
         e = "\"component\": \"body_rates\"";
         break;
+      case Kind::kQuaternion:
+        e = "\"component\": \"quaternion\"";
+        break;
       case Kind::kMotorSpeeds:
         e = "\"component\": \"motor_speeds\"";
         break;
       case Kind::kPendingCommand:
         e = "\"component\": \"pending_command\"";
+        if (c.pending_presence) e += ", \"presence\": true";
         break;
       case Kind::kWorldBoxDistance: {
         e = "\"component\": \"world_box_distance\", \"faces\": [";
@@ -422,7 +445,9 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
              (c.pad_beyond_range ? "\"pad\"" : "\"true_value\"") +
              ", \"padding\": " + numbers(c.padding);
         if (std::find(c.fields.begin(), c.fields.end(), ObstacleField::kEstimatedVelocityWorld) !=
-            c.fields.end())
+                c.fields.end() ||
+            std::find(c.fields.begin(), c.fields.end(), ObstacleField::kPreviousCentreWorld) !=
+                c.fields.end())
           e += ", \"velocity_interval\": " + FormatDouble(c.velocity_interval);
         break;
       }
@@ -496,12 +521,20 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
     } else if (kind == "body_rates") {
       c.kind = Kind::kBodyRates;
       OnlyKeys(n, {}, at);
+    } else if (kind == "quaternion") {
+      c.kind = Kind::kQuaternion;
+      OnlyKeys(n, {}, at);
     } else if (kind == "motor_speeds") {
       c.kind = Kind::kMotorSpeeds;
       OnlyKeys(n, {}, at);
     } else if (kind == "pending_command") {
       c.kind = Kind::kPendingCommand;
-      OnlyKeys(n, {}, at);
+      OnlyKeys(n, {"presence"}, at);
+      if (n["presence"]) {
+        const std::string v = n["presence"].Scalar();
+        if (v != "true" && v != "false") Bad(at + ".presence", "expected true or false");
+        c.pending_presence = v == "true";
+      }
     } else if (kind == "world_box_distance") {
       c.kind = Kind::kWorldBoxDistance;
       OnlyKeys(n, {"faces"}, at);
@@ -533,7 +566,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
             c.clamp_velocity_direction = f.begin()->second["clamp"].as<bool>();
         }
         bool found = false;
-        for (int k = 0; k <= static_cast<int>(ObstacleField::kEstimatedVelocityWorld); ++k) {
+        for (int k = 0; k <= static_cast<int>(ObstacleField::kPreviousCentreWorld); ++k) {
           if (name == FieldName(static_cast<ObstacleField>(k))) {
             c.fields.push_back(static_cast<ObstacleField>(k));
             found = true;
@@ -563,8 +596,11 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       c.pad_beyond_range = beyond == "pad";
       if (n["velocity_interval"] &&
           std::find(c.fields.begin(), c.fields.end(), ObstacleField::kEstimatedVelocityWorld) ==
+              c.fields.end() &&
+          std::find(c.fields.begin(), c.fields.end(), ObstacleField::kPreviousCentreWorld) ==
               c.fields.end())
-        Bad(at + ".velocity_interval", "only with the estimated_velocity_world field");
+        Bad(at + ".velocity_interval",
+            "only with the estimated_velocity_world or previous_centre_world field");
       c.velocity_interval = Number(n, "velocity_interval", c.velocity_interval, at);
       if (!(c.velocity_interval > 0))
         Bad(at + ".velocity_interval", "expected a positive time (s)");
@@ -585,7 +621,7 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       else if (model != "reactive")
         Bad(at + ".model", "expected reactive or lookahead, found '" + model + "'");
       c.behind = Behind(n, at);
-      c.count = Whole(n, "count", 1, kFanMaxSlots, "obstacle slots", at);
+      c.count = Whole(n, "count", 1, kMaxFeatureSlots, "obstacle slots", at);
       if (n["speeds"]) c.fan_speeds = Doubles(n["speeds"], at + ".speeds");
       if (c.fan_speeds.empty() || *std::min_element(c.fan_speeds.begin(), c.fan_speeds.end()) < 0)
         Bad(at + ".speeds", "expected a list of speeds >= 0 (m/s)");
@@ -616,8 +652,8 @@ ObservationLayout ParseObservationLayout(const YAML::Node& node, const std::stri
       Bad(at + ".component",
           "unknown component '" + kind +
               "' (goal_velocity, rotation_matrix, position, velocity, "
-              "body_rates, motor_speeds, pending_command, world_box_distance, obstacles, "
-              "candidate_clearance)");
+              "body_rates, quaternion, motor_speeds, pending_command, world_box_distance, "
+              "obstacles, candidate_clearance)");
     }
     if (n["size"]) {
       const double size = n["size"].as<double>();
@@ -642,24 +678,11 @@ ObservationBuilder::ObservationBuilder(const ObservationLayout& layout, const Sc
   scene_order_.resize(world.num_objects());
   for (size_t i = 0; i < scene_order_.size(); ++i) scene_order_[i] = i;
   scratch_.reserve(world.num_objects());
-  for (const ObservationComponent& c : layout.components) {
-    Fan fan;
-    if (c.kind == Kind::kCandidateClearance) {
-      fan.obstacles = FanObstacles(c.count);
-      fan.obstacles.behind = c.behind;
-      if (c.fan_velocities == ObservationComponent::FanVelocities::kEstimated) {
-        std::replace(fan.obstacles.fields.begin(), fan.obstacles.fields.end(),
-                     ObstacleField::kVelocityWorld, ObstacleField::kEstimatedVelocityWorld);
-        fan.obstacles.velocity_interval = c.velocity_interval;
-      }
-      fan.velocities = CandidateFan(c.fan_speeds, c.fan_headings, c.fan_heading_step_deg,
-                                    c.fan_climbs, c.fan_climb_step_deg);
-      if (c.fan_model == ObservationComponent::FanModel::kLookahead)
-        fan.lookahead.emplace(fan.velocities, world_.dynamics());
-      fan_slots_.resize(std::max(fan_slots_.size(), fan.obstacles.Size()));
-    }
-    fans_.push_back(std::move(fan));
-  }
+  for (const ObservationComponent& c : layout.components)
+    if (c.kind == Kind::kCandidateClearance)
+      throw InputError("observation '" + layout.name +
+                       "': candidate_clearance is a feature component, computed by the policy "
+                       "from what it senses (its feature stage), not by the evaluator");
 }
 
 void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out,
@@ -690,10 +713,17 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
       case Kind::kBodyRates:
         for (int i = 0; i < 3; ++i) *out++ = s.w_WB_B(i);
         break;
+      case Kind::kQuaternion:
+        *out++ = s.q_WB.w();
+        *out++ = s.q_WB.x();
+        *out++ = s.q_WB.y();
+        *out++ = s.q_WB.z();
+        break;
       case Kind::kMotorSpeeds:
         for (int i = 0; i < 4; ++i) *out++ = s.motor_speeds(i);
         break;
       case Kind::kPendingCommand:
+        if (c.pending_presence) *out++ = pending ? 1.0 : 0.0;
         *out++ = pending ? pending->collective_thrust : 0.0;
         for (int i = 0; i < 3; ++i) *out++ = pending ? pending->w_cmd_B(i) : 0.0;
         break;
@@ -704,25 +734,8 @@ void ObservationBuilder::Build(const QuadState<double>& s, double t, double* out
         Obstacles(c, s, R, t, out);
         out += c.Size();
         break;
-      case Kind::kCandidateClearance: {
-        Fan& fan = fans_[index];
-        Obstacles(fan.obstacles, s, R, t, fan_slots_.data());
-        if (c.fan_velocities == ObservationComponent::FanVelocities::kStill)  // values 4-6
-          for (int k = 0; k < c.count; ++k)
-            std::fill_n(fan_slots_.begin() + kFanSlotSize * k + 4, 3, 0.0);
-        double box[6];
-        for (int face = 0; face < 6; ++face) box[face] = bound_gap(face);
-        if (fan.lookahead) {
-          fan.lookahead->See(box, fan_slots_.data(), c.count, s, pending);
-          for (size_t k = 0; k < fan.velocities.size(); ++k)
-            *out++ = std::min(fan.lookahead->Value(k), c.clearance_clip);
-          break;
-        }
-        fan_model_.See(fan_slots_.data(), c.count);
-        for (const Eigen::Vector3d& v : fan.velocities)
-          *out++ = std::min(fan_model_.Clearance(s.p_WB, s.v_WB, box, v), c.clearance_clip);
-        break;
-      }
+      case Kind::kCandidateClearance:
+        DODGE_CHECK(false, "the constructor refuses feature components");
     }
   }
 }
@@ -840,6 +853,20 @@ void ObservationBuilder::Obstacles(const ObservationComponent& c, const QuadStat
               v = (centre - (past.p_WO + past.q_WO * o.shape.bounding_centre())) / h;
           }
           put3(v);
+          break;
+        }
+        case ObstacleField::kCentreWorld:
+          put3(centre);
+          break;
+        case ObstacleField::kPreviousCentreWorld: {
+          // As kEstimatedVelocityWorld reads it: (centre - this) / interval is that estimate.
+          Eigen::Vector3d before = centre;
+          const double h = c.velocity_interval;
+          if (t >= h * (1 - 1e-9)) {
+            const ObstacleState past = o.motion->At(std::max(0.0, t - h));
+            if (past.present) before = past.p_WO + past.q_WO * o.shape.bounding_centre();
+          }
+          put3(before);
           break;
         }
         case ObstacleField::kVelocityDirection: {

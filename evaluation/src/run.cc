@@ -42,7 +42,7 @@ const char* kEpisodeColumns =
     "contact_y_m,contact_z_m,mean_jerk_mps3,policy_calls,error";
 const char* kLatencyColumns =
     "policy,suite,scenario_index,episode,policy_calls,latency_mean_us,latency_p99_us,latency_max_"
-    "us";
+    "us,feature_mean_us";
 
 std::string Csv(const std::string& text) {
   if (text.find_first_of(",\"\n") == std::string::npos) return text;
@@ -267,6 +267,9 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
             double mean = 0;
             for (double l : r.latencies_us) mean += l;
             mean = r.latencies_us.empty() ? 0 : mean / static_cast<double>(r.latencies_us.size());
+            double feature = 0;
+            for (double l : r.feature_us) feature += l;
+            feature = r.feature_us.empty() ? 0 : feature / static_cast<double>(r.feature_us.size());
             const double maximum =
                 r.latencies_us.empty()
                     ? 0
@@ -274,7 +277,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
             std::ostringstream lat;
             lat << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ','
                 << e << ',' << r.policy_calls << ',' << FormatDouble(mean) << ','
-                << FormatDouble(Percentile(r.latencies_us, 0.99)) << ',' << FormatDouble(maximum);
+                << FormatDouble(Percentile(r.latencies_us, 0.99)) << ',' << FormatDouble(maximum)
+                << ',' << FormatDouble(feature);
             if (ec.record) {
               const fs::path dir = fs::path(config.out_dir) / "recordings" /
                                    SafeFileName(policies[p].label) / SafeFileName(suite.name);
@@ -357,7 +361,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
         s.suite = config.suites[si].name;
         s.level = group.first;
         s.environment = group.second;
-        std::vector<double> times, clearances, latencies, p99s;
+        std::vector<double> times, clearances, latencies, p99s, features;
         double avg = 0, maxs = 0;
         std::map<std::string, int> ends;
         for (const auto& [k, row] : rows) {
@@ -378,6 +382,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
           const auto c = SplitCsvLine(row);
           latencies.push_back(std::stod(c[5]));
           p99s.push_back(std::stod(c[6]));
+          features.push_back(c.size() > 8 ? std::stod(c[8]) : 0.0);
         }
         if (s.episodes > 0) {
           s.success_rate = static_cast<double>(s.successes) / s.episodes;
@@ -397,6 +402,9 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
           for (double l : latencies) sum += l;
           s.latency_mean_us = sum / static_cast<double>(latencies.size());
           s.latency_p99_us = Percentile(p99s, 0.99);
+          double feature = 0;
+          for (double l : features) feature += l;
+          s.feature_mean_us = feature / static_cast<double>(features.size());
         }
         for (const auto& kv : ends) s.ends.push_back(kv);
         summary.push_back(s);
@@ -448,9 +456,9 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
     pw = std::max(pw, static_cast<int>(rows[i].policy.size()));
     sw = std::max(sw, static_cast<int>(names[i].size()));
   }
-  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s  %s\n", pw, "policy",
-                sw, "suite", "n", "success [95% CI]", "time_s", "avg_mps", "max_mps", "clear_m",
-                "latency_us", "ends");
+  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s %10s  %s\n", pw,
+                "policy", sw, "suite", "n", "success [95% CI]", "time_s", "avg_mps", "max_mps",
+                "clear_m", "latency_us", "feature_us", "ends");
   out << line;
   for (size_t i = 0; i < rows.size(); ++i) {
     const SummaryRow& s = rows[i];
@@ -466,17 +474,17 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
       ends += (ends.empty() ? "" : " ") + k + ":" + std::to_string(v);
     char latency[48];
     std::snprintf(latency, sizeof latency, "%.1f/%.1f", s.latency_mean_us, s.latency_p99_us);
-    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s  %s\n", pw,
-                  s.policy.c_str(), sw, names[i].c_str(), s.episodes, success, time,
+    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s %10.1f  %s\n",
+                  pw, s.policy.c_str(), sw, names[i].c_str(), s.episodes, success, time,
                   s.average_speed_mean, s.max_speed_mean, s.min_clearance_median, latency,
-                  ends.c_str());
+                  s.feature_mean_us, ends.c_str());
     out << line;
   }
   out << "(success: goal reached without contact; time: mean time to finish of the successful "
          "episodes; "
          "avg/max: mean over episodes; clear: median of the minimum signed clearance; latency: "
-         "mean/p99 "
-         "wall time per policy call)\n";
+         "mean/p99 wall time per policy decision, its feature stage included; feature: the feature "
+         "stage's mean share)\n";
   return out.str();
 }
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "dodge/evaluation/candidate_fan.h"
+#include "dodge/policies/planning/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
-#include "dodge/evaluation/lookahead_fan.h"
+#include "dodge/policies/planning/lookahead_fan.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"

@@ -79,14 +79,19 @@ std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleP
                              vehicle);
   }
   if (spec.rfind("replay:", 0) == 0) return MakeReplayPolicy(spec.substr(7));
-  if (spec.rfind("plugin:", 0) == 0) return LoadPluginPolicy(spec.substr(7));
+  if (spec.rfind("plugin:", 0) == 0)
+    return WithFeatureStage(LoadPluginPolicy(spec.substr(7)), vehicle);
   if (!std::filesystem::exists(spec)) {
     throw InputError("policy '" + spec +
                      "': no such file (expected a TorchScript .pt, plugin:LIB.so, replay:CMDS.csv, "
                      "builtin:hover, builtin:straight[:speed=S], builtin:reactive[:speed=S] or "
                      "builtin:lookahead[:speed=S])");
   }
-  return LoadTorchScriptPolicy(spec);
+  return WithFeatureStage(LoadTorchScriptPolicy(spec), vehicle);
+}
+
+std::shared_ptr<const Policy> LoadNetworkPolicy(const std::string& file) {
+  return LoadTorchScriptPolicy(file);
 }
 
 }  // namespace dodge

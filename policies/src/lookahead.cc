@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "builtin.h"
-#include "dodge/evaluation/candidate_fan.h"
+#include "dodge/policies/planning/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
-#include "dodge/evaluation/lookahead_fan.h"
+#include "dodge/policies/planning/lookahead_fan.h"
 #include "dodge/physics/tracking.h"
 
 namespace dodge {

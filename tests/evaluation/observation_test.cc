@@ -3,7 +3,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/physics/errors.h"
 
 namespace dodge {
@@ -225,7 +224,8 @@ TEST(Observation, MetadataLayoutsAreChecked) {
                     "velocity_interval: 0.1}]"),
               HasSubstr("velocity_interval: only with obstacle_velocities: estimated"));
   EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], velocity_interval: 0.1}]"),
-              HasSubstr("velocity_interval: only with the estimated_velocity_world field"));
+              HasSubstr("velocity_interval: only with the estimated_velocity_world or "
+                        "previous_centre_world field"));
   EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [estimated_velocity_world], "
                     "velocity_interval: 0}]"),
               HasSubstr("velocity_interval: expected a positive time (s)"));
@@ -255,123 +255,6 @@ TEST(Observation, MetadataLayoutsAreChecked) {
               HasSubstr("p.json[0].frame: the benchmark implements only 'R_WB', found 'R_BW'"));
   EXPECT_THAT(error("[{component: obstacles, count: 2, fields: [radius], candidates: dynamic}]"),
               HasSubstr("p.json[0].candidates: the benchmark implements only 'all'"));
-}
-
-// The oracle for candidate_clearance: the drone's two legs (its velocity for FanClearance::kLag,
-// then the candidate's for kHorizon) and every obstacle's centre, sampled every 0.1 ms (end
-// points included) from the scenario itself; a sphere's clearance is the least centre distance less
-// its radius and the drone's reach; a wall's is the least distance of the centre to its face less
-// the reach.
-TEST(Observation, CandidateClearanceIsTheClosestApproachAlongEachCandidate) {
-  const double lag = FanClearance::kLag, horizon = FanClearance::kHorizon;
-  const double reach = FanClearance::kBody;
-  auto path = [&](const QuadState<double>& q, const Eigen::Vector3d& v, double t) {
-    return Eigen::Vector3d(q.p_WB + q.v_WB * std::min(t, lag) + v * std::max(0.0, t - lag));
-  };
-  auto bound_gap = [&](const Scenario& s, const QuadState<double>& q, const Eigen::Vector3d& v) {
-    const Eigen::Vector3d end = path(q, v, lag + horizon);
-    return std::min({end.y() - s.bounds.min.y(), s.bounds.max.y() - end.y(),
-                     end.z() - s.bounds.min.z() - FanClearance::kFloorMargin,
-                     s.bounds.max.z() - end.z()}) -
-           FanClearance::kBoundMargin;
-  };
-  const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
-  QuadState<double> q;
-  q.p_WB = Eigen::Vector3d(0, 0, 3);
-  q.v_WB = Eigen::Vector3d(3, 0.5, 0);
-  const YAML::Node node =
-      YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2]}]");
-  const ObservationLayout layout = ParseObservationLayout(node, "t");
-  ASSERT_EQ(layout.Size(), 90u);
-  EXPECT_TRUE(layout.Privileged());
-  const std::vector<Eigen::Vector3d> fan = CandidateFan({6, 2}, 9, 15, 5, 15);
-  ASSERT_EQ(fan.size(), 90u);
-
-  // Three spheres, one moving across the path and one beside the first leg, under a ceiling at
-  // 5.5 m.
-  Scenario spheres =
-      Spheres({{{6, 1.5, 3.5}, 0.8}, {{0.4, 0.75, 3}, 0.3}}, {{{4, -2, 3}, {0, 2, 0}}});
-  spheres.bounds.max.z() = 5.5;
-  const CollisionWorld sphere_world(WorldObjects(spheres), vehicle);
-  ObservationBuilder b(layout, spheres, sphere_world);
-  std::vector<double> o(b.size());
-  b.Build(q, 0.0, o.data());
-  double least = 1e9, most = -1e9;
-  int ceiling = 0;
-  for (size_t k = 0; k < fan.size(); ++k) {
-    double oracle = bound_gap(spheres, q, fan[k]);
-    for (int i = 0; i <= 14500; ++i) {
-      const double t = (lag + horizon) * i / 14500;
-      oracle = std::min(
-          {oracle, (Eigen::Vector3d(6, 1.5, 3.5) - path(q, fan[k], t)).norm() - 0.8 - reach,
-           (Eigen::Vector3d(0.4, 0.75, 3) - path(q, fan[k], t)).norm() - 0.3 - reach,
-           (Eigen::Vector3d(4, -2 + 2 * t, 3) - path(q, fan[k], t)).norm() - 0.5 - reach});
-    }
-    EXPECT_NEAR(o[k], oracle, 1e-6) << "candidate " << k << " " << fan[k].transpose();
-    least = std::min(least, oracle);
-    most = std::max(most, oracle);
-    ceiling += oracle == bound_gap(spheres, q, fan[k]);
-  }
-  EXPECT_GT(ceiling, 0);  // some candidates come closest to the ceiling
-  EXPECT_LT(least, 0.0);  // some candidates hit a sphere, others pass well clear
-  EXPECT_GT(most, 0.1);
-
-  // A wall across the path (10 m wide and high: a plane, not its bounding sphere), face at
-  // x = 8.5.
-  Scenario wall;
-  wall.bounds = spheres.bounds;
-  wall.goal_x = 60;
-  wall.time_limit = 30;
-  ObstacleSpec w{"wall", Shape::Box(Eigen::Vector3d(1, 16, 10)), "", {}, {}, nullptr};
-  w.motion_spec.position = Eigen::Vector3d(9, 0, 5);
-  w.motion = MakeMotion(w.motion_spec, w.id);
-  wall.obstacles.push_back(w);
-  const CollisionWorld wall_world(WorldObjects(wall), vehicle);
-  ObservationBuilder bw(layout, wall, wall_world);
-  bw.Build(q, 0.0, o.data());
-  for (size_t k = 0; k < fan.size(); ++k) {
-    double oracle = bound_gap(wall, q, fan[k]);
-    for (int i = 0; i <= 11500; ++i)
-      oracle = std::min(
-          oracle,
-          8.5 - path(q, fan[k], (lag + FanClearance::kPlaneHorizon) * i / 11500).x() - reach);
-    // The model's plane is the one through the world's nearest point to the drone's body, normal
-    // to the direction from the drone's centre to it. The body meets the wall face to face, so
-    // that point may lie up to the body's half width off the axis, and the plane tilts by as much
-    // as that over 8.5 m: a few centimetres on the candidates that turn most.
-    EXPECT_NEAR(o[k], oracle, 0.05) << "candidate " << k << " " << fan[k].transpose();
-  }
-
-  // The clip.
-  const ObservationLayout clipped = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 8, clip: 0.5, speeds: [6, 2]}]"), "t");
-  ObservationBuilder bc(clipped, spheres, sphere_world);
-  std::vector<double> c(bc.size());
-  bc.Build(q, 0.0, c.data());
-  b.Build(q, 0.0, o.data());
-  for (size_t k = 0; k < fan.size(); ++k) EXPECT_EQ(c[k], std::min(o[k], 0.5));
-
-  // Without the obstacles' velocities (not privileged): the moving sphere as if it stood still.
-  const ObservationLayout still = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2], "
-                 "obstacle_velocities: false}]"),
-      "t");
-  EXPECT_FALSE(still.Privileged());
-  ObservationBuilder bs(still, spheres, sphere_world);
-  bs.Build(q, 0.0, c.data());
-  int differ = 0;
-  for (size_t k = 0; k < fan.size(); ++k) {
-    double oracle = bound_gap(spheres, q, fan[k]);
-    for (int i = 0; i <= 14500; ++i) {
-      const Eigen::Vector3d d = path(q, fan[k], (lag + horizon) * i / 14500);
-      oracle = std::min({oracle, (Eigen::Vector3d(6, 1.5, 3.5) - d).norm() - 0.8 - reach,
-                         (Eigen::Vector3d(0.4, 0.75, 3) - d).norm() - 0.3 - reach,
-                         (Eigen::Vector3d(4, -2, 3) - d).norm() - 0.5 - reach});
-    }
-    EXPECT_NEAR(c[k], oracle, 1e-6) << "candidate " << k;
-    differ += std::abs(c[k] - o[k]) > 0.05;
-  }
-  EXPECT_GE(differ, 3);  // the moving sphere is nearest to a few candidates only
 }
 
 // Estimated obstacle velocities: the centre's displacement over the last interval, from
@@ -422,30 +305,40 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
     EXPECT_LT((circling - truth).norm(), 0.5 * 0.05 * 3 * 3 * std::sqrt(5.0)) << t;
   }
 
-  // The clearances with estimated velocities: those of the obstacles standing still before the
-  // first interval, those with the true velocities once a constant velocity has been seen.
-  Scenario straight = Spheres({{{6, 1.5, 3.5}, 0.8}}, {{{4, -2, 3}, {0, 2, 0}}});
-  const CollisionWorld straight_world(WorldObjects(straight), VehicleParams::Preset("dodgedrone"));
-  auto clearances = [&](const std::string& velocities, double t) {
-    const ObservationLayout l =
-        ParseObservationLayout(YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, "
-                                          "obstacle_velocities: " +
-                                          velocities + "}]"),
-                               "t");
-    ObservationBuilder fb(l, straight, straight_world);
-    std::vector<double> c(fb.size());
-    fb.Build(q, t, c.data());
-    return c;
-  };
-  EXPECT_EQ(clearances("estimated", 0.0), clearances("false", 0.0));
-  EXPECT_NE(clearances("true", 0.0), clearances("false", 0.0));
-  const auto estimated = clearances("estimated", 0.4), truth = clearances("true", 0.4);
-  for (size_t k = 0; k < truth.size(); ++k) EXPECT_NEAR(estimated[k], truth[k], 1e-9) << k;
-  const ObservationLayout l = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 8, obstacle_velocities: estimated}]"),
+  // previous_centre_world: the centre an interval before (the centre now before that), from
+  // which a policy computes the same estimate.
+  const ObservationLayout centres = ParseObservationLayout(
+      YAML::Load("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
+                 "tie_order: scene_list, fields: [centre_world, previous_centre_world, "
+                 "estimated_velocity_world], velocity_interval: 0.05}]"),
       "t");
-  EXPECT_FALSE(l.Privileged());
-  EXPECT_THAT(l.Describe(), HasSubstr("estimated from their centres 0.02 s apart"));
+  EXPECT_FALSE(centres.Privileged());
+  ObservationBuilder bc(centres, sc, world);
+  std::vector<double> oc(bc.size());
+  for (double t : {0.0, 0.03, 0.05, 0.7, 2.0}) {
+    bc.Build(q, t, oc.data());
+    for (size_t slot = 0; slot < 2; ++slot)
+      for (size_t i = 0; i < 3; ++i)
+        EXPECT_EQ((oc[9 * slot + i] - oc[9 * slot + 3 + i]) / 0.05, oc[9 * slot + 6 + i])
+            << t << " slot " << slot;
+  }
+  EXPECT_EQ(Eigen::Vector3d(oc[9], oc[10], oc[11]), centre(2.0));
+}
+
+// Feature components are the policy's: the evaluator does not build them.
+TEST(Observation, BuilderRefusesFeatureComponents) {
+  const Scenario sc = Spheres({{{6, 1.5, 3.5}, 0.8}}, {});
+  const CollisionWorld world(WorldObjects(sc), VehicleParams::Preset("dodgedrone"));
+  const ObservationLayout l = ParseObservationLayout(
+      YAML::Load("[{component: position}, {component: candidate_clearance, count: 8}]"), "t");
+  EXPECT_TRUE(l.HasFeatures());
+  try {
+    ObservationBuilder b(l, sc, world);
+    FAIL() << "built a feature component";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("candidate_clearance is a feature component, computed by the "
+                                    "policy"));
+  }
 }
 
 // Training archives with a custom layout write it as JSON: it reads back as the same layout.

@@ -9,15 +9,39 @@
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/episode.h"
 #include "dodge/evaluation/generator.h"
-#include "dodge/evaluation/lookahead_fan.h"
 #include "dodge/evaluation/observation.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
 #include "dodge/policies/load.h"
+#include "dodge/policies/planning/feature_stage.h"
+#include "dodge/policies/planning/lookahead_fan.h"
 
 namespace dodge {
 namespace {
+
+// Builds a network layout with feature components as a policy sees it: the evaluator senses what
+// the feature stage needs, and the stage computes the rest.
+class FeatureBuilder {
+ public:
+  FeatureBuilder(const ObservationLayout& layout, const Scenario& s, const CollisionWorld& world)
+      : stage_(layout, VehicleParams::Preset("dodgedrone")),
+        sensing_(stage_.sensing(), s, world),
+        sensed_(sensing_.size()),
+        scratch_(stage_.NewScratch()) {}
+  size_t size() const { return stage_.network().Size(); }
+  void Build(const QuadState<double>& x, double t, double* out,
+             const Command<double>* pending = nullptr) {
+    sensing_.Build(x, t, sensed_.data(), pending);
+    stage_.Compute(sensed_.data(), out, scratch_.get());
+  }
+
+ private:
+  FeatureStage stage_;
+  ObservationBuilder sensing_;
+  std::vector<double> sensed_;
+  std::unique_ptr<FeatureStage::Scratch> scratch_;
+};
 
 using ::testing::HasSubstr;
 
@@ -201,7 +225,8 @@ TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
   const auto planner = LoadPolicy("builtin:reactive:slots=48", Drone());
   const ObservationLayout fan = ParseObservationLayout(
       YAML::Load("[{component: candidate_clearance, count: 48, clip: 1000}]"), "test");
-  ObservationBuilder planner_obs(planner->spec().observation, s, world), fan_obs(fan, s, world);
+  ObservationBuilder planner_obs(planner->spec().observation, s, world);
+  FeatureBuilder fan_obs(fan, s, world);
   std::vector<double> o(planner_obs.size()), c(fan_obs.size());
   ASSERT_EQ(c.size(), 135u);
   int safe = 0, unsafe = 0;
@@ -567,7 +592,8 @@ std::pair<std::vector<double>, std::vector<double>> PlannerAndClearances(
     const Policy& planner, const ObservationLayout& layout, const Scenario& s,
     const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
   const CollisionWorld world(WorldObjects(s), Drone());
-  ObservationBuilder plan_obs(planner.spec().observation, s, world), obs(layout, s, world);
+  ObservationBuilder plan_obs(planner.spec().observation, s, world);
+  FeatureBuilder obs(layout, s, world);
   std::vector<double> o(plan_obs.size()), values(obs.size());
   const QuadState<double> x = Hovering(p, v);
   const Command<double> hold = Hold(x);

@@ -35,7 +35,7 @@ const VehicleParams& Drone() {
 // with the Eigen fast path LoadPolicy picks.
 std::shared_ptr<const Policy> LoadInterpreted(const std::string& file) {
   setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  auto policy = LoadPolicy(file, Drone());
+  auto policy = LoadNetworkPolicy(file);
   unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
   return policy;
 }
@@ -940,8 +940,9 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
   run.git_commit = "test";
   run.out = dir.File("h.pt");
   TrainTeacher(LoadTrainConfig(dir.File("h.yaml")), Drone(), run);
-  const auto fast = LoadPolicy(run.out, Drone());
+  const auto fast = LoadNetworkPolicy(run.out);  // fed network inputs below
   EXPECT_EQ(fast->spec().runtime, "eigen fast path");
+  EXPECT_TRUE(LoadPolicy(run.out, Drone())->spec().observation.Size() > 45u);  // what it senses
   const auto slow = LoadInterpreted(run.out);
   // goal velocity 3, R_WB 9 (3-11), position 3, velocity 3 (15-17), body rates 3, box 6, then
   // the 18 clearances from 27: candidate k and k + 9 fly the same velocity.
@@ -999,7 +1000,7 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
     srun.teacher = run.out;
     srun.out = dir.File("s.pt");
     TrainStudent(LoadTrainConfig(dir.File("s.yaml")), Drone(), srun);
-    const auto student = LoadPolicy(srun.out, Drone());
+    const auto student = LoadNetworkPolicy(srun.out);
     EXPECT_TRUE(student->spec().recurrent);
     EXPECT_EQ(student->spec().runtime, "eigen fast path");
     const auto student_slow = LoadInterpreted(srun.out);
@@ -1065,7 +1066,7 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
       return o;
     };
     const std::string untrained = warm("w0", "0");
-    for (const auto& p : {LoadPolicy(untrained, Drone()), LoadInterpreted(untrained)}) {
+    for (const auto& p : {LoadNetworkPolicy(untrained), LoadInterpreted(untrained)}) {
       auto s = p->NewEpisode();
       for (int k = 0; k < 16; ++k) {
         const std::vector<double> o = observation_k(k);
@@ -1080,7 +1081,7 @@ TEST(Train, CandidateHeadScoresEveryCandidateByOneRule) {
     // choice: 32 observations, and a rate at which some choices change on every BLAS kernel tried
     // (SkylakeX/Cooperlake on two threads, Haswell on one).
     const std::string trained = warm("w1", "0.02");
-    const auto wfast = LoadPolicy(trained, Drone()), wslow = LoadInterpreted(trained);
+    const auto wfast = LoadNetworkPolicy(trained), wslow = LoadInterpreted(trained);
     EXPECT_EQ(wfast->spec().runtime, "eigen fast path");
     double memory = 0;
     for (int history = 0; history < 2; ++history) {

@@ -7,7 +7,6 @@
 #include <sstream>
 #include <thread>
 
-#include "dodge/evaluation/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/observation.h"
@@ -17,6 +16,7 @@
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
 #include "dodge/physics/yaml_reader.h"
+#include "dodge/policies/planning/candidate_fan.h"
 
 namespace dodge {
 
@@ -389,7 +389,8 @@ struct VecEnv::Slot {
   Eigen::Vector3d accel_prev = Eigen::Vector3d::Zero();
   double reward = 0.0;
   double x_start = 0.0;
-  std::vector<double> obs, label;
+  std::vector<double> obs, label, sensed;
+  std::unique_ptr<FeatureStage::Scratch> scratch;  // the feature stage's, when there is one
   std::unique_ptr<ObservationBuilder> label_builder;
   NearestMemo memo;  // the observation's and the labels' shared nearest-obstacle query
 };
@@ -400,6 +401,7 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
   if (config_.curriculum.empty()) throw InputError("the curriculum lists no stage");
   layout_ = config_.observation;
   obs_size_ = layout_.Size();
+  if (layout_.HasFeatures()) stage_ = std::make_unique<FeatureStage>(layout_, vehicle_);
   if (map_.config.Tracked()) FindTrackerInputs(layout_);
   if (config_.label_layout) {
     label_layout_ = *config_.label_layout;
@@ -423,6 +425,10 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
   for (size_t i = 0; i < n; ++i) {
     slots_.push_back(std::make_unique<Slot>(DeriveSeed(config_.seed, i)));
     slots_.back()->obs.resize(obs_size_);
+    if (stage_) {
+      slots_.back()->sensed.resize(stage_->sensing().Size());
+      slots_.back()->scratch = stage_->NewScratch();
+    }
     slots_.back()->label.resize(label_size_);
     Reset(static_cast<int>(i), 0.0);
   }
@@ -456,7 +462,8 @@ void VecEnv::Reset(int i, double total_steps) {
   ec.mode = CollisionMode::kSwept;
   ec.action_delay_steps = config_.action_delay_steps;
   s.episode = std::make_unique<EpisodeStepper>(
-      s.entry->scenario, *s.entry->world, vehicle_, layout_, kTrainingControlHz, ec,
+      s.entry->scenario, *s.entry->world, vehicle_, stage_ ? stage_->sensing() : layout_,
+      kTrainingControlHz, ec,
       DeriveSeed(DeriveSeed(config_.seed, (uint64_t{1} << 20) + static_cast<uint64_t>(i)),
                  s.episodes++));
   s.accel_prev.setZero();
@@ -472,9 +479,18 @@ void VecEnv::Reset(int i, double total_steps) {
   Observe(i);
 }
 
+void VecEnv::ObserveInto(Slot& s) const {
+  if (!stage_) {
+    s.episode->Observe(s.obs.data());
+    return;
+  }
+  s.episode->Observe(s.sensed.data());
+  stage_->Compute(s.sensed.data(), s.obs.data(), s.scratch.get());
+}
+
 void VecEnv::Observe(int i) {
   Slot& s = *slots_[static_cast<size_t>(i)];
-  s.episode->Observe(s.obs.data());
+  ObserveInto(s);
   std::copy(s.obs.begin(), s.obs.end(),
             obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
   if (label_size_ > 0) {
@@ -500,7 +516,7 @@ void VecEnv::StepRange(int begin, int end, const float* actions, double total_st
       const EpisodeResult& res = s.episode->result();
       if (res.end == EpisodeEnd::kTimeout) {
         truncated_[static_cast<size_t>(i)] = 1;
-        s.episode->Observe(s.obs.data());
+        ObserveInto(s);
         std::copy(s.obs.begin(), s.obs.end(), truncated_obs_.begin() + static_cast<long>(row));
       } else {
         terminated_[static_cast<size_t>(i)] = 1;

@@ -66,6 +66,7 @@ struct EpisodeResult {
   double mean_jerk = 0.0;  // m/s^3, mean |d a / dt| over the flight
   int policy_calls = 0;
   std::vector<double> latencies_us;  // wall time of every policy call (not deterministic)
+  std::vector<double> feature_us;    // the feature stage's share of each call (0 without one)
   std::vector<EpisodeStep> steps;    // with EpisodeConfig::record
 };
 

@@ -1,14 +1,13 @@
 // Builds a policy's observation vector from the drone state and the world at the same instant,
-// exactly as its layout says (policy.h). One builder per episode: it keeps its candidate lists
-// and scratch space, so the centre-distance sort does not allocate (a surface-distance layout
+// exactly as its layout says (policy.h): what is sensed. Feature components are the policy's
+// to compute; a layout holding one is refused. One builder per episode: it keeps its candidate
+// lists and scratch space, so the centre-distance sort does not allocate (a surface-distance layout
 // still gets a fresh list from CollisionWorld::Nearest each step).
 #pragma once
 
 #include <optional>
 #include <vector>
 
-#include "dodge/evaluation/candidate_fan.h"
-#include "dodge/evaluation/lookahead_fan.h"
 #include "dodge/evaluation/policy.h"
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/collision_world.h"
@@ -57,16 +56,6 @@ class ObservationBuilder {
     size_t object;
   };
   std::vector<Candidate> scratch_;
-  // candidate_clearance components (empty for the others): the obstacle slots they read, and
-  // their velocities
-  struct Fan {
-    ObservationComponent obstacles;
-    std::vector<Eigen::Vector3d> velocities;
-    std::optional<LookaheadFan> lookahead;  // when it is the model
-  };
-  std::vector<Fan> fans_;  // one per component
-  std::vector<double> fan_slots_;
-  FanClearance fan_model_;
   NearestMemo* memo_ = nullptr;
 };
 

@@ -38,7 +38,15 @@ enum class ObstacleField {
   // velocity a tracker estimates from the positions it saw one step apart; 0 before the first
   // interval has passed and while the obstacle was absent then. Not privileged.
   kEstimatedVelocityWorld,
+  kCentreWorld,  // the bounding centre, world coordinates (3)
+  // The bounding centre `velocity_interval` before, world coordinates (3): what a tracker that
+  // saw the obstacle one step before reports; the centre now before the first interval has
+  // passed and while the obstacle was absent then. Not privileged.
+  kPreviousCentreWorld,
 };
+
+// Feature components (candidate_clearance) read at most this many obstacle slots.
+constexpr int kMaxFeatureSlots = 256;
 
 struct ObservationComponent {
   enum class Kind {
@@ -47,16 +55,20 @@ struct ObservationComponent {
     kPosition,
     kVelocity,
     kBodyRates,
+    kQuaternion,      // q_WB as w, x, y, z
     kMotorSpeeds,     // the four rotors' speeds (rad/s)
     kPendingCommand,  // the command the episode applies over the next step (its action delay)
     kWorldBoxDistance,
     kObstacles,
+    // A feature component: computed by the policy's feature stage from what it senses
+    // (policies/include/dodge/policies/planning/feature_stage.h), never by the evaluator.
     kCandidateClearance
   };
   Kind kind = Kind::kPosition;
   Eigen::Vector3d value = Eigen::Vector3d::Zero();  // goal_velocity
   bool column_major = true;                         // rotation_matrix
   bool body_frame = false;                          // velocity
+  bool pending_presence = false;  // pending_command: a first value, 1 when a command is pending
   std::vector<int> faces;  // world_box_distance: 0..5 = x_min, x_max, y_min, y_max, z_min, z_max
   // obstacles
   int count = 0;
@@ -94,6 +106,7 @@ struct ObservationLayout {
   std::vector<ObservationComponent> components;
   size_t Size() const;
   bool Privileged() const;       // any velocity-bearing obstacle field: a teacher layout
+  bool HasFeatures() const;      // any feature component (the policy computes those)
   std::string Describe() const;  // one line per value index, for policy-info and errors
 };
 
@@ -122,6 +135,9 @@ struct PolicySpec {
 class PolicyState {
  public:
   virtual ~PolicyState() = default;
+  // The feature stage's share of the last Act (microseconds, wall time), set by a policy that has
+  // one; the evaluator reports it beside the whole decision's latency.
+  double feature_us = 0.0;
 };
 
 class Policy {

@@ -49,6 +49,7 @@ struct SummaryRow {
   double average_speed_mean = 0, max_speed_mean = 0, min_clearance_median = 0;
   std::vector<std::pair<std::string, int>> ends;   // failure reason -> count
   double latency_mean_us = 0, latency_p99_us = 0;  // from latency.csv (this and resumed runs)
+  double feature_mean_us = 0;                      // the feature stage's share of the mean
 };
 
 // Wilson score interval for k successes in n trials (95 %: z = 1.959963984540054).

@@ -28,6 +28,7 @@
 #include "dodge/evaluation/policy.h"
 #include "dodge/evaluation/scenario.h"
 #include "dodge/physics/vehicle.h"
+#include "dodge/policies/planning/feature_stage.h"
 
 namespace dodge {
 
@@ -251,12 +252,16 @@ class VecEnv {
   struct Slot;
   void Reset(int i, double total_steps);
   void Observe(int i);
+  void ObserveInto(Slot& s) const;  // the slot's observation (layout_) into its obs
   void StepRange(int begin, int end, const float* actions, double total_steps);
 
   EnvConfig config_;
   const VehicleParams& vehicle_;
   ActionMap map_;
   ObservationLayout layout_, label_layout_;
+  // With feature components in layout_: the episodes sense stage_->sensing() and the stage
+  // computes layout_ from it, as a policy's feature stage does in its decision.
+  std::unique_ptr<FeatureStage> stage_;
   size_t obs_size_ = 0, label_size_ = 0;
   std::unique_ptr<ScenarioPool> pool_;
   std::vector<std::unique_ptr<Slot>> slots_;

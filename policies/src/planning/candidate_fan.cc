@@ -1,4 +1,4 @@
-#include "dodge/evaluation/candidate_fan.h"
+#include "dodge/policies/planning/candidate_fan.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>

@@ -19,7 +19,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "dodge/evaluation/candidate_fan.h"
+#include "dodge/policies/planning/candidate_fan.h"
 #include "dodge/physics/tracking.h"
 
 namespace dodge {

@@ -1,4 +1,4 @@
-#include "dodge/evaluation/lookahead_fan.h"
+#include "dodge/policies/planning/lookahead_fan.h"
 
 #include <algorithm>
 #include <cmath>

@@ -28,7 +28,7 @@ std::vector<Eigen::Vector3d> CandidateFan(const std::vector<double>& speeds, int
 // surface distance exceeds kFanEmptySlot / 10 is empty, and so is every slot after it.
 constexpr int kFanSlotSize = 11;
 constexpr double kFanEmptySlot = 1e9;
-constexpr int kFanMaxSlots = 256;
+constexpr int kFanMaxSlots = kMaxFeatureSlots;
 // The obstacles component that writes `count` such slots: the nearest by signed surface
 // distance, those beyond 12 m empty.
 ObservationComponent FanObstacles(int count);
