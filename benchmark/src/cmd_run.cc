@@ -204,6 +204,7 @@ void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
   if (s.action_delay_steps)
     std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
   if (s.vehicle_mass) std::printf("  assumes a %.6g kg vehicle\n", *s.vehicle_mass);
+  std::printf("  privilege: %s\n", ToString(Privilege(s)));
   const std::string stage = DescribeFeatureStage(*policy);
   if (!stage.empty())
     std::printf(
@@ -211,8 +212,8 @@ void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
         "senses):\n    %s\n  network input: %s (policy-info's table below is what the evaluator "
         "senses for it)\n",
         stage.c_str(), s.runtime.c_str());
-  std::printf("  observation (sensed): %s, %zu values%s\n\n| index | value |\n|---|---|\n%s",
-              s.observation.name.c_str(), s.observation.Size(),
+  std::printf("  observation%s: %s, %zu values%s\n\n| index | value |\n|---|---|\n%s",
+              stage.empty() ? "" : " (sensed)", s.observation.name.c_str(), s.observation.Size(),
               s.observation.Privileged() ? " (privileged)" : "", s.observation.Describe().c_str());
 }
 

@@ -149,6 +149,23 @@ bool ObservationLayout::Privileged() const {
   return false;
 }
 
+PrivilegeClass Privilege(const PolicySpec& spec) {
+  // No policy queries a static map yet: the classes today are state and +velocities.
+  return spec.observation.Privileged() ? PrivilegeClass::kVelocities : PrivilegeClass::kState;
+}
+
+const char* ToString(PrivilegeClass c) {
+  switch (c) {
+    case PrivilegeClass::kState:
+      return "state";
+    case PrivilegeClass::kMap:
+      return "+map";
+    case PrivilegeClass::kVelocities:
+      return "+velocities";
+  }
+  return "?";
+}
+
 bool ObservationLayout::HasFeatures() const {
   for (const auto& c : components)
     if (c.kind == Kind::kCandidateClearance) return true;

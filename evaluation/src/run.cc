@@ -130,7 +130,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
       << p.action_delay_steps << " steps"
       << (p.latency > 0 ? " + " + FormatDouble(p.latency * 1e6) + " us" : std::string())
       << (p.policy->spec().runtime.empty() ? std::string() : ", " + p.policy->spec().runtime)
-      << "\n";
+      << ", privilege " << ToString(Privilege(p.policy->spec())) << "\n";
   }
   for (const Suite& s : config.suites)
     h << "# suite " << s.name << " version " << s.version << ": " << s.size() << " scenarios\n";
@@ -358,6 +358,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
       for (const auto& group : groups) {
         SummaryRow s;
         s.policy = policies[p].label;
+        s.privilege = ToString(Privilege(policies[p].policy->spec()));
         s.suite = config.suites[si].name;
         s.level = group.first;
         s.environment = group.second;
@@ -418,7 +419,7 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
          "ci95_high,"
          "time_to_finish_mean_s,time_to_finish_median_s,avg_speed_mean_mps,max_speed_mean_mps,"
          "min_clearance_median_m,ends_goal,ends_contact,ends_out_of_bounds,ends_timeout,"
-         "ends_policy_error,ends_diverged\n";
+         "ends_policy_error,ends_diverged,privilege\n";
   for (const SummaryRow& s : summary) {
     auto count = [&](const char* e) {
       for (const auto& [k, v] : s.ends)
@@ -434,7 +435,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
                << FormatDouble(s.average_speed_mean) << ',' << FormatDouble(s.max_speed_mean) << ','
                << FormatDouble(s.min_clearance_median) << ',' << count("goal") << ','
                << count("contact") << ',' << count("out_of_bounds") << ',' << count("timeout")
-               << ',' << count("policy_error") << ',' << count("diverged") << '\n';
+               << ',' << count("policy_error") << ',' << count("diverged") << ',' << s.privilege
+               << '\n';
   }
   w.Commit();
   return summary;
@@ -452,13 +454,14 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
     names.push_back(same > 1 ? s.suite + ":" + s.level + "/" + s.environment : s.suite);
   }
   int pw = 6, sw = 5;  // column widths fitted to the longest policy and suite names
+  int cw = 9;          // "privilege"
   for (size_t i = 0; i < rows.size(); ++i) {
     pw = std::max(pw, static_cast<int>(rows[i].policy.size()));
     sw = std::max(sw, static_cast<int>(names[i].size()));
   }
-  std::snprintf(line, sizeof line, "%-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s %10s  %s\n", pw,
-                "policy", sw, "suite", "n", "success [95% CI]", "time_s", "avg_mps", "max_mps",
-                "clear_m", "latency_us", "feature_us", "ends");
+  std::snprintf(line, sizeof line, "%-*s  %-*s  %-*s %5s %-22s %9s %9s %9s %9s %12s %10s  %s\n", pw,
+                "policy", cw, "privilege", sw, "suite", "n", "success [95% CI]", "time_s",
+                "avg_mps", "max_mps", "clear_m", "latency_us", "feature_us", "ends");
   out << line;
   for (size_t i = 0; i < rows.size(); ++i) {
     const SummaryRow& s = rows[i];
@@ -474,10 +477,11 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
       ends += (ends.empty() ? "" : " ") + k + ":" + std::to_string(v);
     char latency[48];
     std::snprintf(latency, sizeof latency, "%.1f/%.1f", s.latency_mean_us, s.latency_p99_us);
-    std::snprintf(line, sizeof line, "%-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s %10.1f  %s\n",
-                  pw, s.policy.c_str(), sw, names[i].c_str(), s.episodes, success, time,
-                  s.average_speed_mean, s.max_speed_mean, s.min_clearance_median, latency,
-                  s.feature_mean_us, ends.c_str());
+    std::snprintf(line, sizeof line,
+                  "%-*s  %-*s  %-*s %5d %-22s %9s %9.2f %9.2f %9.3f %12s %10.1f  %s\n", pw,
+                  s.policy.c_str(), cw, s.privilege.c_str(), sw, names[i].c_str(), s.episodes,
+                  success, time, s.average_speed_mean, s.max_speed_mean, s.min_clearance_median,
+                  latency, s.feature_mean_us, ends.c_str());
     out << line;
   }
   out << "(success: goal reached without contact; time: mean time to finish of the successful "

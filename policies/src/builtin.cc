@@ -9,12 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "dodge/policies/planning/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
-#include "dodge/policies/planning/lookahead_fan.h"
 #include "dodge/evaluation/trajectory_files.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
+#include "dodge/policies/expert.h"
+#include "dodge/policies/planning/candidate_fan.h"
+#include "dodge/policies/planning/lookahead_fan.h"
 
 namespace dodge {
 
@@ -114,7 +115,7 @@ constexpr int kReactiveDefaultSlots = 16;
 // observed obstacle moving at its current velocity, and tracks the fastest forward candidate that
 // keeps a margin (or, if none does, the one that keeps the most). The clearance model is
 // FanClearance (candidate_fan.h).
-class Reactive final : public Policy {
+class Reactive final : public Policy, public Expert {
  public:
   Reactive(const VehicleParams& vehicle, double speed, int slots)
       : vehicle_(vehicle), speed_(speed), slots_(slots) {

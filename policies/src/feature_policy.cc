@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "dodge/policies/expert.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/planning/feature_stage.h"
 
@@ -19,7 +20,7 @@ class FeatureState : public PolicyState {
   std::unique_ptr<PolicyState> inner;
 };
 
-class FeatureStagePolicy : public Policy {
+class FeatureStagePolicy : public Policy, public Expert {
  public:
   FeatureStagePolicy(std::shared_ptr<const Policy> inner, const VehicleParams& vehicle)
       : inner_(std::move(inner)), stage_(inner_->spec().observation, vehicle) {
@@ -45,8 +46,18 @@ class FeatureStagePolicy : public Policy {
   std::optional<Eigen::Vector3d> WantedVelocity(const double* observation,
                                                 PolicyState* state) const override {
     auto& s = *static_cast<FeatureState*>(state);
+    const Expert* expert = AsExpert(*inner_);
+    if (expert == nullptr) return std::nullopt;
     Features(observation, &s);
-    return inner_->WantedVelocity(s.input.data(), s.inner.get());
+    return expert->WantedVelocity(s.input.data(), s.inner.get());
+  }
+  std::vector<VelocityOption> VelocityPreferences(const double* observation,
+                                                  PolicyState* state) const override {
+    auto& s = *static_cast<FeatureState*>(state);
+    const Expert* expert = AsExpert(*inner_);
+    if (expert == nullptr) return {};
+    Features(observation, &s);
+    return expert->VelocityPreferences(s.input.data(), s.inner.get());
   }
   const FeatureStage& stage() const { return stage_; }
 

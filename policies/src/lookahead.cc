@@ -16,10 +16,11 @@
 #include <vector>
 
 #include "builtin.h"
-#include "dodge/policies/planning/candidate_fan.h"
 #include "dodge/evaluation/csv.h"
-#include "dodge/policies/planning/lookahead_fan.h"
 #include "dodge/physics/tracking.h"
+#include "dodge/policies/expert.h"
+#include "dodge/policies/planning/candidate_fan.h"
+#include "dodge/policies/planning/lookahead_fan.h"
 
 namespace dodge {
 
@@ -40,7 +41,7 @@ std::vector<Eigen::Vector3d> Fan(double speed, double slow) {
   return CandidateFan(speeds, 9, 15.0, 5, 15.0);
 }
 
-class Lookahead final : public Policy {
+class Lookahead final : public Policy, public Expert {
  public:
   Lookahead(const VehicleParams& vehicle, double speed, int slots, double behind, double slow,
             double gate)

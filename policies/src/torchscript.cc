@@ -12,6 +12,7 @@
 #include "builtin.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
+#include "dodge/policies/expert.h"
 #include "dodge/policies/load.h"
 #include "fast_kernels.h"
 
@@ -374,7 +375,7 @@ std::string Shape(const torch::Tensor& t) {
   return s + "]";
 }
 
-class TorchScriptPolicy final : public Policy {
+class TorchScriptPolicy final : public Policy, public Expert {
  public:
   TorchScriptPolicy(torch::jit::Module module, PolicySpec spec,
                     std::vector<std::vector<int64_t>> state_shapes)

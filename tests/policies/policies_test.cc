@@ -13,6 +13,7 @@
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
+#include "dodge/policies/expert.h"
 #include "dodge/policies/load.h"
 #include "dodge/policies/planning/feature_stage.h"
 #include "dodge/policies/planning/lookahead_fan.h"
@@ -175,7 +176,7 @@ TEST(Builtins, ReactiveSeesAsManyObstaclesAsItsSlots) {
     std::vector<double> o(builder.size());
     builder.Build(x, 0.0, o.data());
     auto state = p->NewEpisode();
-    return *p->WantedVelocity(o.data(), state.get());
+    return *AsExpert(*p)->WantedVelocity(o.data(), state.get());
   };
   // The scene as built: the decoys are the 36 nearest, the sphere the next.
   const std::vector<ObjectDistance> nearest = world.Nearest(x.p_WB, x.q_WB, 0.0, 37);
@@ -238,8 +239,8 @@ TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
     planner_obs.Build(x, t, o.data());
     fan_obs.Build(x, t, c.data());
     auto state = planner->NewEpisode();
-    const std::vector<Policy::VelocityOption> options =
-        planner->VelocityPreferences(o.data(), state.get());
+    const std::vector<Expert::VelocityOption> options =
+        AsExpert(*planner)->VelocityPreferences(o.data(), state.get());
     ASSERT_EQ(options.size(), c.size());
     for (size_t k = 0; k < c.size(); ++k) {
       if (options[k].preference > 500) {  // kept the margin: 1000 plus a score of a few m/s
@@ -377,11 +378,11 @@ TEST(Builtins, LookaheadClearanceFollowsItsPathModel) {
   const Command<double> hold = Hold(x);
   builder.Build(x, 0.0, o.data(), &hold);
   auto state = planner->NewEpisode();
-  const std::vector<Policy::VelocityOption> options =
-      planner->VelocityPreferences(o.data(), state.get());
+  const std::vector<Expert::VelocityOption> options =
+      AsExpert(*planner)->VelocityPreferences(o.data(), state.get());
   ASSERT_EQ(options.size(), 225u);  // 5 speeds x 9 headings x 5 climbs
   int compared = 0, by_sphere = 0, escapes = 0;
-  for (const Policy::VelocityOption& option : options) {
+  for (const Expert::VelocityOption& option : options) {
     if (option.preference >= 0.4) continue;
     double nearest = 1e9;
     Eigen::Vector3d end;
@@ -548,9 +549,9 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
   std::vector<double> o(builder.size());
   builder.Build(x, 0.0, o.data(), &hold);
   auto state = planner->NewEpisode();
-  const std::vector<Policy::VelocityOption> options =
-      planner->VelocityPreferences(o.data(), state.get());
-  const Eigen::Vector3d wanted = *planner->WantedVelocity(o.data(), state.get());
+  const std::vector<Expert::VelocityOption> options =
+      AsExpert(*planner)->VelocityPreferences(o.data(), state.get());
+  const Eigen::Vector3d wanted = *AsExpert(*planner)->WantedVelocity(o.data(), state.get());
   EXPECT_LT(wanted.x(), 6.5) << wanted.transpose();
   EXPECT_GT(wanted.x(), 1.0) << wanted.transpose();  // it still flies on
   const Eigen::Vector3d straight(8, 0, 0);
@@ -559,7 +560,7 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
                 [&](const Eigen::Vector3d& p) { farthest = std::max(farthest, p.x()); });
   EXPECT_GT(8.0 - farthest - 0.25, 0.4);  // the first segment alone keeps the margin
   bool seen = false;
-  for (const Policy::VelocityOption& option : options) {
+  for (const Expert::VelocityOption& option : options) {
     if ((option.velocity - straight).norm() > 1e-9) continue;
     seen = true;
     // Refused for its second segment: from the first one's end (about 5.8 m on, at 7.8 m/s) even
@@ -620,7 +621,7 @@ void ExpectLookaheadClearancesCarryTheRule(const std::string& policy,
   auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     const auto [o, values] = PlannerAndClearances(*planner, layout, s, p, v);
     auto state = planner->NewEpisode();
-    const auto options = planner->VelocityPreferences(o.data(), state.get());
+    const auto options = AsExpert(*planner)->VelocityPreferences(o.data(), state.get());
     ASSERT_EQ(options.size(), values.size());
     for (size_t k = 0; k < options.size(); ++k) {
       const double pref = options[k].preference, value = values[k];
@@ -666,8 +667,8 @@ TEST(Builtins, LookaheadSlowAddsASixthSpeed) {
   std::vector<double> o(builder.size());
   builder.Build(x, 0.0, o.data(), &hold);
   auto a = plain->NewEpisode(), b = slow->NewEpisode();
-  const auto p = plain->VelocityPreferences(o.data(), a.get());
-  const auto q = slow->VelocityPreferences(o.data(), b.get());
+  const auto p = AsExpert(*plain)->VelocityPreferences(o.data(), a.get());
+  const auto q = AsExpert(*slow)->VelocityPreferences(o.data(), b.get());
   ASSERT_EQ(p.size(), 225u);
   ASSERT_EQ(q.size(), 270u);
   for (size_t k = 0; k < p.size(); ++k) EXPECT_EQ(p[k].velocity, q[k].velocity) << k;
@@ -692,13 +693,13 @@ TEST(Builtins, LookaheadGateFliesTheSlowSpeedOnlyBelowIt) {
   auto check = [&](const Scenario& s, const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
     const auto [o, values] = PlannerAndClearances(*plain, layout, s, p, v);
     auto a = plain->NewEpisode(), b = gated->NewEpisode();
-    const auto u = plain->VelocityPreferences(o.data(), a.get());
-    const auto g = gated->VelocityPreferences(o.data(), b.get());
-    const Eigen::Vector3d flown_plain = *plain->WantedVelocity(o.data(), a.get());
-    const Eigen::Vector3d flown = *gated->WantedVelocity(o.data(), b.get());
+    const auto u = AsExpert(*plain)->VelocityPreferences(o.data(), a.get());
+    const auto g = AsExpert(*gated)->VelocityPreferences(o.data(), b.get());
+    const Eigen::Vector3d flown_plain = *AsExpert(*plain)->WantedVelocity(o.data(), a.get());
+    const Eigen::Vector3d flown = *AsExpert(*gated)->WantedVelocity(o.data(), b.get());
     ASSERT_EQ(u.size(), values.size());
     ASSERT_EQ(g.size(), values.size());
-    auto argmax = [](const std::vector<Policy::VelocityOption>& options, size_t end, double below) {
+    auto argmax = [](const std::vector<Expert::VelocityOption>& options, size_t end, double below) {
       size_t best = end;
       for (size_t k = 0; k < end; ++k)
         if (options[k].preference < below &&

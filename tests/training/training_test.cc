@@ -16,6 +16,7 @@
 #include "../physics/collision_oracle.h"
 #include "dodge/evaluation/generator.h"
 #include "dodge/physics/errors.h"
+#include "dodge/policies/expert.h"
 #include "dodge/policies/load.h"
 #include "dodge/training/archive_metadata.h"
 #include "dodge/training/env.h"
@@ -704,7 +705,7 @@ TEST(Train, SoftLabelsAreThePlannersPreferences) {
     for (size_t i = 0; i < static_cast<size_t>(env.num_envs()); ++i) {
       const float* o = env.label_observations().data() + i * obs.size();
       std::copy(o, o + obs.size(), obs.begin());
-      const auto options = expert->VelocityPreferences(obs.data(), nullptr);
+      const auto options = AsExpert(*expert)->VelocityPreferences(obs.data(), nullptr);
       ASSERT_EQ(options.size(), K);  // the default fan is the planner's
       const float* p = targets.data() + K * i;
       const size_t label = static_cast<size_t>(labels[i]);
@@ -793,7 +794,7 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
     for (size_t i = 0; i < states.size(); ++i) {
       const float* o = env.label_observations().data() + i * obs.size();
       std::copy(o, o + obs.size(), obs.begin());
-      const Eigen::Vector3d v = *expert->WantedVelocity(obs.data(), states[i].get());
+      const Eigen::Vector3d v = *AsExpert(*expert)->WantedVelocity(obs.data(), states[i].get());
       const int k = static_cast<int>(labels[i]);
       ASSERT_EQ(static_cast<float>(k), labels[i]);
       EXPECT_LT((env.action_map().candidates[static_cast<size_t>(k)] - v).norm(), 1e-9)
@@ -858,10 +859,10 @@ TEST(Train, CandidatesActionLabelsThePlannersChoiceAndExportsIt) {
   {
     std::vector<double> o(105, 0.3);
     auto s1 = fast->NewEpisode(), s2 = slow->NewEpisode();
-    const std::optional<Eigen::Vector3d> v = fast->WantedVelocity(o.data(), s1.get());
+    const std::optional<Eigen::Vector3d> v = AsExpert(*fast)->WantedVelocity(o.data(), s1.get());
     ASSERT_TRUE(v.has_value());
     EXPECT_LT((map.candidates[static_cast<size_t>(map.NearestCandidate(*v))] - *v).norm(), 1e-6);
-    EXPECT_FALSE(slow->WantedVelocity(o.data(), s2.get()).has_value());
+    EXPECT_FALSE(AsExpert(*slow)->WantedVelocity(o.data(), s2.get()).has_value());
   }
 
   // A candidates student with a slot encoder, labelled by that archive: DAgger by classification,

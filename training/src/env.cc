@@ -16,6 +16,7 @@
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
 #include "dodge/physics/yaml_reader.h"
+#include "dodge/policies/expert.h"
 #include "dodge/policies/planning/candidate_fan.h"
 
 namespace dodge {
@@ -629,8 +630,10 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
     std::copy(lp + i * DL, lp + (i + 1) * DL, obs_.begin());
     float* out = labels_.data() + A * i;
     if (temperature_ > 0) {
-      const std::vector<Policy::VelocityOption> options =
-          expert_->VelocityPreferences(obs_.data(), states_[i].get());
+      const std::vector<Expert::VelocityOption> options =
+          (AsExpert(*expert_)
+               ? AsExpert(*expert_)->VelocityPreferences(obs_.data(), states_[i].get())
+               : std::vector<Expert::VelocityOption>{});
       if (options.empty())
         throw InputError("expert " + expert_->spec().source +
                          " gives no preferences over velocities: soft labels learn from experts "
@@ -639,7 +642,7 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
       std::fill(preference_.begin(), preference_.end(), none);
       double top = none;
       int top_k = 0;
-      for (const Policy::VelocityOption& option : options) {
+      for (const Expert::VelocityOption& option : options) {
         const int k = map.NearestCandidate(option.velocity);
         double& p = preference_[static_cast<size_t>(k)];
         p = std::max(p, option.preference);
@@ -664,7 +667,9 @@ const std::vector<float>& ExpertLabeler::Label(const VecEnv& env) {
       std::copy(label.begin(), label.end(), out);
       continue;
     }
-    const std::optional<Eigen::Vector3d> v = expert_->WantedVelocity(obs_.data(), states_[i].get());
+    const Expert* e = AsExpert(*expert_);
+    const std::optional<Eigen::Vector3d> v =
+        e ? e->WantedVelocity(obs_.data(), states_[i].get()) : std::nullopt;
     if (!v)
       throw InputError("expert " + expert_->spec().source +
                        " does not say which velocity it steers toward: the " +

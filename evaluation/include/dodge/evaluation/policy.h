@@ -132,6 +132,14 @@ struct PolicySpec {
   std::string runtime;  // how it is computed, when that is worth saying ("eigen fast path")
 };
 
+// What a policy reads beyond sensing of its own state, the bounds and the obstacles' positions,
+// shapes and nearest points, from its spec: `state` (no obstacle velocities, no map), `+map`
+// (queries of the static map), `+velocities` (the obstacles' true velocities, which a real
+// drone does not sense). Results show it; leaderboards rank within a class.
+enum class PrivilegeClass { kState, kMap, kVelocities };
+PrivilegeClass Privilege(const PolicySpec& spec);
+const char* ToString(PrivilegeClass c);
+
 class PolicyState {
  public:
   virtual ~PolicyState() = default;
@@ -149,25 +157,6 @@ class Policy {
   // The command for `observation` (spec().observation.Size() values): mass-normalised collective
   // thrust (m/s^2) and body rates (rad/s). May throw; the episode then ends as a policy error.
   virtual Command<double> Act(const double* observation, PolicyState* state) const = 0;
-  // For a policy that flies by steering toward a world velocity: that velocity (m/s), which
-  // training uses to label states for a network with the velocity action. Called instead of
-  // Act (it advances `state` as Act would). Other policies: nullopt.
-  virtual std::optional<Eigen::Vector3d> WantedVelocity(const double* /*observation*/,
-                                                        PolicyState* /*state*/) const {
-    return std::nullopt;
-  }
-  // For a policy that chooses among wanted velocities: each one it weighed, with its preference
-  // (larger is better; WantedVelocity returns the first of the largest). Training turns them
-  // into soft labels for the candidates action. Called instead of Act (it advances `state` as
-  // Act would). Other policies: empty.
-  struct VelocityOption {
-    Eigen::Vector3d velocity;
-    double preference = 0.0;
-  };
-  virtual std::vector<VelocityOption> VelocityPreferences(const double* /*observation*/,
-                                                          PolicyState* /*state*/) const {
-    return {};
-  }
 };
 
 }  // namespace dodge

@@ -43,6 +43,7 @@ struct RunConfig {
 struct SummaryRow {
   std::string policy, suite;
   std::string level, environment;  // the group inside the suite ("-" when a file says none)
+  std::string privilege;           // the policy's class (ToString(PrivilegeClass))
   int episodes = 0, successes = 0;
   double success_rate = 0, ci_low = 0, ci_high = 0;
   double time_to_finish_mean = 0, time_to_finish_median = 0;  // successful episodes
