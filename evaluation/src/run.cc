@@ -454,7 +454,7 @@ std::string FormatSummaryTable(const std::vector<SummaryRow>& rows) {
     names.push_back(same > 1 ? s.suite + ":" + s.level + "/" + s.environment : s.suite);
   }
   int pw = 6, sw = 5;  // column widths fitted to the longest policy and suite names
-  int cw = 9;          // "privilege"
+  int cw = 11;         // "+velocities"
   for (size_t i = 0; i < rows.size(); ++i) {
     pw = std::max(pw, static_cast<int>(rows[i].policy.size()));
     sw = std::max(sw, static_cast<int>(names[i].size()));

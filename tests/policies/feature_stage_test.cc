@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "../evaluation/spheres.h"
 #include "dodge/evaluation/episode.h"
 #include "dodge/evaluation/observation.h"
 #include "dodge/physics/errors.h"
@@ -20,29 +21,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Scenario Spheres(const std::vector<std::pair<Eigen::Vector3d, double>>& statics,
-                 const std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>>& movers) {
-  Scenario s;
-  s.bounds = AxisBox{Eigen::Vector3d(-5, -10, 0), Eigen::Vector3d(65, 10, 10)};
-  s.goal_x = 60;
-  s.time_limit = 30;
-  int k = 0;
-  for (const auto& [p, r] : statics) {
-    ObstacleSpec o{"s" + std::to_string(k++), Shape::Sphere(r), "", {}, {}, nullptr};
-    o.motion_spec.position = p;
-    o.motion = MakeMotion(o.motion_spec, o.id);
-    s.obstacles.push_back(o);
-  }
-  for (const auto& [p, v] : movers) {
-    ObstacleSpec o{"m" + std::to_string(k++), Shape::Sphere(0.5), "", {}, {}, nullptr};
-    o.motion_spec.type = MotionSpec::Type::kConstantVelocity;
-    o.motion_spec.position = p;
-    o.motion_spec.velocity = v;
-    o.motion = MakeMotion(o.motion_spec, o.id);
-    s.obstacles.push_back(o);
-  }
-  return s;
-}
+using testing::Spheres;
 
 // The network input of `layout` for a drone in state q at time t: what the evaluator senses for
 // its feature stage, then the stage.
