@@ -11,6 +11,7 @@ add_library(dodge_evaluation
   src/report.cc
   src/run.cc
   src/scenario.cc
+  src/static_map.cc
   src/suite.cc
   src/sysid_files.cc
   src/trajectory_files.cc)

@@ -24,7 +24,7 @@ dodge_test(test_evaluation
           evaluation/dodgedrone_test.cc evaluation/generator_test.cc
           evaluation/suite_test.cc evaluation/environments_test.cc
           evaluation/observation_test.cc evaluation/episode_test.cc
-          evaluation/report_test.cc
+          evaluation/report_test.cc evaluation/static_map_test.cc
   LIBS dodge::evaluation)
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc policies/policies_test.cc policies/fast_kernels_test.cc

@@ -205,6 +205,8 @@ void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
     std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
   if (s.vehicle_mass) std::printf("  assumes a %.6g kg vehicle\n", *s.vehicle_mass);
   std::printf("  privilege: %s\n", ToString(Privilege(s)));
+  if (s.static_map)
+    std::printf("  reads the static map (the scenario's static obstacles and environment)\n");
   const std::string stage = DescribeFeatureStage(*policy);
   if (!stage.empty())
     std::printf(

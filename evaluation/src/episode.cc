@@ -4,7 +4,9 @@
 #include <cmath>
 
 #include "dodge/evaluation/observation.h"
+#include "dodge/evaluation/static_map.h"
 #include "dodge/physics/check.h"
+#include "dodge/physics/errors.h"
 #include "dodge/physics/simulation.h"
 
 namespace dodge {
@@ -192,11 +194,17 @@ bool EpisodeStepper::Step(const Command<double>& cmd) {
 
 EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
                          const VehicleParams& vehicle, const Policy& policy,
-                         const EpisodeConfig& config, uint64_t seed) {
+                         const EpisodeConfig& config, uint64_t seed, const StaticMap* map) {
   const PolicySpec& spec = policy.spec();
+  if (spec.static_map && map == nullptr)
+    throw InputError("policy " + spec.source + " reads the static map, and none was given");
   EpisodeStepper episode(scenario, world, vehicle, spec.observation, spec.control_hz, config, seed);
   std::vector<double> obs(episode.observation_size());
   std::unique_ptr<PolicyState> policy_state = policy.NewEpisode();
+  if (spec.static_map) {
+    DODGE_CHECK(policy_state != nullptr, "a policy that reads the static map keeps a state");
+    policy_state->map = map;
+  }
   std::vector<double> latencies, features;
   latencies.reserve(static_cast<size_t>(scenario.time_limit * spec.control_hz) + 1);
   features.reserve(latencies.capacity());

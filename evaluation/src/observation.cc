@@ -150,8 +150,8 @@ bool ObservationLayout::Privileged() const {
 }
 
 PrivilegeClass Privilege(const PolicySpec& spec) {
-  // No policy queries a static map yet: the classes today are state and +velocities.
-  return spec.observation.Privileged() ? PrivilegeClass::kVelocities : PrivilegeClass::kState;
+  if (spec.observation.Privileged()) return PrivilegeClass::kVelocities;
+  return spec.static_map ? PrivilegeClass::kMap : PrivilegeClass::kState;
 }
 
 const char* ToString(PrivilegeClass c) {

@@ -11,12 +11,14 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/random.h"
+#include "dodge/evaluation/static_map.h"
 #include "dodge/physics/errors.h"
 
 namespace dodge {
@@ -220,6 +222,9 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
         if (all_done) continue;
         const SuiteItem item = SuiteScenario(suite, job.scenario);
         const CollisionWorld world(WorldObjects(item.scenario), vehicle);
+        std::optional<StaticMap> map;  // only for a policy that reads it
+        for (const NamedPolicy& np : policies)
+          if (np.policy->spec().static_map && !map) map.emplace(item.scenario, vehicle);
         // A recording is replayed against its scenario (`dodgebench report`): keep a copy, so
         // that the replay does not depend on the suite files or the generator staying as they
         // are. One job per scenario, so no two threads write the same file.
@@ -244,8 +249,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
             EpisodeConfig ec = config.episode;
             ec.action_delay_steps = policies[p].action_delay_steps;
             ec.latency = policies[p].latency;
-            const EpisodeResult r =
-                RunEpisode(item.scenario, world, vehicle, *policies[p].policy, ec, seed);
+            const EpisodeResult r = RunEpisode(item.scenario, world, vehicle, *policies[p].policy,
+                                               ec, seed, map ? &*map : nullptr);
             std::ostringstream row;
             row << Csv(policies[p].label) << ',' << Csv(suite.name) << ',' << job.scenario << ','
                 << Csv(item.scenario.name) << ',' << Csv(LevelOf(item.scenario)) << ','

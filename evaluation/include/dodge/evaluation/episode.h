@@ -131,8 +131,10 @@ class EpisodeStepper {
   int jerk_n_ = 0;
 };
 
+// `map`: the scenario's static map, required when the policy's spec declares static_map.
 EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
                          const VehicleParams& vehicle, const Policy& policy,
-                         const EpisodeConfig& config, uint64_t seed);
+                         const EpisodeConfig& config, uint64_t seed,
+                         const StaticMap* map = nullptr);
 
 }  // namespace dodge

@@ -23,6 +23,8 @@
 
 namespace dodge {
 
+class StaticMap;
+
 enum class ObstacleField {
   kRelativePositionWorld,  // centre minus drone, world axes (3)
   kRelativePositionBody,   // the same in body axes (3)
@@ -130,6 +132,9 @@ struct PolicySpec {
   std::optional<double> vehicle_mass;     // kg, from `vehicle_assumed`, when it says
   std::string vehicle_assumed;            // free text, for warnings
   std::string runtime;  // how it is computed, when that is worth saying ("eigen fast path")
+  // Reads the static map view (static_map.h): the evaluator puts it in the policy's per-episode
+  // state (PolicyState::map), which NewEpisode must then return.
+  bool static_map = false;
 };
 
 // What a policy reads beyond sensing of its own state, the bounds and the obstacles' positions,
@@ -146,6 +151,8 @@ class PolicyState {
   // The feature stage's share of the last Act (microseconds, wall time), set by a policy that has
   // one; the evaluator reports it beside the whole decision's latency.
   double feature_us = 0.0;
+  // The scenario's static map, for a policy whose spec declares static_map (else nullptr).
+  const StaticMap* map = nullptr;
 };
 
 class Policy {
