@@ -86,17 +86,18 @@ struct ObservationComponent {
   double velocity_interval = 0.02;  // s, for estimated velocities (one control step at 50 Hz)
   bool pad_beyond_range = true;     // false: DodgeDrone's "true_value"
   std::vector<double> padding;      // one slot's values when there is no obstacle (or beyond range)
-  // candidate_clearance: for each velocity of a candidate fan (candidate_fan.h), FanClearance's
-  // clearance from the nearest `count` obstacles and the bounds, at most `clearance_clip` (m);
-  // the obstacles move at their velocities [privileged], at the velocities estimated from their
-  // positions `velocity_interval` apart (as kEstimatedVelocityWorld), or stand still
+  // candidate_clearance (a feature component: what it means is the feature stage's, in
+  // policies/planning/): for each velocity of a candidate fan, the planner model's clearance from
+  // the nearest `count` obstacles and the bounds, at most `clearance_clip` (m); the obstacles
+  // move at their velocities [privileged], at the velocities the policy estimates from their
+  // centres `velocity_interval` apart, or stand still
   std::vector<double> fan_speeds{6.0, 3.6, 1.8};  // m/s
   int fan_headings = 9, fan_climbs = 5;
   double fan_heading_step_deg = 15.0, fan_climb_step_deg = 15.0;
   double clearance_clip = 3.0;
   enum class FanVelocities { kTrue, kStill, kEstimated } fan_velocities = FanVelocities::kTrue;
-  // reactive: FanClearance's clearance; lookahead: LookaheadFan::Value (lookahead_fan.h), the
-  // two-segment model of builtin:lookahead. The obstacles are read as `behind` says (above).
+  // reactive: builtin:reactive's one-segment model; lookahead: builtin:lookahead's two-segment
+  // model. The obstacles are read as `behind` says (above).
   enum class FanModel { kReactive, kLookahead } fan_model = FanModel::kReactive;
 
   size_t Size() const;
