@@ -80,14 +80,19 @@ BENCHMARK(BM_EpisodeReactiveHard)->Unit(benchmark::kMillisecond)->Iterations(40)
 BENCHMARK(BM_EpisodeLookaheadHard)->Unit(benchmark::kMillisecond)->Iterations(10);
 BENCHMARK(BM_EpisodeTorchScriptMlpHard)->Unit(benchmark::kMillisecond)->Iterations(40);
 
-// One Act call on the observation of the first medium test scenario's start.
-void Act(benchmark::State& state, const std::string& file, bool torchscript_only) {
+// One Act call on the observation of the first medium test scenario's start. `whole`: the
+// policy's whole decision (its feature stage and its network, from what it senses); otherwise
+// the network alone, on the input its feature stage computed once.
+void Act(benchmark::State& state, const std::string& file, bool torchscript_only,
+         bool whole = false) {
   dodge::SetTorchThreads(1);
   const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
+  const std::string path = std::string(DODGE_SOURCE_DIR) + "/assets/policies/" + file;
   if (torchscript_only) setenv("DODGEBENCH_TORCHSCRIPT_ONLY", "1", 1);
-  std::shared_ptr<const dodge::Policy> policy;
+  std::shared_ptr<const dodge::Policy> policy, network;
   try {
-    policy = dodge::LoadPolicy(std::string(DODGE_SOURCE_DIR) + "/assets/policies/" + file, vehicle);
+    policy = dodge::LoadPolicy(path, vehicle);
+    network = dodge::LoadNetworkPolicy(path);
   } catch (const std::exception& e) {
     unsetenv("DODGEBENCH_TORCHSCRIPT_ONLY");
     state.SkipWithError(e.what());
@@ -102,13 +107,30 @@ void Act(benchmark::State& state, const std::string& file, bool torchscript_only
   s.p_WB = dodge::SampleStart(scenario.start, 0).p_WB;
   std::vector<double> obs(builder.size());
   builder.Build(s, 0.0, obs.data());
-  auto episode = policy->NewEpisode();
-  for (auto _ : state) benchmark::DoNotOptimize(policy->Act(obs.data(), episode.get()));
+  if (whole) {
+    auto episode = policy->NewEpisode();
+    for (auto _ : state) benchmark::DoNotOptimize(policy->Act(obs.data(), episode.get()));
+    return;
+  }
+  std::vector<double> input = obs;
+  const dodge::ObservationLayout& layout = network->spec().observation;
+  if (layout.HasFeatures()) {
+    const dodge::FeatureStage stage(layout, vehicle);
+    input.assign(layout.Size(), 0.0);
+    stage.Compute(obs.data(), input.data(), stage.NewScratch().get());
+  }
+  auto episode = network->NewEpisode();
+  for (auto _ : state) benchmark::DoNotOptimize(network->Act(input.data(), episode.get()));
 }
 void BM_ActTeacherFastPath(benchmark::State& state) { Act(state, "teacher.pt", false); }
 void BM_ActTeacherTorchScript(benchmark::State& state) { Act(state, "teacher.pt", true); }
 void BM_ActStudentFastPath(benchmark::State& state) { Act(state, "student.pt", false); }
 void BM_ActStudentTorchScript(benchmark::State& state) { Act(state, "student.pt", true); }
+// The shipped pair's whole decision: the feature stage and the network.
+void BM_DecideTeacher(benchmark::State& state) { Act(state, "teacher.pt", false, true); }
+void BM_DecideStudent(benchmark::State& state) { Act(state, "student.pt", false, true); }
+BENCHMARK(BM_DecideTeacher)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DecideStudent)->Unit(benchmark::kMicrosecond);
 // The candidate head's layers alone, at the shipped teacher's sizes: 32 units over 288 columns
 // (270 candidates padded to a multiple of 32), the first layer, the 32 -> 32 layer with its tanh,
 // and the tanh alone; fast_kernels.h's arithmetic on this CPU's widest instruction set.
