@@ -21,7 +21,7 @@ add_executable(dodgebench
   src/cmd_version.cc)
 dodge_target_defaults(dodgebench)
 target_link_libraries(dodgebench PRIVATE dodge::physics dodge::evaluation dodge::policies dodge::training
-                                         CLI11::CLI11)
+                                         CLI11::CLI11 yaml-cpp)
 add_dependencies(dodgebench dodge_git_commit)
 target_include_directories(dodgebench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(dodgebench PRIVATE DODGE_VERSION="${PROJECT_VERSION}")

@@ -18,7 +18,7 @@ add_library(dodge_evaluation
 add_library(dodge::evaluation ALIAS dodge_evaluation)
 dodge_target_defaults(dodge_evaluation)
 target_include_directories(dodge_evaluation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dodge_evaluation PUBLIC dodge::physics)
+target_link_libraries(dodge_evaluation PUBLIC dodge::physics PRIVATE dodge::yaml)
 # Built-in environments are found in the source tree unless DODGEBENCH_ASSETS says otherwise.
 target_compile_definitions(dodge_evaluation PRIVATE
   DODGE_SOURCE_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"

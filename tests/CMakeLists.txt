@@ -18,7 +18,7 @@ dodge_test(test_physics
           physics/motion_test.cc physics/collision_world_test.cc
           physics/mesh_test.cc physics/thrust_stand_test.cc
           physics/sysid_test.cc
-  LIBS dodge::physics Ceres::ceres)
+  LIBS dodge::physics Ceres::ceres yaml-cpp)
 dodge_test(test_evaluation
   SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc evaluation/scenario_test.cc
           evaluation/dodgedrone_test.cc evaluation/generator_test.cc
@@ -52,7 +52,7 @@ add_test(NAME Environments.AreReproducible
           -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_environments.cmake)
 dodge_test(test_training
   SOURCES training/training_test.cc
-  LIBS dodge::training dodge::policies)
+  LIBS dodge::training dodge::policies yaml-cpp)
 
 # The report in a real browser (web/tests/, playwright-core driving Debian's chromium), and its
 # PNG script through matplotlib.

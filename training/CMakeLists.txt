@@ -6,5 +6,5 @@ add_library(dodge::training ALIAS dodge_training)
 dodge_target_defaults(dodge_training)
 target_include_directories(dodge_training PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(dodge_training PUBLIC dodge::evaluation dodge::policies PRIVATE
-                                                ${TORCH_LIBRARIES} yaml-cpp Threads::Threads)
+                                                ${TORCH_LIBRARIES} dodge::yaml Threads::Threads)
 target_include_directories(dodge_training SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})

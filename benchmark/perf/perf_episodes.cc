@@ -206,7 +206,7 @@ void Observe(benchmark::State& state, const std::string& layout_yaml, double t =
              bool stage_only = false) {
   const dodge::VehicleParams vehicle = dodge::VehicleParams::Preset("dodgedrone");
   const dodge::ObservationLayout layout =
-      dodge::ParseObservationLayout(YAML::Load(layout_yaml), "benchmark");
+      dodge::ParseObservationLayout(layout_yaml, "benchmark");
   const dodge::Scenario scenario =
       dodge::SuiteScenario(dodge::LoadSuiteByName("dodgedrone-medium"), 0).scenario;
   const dodge::CollisionWorld world(dodge::WorldObjects(scenario), vehicle);

@@ -9,7 +9,7 @@
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/random.h"
 #include "dodge/physics/errors.h"
-#include "dodge/physics/yaml_reader.h"
+#include "dodge/yaml/yaml_reader.h"
 #include "environment_clearance.h"
 
 namespace dodge {

@@ -13,7 +13,7 @@
 #include "dodge/evaluation/random.h"
 #include "dodge/physics/check.h"
 #include "dodge/physics/errors.h"
-#include "dodge/physics/yaml_reader.h"
+#include "dodge/yaml/yaml_reader.h"
 
 namespace dodge {
 

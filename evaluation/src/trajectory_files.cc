@@ -6,7 +6,7 @@
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/physics/errors.h"
-#include "dodge/physics/yaml_reader.h"
+#include "dodge/yaml/yaml_reader.h"
 
 namespace dodge {
 

@@ -10,7 +10,7 @@
 
 #include "dodge/physics/errors.h"
 #include "dodge/physics/quadrotor.h"
-#include "dodge/physics/yaml_reader.h"
+#include "dodge/yaml/yaml_reader.h"
 #include "vehicle_presets.h"
 
 namespace dodge {

@@ -21,19 +21,11 @@ namespace dodge {
 
 namespace {
 
-using Kind = ObservationComponent::Kind;
-
-ObservationComponent Component(Kind kind) {
-  ObservationComponent c;
-  c.kind = kind;
-  return c;
-}
-
 // The state part every built-in reads first: position (3), world velocity (3), R_WB
 // column-major (9), body rates (3).
 std::vector<ObservationComponent> StateComponents() {
-  return {Component(Kind::kPosition), Component(Kind::kVelocity), Component(Kind::kRotationMatrix),
-          Component(Kind::kBodyRates)};
+  return {component::Position{}, component::Velocity{}, component::RotationMatrix{},
+          component::BodyRates{}};
 }
 
 // The acceleration tracker (physics/tracking.h) from the observed state.
@@ -260,19 +252,20 @@ ObservationLayout PlannerObservation(int slots, double behind) {
   ObservationLayout layout;
   layout.name = "builtin-reactive";
   layout.components = StateComponents();
-  ObservationComponent box = Component(Kind::kWorldBoxDistance);
+  component::WorldBoxDistance box;
   box.faces = {0, 1, 2, 3, 4, 5};
   layout.components.push_back(box);
-  layout.components.push_back(FanObstacles(slots));
-  layout.components.back().behind = behind;
+  component::Obstacles obstacles = FanObstacles(slots);
+  obstacles.behind = behind;
+  layout.components.push_back(obstacles);
   return layout;
 }
 
 ObservationLayout LookaheadObservation(int slots, double behind) {
   ObservationLayout layout = PlannerObservation(slots, behind);
   layout.name = "builtin-lookahead";
-  layout.components.push_back(Component(Kind::kMotorSpeeds));
-  layout.components.push_back(Component(Kind::kPendingCommand));
+  layout.components.push_back(component::MotorSpeeds{});
+  layout.components.push_back(component::PendingCommand{});
   return layout;
 }
 

@@ -57,7 +57,8 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
   if (!m["observation"])
     throw InputError(source +
                      ": metadata: missing 'observation' (a preset name or a component list)");
-  spec.observation = ParseObservationLayout(m["observation"], source + ": metadata: observation");
+  spec.observation =
+      ParseObservationLayout(YAML::Dump(m["observation"]), source + ": metadata: observation");
   if (m["obs_dim"]) {
     const double declared = m["obs_dim"].as<double>();
     if (declared != static_cast<double>(spec.observation.Size())) {

@@ -2,6 +2,7 @@
 // `dodgebench.json` extra file; forward(obs[B, N]) -> [B, 4] (or, recurrent,
 // forward(obs, state list) -> (command, state list), batch at index 1 of each state tensor).
 #include <torch/script.h>
+#include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
 #include <algorithm>

@@ -21,12 +21,8 @@ class Forward final : public Policy {
  public:
   explicit Forward(double speed, std::string mode = "") : speed_(speed), mode_(std::move(mode)) {
     spec_.name = "forward";
-    for (auto kind : {ObservationComponent::Kind::kPosition, ObservationComponent::Kind::kVelocity,
-                      ObservationComponent::Kind::kRotationMatrix}) {
-      ObservationComponent c;
-      c.kind = kind;
-      spec_.observation.components.push_back(c);
-    }
+    spec_.observation.components = {component::Position{}, component::Velocity{},
+                                     component::RotationMatrix{}};
   }
   const PolicySpec& spec() const override { return spec_; }
   Command<double> Act(const double* o, PolicyState*) const override {
@@ -199,12 +195,7 @@ TEST(Episode, PendingCommandIsTheOneTheDelayAppliesNext) {
   const Scenario s = Course({});
   const CollisionWorld world(WorldObjects(s), vehicle);
   ObservationLayout layout;
-  for (auto kind :
-       {ObservationComponent::Kind::kMotorSpeeds, ObservationComponent::Kind::kPendingCommand}) {
-    ObservationComponent c;
-    c.kind = kind;
-    layout.components.push_back(c);
-  }
+  layout.components = {component::MotorSpeeds{}, component::PendingCommand{}};
   ASSERT_EQ(layout.Size(), 8u);
   for (int delay : {0, 2}) {
     EpisodeConfig config;

@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <set>
+#include <variant>
+
 #include "dodge/physics/errors.h"
 #include "spheres.h"
 
@@ -141,8 +144,7 @@ TEST(Observation, ObstaclesBehindAreLeftOutWhenAsked) {
                              {});
   const CollisionWorld world(WorldObjects(s), VehicleParams::Preset("dodgedrone"));
   auto first_slot_x = [&](const std::string& extra, int count) {
-    const ObservationLayout l = ParseObservationLayout(
-        YAML::Load("[{component: obstacles, count: " + std::to_string(count) +
+    const ObservationLayout l = ParseObservationLayout(std::string("[{component: obstacles, count: " + std::to_string(count) +
                    ", fields: [relative_position_world]" + extra + "}]"),
         "t");
     ObservationBuilder b(l, s, world);
@@ -165,7 +167,7 @@ TEST(Observation, ObstaclesBehindAreLeftOutWhenAsked) {
 }
 
 TEST(Observation, MetadataLayoutsAreChecked) {
-  const YAML::Node list = YAML::Load(R"([
+  const std::string list = std::string(R"([
     {component: goal_velocity, value: [3, 0, 0], size: 3},
     {component: rotation_matrix, order: column_major, frame: R_WB, size: 9},
     {component: velocity, frame: world},
@@ -173,11 +175,12 @@ TEST(Observation, MetadataLayoutsAreChecked) {
      clip_range: 10, tie_order: scene_list, beyond_range: true_value, padding: [10, 10, 10, 0], candidates: all}])");
   const ObservationLayout l = ParseObservationLayout(list, "p.json");
   EXPECT_EQ(l.Size(), 55u);
-  EXPECT_EQ(l.components[3].fields[1], ObstacleField::kDiameter);
-  EXPECT_FALSE(l.components[3].pad_beyond_range);
+  const auto& obstacles = std::get<component::Obstacles>(l.components[3]);
+  EXPECT_EQ(obstacles.fields[1], ObstacleField::kDiameter);
+  EXPECT_FALSE(obstacles.pad_beyond_range);
   auto error = [](const std::string& text) {
     try {
-      ParseObservationLayout(YAML::Load(text), "p.json");
+      ParseObservationLayout(std::string(text), "p.json");
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -249,13 +252,12 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
   Scenario sc = Spheres({}, {{{3, -2, 3}, {0, 2, 0}}});
   sc.obstacles.push_back(circler);
   const CollisionWorld world(WorldObjects(sc), VehicleParams::Preset("dodgedrone"));
-  const ObservationLayout layout = ParseObservationLayout(
-      YAML::Load("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
+  const ObservationLayout layout = ParseObservationLayout(std::string("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
                  "tie_order: scene_list, fields: [estimated_velocity_world, velocity_world], "
                  "velocity_interval: 0.05}]"),
       "t");
   EXPECT_TRUE(layout.Privileged());  // velocity_world (the oracle's truth) is
-  EXPECT_FALSE(ParseObservationLayout(YAML::Load("[{component: obstacles, count: 2, "
+  EXPECT_FALSE(ParseObservationLayout(std::string("[{component: obstacles, count: 2, "
                                                  "fields: [estimated_velocity_world]}]"),
                                       "t")
                    .Privileged());
@@ -286,8 +288,7 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
 
   // previous_centre_world: the centre an interval before (the centre now before that), from
   // which a policy computes the same estimate.
-  const ObservationLayout centres = ParseObservationLayout(
-      YAML::Load("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
+  const ObservationLayout centres = ParseObservationLayout(std::string("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
                  "tie_order: scene_list, fields: [centre_world, previous_centre_world, "
                  "estimated_velocity_world], velocity_interval: 0.05}]"),
       "t");
@@ -308,8 +309,7 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
 TEST(Observation, BuilderRefusesFeatureComponents) {
   const Scenario sc = Spheres({{{6, 1.5, 3.5}, 0.8}}, {});
   const CollisionWorld world(WorldObjects(sc), VehicleParams::Preset("dodgedrone"));
-  const ObservationLayout l = ParseObservationLayout(
-      YAML::Load("[{component: position}, {component: candidate_clearance, count: 8}]"), "t");
+  const ObservationLayout l = ParseObservationLayout(std::string("[{component: position}, {component: candidate_clearance, count: 8}]"), "t");
   EXPECT_TRUE(l.HasFeatures());
   try {
     ObservationBuilder b(l, sc, world);
@@ -324,7 +324,7 @@ TEST(Observation, BuilderRefusesFeatureComponents) {
 TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   EXPECT_EQ(ObservationLayoutJson(ObservationPreset("teacher-v1")), "\"teacher-v1\"");
   // teacher-v1's components, written out by hand (the preset's own definition is not used).
-  const YAML::Node list = YAML::Load(R"([
+  const std::string list = std::string(R"([
     {component: goal_velocity, value: [3, 0, 0]},
     {component: rotation_matrix, order: column_major},
     {component: position},
@@ -339,13 +339,13 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   // Every component kind and option, through JSON and back.
   ObservationLayout odd = custom;
   odd.name = "custom";
-  odd.components[0].value = Eigen::Vector3d(0.1, -2.5, 1e-3);
-  odd.components[1].column_major = false;
-  odd.components[3].body_frame = true;
-  ObservationComponent dd = ObservationPreset("dodgedrone-v1").components[3];
-  dd.tie_order = ObservationComponent::TieOrder::kSceneList;
+  std::get<component::GoalVelocity>(odd.components[0]).value = Eigen::Vector3d(0.1, -2.5, 1e-3);
+  std::get<component::RotationMatrix>(odd.components[1]).column_major = false;
+  std::get<component::Velocity>(odd.components[3]).body_frame = true;
+  auto dd = std::get<component::Obstacles>(ObservationPreset("dodgedrone-v1").components[3]);
+  dd.tie_order = component::Obstacles::TieOrder::kSceneList;
   odd.components.push_back(dd);
-  ObservationComponent dir = odd.components[6];
+  auto dir = std::get<component::Obstacles>(odd.components[6]);
   dir.fields = {ObstacleField::kVelocityDirection, ObstacleField::kDiameter,
                 ObstacleField::kRelativePositionBody, ObstacleField::kClosestPointWorld,
                 ObstacleField::kVelocityWorld};
@@ -353,38 +353,44 @@ TEST(Observation, LayoutJsonReadsBackAsTheSameLayout) {
   dir.padding = std::vector<double>(dir.SlotSize(), 0.25);
   dir.count = 3;
   odd.components.push_back(dir);
-  ObservationComponent fan;
-  fan.kind = ObservationComponent::Kind::kCandidateClearance;
+  component::CandidateClearance fan;
   fan.count = 7;
-  fan.fan_speeds = {5, 2.5};
-  fan.fan_headings = 3;
-  fan.fan_heading_step_deg = 20;
-  fan.fan_climbs = 1;
-  fan.fan_climb_step_deg = 0;
-  fan.clearance_clip = 2.5;
-  fan.fan_velocities = ObservationComponent::FanVelocities::kStill;
+  fan.speeds = {5, 2.5};
+  fan.headings = 3;
+  fan.heading_step_deg = 20;
+  fan.climbs = 1;
+  fan.climb_step_deg = 0;
+  fan.clip = 2.5;
+  fan.velocities = component::CandidateClearance::Velocities::kStill;
   odd.components.push_back(fan);
-  fan.fan_velocities = ObservationComponent::FanVelocities::kEstimated;
+  fan.velocities = component::CandidateClearance::Velocities::kEstimated;
   fan.velocity_interval = 0.05;
   odd.components.push_back(fan);
-  fan.fan_model = ObservationComponent::FanModel::kLookahead;
+  fan.model = component::CandidateClearance::Model::kLookahead;
   fan.behind = 1.5;
   odd.components.push_back(fan);
-  dd = odd.components[6];
+  dd = std::get<component::Obstacles>(odd.components[6]);
   dd.behind = 0.5;
   odd.components.push_back(dd);
   dir.fields.push_back(ObstacleField::kEstimatedVelocityWorld);
   dir.padding = std::vector<double>(dir.SlotSize(), 0.5);
   dir.velocity_interval = 0.04;
   odd.components.push_back(dir);
-  for (auto kind :
-       {ObservationComponent::Kind::kMotorSpeeds, ObservationComponent::Kind::kPendingCommand}) {
-    ObservationComponent c;
-    c.kind = kind;
-    odd.components.push_back(c);
-  }
+  odd.components.push_back(component::MotorSpeeds{});
+  odd.components.push_back(component::PendingCommand{});
+  component::PendingCommand presence;
+  presence.presence = true;
+  odd.components.push_back(presence);
+  component::WorldBoxDistance all_faces;
+  all_faces.faces = {0, 1, 2, 3, 4, 5};
+  odd.components.push_back(all_faces);
+  odd.components.push_back(component::Quaternion{});
+  // Every component type is in the round trip.
+  std::set<std::string> names;
+  for (const ObservationComponent& c : odd.components) names.insert(Name(c));
+  EXPECT_EQ(names.size(), std::variant_size_v<ObservationComponent>);
   const std::string json = ObservationLayoutJson(odd);
-  const ObservationLayout back = ParseObservationLayout(YAML::Load(json), "json");
+  const ObservationLayout back = ParseObservationLayout(std::string(json), "json");
   EXPECT_EQ(back.Describe(), odd.Describe()) << json;
   EXPECT_EQ(back.Size(), odd.Size());
   EXPECT_EQ(ObservationLayoutJson(back), json);

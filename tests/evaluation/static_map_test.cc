@@ -46,9 +46,7 @@ class MapReader final : public Policy {
   MapReader() {
     spec_.name = "map reader";
     spec_.source = "test:map";
-    ObservationComponent c;
-    c.kind = ObservationComponent::Kind::kPosition;
-    spec_.observation.components.push_back(c);
+    spec_.observation.components.push_back(component::Position{});
     spec_.static_map = true;
   }
   const PolicySpec& spec() const override { return spec_; }

@@ -58,8 +58,7 @@ TEST(FeatureStage, CandidateClearanceIsTheClosestApproachAlongEachCandidate) {
   QuadState<double> q;
   q.p_WB = Eigen::Vector3d(0, 0, 3);
   q.v_WB = Eigen::Vector3d(3, 0.5, 0);
-  const YAML::Node node =
-      YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2]}]");
+  const std::string node = std::string("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2]}]");
   const ObservationLayout layout = ParseObservationLayout(node, "t");
   ASSERT_EQ(layout.Size(), 90u);
   EXPECT_TRUE(layout.Privileged());
@@ -119,15 +118,13 @@ TEST(FeatureStage, CandidateClearanceIsTheClosestApproachAlongEachCandidate) {
   }
 
   // The clip.
-  const ObservationLayout clipped = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 8, clip: 0.5, speeds: [6, 2]}]"), "t");
+  const ObservationLayout clipped = ParseObservationLayout(std::string("[{component: candidate_clearance, count: 8, clip: 0.5, speeds: [6, 2]}]"), "t");
   std::vector<double> c = Features(clipped, spheres, sphere_world, q, 0.0);
   o = Features(layout, spheres, sphere_world, q, 0.0);
   for (size_t k = 0; k < fan.size(); ++k) EXPECT_EQ(c[k], std::min(o[k], 0.5));
 
   // Without the obstacles' velocities (not privileged): the moving sphere as if it stood still.
-  const ObservationLayout still = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2], "
+  const ObservationLayout still = ParseObservationLayout(std::string("[{component: candidate_clearance, count: 8, clip: 100, speeds: [6, 2], "
                  "obstacle_velocities: false}]"),
       "t");
   EXPECT_FALSE(still.Privileged());
@@ -161,7 +158,7 @@ TEST(FeatureStage, EstimatedVelocitiesComeFromSensedPositions) {
   const CollisionWorld straight_world(WorldObjects(straight), VehicleParams::Preset("dodgedrone"));
   auto clearances = [&](const std::string& velocities, double t) {
     const ObservationLayout l =
-        ParseObservationLayout(YAML::Load("[{component: candidate_clearance, count: 8, clip: 100, "
+        ParseObservationLayout(std::string("[{component: candidate_clearance, count: 8, clip: 100, "
                                           "obstacle_velocities: " +
                                           velocities + "}]"),
                                "t");
@@ -171,8 +168,7 @@ TEST(FeatureStage, EstimatedVelocitiesComeFromSensedPositions) {
   EXPECT_NE(clearances("true", 0.0), clearances("false", 0.0));
   const auto estimated = clearances("estimated", 0.4), truth = clearances("true", 0.4);
   for (size_t k = 0; k < truth.size(); ++k) EXPECT_NEAR(estimated[k], truth[k], 1e-9) << k;
-  const ObservationLayout l = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 8, obstacle_velocities: estimated}]"),
+  const ObservationLayout l = ParseObservationLayout(std::string("[{component: candidate_clearance, count: 8, obstacle_velocities: estimated}]"),
       "t");
   EXPECT_FALSE(l.Privileged());
   EXPECT_THAT(l.Describe(), HasSubstr("estimated from their centres 0.02 s apart"));
@@ -185,8 +181,7 @@ TEST(FeatureStage, EstimatedVelocitiesComeFromSensedPositions) {
 // The stage's sensed components pass through to the network input unchanged, in the network's
 // order, with the features where the network reads them.
 TEST(FeatureStage, SensedComponentsPassThroughInOrder) {
-  const ObservationLayout l = ParseObservationLayout(
-      YAML::Load("[{component: position}, {component: candidate_clearance, count: 4, "
+  const ObservationLayout l = ParseObservationLayout(std::string("[{component: position}, {component: candidate_clearance, count: 4, "
                  "speeds: [3]}, {component: body_rates}]"),
       "t");
   const Scenario sc = Spheres({{{6, 1.5, 3.5}, 0.8}}, {});
@@ -219,8 +214,7 @@ class Echo : public Policy {
 
 TEST(FeatureStage, RunsInsideThePolicysTimedDecision) {
   const VehicleParams vehicle = VehicleParams::Preset("dodgedrone");
-  const ObservationLayout l = ParseObservationLayout(
-      YAML::Load("[{component: velocity}, {component: candidate_clearance, count: 16, "
+  const ObservationLayout l = ParseObservationLayout(std::string("[{component: velocity}, {component: candidate_clearance, count: 16, "
                  "model: lookahead}]"),
       "t");
   const auto policy = WithFeatureStage(std::make_shared<Echo>(l), vehicle);

@@ -224,8 +224,7 @@ TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
                          MakeStaticMotion(Eigen::Vector3d(12, 1, 2), level)});
   const CollisionWorld world(WorldObjects(s), Drone());
   const auto planner = LoadPolicy("builtin:reactive:slots=48", Drone());
-  const ObservationLayout fan = ParseObservationLayout(
-      YAML::Load("[{component: candidate_clearance, count: 48, clip: 1000}]"), "test");
+  const ObservationLayout fan = ParseObservationLayout(std::string("[{component: candidate_clearance, count: 48, clip: 1000}]"), "test");
   ObservationBuilder planner_obs(planner->spec().observation, s, world);
   FeatureBuilder fan_obs(fan, s, world);
   std::vector<double> o(planner_obs.size()), c(fan_obs.size());
@@ -576,13 +575,12 @@ TEST(Builtins, LookaheadRefusesACandidateItCannotLeave) {
 ObservationLayout LookaheadClearances(const std::vector<double>& speeds) {
   ObservationLayout layout;
   layout.name = "custom";
-  ObservationComponent fan;
-  fan.kind = ObservationComponent::Kind::kCandidateClearance;
+  component::CandidateClearance fan;
   fan.count = 160;
-  fan.fan_speeds = speeds;
-  fan.fan_model = ObservationComponent::FanModel::kLookahead;
+  fan.speeds = speeds;
+  fan.model = component::CandidateClearance::Model::kLookahead;
   fan.behind = 1;
-  fan.clearance_clip = 50;
+  fan.clip = 50;
   layout.components.push_back(fan);
   return layout;
 }
@@ -903,8 +901,9 @@ TEST(TorchScript, DodgeDronesOwnBaselineLoadsWithItsDiameterLayout) {
   const PolicySpec& spec = p->spec();
   EXPECT_EQ(spec.observation.Size(), 55u);
   ASSERT_EQ(spec.observation.components.size(), 4u);
-  EXPECT_EQ(spec.observation.components[3].fields[1], ObstacleField::kDiameter);
-  EXPECT_FALSE(spec.observation.components[3].pad_beyond_range);
+  const auto& obstacles = std::get<component::Obstacles>(spec.observation.components[3]);
+  EXPECT_EQ(obstacles.fields[1], ObstacleField::kDiameter);
+  EXPECT_FALSE(obstacles.pad_beyond_range);
   EXPECT_EQ(*spec.action_delay_steps, 1);
   EXPECT_EQ(*spec.vehicle_mass, 0.752);
   // In the pre-release hard scene it was trained in: finite commands within its range.

@@ -3,6 +3,7 @@
 // against a hand computation, and short PPO and DAgger runs whose archives the evaluator loads.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <filesystem>
@@ -245,7 +246,7 @@ TEST(Reward, GoalErrorVelocityForm) {
   ec.action_delay_steps = 0;
   EpisodeStepper ep(s, world, Drone(), ObservationPreset("student-v1"), 50.0, ec, 0);
   RewardConfig rc = RewardConfig::FromYaml(
-      YAML::Load("{velocity: -0.05, velocity_form: goal_error, goal_velocity: [5, 1, 0]}"), "r");
+      std::string("{velocity: -0.05, velocity_form: goal_error, goal_velocity: [5, 1, 0]}"), "r");
   Eigen::Vector3d accel = Eigen::Vector3d::Zero();
   for (int k = 0; k < 10; ++k) {  // pitch forward to get some velocity
     const double x0 = ep.state().p_WB.x();
@@ -279,7 +280,7 @@ TEST(Reward, TerminalTermsAndStrictConfig) {
   EXPECT_THAT(
       [] {
         try {
-          RewardConfig::FromYaml(YAML::Load("{progress: 1, speeed: 2}"), "r.yaml");
+          RewardConfig::FromYaml("{progress: 1, speeed: 2}", "r.yaml");
         } catch (const InputError& e) {
           return std::string(e.what());
         }

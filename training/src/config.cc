@@ -8,9 +8,10 @@
 #include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
-#include "dodge/physics/yaml_reader.h"
 #include "dodge/policies/load.h"
 #include "dodge/training/train.h"
+#include "dodge/yaml/yaml_reader.h"
+#include "env_yaml.h"
 
 namespace dodge {
 

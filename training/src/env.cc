@@ -15,13 +15,15 @@
 #include "dodge/physics/check.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
-#include "dodge/physics/yaml_reader.h"
 #include "dodge/policies/expert.h"
 #include "dodge/policies/planning/candidate_fan.h"
+#include "dodge/yaml/yaml_reader.h"
+#include "env_yaml.h"
 
 namespace dodge {
 
-ActionConfig ActionConfig::FromYaml(const YAML::Node& node, const std::string& where) {
+ActionConfig ParseActionConfig(const YAML::Node& node, const std::string& where) {
+  using Mode = ActionConfig::Mode;
   YamlFields f(node, where, "environment.action");
   ActionConfig c;
   const std::string mode = f.String("mode", c.ModeName());
@@ -78,13 +80,14 @@ ActionConfig ActionConfig::FromYaml(const YAML::Node& node, const std::string& w
 }
 
 TrackerInputs FindTrackerInputs(const ObservationLayout& layout) {
-  using Kind = ObservationComponent::Kind;
   std::optional<size_t> rotation, velocity;
   size_t at = 0;
   for (const auto& c : layout.components) {
-    if (c.kind == Kind::kRotationMatrix && c.column_major && !rotation) rotation = at;
-    if (c.kind == Kind::kVelocity && !c.body_frame && !velocity) velocity = at;
-    at += c.Size();
+    const auto* r = std::get_if<component::RotationMatrix>(&c);
+    const auto* v = std::get_if<component::Velocity>(&c);
+    if (r && r->column_major && !rotation) rotation = at;
+    if (v && !v->body_frame && !velocity) velocity = at;
+    at += Size(c);
   }
   if (!rotation || !velocity)
     throw InputError("observation '" + layout.name +
@@ -94,15 +97,15 @@ TrackerInputs FindTrackerInputs(const ObservationLayout& layout) {
 }
 
 SlotBlock FindSlotBlock(const ObservationLayout& layout) {
-  using Kind = ObservationComponent::Kind;
   std::optional<SlotBlock> block;
   std::optional<size_t> velocity;
   size_t at = 0;
   for (const auto& c : layout.components) {
-    if (c.kind == Kind::kObstacles && !block)
-      block = SlotBlock{at, static_cast<size_t>(c.count), c.SlotSize(), 0};
-    if (c.kind == Kind::kVelocity && !c.body_frame && !velocity) velocity = at;
-    at += c.Size();
+    const auto* o = std::get_if<component::Obstacles>(&c);
+    const auto* v = std::get_if<component::Velocity>(&c);
+    if (o && !block) block = SlotBlock{at, static_cast<size_t>(o->count), o->SlotSize(), 0};
+    if (v && !v->body_frame && !velocity) velocity = at;
+    at += Size(c);
   }
   if (!block || !velocity || block->count == 0)
     throw InputError("observation '" + layout.name +
@@ -116,15 +119,15 @@ size_t FindCandidateClearance(const ObservationLayout& layout,
                               const std::vector<Eigen::Vector3d>& candidates) {
   size_t at = 0;
   for (const auto& c : layout.components) {
-    if (c.kind == ObservationComponent::Kind::kCandidateClearance) {
+    if (const auto* cc = std::get_if<component::CandidateClearance>(&c)) {
       const std::vector<Eigen::Vector3d> fan = CandidateFan(
-          c.fan_speeds, c.fan_headings, c.fan_heading_step_deg, c.fan_climbs, c.fan_climb_step_deg);
+          cc->speeds, cc->headings, cc->heading_step_deg, cc->climbs, cc->climb_step_deg);
       bool same = fan.size() == candidates.size();
       for (size_t k = 0; same && k < fan.size(); ++k)
         same = (fan[k] - candidates[k]).norm() <= 1e-9;
       if (same) return at;
     }
-    at += c.Size();
+    at += Size(c);
   }
   throw InputError("observation '" + layout.name +
                    "': the candidate head needs a candidate_clearance component with the "
@@ -203,7 +206,7 @@ std::array<float, 4> ActionMap::FromCommand(const Command<double>& c) const {
           clip(c.w_cmd_B.z() / rate_scale.z())};
 }
 
-RewardConfig RewardConfig::FromYaml(const YAML::Node& node, const std::string& where) {
+RewardConfig ParseRewardConfig(const YAML::Node& node, const std::string& where) {
   YamlFields f(node, where, "reward");
   RewardConfig c;
   c.progress = f.Number("progress", c.progress);
@@ -573,7 +576,7 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
   c.seed = static_cast<uint64_t>(f.Number("seed", static_cast<double>(c.seed)));
   if (f.Has("observation"))
     c.observation =
-        ParseObservationLayout(f.Raw("observation"), where + ": environment.observation");
+        ParseObservationLayout(YAML::Dump(f.Raw("observation")), where + ": environment.observation");
   c.scenarios_per_level = static_cast<size_t>(
       f.Number("scenarios_per_level", static_cast<double>(c.scenarios_per_level)));
   c.action_delay_steps = static_cast<int>(f.Number("action_delay_steps", c.action_delay_steps));
@@ -595,10 +598,22 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
     st.Finish();
     c.curriculum.push_back(stage);
   }
-  if (f.Has("action")) c.action = ActionConfig::FromYaml(f.Raw("action"), where);
-  if (f.Has("reward")) c.reward = RewardConfig::FromYaml(f.Raw("reward"), where);
+  if (f.Has("action")) c.action = ParseActionConfig(f.Raw("action"), where);
+  if (f.Has("reward")) c.reward = ParseRewardConfig(f.Raw("reward"), where);
   f.Finish();
   return c;
+}
+
+ActionConfig ActionConfig::FromYaml(const std::string& text, const std::string& where) {
+  return ParseActionConfig(YamlFields::ParseDocument(text, where), where);
+}
+
+RewardConfig RewardConfig::FromYaml(const std::string& text, const std::string& where) {
+  return ParseRewardConfig(YamlFields::ParseDocument(text, where), where);
+}
+
+EnvConfig ParseEnvConfig(const std::string& text, const std::string& where) {
+  return ParseEnvConfig(YamlFields::ParseDocument(text, where), where);
 }
 
 ExpertLabeler::ExpertLabeler(std::shared_ptr<const Policy> expert, const VecEnv& env,

@@ -23,14 +23,13 @@ std::vector<Eigen::Vector3d> CandidateFan(const std::vector<double>& speeds, int
   return fan;
 }
 
-ObservationComponent FanObstacles(int count) {
-  ObservationComponent obs;
-  obs.kind = ObservationComponent::Kind::kObstacles;
+component::Obstacles FanObstacles(int count) {
+  component::Obstacles obs;
   obs.count = count;
   obs.fields = {ObstacleField::kRelativePositionWorld, ObstacleField::kRadius,
                 ObstacleField::kVelocityWorld, ObstacleField::kSurfaceDistance,
                 ObstacleField::kClosestPointWorld};
-  obs.sort = ObservationComponent::Sort::kSurfaceDistance;
+  obs.sort = component::Obstacles::Sort::kSurfaceDistance;
   obs.clip_range = 12.0;
   obs.pad_beyond_range = true;
   obs.padding = {0, 0, 0, 0, 0, 0, 0, kFanEmptySlot, 0, 0, 0};

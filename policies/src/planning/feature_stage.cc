@@ -15,8 +15,8 @@ namespace dodge {
 
 namespace {
 
-using Kind = ObservationComponent::Kind;
-using Velocities = ObservationComponent::FanVelocities;
+using component::CandidateClearance;
+using Velocities = CandidateClearance::Velocities;
 
 // The state block: position (3), q_WB (4), world velocity (3), body rates (3), motor speeds (4),
 // pending command with its presence (5), the six bound distances (6).
@@ -24,37 +24,27 @@ constexpr size_t kP = 0, kQ = 3, kV = 7, kW = 10, kMotors = 13, kPending = 17, k
 constexpr size_t kStateSize = 28;
 
 std::vector<ObservationComponent> StateBlock() {
-  auto simple = [](Kind k) {
-    ObservationComponent c;
-    c.kind = k;
-    return c;
-  };
-  ObservationComponent velocity = simple(Kind::kVelocity);
+  component::Velocity velocity;
   velocity.body_frame = false;
-  ObservationComponent pending = simple(Kind::kPendingCommand);
-  pending.pending_presence = true;
-  ObservationComponent box = simple(Kind::kWorldBoxDistance);
+  component::PendingCommand pending;
+  pending.presence = true;
+  component::WorldBoxDistance box;
   box.faces = {0, 1, 2, 3, 4, 5};
-  return {simple(Kind::kPosition),
-          simple(Kind::kQuaternion),
-          velocity,
-          simple(Kind::kBodyRates),
-          simple(Kind::kMotorSpeeds),
-          pending,
-          box};
+  return {component::Position{}, component::Quaternion{}, velocity, component::BodyRates{},
+          component::MotorSpeeds{}, pending, box};
 }
 
 // The slots a feature component reads, as sensed: FanObstacles' fields, with the velocity (3)
 // replaced by the centres now and one interval before (estimated) or left out (still).
-ObservationComponent SensedSlots(const ObservationComponent& c) {
-  ObservationComponent slots = FanObstacles(c.count);
+component::Obstacles SensedSlots(const CandidateClearance& c) {
+  component::Obstacles slots = FanObstacles(c.count);
   slots.behind = c.behind;
   using F = ObstacleField;
-  if (c.fan_velocities == Velocities::kStill) {
+  if (c.velocities == Velocities::kStill) {
     slots.fields = {F::kRelativePositionWorld, F::kRadius, F::kSurfaceDistance,
                     F::kClosestPointWorld};
     slots.padding = {0, 0, 0, 0, kFanEmptySlot, 0, 0, 0};
-  } else if (c.fan_velocities == Velocities::kEstimated) {
+  } else if (c.velocities == Velocities::kEstimated) {
     slots.fields = {F::kRelativePositionWorld, F::kRadius,          F::kCentreWorld,
                     F::kPreviousCentreWorld,   F::kSurfaceDistance, F::kClosestPointWorld};
     slots.padding = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, kFanEmptySlot, 0, 0, 0};
@@ -66,7 +56,7 @@ ObservationComponent SensedSlots(const ObservationComponent& c) {
 }  // namespace
 
 struct FeatureStage::Feature {
-  size_t network_index = 0;  // the component in network_
+  CandidateClearance c;      // the component
   size_t slots_at = 0;       // its slots in the sensing vector
   std::vector<Eigen::Vector3d> fan;
   std::optional<LookaheadFan> lookahead;  // the model to copy into each episode's scratch
@@ -89,33 +79,32 @@ FeatureStage::FeatureStage(const ObservationLayout& network, const VehicleParams
     throw InputError("observation '" + network.name + "': no feature component to compute");
   sensing_.name = network.name + "-sensing";
   size_t at = 0;
-  for (size_t j = 0; j < network.components.size(); ++j) {
-    const ObservationComponent& c = network.components[j];
-    if (c.kind == Kind::kCandidateClearance) {
+  for (const ObservationComponent& c : network.components) {
+    if (!IsSensed(c)) {
       sensed_at_.push_back(0);
       continue;
     }
     sensed_at_.push_back(at);
     sensing_.components.push_back(c);
-    at += c.Size();
+    at += Size(c);
   }
   state_at_ = at;
   for (const ObservationComponent& c : StateBlock()) {
     sensing_.components.push_back(c);
-    at += c.Size();
+    at += Size(c);
   }
   DODGE_CHECK(at - state_at_ == kStateSize, "the state block's size");
-  for (size_t j = 0; j < network.components.size(); ++j) {
-    const ObservationComponent& c = network.components[j];
-    if (c.kind != Kind::kCandidateClearance) continue;
+  for (const ObservationComponent& component : network.components) {
+    if (IsSensed(component)) continue;
+    const auto* c = std::get_if<CandidateClearance>(&component);
+    DODGE_CHECK(c != nullptr, "candidate_clearance is the one feature component");
     Feature f;
-    f.network_index = j;
+    f.c = *c;
     f.slots_at = at;
-    f.fan = CandidateFan(c.fan_speeds, c.fan_headings, c.fan_heading_step_deg, c.fan_climbs,
-                         c.fan_climb_step_deg);
-    if (c.fan_model == ObservationComponent::FanModel::kLookahead)
-      f.lookahead.emplace(f.fan, dynamics_);
-    const ObservationComponent slots = SensedSlots(c);
+    f.fan = CandidateFan(c->speeds, c->headings, c->heading_step_deg, c->climbs,
+                         c->climb_step_deg);
+    if (c->model == CandidateClearance::Model::kLookahead) f.lookahead.emplace(f.fan, dynamics_);
+    const component::Obstacles slots = SensedSlots(*c);
     sensing_.components.push_back(slots);
     at += slots.Size();
     features_.push_back(std::move(f));
@@ -128,8 +117,7 @@ std::unique_ptr<FeatureStage::Scratch> FeatureStage::NewScratch() const {
   auto s = std::make_unique<StageScratch>();
   size_t most = 0;
   for (const Feature& f : features_) {
-    most = std::max(most, static_cast<size_t>(kFanSlotSize) *
-                              static_cast<size_t>(network_.components[f.network_index].count));
+    most = std::max(most, static_cast<size_t>(kFanSlotSize) * static_cast<size_t>(f.c.count));
     s->lookahead.push_back(f.lookahead);
   }
   s->slots.assign(most, 0.0);
@@ -152,20 +140,21 @@ void FeatureStage::Compute(const double* sensing, double* out, Scratch* scratch)
   const double* box = st + kBox;
   size_t feature = 0;
   for (size_t j = 0; j < network_.components.size(); ++j) {
-    const ObservationComponent& c = network_.components[j];
-    if (c.kind != Kind::kCandidateClearance) {
-      std::copy_n(sensing + sensed_at_[j], c.Size(), out);
-      out += c.Size();
+    if (IsSensed(network_.components[j])) {
+      const size_t n = Size(network_.components[j]);
+      std::copy_n(sensing + sensed_at_[j], n, out);
+      out += n;
       continue;
     }
     const Feature& f = features_[feature];
+    const CandidateClearance& c = f.c;
     // The slots as the models read them: centre minus drone (3), radius, velocity (3), surface
     // distance, nearest point minus drone (3).
     const double* in = sensing + f.slots_at;
     double* slot = sc.slots.data();
     for (int k = 0; k < c.count; ++k, slot += kFanSlotSize) {
       std::copy_n(in, 4, slot);  // centre minus drone, radius
-      switch (c.fan_velocities) {
+      switch (c.velocities) {
         case Velocities::kTrue:
           std::copy_n(in + 4, 7, slot + 4);
           in += 11;
@@ -186,11 +175,11 @@ void FeatureStage::Compute(const double* sensing, double* out, Scratch* scratch)
     if (f.lookahead) {
       LookaheadFan& model = *sc.lookahead[feature];
       model.See(box, sc.slots.data(), c.count, s, pending_or_none);
-      for (size_t k = 0; k < f.fan.size(); ++k) *out++ = std::min(model.Value(k), c.clearance_clip);
+      for (size_t k = 0; k < f.fan.size(); ++k) *out++ = std::min(model.Value(k), c.clip);
     } else {
       sc.reactive.See(sc.slots.data(), c.count);
       for (const Eigen::Vector3d& v : f.fan)
-        *out++ = std::min(sc.reactive.Clearance(s.p_WB, s.v_WB, box, v), c.clearance_clip);
+        *out++ = std::min(sc.reactive.Clearance(s.p_WB, s.v_WB, box, v), c.clip);
     }
     ++feature;
   }
@@ -199,12 +188,12 @@ void FeatureStage::Compute(const double* sensing, double* out, Scratch* scratch)
 std::string FeatureStage::Describe() const {
   std::ostringstream out;
   for (const Feature& f : features_) {
-    const ObservationComponent& c = network_.components[f.network_index];
+    const CandidateClearance& c = f.c;
     out << "candidate_clearance (" << f.fan.size() << " values): "
         << (f.lookahead ? "builtin:lookahead's two-segment model" : "builtin:reactive's model")
         << " over " << c.count << " sensed obstacle slots, the obstacles "
-        << (c.fan_velocities == Velocities::kTrue ? "moving at their sensed velocities"
-            : c.fan_velocities == Velocities::kStill
+        << (c.velocities == Velocities::kTrue    ? "moving at their sensed velocities"
+            : c.velocities == Velocities::kStill
                 ? "taken as standing still"
                 : "moving at the velocities the policy "
                   "estimates from their centres " +

@@ -41,8 +41,8 @@ class ObservationBuilder {
   void ShareNearest(NearestMemo* memo) { memo_ = memo; }
 
  private:
-  void Obstacles(const ObservationComponent& c, const QuadState<double>& s,
-                 const Eigen::Matrix3d& R_WB, double t, double* out);
+  void PutObstacles(const component::Obstacles& c, const QuadState<double>& s,
+                    const Eigen::Matrix3d& R_WB, double t, double* out);
 
   const ObservationLayout& layout_;
   const Scenario& scenario_;

@@ -48,7 +48,8 @@ struct ActionConfig {
   int candidate_climbs = 5;
   double candidate_climb_step_deg = 15.0;
 
-  static ActionConfig FromYaml(const YAML::Node& node, const std::string& where);
+  // `environment.action`, from its YAML text; errors name `where`.
+  static ActionConfig FromYaml(const std::string& text, const std::string& where);
   const char* ModeName() const {
     return mode == Mode::kCtbr ? "ctbr" : mode == Mode::kVelocity ? "velocity" : "candidates";
   }
@@ -152,7 +153,8 @@ struct RewardConfig {
   double crash = -5.0;
   double out_of_bounds = -5.0;
 
-  static RewardConfig FromYaml(const YAML::Node& node, const std::string& where);
+  // `environment.reward`, from its YAML text; errors name `where`.
+  static RewardConfig FromYaml(const std::string& text, const std::string& where);
   std::string ToYaml() const;
 };
 
@@ -270,7 +272,8 @@ class VecEnv {
   std::vector<std::vector<EpisodeStats>> finished_;  // per slot
 };
 
-EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where);
+// The `environment` mapping of a training configuration, from its YAML text.
+EnvConfig ParseEnvConfig(const std::string& text, const std::string& where);
 
 // An expert policy's actions for every environment of a VecEnv (configured with the expert's
 // observation as its label layout), in the VecEnv's normalised action space; it keeps the

@@ -31,7 +31,7 @@ constexpr double kFanEmptySlot = 1e9;
 constexpr int kFanMaxSlots = kMaxFeatureSlots;
 // The obstacles component that writes `count` such slots: the nearest by signed surface
 // distance, those beyond 12 m empty.
-ObservationComponent FanObstacles(int count);
+component::Obstacles FanObstacles(int count);
 
 class FanClearance {
  public:

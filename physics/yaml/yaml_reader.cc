@@ -1,4 +1,4 @@
-#include "dodge/physics/yaml_reader.h"
+#include "dodge/yaml/yaml_reader.h"
 
 #include <cmath>
 #include <fstream>
