@@ -37,6 +37,18 @@ set_source_files_properties(policies/fast_kernels_test.cc PROPERTIES
                             COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(test_policies PRIVATE ${PROJECT_SOURCE_DIR}/policies/src)
 target_compile_definitions(test_policies PRIVATE DODGE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
+# The static-map test plug-in: declared and exported, declared only, exported only.
+foreach(variant IN ITEMS "map_policy;1;1" "map_policy_undeclared;0;1" "map_policy_unexported;1;0")
+  list(GET variant 0 plugin_name)
+  list(GET variant 1 declared)
+  list(GET variant 2 exported)
+  add_library(${plugin_name} MODULE policies/plugins/map_plugin.c)
+  target_include_directories(${plugin_name} PRIVATE ${PROJECT_SOURCE_DIR}/policies/include)
+  target_compile_definitions(${plugin_name} PRIVATE MAP_DECLARED=${declared} MAP_EXPORTED=${exported})
+  set_target_properties(${plugin_name} PROPERTIES PREFIX lib
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  add_dependencies(test_policies ${plugin_name})
+endforeach()
 add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
 dodge_test(test_cli
   SOURCES benchmark/cli_test.cc

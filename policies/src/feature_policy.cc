@@ -41,6 +41,7 @@ class FeatureStagePolicy : public Policy, public Expert {
   Command<double> Act(const double* observation, PolicyState* state) const override {
     auto& s = *static_cast<FeatureState*>(state);
     Features(observation, &s);
+    if (s.inner) s.inner->map = s.map;  // the evaluator gives the map to the outer state
     return inner_->Act(s.input.data(), s.inner.get());
   }
   std::optional<Eigen::Vector3d> WantedVelocity(const double* observation,

@@ -59,6 +59,12 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
                      ": metadata: missing 'observation' (a preset name or a component list)");
   spec.observation =
       ParseObservationLayout(YAML::Dump(m["observation"]), source + ": metadata: observation");
+  if (m["static_map"]) {
+    const std::string v = m["static_map"].IsScalar() ? m["static_map"].Scalar() : "";
+    if (v != "true" && v != "false")
+      throw InputError(source + ": metadata: static_map must be true or false");
+    spec.static_map = v == "true";
+  }
   if (m["obs_dim"]) {
     const double declared = m["obs_dim"].as<double>();
     if (declared != static_cast<double>(spec.observation.Size())) {

@@ -484,6 +484,11 @@ std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
                      ": no dodgebench.json inside (save it with torch.jit.save(m, path, "
                      "_extra_files={\"dodgebench.json\": ...}))");
   PolicySpec spec = ParsePolicyMetadata(extra["dodgebench.json"], file);
+  if (spec.static_map)
+    throw InputError(file +
+                     ": metadata: static_map is true, but a TorchScript network cannot query the "
+                     "static map (it sees only its observation tensor); a policy that reads the "
+                     "map is a C-ABI plug-in (dodgebench_policy_act_map) or a C++ policy");
   std::vector<std::vector<int64_t>> shapes;
   if (spec.recurrent) {
     const YAML::Node m = YAML::Load(extra["dodgebench.json"]);

@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../evaluation/spheres.h"
 #include "../evaluation/test_files.h"
 #include "dodge/evaluation/episode.h"
 #include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/observation.h"
+#include "dodge/evaluation/static_map.h"
 #include "dodge/evaluation/suite.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
@@ -885,6 +887,12 @@ TEST(TorchScript, MismatchesFailAtLoadTime) {
               HasSubstr("expected format 'dodgebench-policy/1'"));
   EXPECT_THAT(LoadError(SaveModule(dir, "e.pt", code, Meta("e", "ctbr", true))),
               HasSubstr("a recurrent policy needs 'state_shapes'"));
+  EXPECT_THAT(
+      LoadError(SaveModule(dir, "h.pt", code, Meta("h", "ctbr", false, 6, "\"static_map\": true,"))),
+      HasSubstr("a TorchScript network cannot query the static map"));
+  EXPECT_THAT(
+      LoadError(SaveModule(dir, "i.pt", code, Meta("i", "ctbr", false, 6, "\"static_map\": 2,"))),
+      HasSubstr("static_map must be true or false"));
   torch::jit::Module bare("Bare");
   bare.define(code);
   bare.save(dir.File("f.pt"));
@@ -935,6 +943,44 @@ TEST(Plugin, TheExampleCPluginFliesAndAWrongAbiIsRefused) {
   EXPECT_THAT(LoadError(std::string("plugin:") + DODGE_PLUGIN_DIR + "/libexample_policy_v99.so"),
               HasSubstr("built for ABI version 99; this benchmark offers version 1"));
   EXPECT_THAT(LoadError("plugin:/nonexistent/libx.so"), HasSubstr("cannot load"));
+}
+
+// A plug-in that declares the static map gets it through the C ABI, answering as the map does.
+TEST(Plugin, AMapPluginQueriesTheStaticMapThroughTheCAbi) {
+  const std::string dir = std::string("plugin:") + DODGE_PLUGIN_DIR;
+  const auto p = LoadPolicy(dir + "/libmap_policy.so", Drone());
+  EXPECT_TRUE(p->spec().static_map);
+  EXPECT_EQ(std::string(ToString(Privilege(p->spec()))), "+map");
+  // A static sphere ahead, a static one aside, a moving one between the drone and the first.
+  Scenario sc = testing::Spheres({{{5, 0, 1}, 0.5}, {{1, 3, 1}, 0.25}}, {{{2, 0, 1}, {0, 1, 0}}});
+  const StaticMap map(sc, Drone());
+  const Eigen::Vector3d position(0, 0.2, 1);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  const double obs[7] = {position.x(), position.y(), position.z(), q.w(), q.x(), q.y(), q.z()};
+  auto state = p->NewEpisode();
+  ASSERT_NE(state, nullptr);
+  state->map = &map;
+  const Command<double> c = p->Act(obs, state.get());
+  const std::vector<ObjectDistance> nearest = map.Nearest(position, q, 2);
+  ASSERT_EQ(nearest.size(), 2u);
+  EXPECT_EQ(c.collective_thrust, nearest[0].distance);
+  EXPECT_EQ(c.w_cmd_B.x(), 2.0);
+  const auto ray = map.Ray(position, position + Eigen::Vector3d(10, 0, 0));
+  ASSERT_TRUE(ray.has_value());
+  EXPECT_EQ(c.w_cmd_B.y(), ray->distance);
+  EXPECT_EQ(c.w_cmd_B.z(), 2.0);  // the two static spheres, not the moving one
+  // In an episode the evaluator gives it the map each step.
+  sc.start.position_min = sc.start.position_max = Eigen::Vector3d(0, 0, 5);
+  sc.time_limit = 0.1;
+  const CollisionWorld world(WorldObjects(sc), Drone());
+  const EpisodeResult r = RunEpisode(sc, world, Drone(), *p, EpisodeConfig{}, 0, &map);
+  EXPECT_NE(r.end, EpisodeEnd::kPolicyError) << r.error;
+  // Metadata and exports must agree.
+  EXPECT_THAT(LoadError(dir + "/libmap_policy_unexported.so"),
+              HasSubstr("static_map: true, but the plugin does not export "
+                        "dodgebench_policy_act_map"));
+  EXPECT_THAT(LoadError(dir + "/libmap_policy_undeclared.so"),
+              HasSubstr("its metadata does not say static_map: true"));
 }
 
 }  // namespace
