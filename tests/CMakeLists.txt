@@ -17,7 +17,7 @@ dodge_test(test_physics
           physics/libraries_test.cc physics/reference_model_test.cc
           physics/motion_test.cc physics/collision_world_test.cc
           physics/mesh_test.cc physics/thrust_stand_test.cc
-          physics/sysid_test.cc
+          physics/sysid_test.cc physics/mesh_sharing_test.cc
   LIBS dodge::physics Ceres::ceres yaml-cpp)
 dodge_test(test_evaluation
   SOURCES evaluation/csv_test.cc evaluation/trajectory_files_test.cc evaluation/scenario_test.cc
@@ -25,7 +25,10 @@ dodge_test(test_evaluation
           evaluation/suite_test.cc evaluation/environments_test.cc
           evaluation/observation_test.cc evaluation/episode_test.cc
           evaluation/report_test.cc evaluation/static_map_test.cc
+          evaluation/environment_clearance_test.cc
   LIBS dodge::evaluation)
+# The placement grid's test reads the evaluation layer's private header.
+target_include_directories(test_evaluation PRIVATE ${PROJECT_SOURCE_DIR}/evaluation/src)
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc policies/policies_test.cc policies/fast_kernels_test.cc
           policies/feature_stage_test.cc

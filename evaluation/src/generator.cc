@@ -3,7 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <mutex>
 #include <numeric>
 
 #include "dodge/evaluation/csv.h"
@@ -79,7 +84,9 @@ size_t ObstacleGroup::Count() const {
   return static_cast<size_t>(std::ceil(area * density));
 }
 
-LevelConfig LoadLevel(const std::string& file) {
+namespace {
+
+LevelConfig ParseLevel(const std::string& file) {
   YamlFields f(YamlFields::LoadFile(file), file);
   LevelConfig level;
   level.source = file;
@@ -171,6 +178,29 @@ LevelConfig LoadLevel(const std::string& file) {
   return level;
 }
 
+}  // namespace
+
+LevelConfig LoadLevel(const std::string& file) {
+  // A suite generates each of its scenarios from the same level file: parsed once per content.
+  // The file is read every time (so the cache is never stale), and the key is its whole content.
+  std::string bytes;
+  {
+    std::ifstream in(file, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const std::string key = file + '\n' + bytes;
+  static std::mutex mutex;
+  static std::map<std::string, LevelConfig> cache;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto hit = cache.find(key);
+    if (hit != cache.end()) return hit->second;
+  }
+  LevelConfig level = ParseLevel(file);
+  const std::lock_guard<std::mutex> lock(mutex);
+  return cache.emplace(key, std::move(level)).first->second;
+}
+
 LevelConfig LoadLevelByName(const std::string& name_or_file) {
   if (name_or_file.find('/') == std::string::npos && name_or_file.find('.') == std::string::npos) {
     const std::string file = AssetDir() + "/levels/" + name_or_file + ".yaml";
@@ -224,8 +254,11 @@ struct Candidate {
   std::vector<Eigen::Vector3d> path;  // centre samples covering the motion (for placement)
 };
 
-// DodgeDrone's group model for one object.
-Candidate DrawDodgeDrone(const ObstacleGroup& g, const LevelConfig& level, Rng* rng) {
+// DodgeDrone's group model for one object. Without `rows`, only what placement reads (radius,
+// path, motion type): most draws in a crowded world are rejected, and a sampled motion's rows
+// were most of a draw's cost; the placed draw is then made again with its rows (the same numbers
+// from the same seed: the path does not depend on `rows`).
+Candidate DrawDodgeDrone(const ObstacleGroup& g, const LevelConfig& level, Rng* rng, bool rows) {
   Candidate c;
   c.radius = rng->Uniform(g.scale[0], g.scale[1]) / 2.0;
   const std::string& code = g.traj_type;
@@ -241,25 +274,32 @@ Candidate DrawDodgeDrone(const ObstacleGroup& g, const LevelConfig& level, Rng* 
   if (code.substr(2) == "0000") {
     c.motion.type = MotionSpec::Type::kStatic;
     c.motion.position = p;
-    c.motion.orientation = FromEuler(euler);
+    if (rows) c.motion.orientation = FromEuler(euler);
     c.path = {p};
     return c;
   }
   c.motion.type = MotionSpec::Type::kSamples;
   c.motion.ends = SampleEnds::kPingPong;
-  c.motion.orientation = FromEuler(euler);
+  if (rows) c.motion.orientation = FromEuler(euler);
+  Eigen::Vector3d last_euler = euler;
   const long steps = static_cast<long>(std::floor(level.max_time / level.dt + 1e-9));
   for (long k = 0; k <= steps; ++k) {
     if (!InBox(p, g.pos_bb)) break;  // cut at the first sample outside the group box
-    PoseSample s;
-    s.t = static_cast<double>(k) * level.dt;
-    s.p_WO = p;
-    s.q_WO = FromEuler(euler);
-    c.motion.rows.push_back(s);
+    if (rows) {
+      PoseSample s;
+      s.t = static_cast<double>(k) * level.dt;
+      s.p_WO = p;
+      // The same angles as the last row's, bit for bit (-0 and +0 differ in their sines), give
+      // its attitude: a constant-velocity object keeps one for all its rows.
+      const bool same = k > 0 && std::memcmp(euler.data(), last_euler.data(), sizeof euler) == 0;
+      s.q_WO = same ? c.motion.rows.back().q_WO : FromEuler(euler);
+      last_euler = euler;
+      c.motion.rows.push_back(s);
+    }
     c.path.push_back(p);
     omega += alpha * level.dt;
     v += a * level.dt;
-    euler += omega * level.dt;
+    if (rows) euler += omega * level.dt;  // the path does not depend on it
     p += v * level.dt;
     // 'r': a fresh draw for the next step.
     if (code[2] == 'r') v = DrawVec(rng, g.vel_bb);
@@ -319,14 +359,33 @@ Candidate DrawPeriodic(const ObstacleGroup& g, Rng* rng) {
 // step, distance >= r + L / 2 at every sample covers the segments in between.
 bool Clear(const Candidate& c, const LevelConfig& level, const EnvironmentClearance& env) {
   double step = 0.0;
-  for (size_t k = 1; k < c.path.size(); ++k)
-    step = std::max(step, (c.path[k] - c.path[k - 1]).norm());
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for (size_t k = 0; k < c.path.size(); ++k) {
+    if (k > 0) step = std::max(step, (c.path[k] - c.path[k - 1]).norm());
+    lo = lo.cwiseMin(c.path[k]);
+    hi = hi.cwiseMax(c.path[k]);
+  }
   const double need = c.radius + step / 2.0;
+  // Only the zones that the path's box does not clear by more than `need` along some axis: a
+  // point's gap to the zone along that axis is then above `need` too (rounding is monotone),
+  // and BoxDistance is at least that gap, so the skipped tests would all have passed. The same
+  // holds for one point's own gaps, which spare most BoxDistance calls.
+  std::vector<const Box6*> zones;
+  auto axis_gap = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Box6& z) {
+    double gap = -1e300;  // largest of the gaps of [a, b] to the zone along each axis
+    for (int i = 0; i < 3; ++i)
+      gap = std::max(
+          {gap, z[static_cast<size_t>(2 * i)] - b(i), a(i) - z[static_cast<size_t>(2 * i + 1)]});
+    return gap;
+  };
+  for (const Box6& zone : level.exclusion_zones)
+    if (!(axis_gap(lo, hi, zone) > need)) zones.push_back(&zone);
   for (const Eigen::Vector3d& p : c.path) {
-    for (const Box6& zone : level.exclusion_zones) {
-      if (BoxDistance(p, zone) <= need) return false;
+    for (const Box6* zone : zones) {
+      if (axis_gap(p, p, *zone) > need) continue;
+      if (BoxDistance(p, *zone) <= need) return false;
     }
-    if (!env.empty() && env.Distance(p, need + 1e-9) <= need) return false;
+    if (!env.empty() && env.Within(p, need, need + 1e-9)) return false;
   }
   return true;
 }
@@ -363,7 +422,10 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
   s.goal_x = 60.0;
   s.time_limit = 30.0;
   s.environment = ResolveEnvironment(env_name);
-  const EnvironmentClearance env(EnvironmentNodes(s.environment));
+  // One grid per environment, shared by every scenario and thread.
+  const std::shared_ptr<const EnvironmentClearance> shared_env =
+      EnvironmentClearance::Shared(EnvironmentNodes(s.environment));
+  const EnvironmentClearance& env = *shared_env;
   s.provenance["generator"] = "dodgebench generate";
   s.provenance["level"] =
       level.name + " (" + std::filesystem::path(level.source).filename().string() + ")";
@@ -382,7 +444,7 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
         Rng rng(DeriveSeed(object_seed, static_cast<uint64_t>(attempt)));
         switch (g.kind) {
           case ObstacleGroup::Kind::kDodgeDrone:
-            c = DrawDodgeDrone(g, level, &rng);
+            c = DrawDodgeDrone(g, level, &rng, false);
             break;
           case ObstacleGroup::Kind::kBallistic:
             c = DrawBallistic(g, level, &rng);
@@ -393,14 +455,19 @@ Scenario GenerateScenario(const LevelConfig& level, const GenerateOptions& optio
         }
         if (level.placement == Placement::kDodgeDrone) {
           // DodgeDrone: the start centre alone decides; a failing object is dropped.
-          bool inside = c.motion.type == MotionSpec::Type::kSamples && c.motion.rows.empty();
+          // (A sampled motion has one path point per row.)
+          bool inside = c.motion.type == MotionSpec::Type::kSamples && c.path.empty();
           const Eigen::Vector3d p0 = c.path.empty() ? c.motion.position : c.path.front();
           for (const Box6& zone : level.exclusion_zones) inside = inside || InBox(p0, zone);
           placed = !inside;
-          break;
+        } else if (!(c.motion.type == MotionSpec::Type::kSamples && c.path.empty())) {
+          placed = Clear(c, level, env);
         }
-        if (c.motion.type == MotionSpec::Type::kSamples && c.motion.rows.empty()) continue;
-        placed = Clear(c, level, env);
+        if (placed && g.kind == ObstacleGroup::Kind::kDodgeDrone) {
+          Rng again(DeriveSeed(object_seed, static_cast<uint64_t>(attempt)));
+          c = DrawDodgeDrone(g, level, &again, true);
+        }
+        if (level.placement == Placement::kDodgeDrone) break;
       }
       if (!placed) {
         if (level.placement == Placement::kDodgeDrone) continue;
@@ -509,14 +576,14 @@ DifficultySummary Summarize(const Scenario& s) {
   }
   if (s.environment) {
     const std::vector<MeshNode> nodes = EnvironmentNodes(s.environment);
-    const EnvironmentClearance env(nodes);
+    const std::shared_ptr<const EnvironmentClearance> env = EnvironmentClearance::Shared(nodes);
     d.environment_objects = nodes.size();
     for (int z = 0; z < n.z(); ++z)
       for (int y = 0; y < n.y(); ++y)
         for (int x = 0; x < n.x(); ++x) {
           double& cl = clearance[index(x, y, z)];
           if (cl <= 0.0) continue;
-          cl = std::min(cl, env.SurfaceDistance(centre(x, y, z), cl));
+          cl = std::min(cl, env->SurfaceDistance(centre(x, y, z), cl));
         }
   }
   // Widest path: add cells from the clearest down, until the start plane and the goal plane

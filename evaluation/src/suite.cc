@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
+#include <mutex>
+#include <utility>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/generator.h"
@@ -168,10 +171,31 @@ class Fnv {
     Bytes(s.data(), s.size());
   }
   uint64_t value() const { return h_; }
+  void set_value(uint64_t h) { h_ = h; }
 
  private:
   uint64_t h_ = 0xCBF29CE484222325ull;
 };
+
+// h.Str(bytes) for an environment file's content: remembered per state and content, since every
+// scenario of a suite hashes the same file (357 kB for the forest) from the same state.
+void HashEnvironmentBytes(Fnv* h, std::string bytes) {
+  static std::mutex mutex;
+  static std::map<std::pair<uint64_t, std::string>, uint64_t> cache;
+  std::pair<uint64_t, std::string> key(h->value(), std::move(bytes));
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    const auto hit = cache.find(key);
+    if (hit != cache.end()) {
+      h->set_value(hit->second);
+      return;
+    }
+  }
+  h->Str(key.second);
+  const std::lock_guard<std::mutex> lock(mutex);
+  if (cache.size() > 64) cache.clear();  // a process hashes few distinct files
+  cache.emplace(std::move(key), h->value());
+}
 
 }  // namespace
 
@@ -184,8 +208,8 @@ uint64_t Fingerprint(const Scenario& s) {
   if (s.environment) {
     // The mesh itself, so that a changed environment file changes the fingerprint.
     std::ifstream in(s.environment->file, std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    h.Str(bytes);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    HashEnvironmentBytes(&h, std::move(bytes));
     h.Num(s.environment->options.scale);
   }
   h.Vec(s.bounds.min);

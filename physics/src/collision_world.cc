@@ -123,20 +123,22 @@ std::shared_ptr<fcl::CollisionGeometryd> BuildFclMesh(const TriangleMesh& mesh) 
 // What a world builds from a mesh (FCL's tree, Bullet's ray shape), built once per mesh alive and
 // shared by every world that holds the mesh: an environment's parts are the same meshes in every
 // scenario. An entry is valid while its mesh is alive: the address cannot be reused before.
-// Both are only read by queries.
+// Both are only read by queries. The cache holds what it built for as long as the mesh lives (not
+// only while some world holds it): a run builds one world per scenario, one after the other, and
+// the environment's meshes (held by LoadMeshNodes' cache) outlive them all, so its trees are
+// built once per process instead of once per scenario. A dead mesh's entry is dropped at the next
+// build.
 template <typename T, typename Build>
 std::shared_ptr<T> SharedPerMesh(const std::shared_ptr<const TriangleMesh>& mesh, Build build) {
   struct Entry {
     std::weak_ptr<const TriangleMesh> mesh;
-    std::weak_ptr<T> built;
+    std::shared_ptr<T> built;
   };
   static std::mutex mutex;
   static std::map<const TriangleMesh*, Entry> cache;
   const std::lock_guard<std::mutex> lock(mutex);
   Entry& e = cache[mesh.get()];
-  if (!e.mesh.expired()) {
-    if (auto built = e.built.lock()) return built;
-  }
+  if (!e.mesh.expired() && e.built) return e.built;
   std::shared_ptr<T> built = build(*mesh);
   e = {mesh, built};
   for (auto it = cache.begin(); it != cache.end();)  // drop the dead
