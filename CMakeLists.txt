@@ -14,6 +14,10 @@ endif()
 # layout against the Debian libraries).
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# The Python module (python/) links the static libraries into a shared object, so they are
+# position-independent; -fno-semantic-interposition keeps GCC inlining across them as before.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
 
 option(DODGE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(DODGE_BUILD_PERF "Build the Google Benchmark programs" ON)
@@ -65,6 +69,7 @@ add_subdirectory(evaluation)
 add_subdirectory(policies)
 add_subdirectory(training)
 add_subdirectory(benchmark)
+add_subdirectory(python)
 
 if(DODGE_BUILD_TESTS)
   enable_testing()

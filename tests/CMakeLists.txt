@@ -65,6 +65,12 @@ add_test(NAME Environments.AreReproducible
           -DEXPECTED=${PROJECT_SOURCE_DIR}/assets/environments
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/environments_check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_environments.cmake)
+# The Python module (python/tests, pytest) against the C++ environment it wraps.
+add_test(NAME Python.VecEnv
+  COMMAND ${DODGE_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+set_tests_properties(Python.VecEnv PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;DODGEBENCH_BIN=$<TARGET_FILE:dodgebench>")
+
 dodge_test(test_training
   SOURCES training/training_test.cc
   LIBS dodge::training dodge::policies yaml-cpp)

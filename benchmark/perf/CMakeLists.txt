@@ -17,3 +17,7 @@ target_link_libraries(perf_episodes PRIVATE dodge::policies benchmark::benchmark
 target_compile_definitions(perf_episodes PRIVATE DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The candidate head's kernels are timed alone as well (policies/src/fast_kernels.h).
 target_include_directories(perf_episodes PRIVATE ${PROJECT_SOURCE_DIR}/policies/src)
+
+add_executable(perf_training perf_training.cc)
+dodge_target_defaults(perf_training)
+target_link_libraries(perf_training PRIVATE dodge::training benchmark::benchmark)

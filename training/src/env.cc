@@ -425,6 +425,10 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
   rewards_.assign(n, 0.0f);
   terminated_.assign(n, 0);
   truncated_.assign(n, 0);
+  successes_.assign(n, 0);
+  end_codes_.assign(n, -1);
+  progress_.assign(n, 0.0f);
+  contact_objects_.assign(n, "");
   finished_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     slots_.push_back(std::make_unique<Slot>(DeriveSeed(config_.seed, i)));
@@ -473,14 +477,47 @@ void VecEnv::Reset(int i, double total_steps) {
   s.accel_prev.setZero();
   s.reward = 0.0;
   s.x_start = s.episode->state().p_WB.x();
-  if (label_size_ > 0) {
-    s.label_builder =
-        std::make_unique<ObservationBuilder>(label_layout_, s.entry->scenario, *s.entry->world);
-    s.memo = NearestMemo();
-    s.episode->ShareNearest(&s.memo);
-    s.label_builder->ShareNearest(&s.memo);
-  }
+  ShareLabels(s);
   Observe(i);
+}
+
+void VecEnv::ShareLabels(Slot& s) {
+  if (label_size_ == 0) return;
+  s.label_builder =
+      std::make_unique<ObservationBuilder>(label_layout_, s.entry->scenario, *s.entry->world);
+  s.memo = NearestMemo();
+  s.episode->ShareNearest(&s.memo);
+  s.label_builder->ShareNearest(&s.memo);
+}
+
+void VecEnv::ResetAll(std::optional<uint64_t> seed) {
+  if (seed) config_.seed = *seed;
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = *slots_[i];
+    if (seed) {
+      s.rng = Rng(DeriveSeed(config_.seed, i));
+      s.episodes = 0;
+    }
+    finished_[i].clear();
+    terminated_[i] = truncated_[i] = successes_[i] = 0;
+    end_codes_[i] = -1;
+    rewards_[i] = 0.0f;
+    progress_[i] = 0.0f;
+    contact_objects_[i].clear();
+    Reset(static_cast<int>(i), 0.0);
+  }
+}
+
+void VecEnv::SetLabelLayout(const ObservationLayout& layout) {
+  label_layout_ = layout;
+  label_size_ = layout.Size();
+  label_obs_.assign(slots_.size() * label_size_, 0.0f);
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    Slot& s = *slots_[i];
+    s.label.assign(label_size_, 0.0);
+    ShareLabels(s);
+    Observe(static_cast<int>(i));
+  }
 }
 
 void VecEnv::ObserveInto(Slot& s) const {
@@ -514,17 +551,24 @@ void VecEnv::StepRange(int begin, int end, const float* actions, double total_st
     const RewardTerms r = StepReward(config_.reward, *s.episode, x_before, &s.accel_prev);
     rewards_[static_cast<size_t>(i)] = static_cast<float>(r.total);
     s.reward += r.total;
-    terminated_[static_cast<size_t>(i)] = 0;
-    truncated_[static_cast<size_t>(i)] = 0;
+    const size_t k = static_cast<size_t>(i);
+    terminated_[k] = 0;
+    truncated_[k] = 0;
+    successes_[k] = 0;
+    end_codes_[k] = -1;
+    progress_[k] = static_cast<float>(s.episode->state().p_WB.x() - s.x_start);
+    contact_objects_[k].clear();
     if (s.episode->done()) {
       const EpisodeResult& res = s.episode->result();
-      if (res.end == EpisodeEnd::kTimeout) {
-        truncated_[static_cast<size_t>(i)] = 1;
-        ObserveInto(s);
-        std::copy(s.obs.begin(), s.obs.end(), truncated_obs_.begin() + static_cast<long>(row));
-      } else {
-        terminated_[static_cast<size_t>(i)] = 1;
-      }
+      ObserveInto(s);
+      std::copy(s.obs.begin(), s.obs.end(), truncated_obs_.begin() + static_cast<long>(row));
+      if (res.end == EpisodeEnd::kTimeout)
+        truncated_[k] = 1;
+      else
+        terminated_[k] = 1;
+      end_codes_[k] = static_cast<int8_t>(res.end);
+      successes_[k] = res.success ? 1 : 0;
+      contact_objects_[k] = res.contact_object;
       EpisodeStats st;
       st.level = s.entry->level;
       st.environment = s.entry->environment;

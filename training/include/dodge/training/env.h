@@ -246,7 +246,23 @@ class VecEnv {
   const std::vector<uint8_t>& terminated() const { return terminated_; }
   // 1 when the step hit the time limit (bootstrap from truncated_obs()).
   const std::vector<uint8_t>& truncated() const { return truncated_; }
+  // The last observation of each episode that ended in this step, terminated or truncated (the
+  // rows of the others hold older values); observations() then holds the next episode's first.
   const std::vector<float>& truncated_obs() const { return truncated_obs_; }
+  // Per environment, for the step just taken: how its episode ended (an EpisodeEnd as a number,
+  // -1 while it goes on), whether that was a success, the progress along x since its start (m;
+  // of the episode that ended, else of the current one) and the object it touched ("" for none).
+  const std::vector<int8_t>& end_codes() const { return end_codes_; }
+  const std::vector<uint8_t>& successes() const { return successes_; }
+  const std::vector<float>& progress() const { return progress_; }
+  const std::vector<std::string>& contact_objects() const { return contact_objects_; }
+
+  // Starts a new episode in every environment, as the first ones: with `seed`, the environments'
+  // generators start again from it (the same seed gives the same episodes); without, they go on.
+  void ResetAll(std::optional<uint64_t> seed);
+  // From now on, label_observations() holds `layout` for every environment (an expert's
+  // observation, for ExpertLabeler); the current states are observed again.
+  void SetLabelLayout(const ObservationLayout& layout);
   // Episodes finished since the last call.
   std::vector<EpisodeStats> TakeFinished();
 
@@ -254,6 +270,7 @@ class VecEnv {
   struct Slot;
   void Reset(int i, double total_steps);
   void Observe(int i);
+  void ShareLabels(Slot& s);  // a label builder for the slot's episode, when labels are on
   void ObserveInto(Slot& s) const;  // the slot's observation (layout_) into its obs
   void StepRange(int begin, int end, const float* actions, double total_steps);
 
@@ -268,7 +285,10 @@ class VecEnv {
   std::unique_ptr<ScenarioPool> pool_;
   std::vector<std::unique_ptr<Slot>> slots_;
   std::vector<float> obs_, label_obs_, rewards_, truncated_obs_;
-  std::vector<uint8_t> terminated_, truncated_;
+  std::vector<uint8_t> terminated_, truncated_, successes_;
+  std::vector<int8_t> end_codes_;
+  std::vector<float> progress_;
+  std::vector<std::string> contact_objects_;
   std::vector<std::vector<EpisodeStats>> finished_;  // per slot
 };
 

@@ -1,0 +1,72 @@
+"""evaluate() and save_policy() against the command-line tool and the loader."""
+
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import dodgebench
+
+TOOL = os.environ.get("DODGEBENCH_BIN", "build/bin/dodgebench")
+
+
+def rows_of(path):
+    with open(path) as f:
+        return [line for line in f if not line.startswith("#")]
+
+
+def test_evaluate_gives_the_rows_of_dodgebench_run(tmp_path):
+    rows = dodgebench.evaluate("builtin:straight", suites=["dodgedrone-easy"], threads=2,
+                               out=str(tmp_path / "py"))
+    subprocess.run([TOOL, "run", "--policy", "builtin:straight", "--suite", "dodgedrone-easy",
+                    "--threads", "1", "--quiet", "--out", str(tmp_path / "cli")], check=True,
+                   stdout=subprocess.DEVNULL)
+    for name in ("episodes.csv", "summary.csv"):
+        assert rows_of(tmp_path / "py" / name) == rows_of(tmp_path / "cli" / name), name
+    assert len(rows) == 100 and rows[0]["policy"] == "builtin:straight"
+    assert {r["suite"] for r in rows} == {"dodgedrone-easy"}
+
+
+def test_a_python_callable_is_scored_with_its_reset():
+    class Hover:
+        resets = 0
+
+        def reset(self):
+            Hover.resets += 1
+
+        def __call__(self, obs):
+            assert obs.shape == (1, 3) and obs.dtype == np.float64
+            return np.array([9.80665, 0.0, 0.0, 0.0])
+
+    rows = dodgebench.evaluate(Hover(), suites=["dodgedrone-easy"], observation=[
+        {"component": "position"}], name="hover")
+    assert len(rows) == 100 and Hover.resets == 100
+    assert {r["policy"] for r in rows} == {"python:hover"}
+    assert not any(r["success"] == "1" for r in rows)  # hovering never reaches the goal
+    with pytest.raises(ValueError, match="suite 'nowhere'"):
+        dodgebench.evaluate("builtin:straight", suites=["nowhere"])
+
+
+def test_save_policy_round_trip_and_the_loaders_messages(tmp_path):
+    torch = pytest.importorskip("torch")
+
+    class Mlp(torch.nn.Module):
+        def __init__(self, inputs):
+            super().__init__()
+            self.net = torch.nn.Linear(inputs, 4)
+
+        def forward(self, obs):
+            return self.net(obs) * 0.0 + torch.tensor([9.80665, 0.0, 0.0, 0.0])
+
+    layout = [{"component": "position"}, {"component": "velocity", "frame": "world"}]
+    path = str(tmp_path / "mlp.pt")
+    description = dodgebench.save_policy(Mlp(6), path, observation=layout, name="mlp")
+    assert "position p_WB" in description
+    rows = dodgebench.evaluate(path, suites=["dodgedrone-easy"])
+    assert len(rows) == 100 and rows[0]["policy"] == path
+    with pytest.raises(ValueError, match="does not accept the observation its metadata declares"):
+        dodgebench.save_policy(Mlp(7), str(tmp_path / "bad.pt"), observation=layout, name="bad")
+    with pytest.raises(ValueError, match="expected a preset name or a list of components"):
+        dodgebench.save_policy(Mlp(6), str(tmp_path / "bad2.pt"), observation={"x": 1},
+                               name="bad")
