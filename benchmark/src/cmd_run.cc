@@ -38,6 +38,7 @@ struct RunArgs {
   std::string out;
   bool resume = false;
   bool record = false;
+  bool record_observations = false;
   bool compat = false;
   std::string vehicle = "dodgedrone";
   int action_delay = -1;
@@ -101,7 +102,8 @@ void RunRun(RunArgs args) {
   config.seed = args.seed;
   config.episode.mode = ParseCollisionMode(args.collision);
   config.episode.dodgedrone_compat = args.compat;
-  config.episode.record = args.record;
+  config.episode.record = args.record || args.record_observations;
+  config.episode.record_observations = args.record_observations;
   config.out_dir = args.out;
   config.resume = args.resume;
   config.progress = !args.quiet;
@@ -239,6 +241,9 @@ void AddRun(CLI::App* app) {
   sub->add_option("--out", args->out, "Results folder (default runs/latest, replaced)");
   sub->add_flag("--resume", args->resume, "Continue an interrupted run in --out");
   sub->add_flag("--record", args->record, "Write one trajectory CSV per episode");
+  sub->add_flag("--record-observations", args->record_observations,
+                "Also write each policy call's observation and its returned and applied "
+                "commands, one .observations.csv per episode (implies --record)");
   sub->add_flag(
       "--dodgedrone-compat", args->compat,
       "DodgeDrone's counting: contacts do not end episodes, each step in contact is a crash");

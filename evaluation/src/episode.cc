@@ -223,6 +223,8 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - before)
             .count());
     features.push_back(policy_state ? policy_state->feature_us : 0.0);
+    if (config.record_observations)
+      episode.mutable_result().decisions.push_back({episode.time(), obs, cmd});
     episode.Step(cmd);
   }
   EpisodeResult r = std::move(episode.mutable_result());

@@ -104,6 +104,47 @@ std::string EnvironmentOf(const Scenario& s) {
                                      : s.environment->name;
 }
 
+// recordings/<policy>/<suite>/<scenario>_<episode>.observations.csv: one row per policy call,
+// the observation it received, the command it returned and the command applied during the
+// step that followed (the one it returned `action_delay_steps` calls before).
+void WriteDecisions(const RunConfig& config, const NamedPolicy& policy, const std::string& suite,
+                    size_t scenario, int episode, const EpisodeResult& r) {
+  const fs::path dir = fs::path(config.out_dir) / "recordings" / SafeFileName(policy.label) /
+                       SafeFileName(suite);
+  fs::create_directories(dir);
+  AtomicFileWriter w(
+      (dir / (std::to_string(scenario) + "_" + std::to_string(episode) + ".observations.csv"))
+          .string());
+  const size_t n = policy.policy->spec().observation.Size();
+  w.stream() << "# the observation each call of " << policy.label
+             << " received (layout: dodgebench policy-info), the command it returned (out) and "
+                "the command applied during the step from t (applied): with an action delay of "
+             << policy.action_delay_steps << " step(s), row k applies the command that row k - "
+             << policy.action_delay_steps << " returned, and the first "
+             << policy.action_delay_steps << " row(s) apply a zero-thrust command\n";
+  w.stream() << "t";
+  for (size_t i = 0; i < n; ++i) w.stream() << ",obs_" << i;
+  w.stream() << ",thrust_out,wx_out,wy_out,wz_out,thrust_applied,wx_applied,wy_applied,"
+                "wz_applied\n";
+  for (size_t k = 0; k < r.decisions.size(); ++k) {
+    const EpisodeDecision& d = r.decisions[k];
+    w.stream() << FormatDouble(d.t);
+    for (double v : d.observation) w.stream() << ',' << FormatDouble(v);
+    for (double v : {d.command.collective_thrust, d.command.w_cmd_B.x(), d.command.w_cmd_B.y(),
+                     d.command.w_cmd_B.z()})
+      w.stream() << ',' << FormatDouble(v);
+    if (k < r.steps.size()) {
+      const Command<double>& a = r.steps[k].command;
+      for (double v : {a.collective_thrust, a.w_cmd_B.x(), a.w_cmd_B.y(), a.w_cmd_B.z()})
+        w.stream() << ',' << FormatDouble(v);
+    } else {
+      w.stream() << ",,,,";  // the call whose step did not run (a policy error)
+    }
+    w.stream() << '\n';
+  }
+  w.Commit();
+}
+
 }  // namespace
 
 std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
@@ -306,6 +347,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
               }
               w.Commit();
             }
+            if (ec.record_observations)
+              WriteDecisions(config, policies[p], suite.name, job.scenario, e, r);
             {
               std::lock_guard<std::mutex> lock(out_mutex);
               episodes_out << row.str() << '\n' << std::flush;

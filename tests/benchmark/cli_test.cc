@@ -500,6 +500,56 @@ TEST(Cli, ScenarioStatsValidateAndSuites) {
   EXPECT_THAT(bad.output, HasSubstr("0 of 2 scenarios valid"));
 }
 
+// --record-observations: each call's observation, its command and the command applied during
+// the step after it, checked against the trajectory recording of the same run.
+TEST(Cli, RecordedObservationsPairEachCallWithItsAppliedCommand) {
+  testing::TempDir dir;
+  const Result r = Dodgebench("run --policy builtin:straight --scenarios " + kExamples +
+                              "/gate_and_ball.yaml --threads 1 --quiet --record-observations "
+                              "--out " +
+                              dir.File("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto rows = [](const std::string& text) {
+    std::vector<std::vector<std::string>> out;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#') continue;
+      std::vector<std::string> cells;
+      std::stringstream cs(line);
+      std::string cell;
+      while (std::getline(cs, cell, ',')) cells.push_back(cell);
+      out.push_back(cells);
+    }
+    return out;
+  };
+  const std::string base = dir.File("out/recordings/builtin_straight/scenarios/0_0");
+  const std::string decisions_text = ReadFile(base + ".observations.csv");
+  EXPECT_THAT(decisions_text, HasSubstr("with an action delay of 1 step(s)"));
+  const auto states = rows(ReadFile(base + ".csv"));
+  const auto calls = rows(decisions_text);
+  ASSERT_GT(calls.size(), 10u);
+  ASSERT_EQ(calls.size(), states.size());  // header rows included
+  // builtin:straight reads position (3), velocity (3), R_WB (9), body rates (3).
+  ASSERT_EQ(calls[0].size(), 1u + 18u + 8u);
+  EXPECT_EQ(calls[0][1], "obs_0");
+  for (size_t k = 1; k < calls.size(); ++k) {
+    const auto& call = calls[k];
+    const auto& step = states[k];
+    // Applied during the step from call k's t: the trajectory row that step ends with.
+    for (size_t i = 0; i < 4; ++i) EXPECT_EQ(call[23 + i], step[14 + i]) << k;
+    // The delay of one step: what call k - 1 returned.
+    if (k >= 2) {
+      for (size_t i = 0; i < 4; ++i) EXPECT_EQ(call[23 + i], calls[k - 1][19 + i]) << k;
+    }
+    // The observed position is the state the previous step ended with.
+    if (k >= 2) {
+      for (size_t i = 0; i < 3; ++i) EXPECT_EQ(call[1 + i], states[k - 1][1 + i]) << k;
+    }
+  }
+  EXPECT_EQ(calls[1][23], "0");  // the delay's first command: zero thrust
+}
+
 TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
   testing::TempDir dir;
   const std::string suite =

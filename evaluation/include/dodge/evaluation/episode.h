@@ -39,6 +39,15 @@ struct EpisodeConfig {
   bool dodgedrone_compat = false;
   double near_miss_distance = 0.1;  // m
   bool record = false;              // keep one row per step in EpisodeResult::steps
+  // Keep each decision's observation and command in EpisodeResult::decisions (RunEpisode).
+  bool record_observations = false;
+};
+
+// What one policy call received and returned (EpisodeConfig::record_observations).
+struct EpisodeDecision {
+  double t = 0.0;                   // the state's time
+  std::vector<double> observation;  // as the policy received it
+  Command<double> command;          // as it returned it (applied after the action delay)
 };
 
 struct EpisodeStep {
@@ -68,6 +77,7 @@ struct EpisodeResult {
   std::vector<double> latencies_us;  // wall time of every policy call (not deterministic)
   std::vector<double> feature_us;    // the feature stage's share of each call (0 without one)
   std::vector<EpisodeStep> steps;    // with EpisodeConfig::record
+  std::vector<EpisodeDecision> decisions;  // with EpisodeConfig::record_observations
 };
 
 // One episode as a stepper, the single implementation of the episode: RunEpisode drives it
