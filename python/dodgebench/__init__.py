@@ -56,7 +56,9 @@ class VecEnv:
     they step), with vectorised Gymnasium semantics: ended episodes restart at once.
 
     scenarios: training levels with their environments, drawn from training seeds (a list of
-        'easy' | 'medium' | 'hard' | a level file, or (level, environment[, weight]) pairs).
+        'easy' | 'medium' | 'hard' | a level file, or (level, environment[, weight]) pairs), or
+        'suite:NAME' for the scenarios of a suite (each with its own start; for evaluation and
+        replays: never train on a test suite).
     observation: a preset ('teacher-v1', 'student-v1', 'dodgedrone-v1') or a component list
         (as a policy's metadata gives it).
     action: 'ctbr' (collective thrust and body rates in [-1, 1]^4), 'velocity', 'candidates',
@@ -104,6 +106,12 @@ class VecEnv:
         """What each observation value is, one line per index range (as `policy-info` prints)."""
         return self._core.describe()
 
+    def ctbr_scales(self):
+        """How a ctbr action a in [-1, 1]^4 becomes a command: collective thrust
+        max(0, thrust_hover + a0 * thrust_scale) (m/s^2) and body rates a1..3 * rate_scale
+        (rad/s). An exported policy emits the command, so it applies this map itself."""
+        return self._core.ctbr_scales()
+
     def reset(self, seed=None):
         """New episodes in every environment. With `seed`, the same seed gives the same
         episodes; the first reset without a seed keeps the episodes the environment started
@@ -124,6 +132,23 @@ class VecEnv:
         return (self._core.observations(), self._core.rewards(), terminated, truncated,
                 self._info(ended=True))
 
+    def step_commands(self, commands):
+        """As step(), with each environment's command given as is: (num_envs, 4) float64,
+        collective thrust (m/s^2) and body rates (rad/s), through the episode's action delay but
+        not the action map (for replaying a recording's commands exactly)."""
+        if not self._started:
+            self._started = True
+        self._core.step_commands(np.asarray(commands, dtype=np.float64))
+        terminated = self._core.terminated().view(np.bool_)
+        truncated = self._core.truncated().view(np.bool_)
+        return (self._core.observations(), self._core.rewards(), terminated, truncated,
+                self._info(ended=True))
+
+    def states(self):
+        """Each environment's drone state, (num_envs, 17) float64: p_WB (3), q_WB as w, x, y, z
+        (4), v_WB (3), w_WB_B (3), the motor speeds (4); a read-only view."""
+        return self._core.states()
+
     def expert_actions(self, expert):
         """The expert's action for every environment's current state ('builtin:reactive',
         'builtin:lookahead:...', or any policy `dodgebench run` takes), in this environment's
@@ -138,6 +163,7 @@ class VecEnv:
             "success": self._core.successes().view(np.bool_),
             "progress": self._core.progress(),
             "contact_object": np.array(self._core.contact_objects(), dtype=object),
+            "scenario": np.array(self._core.scenario_names(), dtype=object),
             "final_observation": self._core.final_observations(),
             "_final_observation": done if ended else np.zeros_like(done),
         }

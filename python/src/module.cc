@@ -53,6 +53,16 @@ class Environment {
   std::string action_mode() const { return env_->action_map().config.ModeName(); }
   int candidates() const { return static_cast<int>(env_->action_map().candidates.size()); }
   std::string describe() const { return env_->layout().Describe(); }
+  // The ctbr action's map to a command: thrust = max(0, hover + a0 * scale), rates = a1..3 *
+  // rate_scale (the exported module of a Python policy applies the same).
+  py::dict ctbr_scales() const {
+    const ActionMap& m = env_->action_map();
+    py::dict d;
+    d["thrust_hover"] = m.thrust_hover;
+    d["thrust_scale"] = m.thrust_scale;
+    d["rate_scale"] = std::vector<double>{m.rate_scale.x(), m.rate_scale.y(), m.rate_scale.z()};
+    return d;
+  }
   double total_steps() const { return total_steps_; }
   const VecEnv& env() const { return *env_; }
 
@@ -64,6 +74,15 @@ class Environment {
   // Checks and steps; the GIL is released by the binding while this runs.
   void Step(const float* actions) {
     env_->Step(actions, total_steps_);
+    total_steps_ += env_->num_envs();
+    if (labeler_) {
+      for (size_t i = 0; i < static_cast<size_t>(env_->num_envs()); ++i)
+        if (env_->end_codes()[i] >= 0) labeler_->EpisodeEnded(i);
+    }
+  }
+
+  void StepCommands(const double* commands) {
+    env_->StepCommands(commands, total_steps_);
     total_steps_ += env_->num_envs();
     if (labeler_) {
       for (size_t i = 0; i < static_cast<size_t>(env_->num_envs()); ++i)
@@ -213,6 +232,7 @@ PYBIND11_MODULE(_dodgebench, m) {
       .def_property_readonly("candidates", &Environment::candidates)
       .def_property_readonly("total_steps", &Environment::total_steps)
       .def("describe", &Environment::describe)
+      .def("ctbr_scales", &Environment::ctbr_scales)
       .def("reset", &Environment::Reset, py::arg("seed") = py::none(),
            py::call_guard<py::gil_scoped_release>())
       .def("step",
@@ -236,6 +256,26 @@ PYBIND11_MODULE(_dodgebench, m) {
              py::gil_scoped_release release;
              e.Step(data);
            })
+      .def("step_commands",
+           [](Environment& e, py::array_t<double, py::array::c_style | py::array::forcecast> c) {
+             const auto n = static_cast<py::ssize_t>(e.num_envs());
+             if (!(c.ndim() == 2 && c.shape(0) == n && c.shape(1) == 4))
+               throw dodge::InputError("commands: expected shape (" + std::to_string(n) +
+                                       ", 4) (collective thrust m/s^2, body rates rad/s)");
+             const double* data = c.data();
+             for (py::ssize_t i = 0; i < n * 4; ++i)
+               if (!std::isfinite(data[i]))
+                 throw dodge::InputError("commands[" + std::to_string(i / 4) + ", " +
+                                         std::to_string(i % 4) + "]: expected a finite number");
+             py::gil_scoped_release release;
+             e.StepCommands(data);
+           })
+      .def("states",
+           [](py::object self) {
+             const auto& e = self.cast<const Environment&>();
+             return dodge::View(e.env().states(), e.rows(), dodge::VecEnv::kStateValues, self);
+           })
+      .def("scenario_names", [](const Environment& e) { return e.env().scenario_names(); })
       .def("observations",
            [](py::object self) {
              const auto& e = self.cast<const Environment&>();

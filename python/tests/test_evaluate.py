@@ -70,3 +70,35 @@ def test_save_policy_round_trip_and_the_loaders_messages(tmp_path):
     with pytest.raises(ValueError, match="expected a preset name or a list of components"):
         dodgebench.save_policy(Mlp(6), str(tmp_path / "bad2.pt"), observation={"x": 1},
                                name="bad")
+
+
+def test_a_recorded_episode_replays_bit_for_bit_in_a_vecenv(tmp_path):
+    """The commands a `dodgebench run --record` episode applied, fed to a VecEnv on the same
+    suite scenario, give the recorded states bit for bit: the same episode code."""
+    env = dodgebench.VecEnv(1, scenarios=["suite:dodgedrone-easy"], observation="dodgedrone-v1",
+                            action_delay_steps=0, seed=4)
+    _, info = env.reset()
+    name = info["scenario"][0]
+    subprocess.run([TOOL, "run", "--policy", "builtin:straight", "--suite", "dodgedrone-easy",
+                    "--threads", "2", "--quiet", "--record", "--out", str(tmp_path)], check=True,
+                   stdout=subprocess.DEVNULL)
+    episodes = {r["scenario"]: r for r in
+                __import__("csv").DictReader(rows_of(tmp_path / "episodes.csv"))}
+    row = episodes[name]
+    recording = tmp_path / "recordings" / "builtin_straight" / "dodgedrone-easy" / (
+        row["scenario_index"] + "_0.csv")
+    lines = rows_of(recording)
+    columns = lines[0].strip().split(",")
+    steps = [dict(zip(columns, (float(v) for v in line.strip().split(",")))) for line in lines[1:]]
+    assert len(steps) > 20
+    state_names = ["px", "py", "pz", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"]
+    for k, step in enumerate(steps):
+        command = np.array([[step["thrust_cmd"], step["wx_cmd"], step["wy_cmd"], step["wz_cmd"]]])
+        _, _, terminated, truncated, info = env.step_commands(command)
+        if k + 1 < len(steps):
+            assert not (terminated[0] or truncated[0]), k
+            state = env.states()[0]
+            recorded = np.array([step[c] for c in state_names])
+            assert np.array_equal(state[:13], recorded), (k, state[:13] - recorded)
+    assert terminated[0] or truncated[0]
+    assert info["end"][0] == row["end_reason"]

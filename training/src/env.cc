@@ -343,22 +343,37 @@ ScenarioPool::ScenarioPool(const std::vector<LevelWeight>& levels, size_t per_le
     const std::string key = Key(lw.level, lw.environment);
     if (std::any_of(by_key_.begin(), by_key_.end(), [&](const auto& k) { return k.first == key; }))
       continue;
-    const LevelConfig level = LoadLevelByName(lw.level);
-    std::vector<std::unique_ptr<Entry>> made(per_level);
+    // "suite:NAME": every scenario of a suite, in order, with its own start (for evaluation and
+    // replays from Python; training uses levels).
+    const bool whole_suite = lw.level.rfind("suite:", 0) == 0;
+    std::optional<Suite> suite;
+    std::optional<LevelConfig> level;
+    if (whole_suite)
+      suite = LoadSuiteByName(lw.level.substr(6));
+    else
+      level = LoadLevelByName(lw.level);
+    const size_t count = whole_suite ? suite->size() : per_level;
+    std::vector<std::unique_ptr<Entry>> made(count);
     // Generated in parallel; each entry depends on its seed only.
     std::atomic<size_t> next{0};
     auto work = [&] {
-      for (size_t i = next++; i < per_level; i = next++) {
+      for (size_t i = next++; i < count; i = next++) {
         auto e = std::make_unique<Entry>();
         e->level = lw.level;
         e->environment = lw.environment;
-        e->seed = first_seed + i;
-        GenerateOptions g;
-        g.seed = e->seed;
-        g.environment = lw.environment;
-        g.summarize = false;
-        e->scenario = GenerateScenario(level, g);
-        e->scenario.start = start;
+        if (whole_suite) {
+          SuiteItem item = SuiteScenario(*suite, i);
+          e->seed = item.seed;
+          e->scenario = std::move(item.scenario);
+        } else {
+          e->seed = first_seed + i;
+          GenerateOptions g;
+          g.seed = e->seed;
+          g.environment = lw.environment;
+          g.summarize = false;
+          e->scenario = GenerateScenario(*level, g);
+          e->scenario.start = start;
+        }
         e->world = std::make_unique<CollisionWorld>(WorldObjects(e->scenario), vehicle);
         made[i] = std::move(e);
       }
@@ -429,6 +444,8 @@ VecEnv::VecEnv(const EnvConfig& config, const VehicleParams& vehicle)
   end_codes_.assign(n, -1);
   progress_.assign(n, 0.0f);
   contact_objects_.assign(n, "");
+  scenario_names_.assign(n, "");
+  states_.assign(n * kStateValues, 0.0);
   finished_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     slots_.push_back(std::make_unique<Slot>(DeriveSeed(config_.seed, i)));
@@ -531,6 +548,17 @@ void VecEnv::ObserveInto(Slot& s) const {
 
 void VecEnv::Observe(int i) {
   Slot& s = *slots_[static_cast<size_t>(i)];
+  const QuadState<double>& q = s.episode->state();
+  double* st = states_.data() + static_cast<size_t>(i) * kStateValues;
+  for (int k = 0; k < 3; ++k) st[k] = q.p_WB(k);
+  st[3] = q.q_WB.w();
+  st[4] = q.q_WB.x();
+  st[5] = q.q_WB.y();
+  st[6] = q.q_WB.z();
+  for (int k = 0; k < 3; ++k) st[7 + k] = q.v_WB(k);
+  for (int k = 0; k < 3; ++k) st[10 + k] = q.w_WB_B(k);
+  for (int k = 0; k < 4; ++k) st[13 + k] = q.motor_speeds(k);
+  scenario_names_[static_cast<size_t>(i)] = s.entry->scenario.name;
   ObserveInto(s);
   std::copy(s.obs.begin(), s.obs.end(),
             obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
@@ -542,12 +570,15 @@ void VecEnv::Observe(int i) {
   }
 }
 
-void VecEnv::StepRange(int begin, int end, const float* actions, double total_steps) {
+void VecEnv::StepRange(int begin, int end, const float* actions, const double* commands,
+                       double total_steps) {
   for (int i = begin; i < end; ++i) {
     Slot& s = *slots_[static_cast<size_t>(i)];
     const size_t row = static_cast<size_t>(i) * obs_size_;
     const double x_before = s.episode->state().p_WB.x();
-    s.episode->Step(map_.ToCommand(actions + map_.size() * i, s.episode->state()));
+    const double* c = commands ? commands + 4 * static_cast<size_t>(i) : nullptr;
+    s.episode->Step(c ? Command<double>::Ctbr(c[0], Eigen::Vector3d(c[1], c[2], c[3]))
+                      : map_.ToCommand(actions + map_.size() * i, s.episode->state()));
     const RewardTerms r = StepReward(config_.reward, *s.episode, x_before, &s.accel_prev);
     rewards_[static_cast<size_t>(i)] = static_cast<float>(r.total);
     s.reward += r.total;
@@ -587,19 +618,27 @@ void VecEnv::StepRange(int begin, int end, const float* actions, double total_st
 }
 
 void VecEnv::Step(const float* actions, double total_steps) {
+  StepAll(actions, nullptr, total_steps);
+}
+
+void VecEnv::StepCommands(const double* commands, double total_steps) {
+  StepAll(nullptr, commands, total_steps);
+}
+
+void VecEnv::StepAll(const float* actions, const double* commands, double total_steps) {
   const int n = config_.num_envs;
   const int threads = std::max(1, std::min(config_.threads, n));
   if (threads == 1) {
-    StepRange(0, n, actions, total_steps);
+    StepRange(0, n, actions, commands, total_steps);
     return;
   }
   std::vector<std::thread> workers;
   for (int k = 1; k < threads; ++k) {
-    workers.emplace_back([this, k, n, threads, actions, total_steps] {
-      StepRange(k * n / threads, (k + 1) * n / threads, actions, total_steps);
+    workers.emplace_back([this, k, n, threads, actions, commands, total_steps] {
+      StepRange(k * n / threads, (k + 1) * n / threads, actions, commands, total_steps);
     });
   }
-  StepRange(0, n / threads, actions, total_steps);
+  StepRange(0, n / threads, actions, commands, total_steps);
   for (auto& w : workers) w.join();
 }
 

@@ -241,6 +241,15 @@ class VecEnv {
   // restart at once.
   // `total_steps` (so far) selects the curriculum stage for new episodes.
   void Step(const float* actions, double total_steps);
+  // The same with each environment's command given as is (num_envs x 4: collective thrust
+  // m/s^2, body rates rad/s), bypassing the action map: for replaying recorded commands.
+  void StepCommands(const double* commands, double total_steps);
+  // Each environment's drone state now, num_envs x 17 (row-major): p_WB (3), q_WB as w, x, y, z
+  // (4), v_WB (3), w_WB_B (3), the motor speeds (4).
+  const std::vector<double>& states() const { return states_; }
+  static constexpr size_t kStateValues = 17;
+  // The name of each environment's current scenario.
+  const std::vector<std::string>& scenario_names() const { return scenario_names_; }
   const std::vector<float>& rewards() const { return rewards_; }
   // 1 when the step ended an episode by goal, contact or leaving the bounds (no bootstrap).
   const std::vector<uint8_t>& terminated() const { return terminated_; }
@@ -272,7 +281,9 @@ class VecEnv {
   void Observe(int i);
   void ShareLabels(Slot& s);  // a label builder for the slot's episode, when labels are on
   void ObserveInto(Slot& s) const;  // the slot's observation (layout_) into its obs
-  void StepRange(int begin, int end, const float* actions, double total_steps);
+  void StepRange(int begin, int end, const float* actions, const double* commands,
+                 double total_steps);
+  void StepAll(const float* actions, const double* commands, double total_steps);
 
   EnvConfig config_;
   const VehicleParams& vehicle_;
@@ -288,7 +299,8 @@ class VecEnv {
   std::vector<uint8_t> terminated_, truncated_, successes_;
   std::vector<int8_t> end_codes_;
   std::vector<float> progress_;
-  std::vector<std::string> contact_objects_;
+  std::vector<std::string> contact_objects_, scenario_names_;
+  std::vector<double> states_;
   std::vector<std::vector<EpisodeStats>> finished_;  // per slot
 };
 
