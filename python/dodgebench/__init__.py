@@ -172,14 +172,15 @@ class VecEnv:
 
 def evaluate(policy, suites=("dodgedrone-easy",), collision="swept", episodes_per_scenario=1,
              threads=2, seed=0, out=None, vehicle="dodgedrone", observation="dodgedrone-v1",
-             name=None, progress=False):
+             name=None, progress=False, resume=False):
     """Scores `policy` as `dodgebench run` does and returns the rows of its episodes.csv, as
     dicts of strings (the file's columns). `policy` is an archive path, a built-in
     ('builtin:reactive') or 'plugin:LIB.so', whose rows equal `dodgebench run`'s; or a Python
     callable taking a (1, D) float64 observation of `observation` and returning the command
     (collective thrust m/s^2, body rates rad/s), with a `reset()` called at each episode start
     if it has one (its episodes run one at a time). The run folder is written to `out` (a
-    temporary folder, removed afterwards, when None)."""
+    temporary folder, removed afterwards, when None); `resume=True` continues an interrupted
+    run there (the tool's --resume)."""
     import csv
     import os
     import tempfile
@@ -192,7 +193,7 @@ def evaluate(policy, suites=("dodgedrone-easy",), collision="swept", episodes_pe
         folder = out or os.path.join(tmp, "run")
         _core.evaluate(policy if isinstance(policy, str) else policy, list(suites), collision,
                        episodes_per_scenario, threads, seed, folder, vehicle, label, layout,
-                       progress)
+                       progress, resume)
         with open(os.path.join(folder, "episodes.csv"), newline="") as f:
             lines = [line for line in f if not line.startswith("#")]
     return list(csv.DictReader(lines))

@@ -158,7 +158,7 @@ class CallablePolicy final : public Policy {
 void Evaluate(py::object policy, const std::vector<std::string>& suites,
               const std::string& collision, int episodes_per_scenario, int threads, uint64_t seed,
               const std::string& out, const std::string& vehicle_name, const std::string& name,
-              const std::string& observation, bool progress) {
+              const std::string& observation, bool progress, bool resume) {
   const VehicleParams vehicle = VehicleParams::Load(vehicle_name);
   RunConfig config;
   for (const std::string& s : suites) config.suites.push_back(LoadSuiteByName(s));
@@ -168,6 +168,7 @@ void Evaluate(py::object policy, const std::vector<std::string>& suites,
   config.episode.mode = ParseCollisionMode(collision);
   config.out_dir = out;
   config.progress = progress;
+  config.resume = resume;
   NamedPolicy p;
   if (py::isinstance<py::str>(policy)) {
     p.label = policy.cast<std::string>();
@@ -208,7 +209,8 @@ PYBIND11_MODULE(_dodgebench, m) {
   dodge::SetTorchThreads(1);
   m.def("evaluate", &dodge::Evaluate, py::arg("policy"), py::arg("suites"), py::arg("collision"),
         py::arg("episodes_per_scenario"), py::arg("threads"), py::arg("seed"), py::arg("out"),
-        py::arg("vehicle"), py::arg("name"), py::arg("observation"), py::arg("progress"));
+        py::arg("vehicle"), py::arg("name"), py::arg("observation"), py::arg("progress"),
+        py::arg("resume"));
   m.def(
       "check_policy",
       [](const std::string& file, const std::string& vehicle) {

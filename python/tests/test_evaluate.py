@@ -2,6 +2,7 @@
 
 import os
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -102,3 +103,14 @@ def test_a_recorded_episode_replays_bit_for_bit_in_a_vecenv(tmp_path):
             assert np.array_equal(state[:13], recorded), (k, state[:13] - recorded)
     assert terminated[0] or truncated[0]
     assert info["end"][0] == row["end_reason"]
+
+
+def test_the_submit_example_exports_and_scores(tmp_path):
+    pytest.importorskip("torch")
+    script = os.path.join(os.path.dirname(__file__), "..", "..", "examples", "python", "submit.py")
+    out = subprocess.run(
+        [sys.executable, script, "--out", str(tmp_path / "f.pt"), "--run",
+         str(tmp_path / "run")], check=True, capture_output=True, text=True).stdout
+    reached = int(out.split(" of 100 episodes reached the goal")[0].split()[-1])
+    assert reached >= 20, out  # the C example plug-in's law: 35 of 100
+    assert (tmp_path / "run" / "summary.csv").exists()
