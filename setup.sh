@@ -79,6 +79,7 @@ fi
 
 [ -f "$build_dir/CMakeCache.txt" ] || cmake --preset "$preset"
 cmake --build --preset "$preset" -j "$(nproc)"
+echo "setup.sh: the Python module: PYTHONPATH=$PWD/$build_dir/python /usr/bin/python3 -c 'import dodgebench'"
 
 case "$action" in
   demo)
