@@ -155,18 +155,30 @@ class VecEnv:
         action space: DAgger labels. The expert keeps its per-episode state across steps."""
         return self._core.expert_actions(expert)
 
+    def scenarios(self):
+        """The name of the scenario each environment flies now."""
+        return np.array(self._core.scenario_names(), dtype=object)
+
     def _info(self, ended):
         codes = self._core.end_codes()
         done = codes >= 0
+        end = np.full(self.num_envs, "", dtype=object)
+        contact = np.full(self.num_envs, "", dtype=object)
+        if done.any():  # strings only for the episodes that ended (most steps: none)
+            names = self._core.contact_objects()
+            for i in np.flatnonzero(done):
+                end[i] = EPISODE_ENDS[codes[i]]
+                contact[i] = names[i]
         info = {
-            "end": np.array([EPISODE_ENDS[c] if c >= 0 else "" for c in codes], dtype=object),
+            "end": end,
             "success": self._core.successes().view(np.bool_),
             "progress": self._core.progress(),
-            "contact_object": np.array(self._core.contact_objects(), dtype=object),
-            "scenario": np.array(self._core.scenario_names(), dtype=object),
+            "contact_object": contact,
             "final_observation": self._core.final_observations(),
             "_final_observation": done if ended else np.zeros_like(done),
         }
+        if not ended:
+            info["scenario"] = self.scenarios()
         return info
 
 
