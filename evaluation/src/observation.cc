@@ -551,16 +551,16 @@ void Describe(const CandidateClearance& c, Lines& line) {
                 : ""));
 }
 std::string Json(const CandidateClearance& c) {
-  std::string e = ", \"count\": " + std::to_string(c.count) + ", \"speeds\": " +
-                  JsonNumbers(c.speeds) + ", \"headings\": " + std::to_string(c.headings) +
-                  ", \"heading_step_deg\": " + FormatDouble(c.heading_step_deg) +
-                  ", \"climbs\": " + std::to_string(c.climbs) +
-                  ", \"climb_step_deg\": " + FormatDouble(c.climb_step_deg) +
-                  ", \"clip\": " + FormatDouble(c.clip) +
-                  (c.model == CandidateClearance::Model::kLookahead ? ", \"model\": \"lookahead\""
-                                                                    : "") +
-                  (std::isfinite(c.behind) ? ", \"behind\": " + FormatDouble(c.behind) : "") +
-                  ", \"obstacle_velocities\": ";
+  std::string e =
+      ", \"count\": " + std::to_string(c.count) + ", \"speeds\": " + JsonNumbers(c.speeds) +
+      ", \"headings\": " + std::to_string(c.headings) +
+      ", \"heading_step_deg\": " + FormatDouble(c.heading_step_deg) +
+      ", \"climbs\": " + std::to_string(c.climbs) +
+      ", \"climb_step_deg\": " + FormatDouble(c.climb_step_deg) +
+      ", \"clip\": " + FormatDouble(c.clip) +
+      (c.model == CandidateClearance::Model::kLookahead ? ", \"model\": \"lookahead\"" : "") +
+      (std::isfinite(c.behind) ? ", \"behind\": " + FormatDouble(c.behind) : "") +
+      ", \"obstacle_velocities\": ";
   switch (c.velocities) {
     case CandidateClearance::Velocities::kTrue:
       return e + "true";
@@ -590,9 +590,11 @@ ObservationComponent ParseNamed(const std::string& name, const YAML::Node& n,
   } else {
     std::string names;
     [&]<size_t... K>(std::index_sequence<K...>) {
-      ((names += std::string(K ? ", " : "") + std::variant_alternative_t<K, ObservationComponent>::kName),
+      ((names +=
+        std::string(K ? ", " : "") + std::variant_alternative_t<K, ObservationComponent>::kName),
        ...);
-    }(std::make_index_sequence<std::variant_size_v<ObservationComponent>>{});
+    }
+    (std::make_index_sequence<std::variant_size_v<ObservationComponent>>{});
     Bad(at + ".component", "unknown component '" + name + "' (" + names + ")");
   }
 }
@@ -731,8 +733,8 @@ ObservationLayout ParseObservationLayout(const std::string& text, const std::str
       const double size = n["size"].as<double>();
       if (size != static_cast<double>(dodge::Size(c)))
         Bad(at + ".size", "the component declares " + FormatDouble(size) +
-                              " values; the benchmark computes " +
-                              std::to_string(dodge::Size(c)) + " for it");
+                              " values; the benchmark computes " + std::to_string(dodge::Size(c)) +
+                              " for it");
     }
     l.components.push_back(std::move(c));
   }

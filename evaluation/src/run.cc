@@ -109,8 +109,8 @@ std::string EnvironmentOf(const Scenario& s) {
 // step that followed (the one it returned `action_delay_steps` calls before).
 void WriteDecisions(const RunConfig& config, const NamedPolicy& policy, const std::string& suite,
                     size_t scenario, int episode, const EpisodeResult& r) {
-  const fs::path dir = fs::path(config.out_dir) / "recordings" / SafeFileName(policy.label) /
-                       SafeFileName(suite);
+  const fs::path dir =
+      fs::path(config.out_dir) / "recordings" / SafeFileName(policy.label) / SafeFileName(suite);
   fs::create_directories(dir);
   AtomicFileWriter w(
       (dir / (std::to_string(scenario) + "_" + std::to_string(episode) + ".observations.csv"))

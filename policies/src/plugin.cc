@@ -25,8 +25,7 @@ struct Api {
   void (*episode_end)(const void*, void*);
   int (*act)(const void*, void*, const double*, size_t, double*);
   const char* (*last_error)(void*);
-  int (*act_map)(const void*, void*, const double*, size_t, const dodgebench_static_map*,
-                 double*);
+  int (*act_map)(const void*, void*, const double*, size_t, const dodgebench_static_map*, double*);
 };
 
 // The C view of a StaticMap (context: the StaticMap).
@@ -52,8 +51,8 @@ size_t MapNearest(const void* context, const double p_WB[3], const double q_WB[4
 int MapRay(const void* context, const double from[3], const double to[3], double* distance,
            double point[3], double normal[3]) {
   const auto* map = static_cast<const StaticMap*>(context);
-  const std::optional<RayHit> hit = map->Ray(Eigen::Vector3d(from[0], from[1], from[2]),
-                                             Eigen::Vector3d(to[0], to[1], to[2]));
+  const std::optional<RayHit> hit =
+      map->Ray(Eigen::Vector3d(from[0], from[1], from[2]), Eigen::Vector3d(to[0], to[1], to[2]));
   if (!hit) return 0;
   *distance = hit->distance;
   for (int j = 0; j < 3; ++j) {

@@ -135,8 +135,8 @@ class CallablePolicy final : public Policy {
       const auto n = static_cast<py::ssize_t>(spec_.observation.Size());
       py::array_t<double> obs({py::ssize_t{1}, n});
       std::copy(observation, observation + n, obs.mutable_data());
-      const auto out = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
-          fn_(obs));
+      const auto out =
+          py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(fn_(obs));
       if (!out || out.size() != 4)
         throw std::runtime_error("the policy returned " +
                                  (out ? std::to_string(out.size()) : std::string("no array")) +
@@ -193,11 +193,23 @@ void Evaluate(py::object policy, const std::vector<std::string>& suites,
   RunBenchmark(config, {p}, vehicle);
 }
 
+// A method returning a read-only view of one of the environment's buffers: one row per
+// environment, of obs_size() values (`per_observation`), `columns` values, or one value.
+template <typename Get>
+auto Buffer(Get get, bool per_observation = false, size_t columns = 0) {
+  return [get, per_observation, columns](py::object self) {
+    const auto& e = self.cast<const Environment&>();
+    return View(get(e.env()), e.rows(), per_observation ? e.obs_size() : columns, self);
+  };
+}
+
 }  // namespace
 }  // namespace dodge
 
 PYBIND11_MODULE(_dodgebench, m) {
+  using dodge::Buffer;
   using dodge::Environment;
+  using dodge::VecEnv;
   m.doc() = "dodgebench's C++ core; use the `dodgebench` package";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
@@ -253,8 +265,10 @@ PYBIND11_MODULE(_dodgebench, m) {
              for (py::ssize_t i = 0; i < n * k; ++i)
                if (!std::isfinite(data[i]))
                  throw dodge::InputError("actions[" + std::to_string(i / k) + ", " +
-                                         std::to_string(i % k) + "]: expected a finite number, "
-                                         "found " + std::to_string(data[i]));
+                                         std::to_string(i % k) +
+                                         "]: expected a finite number, "
+                                         "found " +
+                                         std::to_string(data[i]));
              py::gil_scoped_release release;
              e.Step(data);
            })
@@ -273,61 +287,29 @@ PYBIND11_MODULE(_dodgebench, m) {
              e.StepCommands(data);
            })
       .def("states",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().states(), e.rows(), dodge::VecEnv::kStateValues, self);
-           })
+           Buffer(
+               [](const VecEnv& v) -> auto& { return v.states(); }, false, VecEnv::kStateValues))
       .def("scenario_names", [](const Environment& e) { return e.env().scenario_names(); })
-      .def("observations",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().observations(), e.rows(), e.obs_size(), self);
-           })
+      .def("observations", Buffer(
+                               [](const VecEnv& v) -> auto& { return v.observations(); }, true))
       .def("final_observations",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().truncated_obs(), e.rows(), e.obs_size(), self);
-           })
-      .def("rewards",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().rewards(), e.rows(), 0, self);
-           })
-      .def("terminated",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().terminated(), e.rows(), 0, self);
-           })
-      .def("truncated",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().truncated(), e.rows(), 0, self);
-           })
-      .def("end_codes",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().end_codes(), e.rows(), 0, self);
-           })
-      .def("successes",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().successes(), e.rows(), 0, self);
-           })
-      .def("progress",
-           [](py::object self) {
-             const auto& e = self.cast<const Environment&>();
-             return dodge::View(e.env().progress(), e.rows(), 0, self);
-           })
-      .def("contact_objects",
-           [](const Environment& e) { return e.env().contact_objects(); })
+           Buffer(
+               [](const VecEnv& v) -> auto& { return v.truncated_obs(); }, true))
+      .def("rewards", Buffer([](const VecEnv& v) -> auto& { return v.rewards(); }))
+      .def("terminated", Buffer([](const VecEnv& v) -> auto& { return v.terminated(); }))
+      .def("truncated", Buffer([](const VecEnv& v) -> auto& { return v.truncated(); }))
+      .def("end_codes", Buffer([](const VecEnv& v) -> auto& { return v.end_codes(); }))
+      .def("successes", Buffer([](const VecEnv& v) -> auto& { return v.successes(); }))
+      .def("progress", Buffer([](const VecEnv& v) -> auto& { return v.progress(); }))
+      .def("contact_objects", [](const Environment& e) { return e.env().contact_objects(); })
       .def("expert_actions", [](Environment& e, const std::string& name) {
         const std::vector<float>* labels = nullptr;
         {
           py::gil_scoped_release release;
           labels = &e.ExpertActions(name);
         }
-        py::array_t<float> out({static_cast<py::ssize_t>(e.num_envs()),
-                                static_cast<py::ssize_t>(e.action_size())});
+        py::array_t<float> out(
+            {static_cast<py::ssize_t>(e.num_envs()), static_cast<py::ssize_t>(e.action_size())});
         std::copy(labels->begin(), labels->end(), out.mutable_data());
         return out;
       });

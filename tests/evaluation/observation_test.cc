@@ -144,8 +144,9 @@ TEST(Observation, ObstaclesBehindAreLeftOutWhenAsked) {
                              {});
   const CollisionWorld world(WorldObjects(s), VehicleParams::Preset("dodgedrone"));
   auto first_slot_x = [&](const std::string& extra, int count) {
-    const ObservationLayout l = ParseObservationLayout(std::string("[{component: obstacles, count: " + std::to_string(count) +
-                   ", fields: [relative_position_world]" + extra + "}]"),
+    const ObservationLayout l = ParseObservationLayout(
+        std::string("[{component: obstacles, count: " + std::to_string(count) +
+                    ", fields: [relative_position_world]" + extra + "}]"),
         "t");
     ObservationBuilder b(l, s, world);
     std::vector<double> o(b.size());
@@ -252,13 +253,14 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
   Scenario sc = Spheres({}, {{{3, -2, 3}, {0, 2, 0}}});
   sc.obstacles.push_back(circler);
   const CollisionWorld world(WorldObjects(sc), VehicleParams::Preset("dodgedrone"));
-  const ObservationLayout layout = ParseObservationLayout(std::string("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
-                 "tie_order: scene_list, fields: [estimated_velocity_world, velocity_world], "
-                 "velocity_interval: 0.05}]"),
+  const ObservationLayout layout = ParseObservationLayout(
+      std::string("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
+                  "tie_order: scene_list, fields: [estimated_velocity_world, velocity_world], "
+                  "velocity_interval: 0.05}]"),
       "t");
   EXPECT_TRUE(layout.Privileged());  // velocity_world (the oracle's truth) is
   EXPECT_FALSE(ParseObservationLayout(std::string("[{component: obstacles, count: 2, "
-                                                 "fields: [estimated_velocity_world]}]"),
+                                                  "fields: [estimated_velocity_world]}]"),
                                       "t")
                    .Privileged());
   QuadState<double> q;
@@ -288,9 +290,10 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
 
   // previous_centre_world: the centre an interval before (the centre now before that), from
   // which a policy computes the same estimate.
-  const ObservationLayout centres = ParseObservationLayout(std::string("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
-                 "tie_order: scene_list, fields: [centre_world, previous_centre_world, "
-                 "estimated_velocity_world], velocity_interval: 0.05}]"),
+  const ObservationLayout centres = ParseObservationLayout(
+      std::string("[{component: obstacles, count: 2, sort: clipped_centre_distance, "
+                  "tie_order: scene_list, fields: [centre_world, previous_centre_world, "
+                  "estimated_velocity_world], velocity_interval: 0.05}]"),
       "t");
   EXPECT_FALSE(centres.Privileged());
   ObservationBuilder bc(centres, sc, world);
@@ -309,7 +312,8 @@ TEST(Observation, EstimatedVelocitiesComeFromPositionsAnIntervalApart) {
 TEST(Observation, BuilderRefusesFeatureComponents) {
   const Scenario sc = Spheres({{{6, 1.5, 3.5}, 0.8}}, {});
   const CollisionWorld world(WorldObjects(sc), VehicleParams::Preset("dodgedrone"));
-  const ObservationLayout l = ParseObservationLayout(std::string("[{component: position}, {component: candidate_clearance, count: 8}]"), "t");
+  const ObservationLayout l = ParseObservationLayout(
+      std::string("[{component: position}, {component: candidate_clearance, count: 8}]"), "t");
   EXPECT_TRUE(l.HasFeatures());
   try {
     ObservationBuilder b(l, sc, world);

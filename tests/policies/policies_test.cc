@@ -226,7 +226,8 @@ TEST(Builtins, CandidateClearanceIsWhatTheReactivePlannerWeighs) {
                          MakeStaticMotion(Eigen::Vector3d(12, 1, 2), level)});
   const CollisionWorld world(WorldObjects(s), Drone());
   const auto planner = LoadPolicy("builtin:reactive:slots=48", Drone());
-  const ObservationLayout fan = ParseObservationLayout(std::string("[{component: candidate_clearance, count: 48, clip: 1000}]"), "test");
+  const ObservationLayout fan = ParseObservationLayout(
+      std::string("[{component: candidate_clearance, count: 48, clip: 1000}]"), "test");
   ObservationBuilder planner_obs(planner->spec().observation, s, world);
   FeatureBuilder fan_obs(fan, s, world);
   std::vector<double> o(planner_obs.size()), c(fan_obs.size());
@@ -887,9 +888,9 @@ TEST(TorchScript, MismatchesFailAtLoadTime) {
               HasSubstr("expected format 'dodgebench-policy/1'"));
   EXPECT_THAT(LoadError(SaveModule(dir, "e.pt", code, Meta("e", "ctbr", true))),
               HasSubstr("a recurrent policy needs 'state_shapes'"));
-  EXPECT_THAT(
-      LoadError(SaveModule(dir, "h.pt", code, Meta("h", "ctbr", false, 6, "\"static_map\": true,"))),
-      HasSubstr("a TorchScript network cannot query the static map"));
+  EXPECT_THAT(LoadError(SaveModule(dir, "h.pt", code,
+                                   Meta("h", "ctbr", false, 6, "\"static_map\": true,"))),
+              HasSubstr("a TorchScript network cannot query the static map"));
   EXPECT_THAT(
       LoadError(SaveModule(dir, "i.pt", code, Meta("i", "ctbr", false, 6, "\"static_map\": 2,"))),
       HasSubstr("static_map must be true or false"));

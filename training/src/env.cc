@@ -658,8 +658,8 @@ EnvConfig ParseEnvConfig(const YAML::Node& node, const std::string& where) {
   c.threads = static_cast<int>(f.Number("threads", c.threads));
   c.seed = static_cast<uint64_t>(f.Number("seed", static_cast<double>(c.seed)));
   if (f.Has("observation"))
-    c.observation =
-        ParseObservationLayout(YAML::Dump(f.Raw("observation")), where + ": environment.observation");
+    c.observation = ParseObservationLayout(YAML::Dump(f.Raw("observation")),
+                                           where + ": environment.observation");
   c.scenarios_per_level = static_cast<size_t>(
       f.Number("scenarios_per_level", static_cast<double>(c.scenarios_per_level)));
   c.action_delay_steps = static_cast<int>(f.Number("action_delay_steps", c.action_delay_steps));

@@ -30,8 +30,13 @@ std::vector<ObservationComponent> StateBlock() {
   pending.presence = true;
   component::WorldBoxDistance box;
   box.faces = {0, 1, 2, 3, 4, 5};
-  return {component::Position{}, component::Quaternion{}, velocity, component::BodyRates{},
-          component::MotorSpeeds{}, pending, box};
+  return {component::Position{},
+          component::Quaternion{},
+          velocity,
+          component::BodyRates{},
+          component::MotorSpeeds{},
+          pending,
+          box};
 }
 
 // The slots a feature component reads, as sensed: FanObstacles' fields, with the velocity (3)
@@ -56,8 +61,8 @@ component::Obstacles SensedSlots(const CandidateClearance& c) {
 }  // namespace
 
 struct FeatureStage::Feature {
-  CandidateClearance c;      // the component
-  size_t slots_at = 0;       // its slots in the sensing vector
+  CandidateClearance c;  // the component
+  size_t slots_at = 0;   // its slots in the sensing vector
   std::vector<Eigen::Vector3d> fan;
   std::optional<LookaheadFan> lookahead;  // the model to copy into each episode's scratch
 };
@@ -101,8 +106,7 @@ FeatureStage::FeatureStage(const ObservationLayout& network, const VehicleParams
     Feature f;
     f.c = *c;
     f.slots_at = at;
-    f.fan = CandidateFan(c->speeds, c->headings, c->heading_step_deg, c->climbs,
-                         c->climb_step_deg);
+    f.fan = CandidateFan(c->speeds, c->headings, c->heading_step_deg, c->climbs, c->climb_step_deg);
     if (c->model == CandidateClearance::Model::kLookahead) f.lookahead.emplace(f.fan, dynamics_);
     const component::Obstacles slots = SensedSlots(*c);
     sensing_.components.push_back(slots);
@@ -192,7 +196,7 @@ std::string FeatureStage::Describe() const {
     out << "candidate_clearance (" << f.fan.size() << " values): "
         << (f.lookahead ? "builtin:lookahead's two-segment model" : "builtin:reactive's model")
         << " over " << c.count << " sensed obstacle slots, the obstacles "
-        << (c.velocities == Velocities::kTrue    ? "moving at their sensed velocities"
+        << (c.velocities == Velocities::kTrue ? "moving at their sensed velocities"
             : c.velocities == Velocities::kStill
                 ? "taken as standing still"
                 : "moving at the velocities the policy "
