@@ -131,14 +131,23 @@ bool EnvironmentClearance::ForTriangles(const Eigen::Vector3i& lo, const Eigen::
   return true;
 }
 
-double EnvironmentClearance::SurfaceDistance(const Eigen::Vector3d& p, double cap) const {
-  if (triangles_.empty()) return cap;
-  const Eigen::Vector3d r = Eigen::Vector3d::Constant(cap);
+bool EnvironmentClearance::CellsNear(const Eigen::Vector3d& p, double reach, Eigen::Vector3i* lo,
+                                     Eigen::Vector3i* hi) const {
+  if (triangles_.empty()) return false;
+  const Eigen::Vector3d r = Eigen::Vector3d::Constant(reach);
   const Eigen::Vector3d plo = p - r, phi = p + r;
   const Eigen::Vector3d glo = origin_, ghi = origin_ + cell_ * dims_.cast<double>();
-  if ((phi.array() < glo.array()).any() || (plo.array() > ghi.array()).any()) return cap;
+  if ((phi.array() < glo.array()).any() || (plo.array() > ghi.array()).any()) return false;
+  *lo = CellOf(plo);
+  *hi = CellOf(phi);
+  return true;
+}
+
+double EnvironmentClearance::SurfaceDistance(const Eigen::Vector3d& p, double cap) const {
+  Eigen::Vector3i lo, hi;
+  if (!CellsNear(p, cap, &lo, &hi)) return cap;
   double best = cap;
-  ForTriangles(CellOf(plo), CellOf(phi), [&](const Triangle& t) {
+  ForTriangles(lo, hi, [&](const Triangle& t) {
     best = std::min(best, PointTriangleDistance(p, t.a, t.b, t.c));
     return true;
   });
@@ -193,13 +202,11 @@ bool EnvironmentClearance::Within(const Eigen::Vector3d& p, double distance, dou
   // cells) has PointTriangleDistance <= distance: the first such one answers. A triangle whose
   // box is farther than `distance` is not within it; the margin (far above the rounding of either
   // distance, for coordinates below 1e5 m) keeps the skip on the safe side of that comparison.
-  const Eigen::Vector3d r = Eigen::Vector3d::Constant(cap);
-  const Eigen::Vector3d plo = p - r, phi = p + r;
-  const Eigen::Vector3d glo = origin_, ghi = origin_ + cell_ * dims_.cast<double>();
   bool near = false;
-  if (!((phi.array() < glo.array()).any() || (plo.array() > ghi.array()).any())) {
+  Eigen::Vector3i lo, hi;
+  if (CellsNear(p, cap, &lo, &hi)) {
     const double skip2 = (distance + 1e-6) * (distance + 1e-6);
-    ForTriangles(CellOf(plo), CellOf(phi), [&](const Triangle& t) {
+    ForTriangles(lo, hi, [&](const Triangle& t) {
       if ((t.lo - p).cwiseMax(p - t.hi).cwiseMax(0.0).squaredNorm() > skip2) return true;
       near = PointTriangleDistance(p, t.a, t.b, t.c) <= distance;
       return !near;

@@ -41,6 +41,10 @@ class EnvironmentClearance {
     Eigen::Vector3i first;   // the cell of lo: a query visits it in the first of its cells
   };
   Eigen::Vector3i CellOf(const Eigen::Vector3d& p) const;
+  // The cells [lo, hi] of the box within `reach` of p; false when it misses the grid (or the
+  // grid is empty).
+  bool CellsNear(const Eigen::Vector3d& p, double reach, Eigen::Vector3i* lo,
+                 Eigen::Vector3i* hi) const;
   template <typename F>
   void ForCells(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi, F&& f) const;
   // Each triangle in the cells [lo, hi] once: in the first cell of those it spans.

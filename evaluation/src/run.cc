@@ -104,17 +104,23 @@ std::string EnvironmentOf(const Scenario& s) {
                                      : s.environment->name;
 }
 
+// OUT/recordings/<policy>/<suite>/<scenario>_<episode><suffix>, its folder made.
+std::string RecordingFile(const RunConfig& config, const std::string& policy,
+                          const std::string& suite, size_t scenario, int episode,
+                          const std::string& suffix) {
+  const fs::path dir =
+      fs::path(config.out_dir) / "recordings" / SafeFileName(policy) / SafeFileName(suite);
+  fs::create_directories(dir);
+  return (dir / (std::to_string(scenario) + "_" + std::to_string(episode) + suffix)).string();
+}
+
 // recordings/<policy>/<suite>/<scenario>_<episode>.observations.csv: one row per policy call,
 // the observation it received, the command it returned and the command applied during the
 // step that followed (the one it returned `action_delay_steps` calls before).
 void WriteDecisions(const RunConfig& config, const NamedPolicy& policy, const std::string& suite,
                     size_t scenario, int episode, const EpisodeResult& r) {
-  const fs::path dir =
-      fs::path(config.out_dir) / "recordings" / SafeFileName(policy.label) / SafeFileName(suite);
-  fs::create_directories(dir);
   AtomicFileWriter w(
-      (dir / (std::to_string(scenario) + "_" + std::to_string(episode) + ".observations.csv"))
-          .string());
+      RecordingFile(config, policy.label, suite, scenario, episode, ".observations.csv"));
   const size_t n = policy.policy->spec().observation.Size();
   w.stream() << "# the observation each call of " << policy.label
              << " received (layout: dodgebench policy-info), the command it returned (out) and "
@@ -326,12 +332,8 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
                 << FormatDouble(Percentile(r.latencies_us, 0.99)) << ',' << FormatDouble(maximum)
                 << ',' << FormatDouble(feature);
             if (ec.record) {
-              const fs::path dir = fs::path(config.out_dir) / "recordings" /
-                                   SafeFileName(policies[p].label) / SafeFileName(suite.name);
-              fs::create_directories(dir);
               AtomicFileWriter w(
-                  (dir / (std::to_string(job.scenario) + "_" + std::to_string(e) + ".csv"))
-                      .string());
+                  RecordingFile(config, policies[p].label, suite.name, job.scenario, e, ".csv"));
               w.stream() << "t,px,py,pz,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,thrust_cmd,wx_cmd,wy_cmd,wz_"
                             "cmd,clearance_m\n";
               for (const EpisodeStep& st : r.steps) {

@@ -119,30 +119,27 @@ class VecEnv:
         if seed is not None or self._started:
             self._core.reset(seed)
         self._started = True
-        return self._core.observations(), self._info(ended=False)
+        return self._core.observations(), self._info(reset=True)
 
     def step(self, actions):
         """actions: (num_envs, action size) float32 (clipped to [-1, 1]); for the `candidates`
         action, (num_envs,) indices. Returns (obs, reward, terminated, truncated, info)."""
-        if not self._started:
-            self._started = True
         self._core.step(np.asarray(actions, dtype=np.float32))
-        terminated = self._core.terminated().view(np.bool_)
-        truncated = self._core.truncated().view(np.bool_)
-        return (self._core.observations(), self._core.rewards(), terminated, truncated,
-                self._info(ended=True))
+        return self._stepped()
 
     def step_commands(self, commands):
         """As step(), with each environment's command given as is: (num_envs, 4) float64,
         collective thrust (m/s^2) and body rates (rad/s), through the episode's action delay but
         not the action map (for replaying a recording's commands exactly)."""
-        if not self._started:
-            self._started = True
         self._core.step_commands(np.asarray(commands, dtype=np.float64))
+        return self._stepped()
+
+    def _stepped(self):
+        self._started = True
         terminated = self._core.terminated().view(np.bool_)
         truncated = self._core.truncated().view(np.bool_)
         return (self._core.observations(), self._core.rewards(), terminated, truncated,
-                self._info(ended=True))
+                self._info())
 
     def states(self):
         """Each environment's drone state, (num_envs, 17) float64: p_WB (3), q_WB as w, x, y, z
@@ -159,7 +156,7 @@ class VecEnv:
         """The name of the scenario each environment flies now."""
         return np.array(self._core.scenario_names(), dtype=object)
 
-    def _info(self, ended):
+    def _info(self, reset=False):
         codes = self._core.end_codes()
         done = codes >= 0
         end = np.full(self.num_envs, "", dtype=object)
@@ -175,9 +172,9 @@ class VecEnv:
             "progress": self._core.progress(),
             "contact_object": contact,
             "final_observation": self._core.final_observations(),
-            "_final_observation": done if ended else np.zeros_like(done),
+            "_final_observation": done,  # all false after a reset (it clears the end codes)
         }
-        if not ended:
+        if reset:
             info["scenario"] = self.scenarios()
         return info
 
@@ -203,7 +200,7 @@ def evaluate(policy, suites=("dodgedrone-easy",), collision="swept", episodes_pe
     label = name or getattr(policy, "__name__", type(policy).__name__)
     with tempfile.TemporaryDirectory(prefix="dodgebench-evaluate-") as tmp:
         folder = out or os.path.join(tmp, "run")
-        _core.evaluate(policy if isinstance(policy, str) else policy, list(suites), collision,
+        _core.evaluate(policy, list(suites), collision,
                        episodes_per_scenario, threads, seed, folder, vehicle, label, layout,
                        progress, resume)
         with open(os.path.join(folder, "episodes.csv"), newline="") as f:

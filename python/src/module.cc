@@ -71,23 +71,14 @@ class Environment {
     if (labeler_) labeler_ = std::make_unique<ExpertLabeler>(expert_, *env_);
   }
 
-  // Checks and steps; the GIL is released by the binding while this runs.
+  // The binding checks the input and releases the GIL while these run.
   void Step(const float* actions) {
     env_->Step(actions, total_steps_);
-    total_steps_ += env_->num_envs();
-    if (labeler_) {
-      for (size_t i = 0; i < static_cast<size_t>(env_->num_envs()); ++i)
-        if (env_->end_codes()[i] >= 0) labeler_->EpisodeEnded(i);
-    }
+    Stepped();
   }
-
   void StepCommands(const double* commands) {
     env_->StepCommands(commands, total_steps_);
-    total_steps_ += env_->num_envs();
-    if (labeler_) {
-      for (size_t i = 0; i < static_cast<size_t>(env_->num_envs()); ++i)
-        if (env_->end_codes()[i] >= 0) labeler_->EpisodeEnded(i);
-    }
+    Stepped();
   }
 
   const std::vector<float>& ExpertActions(const std::string& name) {
@@ -107,7 +98,38 @@ class Environment {
   std::string expert_name_;
   std::shared_ptr<const Policy> expert_;
   std::unique_ptr<ExpertLabeler> labeler_;
+
+  // The expert forgets the episodes that just ended.
+  void Stepped() {
+    total_steps_ += env_->num_envs();
+    if (!labeler_) return;
+    for (size_t i = 0; i < rows(); ++i)
+      if (env_->end_codes()[i] >= 0) labeler_->EpisodeEnded(i);
+  }
 };
+
+// Throws unless `a` holds (rows, columns) finite values (or `rows` values when `flat` allows a
+// single column to come as a vector), naming `what` and `unit` in the message.
+template <typename T>
+const T* Checked(const py::array_t<T, py::array::c_style | py::array::forcecast>& a, size_t rows,
+                 size_t columns, const std::string& what, const std::string& unit, bool flat) {
+  const auto n = static_cast<py::ssize_t>(rows), k = static_cast<py::ssize_t>(columns);
+  const bool vector = flat && k == 1 && a.ndim() == 1 && a.shape(0) == n;
+  if (!vector && !(a.ndim() == 2 && a.shape(0) == n && a.shape(1) == k)) {
+    std::string shape;
+    for (py::ssize_t d = 0; d < a.ndim(); ++d)
+      shape += (d ? ", " : "") + std::to_string(a.shape(d));
+    throw InputError(what + ": expected shape (" + std::to_string(n) + ", " + std::to_string(k) +
+                     ")" + unit + ", found (" + shape + ")");
+  }
+  const T* data = a.data();
+  for (py::ssize_t i = 0; i < n * k; ++i)
+    if (!std::isfinite(data[i]))
+      throw InputError(what + "[" + std::to_string(i / k) + ", " + std::to_string(i % k) +
+                       "]: expected a finite number, found " +
+                       std::to_string(static_cast<double>(data[i])));
+  return data;
+}
 
 // A Python callable as a policy: obs (1, D) float64 -> 4 command values (thrust m/s^2, body
 // rates rad/s); its `reset()`, if it has one, at each episode start. Called with the GIL held,
@@ -251,38 +273,15 @@ PYBIND11_MODULE(_dodgebench, m) {
            py::call_guard<py::gil_scoped_release>())
       .def("step",
            [](Environment& e, py::array_t<float, py::array::c_style | py::array::forcecast> a) {
-             const auto n = static_cast<py::ssize_t>(e.num_envs());
-             const auto k = static_cast<py::ssize_t>(e.action_size());
-             const bool flat = a.ndim() == 1 && k == 1 && a.shape(0) == n;
-             if (!flat && !(a.ndim() == 2 && a.shape(0) == n && a.shape(1) == k)) {
-               std::string shape;
-               for (py::ssize_t d = 0; d < a.ndim(); ++d)
-                 shape += (d ? ", " : "") + std::to_string(a.shape(d));
-               throw dodge::InputError("actions: expected shape (" + std::to_string(n) + ", " +
-                                       std::to_string(k) + "), found (" + shape + ")");
-             }
-             const float* data = a.data();
-             for (py::ssize_t i = 0; i < n * k; ++i)
-               if (!std::isfinite(data[i]))
-                 throw dodge::InputError("actions[" + std::to_string(i / k) + ", " +
-                                         std::to_string(i % k) +
-                                         "]: expected a finite number, "
-                                         "found " +
-                                         std::to_string(data[i]));
+             const float* data = dodge::Checked(a, e.rows(), static_cast<size_t>(e.action_size()),
+                                                "actions", "", true);
              py::gil_scoped_release release;
              e.Step(data);
            })
       .def("step_commands",
            [](Environment& e, py::array_t<double, py::array::c_style | py::array::forcecast> c) {
-             const auto n = static_cast<py::ssize_t>(e.num_envs());
-             if (!(c.ndim() == 2 && c.shape(0) == n && c.shape(1) == 4))
-               throw dodge::InputError("commands: expected shape (" + std::to_string(n) +
-                                       ", 4) (collective thrust m/s^2, body rates rad/s)");
-             const double* data = c.data();
-             for (py::ssize_t i = 0; i < n * 4; ++i)
-               if (!std::isfinite(data[i]))
-                 throw dodge::InputError("commands[" + std::to_string(i / 4) + ", " +
-                                         std::to_string(i % 4) + "]: expected a finite number");
+             const double* data = dodge::Checked(
+                 c, e.rows(), 4, "commands", " (collective thrust m/s^2, body rates rad/s)", false);
              py::gil_scoped_release release;
              e.StepCommands(data);
            })

@@ -483,6 +483,7 @@ void VecEnv::Reset(int i, double total_steps) {
   }
   const auto& list = pool_->Of(pick->level, pick->environment);
   s.entry = list[s.rng.Below(list.size())];
+  scenario_names_[static_cast<size_t>(i)] = s.entry->scenario.name;
   EpisodeConfig ec;
   ec.mode = CollisionMode::kSwept;
   ec.action_delay_steps = config_.action_delay_steps;
@@ -558,7 +559,6 @@ void VecEnv::Observe(int i) {
   for (int k = 0; k < 3; ++k) st[7 + k] = q.v_WB(k);
   for (int k = 0; k < 3; ++k) st[10 + k] = q.w_WB_B(k);
   for (int k = 0; k < 4; ++k) st[13 + k] = q.motor_speeds(k);
-  scenario_names_[static_cast<size_t>(i)] = s.entry->scenario.name;
   ObserveInto(s);
   std::copy(s.obs.begin(), s.obs.end(),
             obs_.begin() + static_cast<long>(static_cast<size_t>(i) * obs_size_));
