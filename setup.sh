@@ -37,7 +37,8 @@ esac
 # yaml-cpp, CLI11 and Google Benchmark; for `dodgebench report`'s tests and PNG charts, Chromium
 # and matplotlib; for the user guide's example policies (docs/guide/examples/, test
 # Docs.GuideExamples), Debian's PyTorch for Python, the same version (1.13) as libtorch-dev;
-# for the Python module (python/), pybind11, NumPy and pytest.
+# for the Python module (python/), pybind11, NumPy and pytest; for runs and training over many
+# processes (mpirun), OpenMPI.
 # This list is the single source of truth.
 packages=(
   build-essential cmake ninja-build pkg-config ccache git
@@ -46,6 +47,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium python3-matplotlib python3-torch
   python3-dev python3-pybind11 python3-numpy python3-pytest
+  openmpi-bin libopenmpi-dev
 )
 # `dodgebench report` bundles its browser code with npm (web/); Node.js may already come from
 # elsewhere (NodeSource's nodejs carries its own npm), so Debian's are installed only if absent.

@@ -23,6 +23,13 @@ dodge_target_defaults(dodgebench)
 target_link_libraries(dodgebench PRIVATE dodge::physics dodge::evaluation dodge::policies dodge::training
                                          CLI11::CLI11 yaml-cpp)
 add_dependencies(dodgebench dodge_git_commit)
+target_sources(dodgebench PRIVATE src/mpi.cc)
+if(MPI_C_FOUND)
+  target_link_libraries(dodgebench PRIVATE MPI::MPI_C)
+  target_compile_definitions(dodgebench PRIVATE DODGE_WITH_MPI=1)
+else()
+  message(STATUS "MPI not found: `dodgebench` runs in one process (mpirun is not supported)")
+endif()
 target_include_directories(dodgebench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(dodgebench PRIVATE DODGE_VERSION="${PROJECT_VERSION}")
 

@@ -54,10 +54,15 @@ foreach(variant IN ITEMS "map_policy;1;1" "map_policy_undeclared;0;1" "map_polic
 endforeach()
 add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
 dodge_test(test_cli
-  SOURCES benchmark/cli_test.cc
+  SOURCES benchmark/cli_test.cc benchmark/scale_out_test.cc
   LIBS dodge::evaluation)
 add_dependencies(test_cli dodgebench)
-target_compile_definitions(test_cli PRIVATE DODGEBENCH_BIN="$<TARGET_FILE:dodgebench>")
+# The runs over mpirun need a build with MPI; without, those tests say they are skipped.
+if(MPI_C_FOUND)
+  set(DODGE_TEST_MPIEXEC ${MPIEXEC_EXECUTABLE})
+endif()
+target_compile_definitions(test_cli PRIVATE DODGEBENCH_BIN="$<TARGET_FILE:dodgebench>"
+                                            DODGE_MPIEXEC="${DODGE_TEST_MPIEXEC}")
 
 # The committed environments are exactly what their generator writes.
 add_test(NAME Environments.AreReproducible

@@ -21,6 +21,7 @@
 #include "dodge/policies/load.h"
 #include "dodge/policies/torch_runtime.h"
 #include "git_commit.h"
+#include "mpi.h"
 
 namespace dodge::cli {
 
@@ -45,7 +46,21 @@ struct RunArgs {
   std::string latency_delay = "none";
   uint64_t seed = 0;
   bool quiet = false;
+  std::string shard;  // K/N
 };
+
+// `--shard K/N`.
+RunShard ParseShard(const std::string& text) {
+  RunShard shard;
+  if (text.empty()) return shard;
+  int k = 0, n = 0;
+  char rest = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &rest) != 2 || n < 1 || k < 1 || k > n)
+    throw InputError("--shard: expected K/N with 1 <= K <= N (e.g. 2/8), found '" + text + "'");
+  shard.index = k - 1;
+  shard.count = n;
+  return shard;
+}
 
 std::string Machine() {
   std::ifstream cpu("/proc/cpuinfo");
@@ -90,15 +105,18 @@ void RunRun(RunArgs args) {
     args.policies = {"builtin:hover", "builtin:straight", "builtin:reactive"};
   if (args.suites.empty() && args.scenarios.empty()) args.suites = {"dodgedrone-medium"};
   if (default_out) args.out = "runs/latest";
+  MpiRanks* ranks = Ranks();
+  const bool lead = !ranks || ranks->rank() == 0;  // the process that writes and reports
   const VehicleParams vehicle = VehicleParams::Load(args.vehicle);
   SetTorchThreads(1);
   RunConfig config;
   for (const std::string& s : args.suites) config.suites.push_back(LoadSuiteByName(s));
   if (!args.scenarios.empty()) config.suites.push_back(FilesSuite(args.scenarios));
   config.episodes_per_scenario = args.episodes;
-  config.threads = args.threads > 0
-                       ? args.threads
-                       : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  // Under mpirun, one thread per rank unless told otherwise (a rank per core is mpirun's way).
+  config.threads = args.threads > 0 ? args.threads
+                   : ranks          ? 1
+                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   config.seed = args.seed;
   config.episode.mode = ParseCollisionMode(args.collision);
   config.episode.dodgedrone_compat = args.compat;
@@ -106,21 +124,23 @@ void RunRun(RunArgs args) {
   config.episode.record_observations = args.record_observations;
   config.out_dir = args.out;
   config.resume = args.resume;
-  config.progress = !args.quiet;
+  config.progress = !args.quiet && lead;
+  config.shard = ParseShard(args.shard);
+  config.channel = ranks;
   std::vector<NamedPolicy> policies;
   for (const std::string& spec : args.policies) {
     NamedPolicy p{spec, LoadPolicy(spec, vehicle), 1};
     const PolicySpec& ps = p.policy->spec();
     if (args.action_delay >= 0) {
       p.action_delay_steps = args.action_delay;
-      if (ps.action_delay_steps && *ps.action_delay_steps != args.action_delay)
+      if (lead && ps.action_delay_steps && *ps.action_delay_steps != args.action_delay)
         std::fprintf(stderr,
                      "warning: %s was trained with an action delay of %d steps; running with %d\n",
                      spec.c_str(), *ps.action_delay_steps, args.action_delay);
     } else if (ps.action_delay_steps) {
       p.action_delay_steps = *ps.action_delay_steps;
     }
-    if (ps.vehicle_mass &&
+    if (lead && ps.vehicle_mass &&
         std::abs(*ps.vehicle_mass - vehicle.dynamics().mass) > 1e-3 * vehicle.dynamics().mass)
       std::fprintf(stderr, "warning: %s assumes a %.4g kg vehicle; running on '%s' (%.4g kg)\n",
                    spec.c_str(), *ps.vehicle_mass, vehicle.name().c_str(), vehicle.dynamics().mass);
@@ -151,10 +171,13 @@ void RunRun(RunArgs args) {
         }
         std::nth_element(times.begin(), times.begin() + 100, times.end());
         us = times[100];
-        std::fprintf(
-            stderr,
-            "%s: measured compute latency %.1f us (use --latency-delay %.1f to repeat this run)\n",
-            p.label.c_str(), us, us);
+        // Every rank flies with rank 0's measurement.
+        if (ranks) us = std::stod(ranks->Broadcast(FormatDouble(us)));
+        if (lead)
+          std::fprintf(stderr,
+                       "%s: measured compute latency %.1f us (use --latency-delay %.1f to repeat "
+                       "this run)\n",
+                       p.label.c_str(), us, us);
       } else {
         try {
           size_t used = 0;
@@ -172,7 +195,7 @@ void RunRun(RunArgs args) {
       p.latency = seconds - whole * dt;
     }
   }
-  if (default_out && !args.resume && fs::exists(args.out)) fs::remove_all(args.out);
+  if (lead && default_out && !args.resume && fs::exists(args.out)) fs::remove_all(args.out);
   std::ostringstream h;
   h << "# dodgebench " << DODGE_VERSION << " (commit " << DODGE_GIT_COMMIT << ")\n";
   h << "# vehicle: " << vehicle.name() << " (" << vehicle.source() << ")\n";
@@ -182,8 +205,12 @@ void RunRun(RunArgs args) {
     h << " " << name << " " << version << ";";
   h << " LibTorch " << GetTorchRuntime().version << "\n";
   h << "# machine: " << Machine() << "\n";
+  if (ranks)
+    h << "# processes: " << ranks->ranks() << " MPI rank(s) x " << config.threads
+      << " thread(s); rank 0 on " << ranks->Host() << " wrote this folder\n";
   config.header_comment = h.str();
   const auto rows = RunBenchmark(config, policies, vehicle);
+  if (!lead) return;
   std::printf("%s", FormatSummaryTable(rows).c_str());
   std::printf("wrote %s/episodes.csv, summary.csv, latency.csv%s\n", args.out.c_str(),
               args.record ? " and recordings/" : "");
@@ -258,7 +285,23 @@ void AddRun(CLI::App* app) {
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "Run seed (start states)")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress line");
+  sub->add_option("--shard", args->shard,
+                  "K/N: fly only slice K of N (the scenarios j with j % N == K - 1), for job "
+                  "arrays; `dodgebench merge` joins the N folders");
   sub->callback([args] { RunRun(*args); });
+
+  auto merge_out = std::make_shared<std::string>();
+  auto merge_dirs = std::make_shared<std::vector<std::string>>();
+  CLI::App* merge = app->add_subcommand(
+      "merge", "Join the folders of a run's shards (run --shard K/N) into the one-process files");
+  merge->add_option("out", *merge_out, "The folder to write (new)")->required();
+  merge->add_option("shards", *merge_dirs, "The shards' run folders, one per K")->required();
+  merge->callback([merge_out, merge_dirs] {
+    const auto rows = MergeRuns(*merge_out, *merge_dirs);
+    std::printf("%s", FormatSummaryTable(rows).c_str());
+    std::printf("wrote %s/episodes.csv, summary.csv, latency.csv from %zu shards\n",
+                merge_out->c_str(), merge_dirs->size());
+  });
 
   auto what = std::make_shared<std::string>();
   auto vehicle = std::make_shared<std::string>("dodgedrone");

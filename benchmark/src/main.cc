@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "dodge/physics/errors.h"
 #include "git_commit.h"
+#include "mpi.h"
 
 namespace {
 
@@ -23,6 +24,7 @@ void KeepFreedMemory() {
 
 int main(int argc, char** argv) {
   KeepFreedMemory();
+  if (!dodge::cli::StartMpi(&argc, &argv)) return 1;
   CLI::App app{
       "dodgebench: a collision-accurate benchmark for agile quadrotor flight among obstacles"};
   app.require_subcommand(1);
@@ -40,13 +42,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    const int rc = app.exit(e);
+    return dodge::cli::EndMpi(rc);  // CLI11 has said what is wrong
   } catch (const dodge::InputError& e) {
-    std::fprintf(stderr, "dodgebench: error: %s\n", e.what());
-    return 1;
+    return dodge::cli::EndMpi(1, e.what());
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "dodgebench: unexpected error: %s\n", e.what());
-    return 3;
+    return dodge::cli::EndMpi(3, e.what(), "dodgebench: unexpected error: ");
   }
-  return 0;
+  return dodge::cli::EndMpi(0);
 }
