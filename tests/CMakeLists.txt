@@ -79,6 +79,12 @@ set_tests_properties(Python.VecEnv PROPERTIES
 dodge_test(test_training
   SOURCES training/training_test.cc
   LIBS dodge::training dodge::policies yaml-cpp)
+# Data-parallel training's pieces (training/src/data_parallel.h), two ranks simulated by threads.
+dodge_test(test_data_parallel
+  SOURCES training/data_parallel_test.cc
+  LIBS dodge::training ${TORCH_LIBRARIES})
+target_include_directories(test_data_parallel PRIVATE ${PROJECT_SOURCE_DIR}/training/src)
+target_include_directories(test_data_parallel SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 
 # The report in a real browser (web/tests/, playwright-core driving Debian's chromium), and its
 # PNG script through matplotlib.

@@ -8,6 +8,7 @@
 #include "dodge/physics/vehicle.h"
 #include "dodge/training/train.h"
 #include "git_commit.h"
+#include "mpi.h"
 
 namespace dodge::cli {
 
@@ -20,6 +21,9 @@ struct TrainArgs {
 };
 
 void Train(const TrainArgs& a, const std::string& kind) {
+  if (kind != "teacher" && Ranks() && Ranks()->ranks() > 1)
+    throw InputError("train student runs in one process: data-parallel DAgger is not built "
+                     "yet (start it without mpirun)");
   TrainConfig config = LoadTrainConfig(a.config);
   if (config.kind != kind)
     throw InputError(a.config + ": a '" + config.kind + "' configuration; this is 'train " + kind +
@@ -36,6 +40,11 @@ void Train(const TrainArgs& a, const std::string& kind) {
   run.git_commit = DODGE_GIT_COMMIT;
   run.teacher = a.teacher;
   run.progress = &std::cerr;
+  if (MpiRanks* ranks = Ranks()) {
+    run.ranks.rank = ranks->rank();
+    run.ranks.count = ranks->ranks();
+    run.ranks.sum = [ranks](double* values, size_t n) { ranks->SumDoubles(values, n); };
+  }
   if (kind == "teacher")
     TrainTeacher(config, vehicle, run);
   else

@@ -223,6 +223,50 @@ TEST(ScaleOut, MpiRanksWriteTheOneProcessFiles) {
   EXPECT_THAT(simulate.output, HasSubstr("'version' runs in one process"));
 }
 
+TEST(ScaleOut, TrainingOverRanksIsDeterministicAndOneRankIsOneProcess) {
+  SKIP_WITHOUT_MPI();
+  testing::TempDir dir;
+  const std::string config = dir.Write(
+      "teacher.yaml",
+      "format: dodgebench-train/1\nkind: teacher\nenvironment:\n  num_envs: 4\n  threads: 1\n"
+      "  seed: 5\n  observation: teacher-v1\n  scenarios_per_level: 2\n"
+      "  curriculum: [{levels: [{level: easy}]}]\n"
+      "ppo: {total_steps: 512, n_steps: 32, epochs: 2, minibatch: 64, hidden: [16, 16]}\n"
+      "validation: {level: easy, episodes: 2, every: 2}\n");
+  auto train = [&](const std::string& launcher, const std::string& name) {
+    const Result r = Shell(launcher + "train teacher --config " + config + " --out " +
+                           dir.File(name + ".pt") + " --curve " + dir.File(name + ".csv"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+  };
+  // The networks compared by what they fly: the same rows, the same network.
+  auto flown = [&](const std::string& name) {
+    const Result r =
+        Dodgebench("run --policy " + dir.File(name + ".pt") +
+                   " --suite dodgedrone-easy --threads 1 --quiet --out " + dir.File("run-" + name));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::string rows;
+    std::istringstream in(ReadFile(dir.File("run-" + name + "/episodes.csv")));
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind('#', 0) != 0) rows += line.substr(line.find(',')) + '\n';
+    return rows;
+  };
+  train(std::string(DODGEBENCH_BIN) + " ", "plain");
+  train(Mpirun(1), "one");
+  const std::string log = train(Mpirun(2), "two");
+  train(Mpirun(2), "two_again");
+  EXPECT_THAT(log, HasSubstr("4 environments on each of 2 ranks"));
+  EXPECT_THAT(log, HasSubstr("steps       512"));  // the ranks' steps counted together
+  const std::string plain = flown("plain"), two = flown("two");
+  EXPECT_EQ(plain, flown("one"));
+  EXPECT_EQ(two, flown("two_again"));
+  EXPECT_NE(plain, two);  // two ranks saw other episodes
+  const Result student = Shell(Mpirun(2) + "train student --config " + config +
+                               " --teacher builtin:straight --out " + dir.File("s.pt"));
+  EXPECT_NE(student.exit_code, 0);
+  EXPECT_THAT(student.output, HasSubstr("train student runs in one process"));
+}
+
 // The rows of a results file (its complete lines after the header).
 int Rows(const std::string& file) {
   std::istringstream in(fs::exists(file) ? ReadFile(file) : "");

@@ -47,8 +47,10 @@ struct RunningNorm {
       : mean(torch::zeros({size}, torch::kFloat64)), var(torch::ones({size}, torch::kFloat64)) {}
   void Update(const torch::Tensor& batch) {
     const torch::Tensor b = batch.to(torch::kFloat64);
-    const double n = static_cast<double>(b.size(0));
-    const torch::Tensor bm = b.mean(0), bv = b.var(0, /*unbiased=*/false);
+    Merge(static_cast<double>(b.size(0)), b.mean(0), b.var(0, /*unbiased=*/false));
+  }
+  // Adds the statistics of n observations of mean bm and (population) variance bv.
+  void Merge(double n, const torch::Tensor& bm, const torch::Tensor& bv) {
     const torch::Tensor delta = bm - mean;
     const double total = count + n;
     mean = mean + delta * (n / total);

@@ -9,6 +9,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "data_parallel.h"
 #include "dodge/evaluation/random.h"
 #include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
@@ -269,7 +270,9 @@ std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<floa
 
 void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run) {
   const PpoConfig& c = config.ppo;
-  std::ostream* log = run.progress;
+  const TrainRanks& ranks = run.ranks;
+  DODGE_CHECK(ranks.count <= 1 || ranks.sum, "data-parallel training without a sum over ranks");
+  std::ostream* log = ranks.rank == 0 ? run.progress : nullptr;
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -282,11 +285,18 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   if (!c.candidate_head.empty())
     clearance = FindCandidateClearance(
         config.env.observation, ActionMap::ForVehicle(vehicle, config.env.action).candidates);
-  VecEnv env(config.env, vehicle);
+  // Rank 0's environments are those of one process; the others' episodes have seeds of their own.
+  EnvConfig env_config = config.env;
+  if (ranks.rank > 0)
+    env_config.seed = DeriveSeed(config.env.seed,
+                                 uint64_t{0x52414e4b00000000} + static_cast<uint64_t>(ranks.rank));
+  VecEnv env(env_config, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size()), T = c.n_steps;
   if (log)
-    *log << "train teacher: " << N << " environments, observation " << config.env.observation.name
-         << " (" << D << " values), pool ready in " << wall() << " s\n";
+    *log << "train teacher: " << N << " environments"
+         << (ranks.count > 1 ? " on each of " + std::to_string(ranks.count) + " ranks" : "")
+         << ", observation " << config.env.observation.name << " (" << D
+         << " values), pool ready in " << wall() << " s\n";
   const int64_t A = env.action_map().size();
   ActorCritic net(static_cast<int>(D), env.action_map(), c, slots, clearance);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
@@ -295,9 +305,14 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   if (clearance) norm.Tie(SlotBlock{*clearance, env.action_map().candidates.size(), 1, 0});
   double warm_steps = 0;
   if (!c.warm_start.expert.empty()) warm_steps = WarmStart(config, vehicle, net, norm, log);
+  // Every rank starts from the same network (and warm start); their exploration noise and
+  // minibatch draws are their own.
+  if (ranks.rank > 0)
+    torch::manual_seed(DeriveSeed(
+        config.env.seed, uint64_t{0x4e4f495345000000} + static_cast<uint64_t>(ranks.rank)));
 
   std::ofstream curve;
-  if (!run.curve_csv.empty()) {
+  if (!run.curve_csv.empty() && ranks.rank == 0) {
     curve.open(run.curve_csv);
     if (!curve) throw InputError(run.curve_csv + ": cannot write the learning curve");
     curve << "iteration,steps,wall_s,steps_per_s,episodes,mean_return,train_success,"
@@ -336,11 +351,14 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
   };
 
   double last_print = -1e9;
+  // Asked once per iteration; rank 0's clock decides for every rank.
   auto stop = [&] {
-    return steps >= c.total_steps || (c.stop_steps > 0 && steps >= c.stop_steps) ||
-           (c.max_wall_s > 0 && wall() > c.max_wall_s);
+    double out_of_time = ranks.rank == 0 && c.max_wall_s > 0 && wall() > c.max_wall_s ? 1 : 0;
+    if (ranks.count > 1) ranks.sum(&out_of_time, 1);
+    return steps >= c.total_steps || (c.stop_steps > 0 && steps >= c.stop_steps) || out_of_time > 0;
   };
-  while (!stop()) {
+  bool stopping = stop();
+  while (!stopping) {
     const auto it_start = std::chrono::steady_clock::now();
     double env_s = 0;
     net.eval();
@@ -350,7 +368,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       for (int64_t t = 0; t < T; ++t) {
         const torch::Tensor raw =
             torch::from_blob(const_cast<float*>(env.observations().data()), {N, D}).clone();
-        norm.Update(raw);
+        parallel::UpdateNorm(norm, raw, ranks);
         const torch::Tensor x = norm.Apply(raw);
         const torch::Tensor mu = net.Actor(x);
         const torch::Tensor v = net.critic->forward(x).squeeze(-1);
@@ -363,7 +381,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         env.Step(a.data_ptr<float>(), steps);
         env_s +=
             std::chrono::duration<double>(std::chrono::steady_clock::now() - env_start).count();
-        steps += static_cast<double>(N);
+        steps += static_cast<double>(N * ranks.count);
         torch::Tensor r = torch::from_blob(const_cast<float*>(env.rewards().data()), {N}).clone();
         torch::Tensor done = torch::zeros({N});
         std::vector<int64_t> trunc;
@@ -411,7 +429,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
         const torch::Tensor idx = perm.slice(0, s, s + M);
         const torch::Tensor x = fx.index_select(0, idx), a = fa.index_select(0, idx);
         torch::Tensor adv_b = fadv.index_select(0, idx);
-        adv_b = (adv_b - adv_b.mean()) / (adv_b.std() + 1e-8);
+        adv_b = parallel::NormaliseAdvantages(adv_b, ranks);
         const torch::Tensor mu = net.Actor(x);
         const torch::Tensor lp = net.LogProb(mu, a);
         const torch::Tensor log_ratio = lp - flp.index_select(0, idx);
@@ -430,6 +448,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
             critic_only ? c.vf_coef * vloss : pg + c.vf_coef * vloss - c.ent_coef * entropy;
         opt.zero_grad();
         loss.backward();
+        parallel::AverageGradients(net.parameters(), ranks);
         torch::nn::utils::clip_grad_norm_(net.parameters(), c.max_grad_norm);
         opt.step();
         {
@@ -456,10 +475,30 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
       prog_sum += f.progress;
       succ += f.success ? 1 : 0;
     }
-    const double nf = static_cast<double>(std::max<size_t>(1, finished.size()));
+    size_t finished_count = finished.size();
+    if (ranks.count > 1) {  // the log and the curve count every rank's episodes
+      std::vector<double> totals = {static_cast<double>(finished_count), ret_sum, prog_sum,
+                                    static_cast<double>(succ)};
+      for (EpisodeEnd e : {EpisodeEnd::kGoal, EpisodeEnd::kContact, EpisodeEnd::kOutOfBounds,
+                           EpisodeEnd::kTimeout})
+        totals.push_back(ends[e]);
+      ranks.sum(totals.data(), totals.size());
+      finished_count = static_cast<size_t>(totals[0]);
+      ret_sum = totals[1];
+      prog_sum = totals[2];
+      succ = static_cast<int>(totals[3]);
+      int k = 4;
+      for (EpisodeEnd e : {EpisodeEnd::kGoal, EpisodeEnd::kContact, EpisodeEnd::kOutOfBounds,
+                           EpisodeEnd::kTimeout})
+        ends[e] = static_cast<int>(totals[static_cast<size_t>(k++)]);
+    }
+    const double nf = static_cast<double>(std::max<size_t>(1, finished_count));
+    stopping = stop();
     ValidationResult v;
     bool validated = false;
-    if (iteration % config.validation.every == 0 || stop()) {
+    if (iteration % config.validation.every == 0 || stopping)
+      parallel::CheckSameParameters(net.parameters(), ranks);
+    if (ranks.rank == 0 && (iteration % config.validation.every == 0 || stopping)) {
       SaveTeacher(net, norm, env.action_map(), env.layout(), metadata(iteration, v), tmp_policy);
       v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
       validated = true;
@@ -482,7 +521,7 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
                   "it %4d  steps %9.0f  %6.0f steps/s  return %7.2f  train success %5.1f %%  "
                   "goal/contact/oob/timeout %d/%d/%d/%d  progress %5.1f m  kl %.4f  %s %.3f  "
                   "[env %.2f s, net %.2f s, update %.2f s]",
-                  iteration, steps, static_cast<double>(T * N) / it_s, ret_sum / nf,
+                  iteration, steps, static_cast<double>(T * N * ranks.count) / it_s, ret_sum / nf,
                   100.0 * succ / nf, ends[EpisodeEnd::kGoal], ends[EpisodeEnd::kContact],
                   ends[EpisodeEnd::kOutOfBounds], ends[EpisodeEnd::kTimeout], prog_sum / nf,
                   kl_sum / batches, net.categorical ? "entropy" : "std", std_mean, env_s,
@@ -498,8 +537,8 @@ void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const
     }
     if (curve.is_open()) {
       curve << iteration << "," << steps << "," << wall() << ","
-            << static_cast<double>(T * N) / it_s << "," << finished.size() << "," << ret_sum / nf
-            << "," << succ / nf << "," << ends[EpisodeEnd::kGoal] << ","
+            << static_cast<double>(T * N * ranks.count) / it_s << "," << finished_count << ","
+            << ret_sum / nf << "," << succ / nf << "," << ends[EpisodeEnd::kGoal] << ","
             << ends[EpisodeEnd::kContact] << "," << ends[EpisodeEnd::kOutOfBounds] << ","
             << ends[EpisodeEnd::kTimeout] << "," << prog_sum / nf << "," << kl_sum / batches << ","
             << clip_sum / batches << "," << vloss_sum / batches << "," << std_mean << "," << env_s
