@@ -21,9 +21,6 @@ struct TrainArgs {
 };
 
 void Train(const TrainArgs& a, const std::string& kind) {
-  if (kind != "teacher" && Ranks() && Ranks()->ranks() > 1)
-    throw InputError("train student runs in one process: data-parallel DAgger is not built "
-                     "yet (start it without mpirun)");
   TrainConfig config = LoadTrainConfig(a.config);
   if (config.kind != kind)
     throw InputError(a.config + ": a '" + config.kind + "' configuration; this is 'train " + kind +

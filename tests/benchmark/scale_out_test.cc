@@ -261,10 +261,28 @@ TEST(ScaleOut, TrainingOverRanksIsDeterministicAndOneRankIsOneProcess) {
   EXPECT_EQ(plain, flown("one"));
   EXPECT_EQ(two, flown("two_again"));
   EXPECT_NE(plain, two);  // two ranks saw other episodes
-  const Result student = Shell(Mpirun(2) + "train student --config " + config +
-                               " --teacher builtin:straight --out " + dir.File("s.pt"));
-  EXPECT_NE(student.exit_code, 0);
-  EXPECT_THAT(student.output, HasSubstr("train student runs in one process"));
+  // The student (DAgger): the same, its episodes collected by every rank.
+  const std::string student = dir.Write(
+      "student.yaml",
+      "format: dodgebench-train/1\nkind: student\nenvironment:\n  num_envs: 4\n  threads: 1\n"
+      "  seed: 5\n  observation: student-v1\n  scenarios_per_level: 2\n"
+      "  curriculum: [{levels: [{level: easy}]}]\n"
+      "dagger: {iterations: 2, episodes_per_iteration: 4, chunk: 8, batch: 2, hidden: [16], "
+      "lstm: 8}\nvalidation: {level: easy, episodes: 2, every: 1}\n");
+  auto train_student = [&](const std::string& launcher, const std::string& name) {
+    const Result r = Shell(launcher + "train student --config " + student +
+                           " --teacher builtin:straight --out " + dir.File(name + ".pt"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return r.output;
+  };
+  train_student(std::string(DODGEBENCH_BIN) + " ", "s_plain");
+  train_student(Mpirun(1), "s_one");
+  EXPECT_THAT(train_student(Mpirun(2), "s_two"), HasSubstr("4 environments on each of 2 ranks"));
+  train_student(Mpirun(2), "s_two_again");
+  const std::string s_plain = flown("s_plain"), s_two = flown("s_two");
+  EXPECT_EQ(s_plain, flown("s_one"));
+  EXPECT_EQ(s_two, flown("s_two_again"));
+  EXPECT_NE(s_plain, s_two);
 }
 
 // The rows of a results file (its complete lines after the header).

@@ -174,5 +174,49 @@ TEST(DataParallel, PooledNormalisationIsThatOfTheWholeBatch) {
   EXPECT_LT((torch::cat({got[0], got[1]}) - expect).abs().max().item<double>(), 1e-6);
 }
 
+// The student's way: each rank divides its loss by the rows of all ranks, and the gradients
+// are summed (a rank with no rows left adds zeros).
+TEST(DataParallel, SummedGradientsOfLossesOverAllRowsAreThoseOfTheWholeBatch) {
+  torch::set_num_threads(1);
+  torch::manual_seed(5);
+  const torch::Tensor x = torch::randn({30, 4}), y = torch::randn({30, 2});
+  auto step = [&](const torch::Tensor& xs, const torch::Tensor& ys, const TrainRanks& ranks,
+                  bool empty) {
+    torch::manual_seed(9);
+    torch::nn::Linear net(4, 2);
+    torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(1e-2));
+    const torch::Tensor rows =
+        parallel::Sum(torch::tensor(empty ? 0.0 : double(xs.size(0))), ranks);
+    opt.zero_grad();
+    if (!empty) {
+      const torch::Tensor loss = (net->forward(xs) - ys).pow(2).sum() / (rows * 2.0 + 1e-8);
+      loss.backward();
+    }
+    parallel::SumGradients(net->parameters(), ranks);
+    torch::nn::utils::clip_grad_norm_(net->parameters(), 1.0);
+    opt.step();
+    return torch::cat({net->weight.detach().reshape({-1}), net->bias.detach()});
+  };
+  const torch::Tensor one = step(x, y, TrainRanks{}, false);
+  // Rank 0: 18 rows, rank 1: 12, rank 2: none this update.
+  ThreadRanks ranks(3);
+  torch::Tensor got[3];
+  std::vector<std::thread> threads;
+  const int64_t from[3] = {0, 18, 30}, to[3] = {18, 30, 30};
+  for (int r = 0; r < 3; ++r)
+    threads.emplace_back([&, r] {
+      got[r] = step(x.slice(0, from[r], to[r]), y.slice(0, from[r], to[r]), ranks.Rank(r), r == 2);
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_TRUE(torch::equal(got[0], got[1]));
+  EXPECT_TRUE(torch::equal(got[0], got[2]));
+  EXPECT_LT((got[0] - one).abs().max().item<double>(), 1e-6);
+  EXPECT_GT((got[0] - step(x.slice(0, 0, 18), y.slice(0, 0, 18), TrainRanks{}, false))
+                .abs()
+                .max()
+                .item<double>(),
+            1e-4);
+}
+
 }  // namespace
 }  // namespace dodge

@@ -12,6 +12,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "data_parallel.h"
 #include "dodge/evaluation/random.h"
 #include "dodge/physics/errors.h"
 #include "dodge/policies/load.h"
@@ -252,7 +253,9 @@ struct Sequence {
 
 void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run) {
   const DaggerConfig& c = config.dagger;
-  std::ostream* log = run.progress;
+  const TrainRanks& ranks = run.ranks;
+  DODGE_CHECK(ranks.count <= 1 || ranks.sum, "data-parallel training without a sum over ranks");
+  std::ostream* log = ranks.rank == 0 ? run.progress : nullptr;
   const auto t0 = std::chrono::steady_clock::now();
   auto wall = [&] {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -274,13 +277,18 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
         config.env.observation, ActionMap::ForVehicle(vehicle, config.env.action).candidates);
   EnvConfig ec = config.env;
   ec.label_layout = tspec.observation;
+  // Rank 0's environments are those of one process; the others' episodes have seeds of their own.
+  if (ranks.rank > 0)
+    ec.seed = DeriveSeed(config.env.seed,
+                         uint64_t{0x52414e4b00000000} + static_cast<uint64_t>(ranks.rank));
   VecEnv env(ec, vehicle);
   const int64_t N = env.num_envs(), D = static_cast<int64_t>(env.obs_size());
   const ActionMap& map = env.action_map();
   if (log)
-    *log << "train student: " << N << " environments, observation " << config.env.observation.name
-         << " (" << D << "), teacher " << run.teacher << " (" << tspec.name << ", "
-         << tspec.observation.name << ")\n";
+    *log << "train student: " << N << " environments"
+         << (ranks.count > 1 ? " on each of " + std::to_string(ranks.count) + " ranks" : "")
+         << ", observation " << config.env.observation.name << " (" << D << "), teacher "
+         << run.teacher << " (" << tspec.name << ", " << tspec.observation.name << ")\n";
   const int64_t A = map.size();
   Student net(static_cast<int>(D), c, map, slots, clearance);
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(c.learning_rate));
@@ -291,13 +299,13 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
   if (warm) WarmStartFromTeacher(net, norm, run.teacher, D, map);
   auto steps_of = [&](const Sequence& s) { return s.labels.size() / static_cast<size_t>(A); };
   std::ofstream curve;
-  if (!run.curve_csv.empty()) {
+  if (!run.curve_csv.empty() && ranks.rank == 0) {
     curve.open(run.curve_csv);
     if (!curve) throw InputError(run.curve_csv + ": cannot write the learning curve");
     curve << "iteration,beta,episodes,dataset_steps,wall_s,loss,student_flown_success,"
              "validation_success,validation_speed\n";
   }
-  Rng rng(DeriveSeed(config.env.seed, 77));
+  Rng rng(DeriveSeed(ranks.rank > 0 ? ec.seed : config.env.seed, 77));
   std::vector<Sequence> data;
   std::vector<Sequence> current(static_cast<size_t>(N));
   std::vector<uint8_t> teacher_flies(static_cast<size_t>(N), 1);
@@ -325,7 +333,12 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
     return ArchiveMetadata(info, vehicle, config, v);
   };
 
-  for (int it = 0; it < c.iterations && !(c.max_wall_s > 0 && wall() > c.max_wall_s); ++it) {
+  // Rank 0's clock decides for every rank.
+  auto out_of_time = [&] {
+    return parallel::Max(ranks.rank == 0 && c.max_wall_s > 0 && wall() > c.max_wall_s ? 1 : 0,
+                         ranks) > 0;
+  };
+  for (int it = 0; it < c.iterations && !out_of_time(); ++it) {
     const double beta = c.beta0 * std::pow(c.beta_decay, it);
     const double t_collect = wall();
     const size_t first_new = data.size();  // this iteration's episodes come after
@@ -376,6 +389,8 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
         ++finished;
       }
     }
+    // The ranks' first statistics pooled (each saw its own steps).
+    if (it == 0 && !warm) parallel::PoolNorm(norm, ranks);
     // Train on the aggregate (or, with max_train_steps, the newest episodes and a random draw of
     // the older ones): batches of rows, chunk by chunk, memory carried across chunks.
     const double t_train = wall();
@@ -409,7 +424,14 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
       std::vector<size_t> episodes;  // indices into data, flown one after the other
       size_t length = 0;
     };
+    // With several ranks, each update's loss is divided by the masked rows of all of them (so
+    // that the summed gradients are those of their rows together), and every rank makes as many
+    // updates as the busiest.
+    auto Rows = [&](const torch::Tensor& mine) {
+      return ranks.count <= 1 ? mine : parallel::Sum(mine.detach(), ranks);
+    };
     for (int e = 0; e < c.epochs; ++e) {
+      int updates = 0;
       std::vector<size_t> order = chosen;
       for (size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.Below(k)]);
       std::vector<std::vector<Row>> batches;
@@ -431,6 +453,16 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
           batches.push_back(std::move(rows));
         }
       }
+      // Every rank makes as many updates as the busiest (asked before any, so that the ranks'
+      // sums pair up).
+      int planned = 0;
+      for (const std::vector<Row>& rows : batches) {
+        size_t longest = 0;
+        for (const Row& r : rows) longest = std::max(longest, r.length);
+        planned += static_cast<int>((longest + static_cast<size_t>(c.chunk) - 1) /
+                                    static_cast<size_t>(c.chunk));
+      }
+      const int most = ranks.count > 1 ? static_cast<int>(parallel::Max(planned, ranks)) : planned;
       for (const std::vector<Row>& rows : batches) {
         const size_t B = rows.size();
         size_t longest = 0;
@@ -468,25 +500,39 @@ void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const
           x = norm.Apply(x);
           const torch::Tensor out = net.Steps(x, &bh, &bc, keep);
           // Regression on CTBR labels; cross-entropy on candidate labels (masked steps only).
-          const torch::Tensor loss =
+          const torch::Tensor error =
               net.categorical
-                  ? (-torch::log_softmax(out, -1).gather(2, y.to(torch::kInt64)) * mask).sum() /
-                        (mask.sum() + 1e-8)
-                  : ((out - y).pow(2) * mask).sum() / (mask.sum() * 4.0 + 1e-8);
+                  ? (-torch::log_softmax(out, -1).gather(2, y.to(torch::kInt64)) * mask).sum()
+                  : ((out - y).pow(2) * mask).sum();
+          const torch::Tensor loss =
+              error / (Rows(mask.sum()) * (net.categorical ? 1.0 : 4.0) + 1e-8);
           opt.zero_grad();
           loss.backward();
+          parallel::SumGradients(net.parameters(), ranks);
           torch::nn::utils::clip_grad_norm_(net.parameters(), 1.0);
           opt.step();
           loss_sum += loss.item<double>();
           ++loss_n;
+          ++updates;
           bh = bh.detach();
           bc = bc.detach();
         }
+      }
+      DODGE_CHECK(updates == planned, "the student made other updates than it planned");
+      // A rank with fewer updates this epoch than another adds nothing to the rest of them.
+      for (int k = updates; k < most; ++k) {
+        Rows(torch::zeros({}));
+        opt.zero_grad();
+        parallel::SumGradients(net.parameters(), ranks);
+        torch::nn::utils::clip_grad_norm_(net.parameters(), 1.0);
+        opt.step();
       }
     }
     // Validate with the evaluator, keep the best.
     const double t_validate = wall();
     ValidationResult v;
+    parallel::CheckSameParameters(net.parameters(), ranks);
+    if (ranks.rank != 0) continue;  // rank 0 validates, keeps the best and logs
     SaveStudent(net, norm, map, env.layout(), metadata(it, v), tmp_policy);
     v = Validate(tmp_policy, config.validation, vehicle, config.env.threads);
     std::filesystem::remove(tmp_policy);

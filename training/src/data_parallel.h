@@ -6,6 +6,7 @@
 
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "dodge/physics/check.h"
@@ -83,6 +84,57 @@ inline void UpdateNorm(nets::RunningNorm& norm, const torch::Tensor& batch,
     n = total;
   }
   norm.Merge(n, mean, var);
+}
+
+// Every rank's running normalisation replaced by all of them pooled (rank order): for the
+// student, whose ranks see different numbers of steps before they train.
+inline void PoolNorm(nets::RunningNorm& norm, const TrainRanks& ranks) {
+  if (ranks.count <= 1) return;
+  const int64_t D = norm.mean.size(0), R = ranks.count;
+  torch::Tensor all = torch::zeros({R, 2 * D + 1}, torch::kFloat64);
+  all[ranks.rank][0] = norm.count;
+  all[ranks.rank].slice(0, 1, 1 + D).copy_(norm.mean);
+  all[ranks.rank].slice(0, 1 + D, 1 + 2 * D).copy_(norm.var);
+  all = Sum(all, ranks);
+  nets::RunningNorm pooled = norm;
+  pooled.count = all[0][0].item<double>();
+  pooled.mean = all[0].slice(0, 1, 1 + D).clone();
+  pooled.var = all[0].slice(0, 1 + D, 1 + 2 * D).clone();
+  for (int64_t r = 1; r < R; ++r)
+    pooled.Merge(all[r][0].item<double>(), all[r].slice(0, 1, 1 + D),
+                 all[r].slice(0, 1 + D, 1 + 2 * D));
+  norm = pooled;
+}
+
+// The largest of every rank's `value`.
+inline double Max(double value, const TrainRanks& ranks) {
+  if (ranks.count <= 1) return value;
+  std::vector<double> all(static_cast<size_t>(ranks.count), 0.0);
+  all[static_cast<size_t>(ranks.rank)] = value;
+  ranks.sum(all.data(), all.size());
+  return *std::max_element(all.begin(), all.end());
+}
+
+// Each parameter's gradient replaced by its sum over the ranks (a rank without a gradient adds
+// zeros): for losses each rank has already divided by the whole batch's size.
+inline void SumGradients(const std::vector<torch::Tensor>& parameters, const TrainRanks& ranks) {
+  if (ranks.count <= 1) return;
+  std::vector<torch::Tensor> grads;
+  for (const torch::Tensor& p : parameters)
+    grads.push_back(p.grad().defined() ? p.grad().reshape({-1}).to(torch::kFloat64)
+                                       : torch::zeros({p.numel()}, torch::kFloat64));
+  torch::Tensor flat = torch::cat(grads).contiguous();
+  ranks.sum(flat.data_ptr<double>(), static_cast<size_t>(flat.numel()));
+  int64_t at = 0;
+  for (const torch::Tensor& p : parameters) {
+    const int64_t n = p.numel();
+    const torch::Tensor g = flat.slice(0, at, at + n).reshape(p.sizes()).to(p.scalar_type());
+    if (p.grad().defined())
+      p.mutable_grad().copy_(g);
+    else
+      p.mutable_grad() = g.clone();
+    at += n;
+  }
 }
 
 // Every rank's checksum of its parameters, gathered: they must be the same bits, or the ranks

@@ -141,11 +141,12 @@ ValidationResult Validate(const std::string& policy_file, const ValidationConfig
 // "26/32" for one suite; "60/96 (medium 26/32, warehouse-medium 9/16, ...)" for several.
 std::string ValidationSummary(const ValidationConfig& config, const ValidationResult& v);
 
-// Data-parallel training over processes (MPI ranks: `mpirun dodgebench train teacher`): each
-// rank steps its own environments (rank 0 those of one process, the others with seeds of their
-// own) and computes gradients on its own minibatches; gradients are averaged and normalisation
-// statistics pooled with `sum`, which adds a vector element-wise over the ranks (collective,
-// the same bits on every rank). Rank 0 validates, logs and writes the archive.
+// Data-parallel training over processes (MPI ranks: `mpirun dodgebench train`): each rank steps
+// its own environments (rank 0 those of one process, the others with seeds of their own) and
+// computes gradients on its own minibatches (the student: on its own episodes, each rank
+// collecting episodes_per_iteration); gradients are combined and normalisation statistics pooled
+// with `sum`, which adds a vector element-wise over the ranks (collective, the same bits on
+// every rank). Rank 0 validates, logs and writes the archive.
 struct TrainRanks {
   int rank = 0, count = 1;
   std::function<void(double* values, size_t n)> sum;  // needed when count > 1
@@ -157,7 +158,7 @@ struct TrainRun {
   std::string git_commit;  // for the metadata
   std::string teacher;     // student: the teacher's archive
   std::ostream* progress = nullptr;
-  TrainRanks ranks;  // teacher only; the student trains in one process
+  TrainRanks ranks;
 };
 
 // Generalised advantage estimation (Schulman et al. 2016) over a rollout stored step-major
