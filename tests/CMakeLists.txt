@@ -54,7 +54,7 @@ foreach(variant IN ITEMS "map_policy;1;1" "map_policy_undeclared;0;1" "map_polic
 endforeach()
 add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
 dodge_test(test_cli
-  SOURCES benchmark/cli_test.cc benchmark/scale_out_test.cc
+  SOURCES benchmark/cli_test.cc benchmark/scale_out_test.cc benchmark/run_folder_test.cc
   LIBS dodge::evaluation)
 add_dependencies(test_cli dodgebench)
 # The runs over mpirun need a build with MPI; without, those tests say they are skipped.

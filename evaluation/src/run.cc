@@ -1,5 +1,7 @@
 #include "dodge/evaluation/run.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -17,6 +19,7 @@
 #include <thread>
 
 #include "dodge/evaluation/csv.h"
+#include "dodge/evaluation/generator.h"
 #include "dodge/evaluation/random.h"
 #include "dodge/evaluation/static_map.h"
 #include "dodge/physics/check.h"
@@ -542,6 +545,46 @@ void ServeAsWorker(const RunConfig& config, const std::vector<NamedPolicy>& poli
   channel.Done();
 }
 
+// An advisory lock on a run folder (OUT/.dodgebench.lock) for as long as the run writes it:
+// a second run into the same folder is refused instead of interleaving its rows.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::string& dir) {
+    const std::string file = (fs::path(dir) / ".dodgebench.lock").string();
+    fd_ = ::open(file.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw InputError(file + ": cannot create the run's lock file");
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw InputError(dir + ": another dodgebench run is writing this folder (" + file +
+                       " is locked); wait for it, or choose another --out");
+    }
+  }
+  ~FolderLock() { ::close(fd_); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Every scenario file and level of the run read once before anything is written, so that a bad
+// input fails the run with nothing in --out.
+void CheckInputs(const std::vector<Suite>& suites) {
+  std::set<std::string> levels;
+  for (const Suite& suite : suites)
+    for (const SuiteEntry& e : suite.entries) {
+      if (!e.file.empty())
+        LoadScenario(e.file);
+      else if (levels.insert(e.level).second)
+        LoadLevelByName(e.level);
+    }
+}
+
+std::vector<SummaryRow> RunAsCoordinator(const RunConfig& config,
+                                         const std::vector<NamedPolicy>& policies,
+                                         const VehicleParams& vehicle, const std::vector<Job>& jobs,
+                                         size_t total);
+
 }  // namespace
 
 bool IsCircumstanceLine(const std::string& line) {
@@ -575,8 +618,25 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
     ServeAsWorker(config, policies, vehicle, jobs);
     return {};
   }
+  CheckInputs(config.suites);
+  try {
+    return RunAsCoordinator(config, policies, vehicle, jobs, total);
+  } catch (const fs::filesystem_error& e) {
+    // Reported as bad input (rc 1), naming the path: a read-only or full disk, a missing folder.
+    throw InputError((e.path1().empty() ? config.out_dir : e.path1().string()) + ": " +
+                     e.code().message() + " (writing the run folder " + config.out_dir + ")");
+  }
+}
 
+namespace {
+
+std::vector<SummaryRow> RunAsCoordinator(const RunConfig& config,
+                                         const std::vector<NamedPolicy>& policies,
+                                         const VehicleParams& vehicle, const std::vector<Job>& jobs,
+                                         size_t total) {
+  const bool new_folder = !fs::exists(config.out_dir);
   fs::create_directories(config.out_dir);
+  const FolderLock folder_lock(config.out_dir);
   const std::string episodes_file = (fs::path(config.out_dir) / "episodes.csv").string();
   const std::string latency_file = (fs::path(config.out_dir) / "latency.csv").string();
   // The header says everything that decides the rows: resuming checks it.
@@ -738,7 +798,19 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
                  config.channel->ranks(), served.outputs,
                  1e6 * served.seconds / static_cast<double>(served.outputs),
                  static_cast<double>(served.outputs) / served.seconds);
-  if (failure) std::rethrow_exception(failure);
+  if (failure) {
+    // A run that failed before its first episode leaves no folder behind (a corrected rerun is
+    // then not refused as "exists").
+    if (finished.load() == 0 && !config.resume) {
+      episodes_out.close();
+      latency_out.close();
+      std::error_code ignored;
+      fs::remove(episodes_file, ignored);
+      fs::remove(latency_file, ignored);
+      if (new_folder) fs::remove_all(config.out_dir, ignored);
+    }
+    std::rethrow_exception(failure);
+  }
   episodes_out.close();
   latency_out.close();
 
@@ -752,8 +824,6 @@ std::vector<SummaryRow> RunBenchmark(const RunConfig& config,
   Rewrite(latency_file, latency_header, latency_rows);
   return WriteSummary(config.out_dir, layout, rows, latency_rows);
 }
-
-namespace {
 
 // The "#" lines of a header.
 std::string CommentLines(const std::string& header) {

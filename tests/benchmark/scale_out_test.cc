@@ -16,6 +16,7 @@
 #include <thread>
 
 #include "../evaluation/test_files.h"
+#include "cli.h"
 #include "dodge/evaluation/csv.h"
 
 namespace dodge {
@@ -24,30 +25,10 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result Shell(const std::string& command) {
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-Result Dodgebench(const std::string& args) {
-  return Shell(std::string(DODGEBENCH_BIN) + " " + args);
-}
+using cli_test::Dodgebench;
+using cli_test::ReadFile;
+using cli_test::Result;
+using cli_test::Shell;
 
 // mpirun as root (CI runs as root), more ranks than cores allowed.
 std::string Mpirun(int ranks) {
