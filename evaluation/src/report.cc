@@ -315,6 +315,18 @@ struct Recording {
 };
 
 Recording ReadRecording(const fs::path& file) {
+  {
+    // A recording cut by a kill may end inside its last number, which would still parse.
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    if (in && in.tellg() > 0) {
+      in.seekg(-1, std::ios::end);
+      char last = 0;
+      in.get(last);
+      if (last != '\n')
+        throw InputError(file.string() +
+                         ": the file ends inside its last row (an interrupted run?)");
+    }
+  }
   const NumericTable table = ReadNumericCsv(
       file.string(), {"t", "px", "py", "pz", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy",
                       "wz", "thrust_cmd", "wx_cmd", "wy_cmd", "wz_cmd", "clearance_m"});
@@ -644,8 +656,8 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
     // The two files come from one run: say so when they disagree (an interrupted run leaves
     // the old summary beside new episode rows).
     const TextTable counted = SummaryFromEpisodes(episodes);
-    std::map<std::vector<std::string>, std::string> counts;
-    for (const auto& r : counted.rows) counts[{r[0], r[1], r[2], r[3]}] = r[4];
+    std::map<std::vector<std::string>, std::vector<std::string>> counts;
+    for (const auto& r : counted.rows) counts[{r[0], r[1], r[2], r[3]}] = r;
     const int cp = Column(board, "policy"), cs = Column(board, "suite"),
               cl = Column(board, "level"), ce = Column(board, "environment"),
               cn = Column(board, "episodes");
@@ -655,13 +667,51 @@ ReportDataSummary WriteReportData(const std::string& results_dir, const std::str
             std::vector<std::string>{r[static_cast<size_t>(cp)], r[static_cast<size_t>(cs)],
                                      r[static_cast<size_t>(cl)], r[static_cast<size_t>(ce)]};
         const auto it = counts.find(key);
-        const std::string have = it == counts.end() ? "0" : it->second;
-        if (have != r[static_cast<size_t>(cn)])
+        const std::string have = it == counts.end() ? "0" : it->second[4];
+        if (have != r[static_cast<size_t>(cn)]) {
           problems.push_back("summary.csv counts " + r[static_cast<size_t>(cn)] + " episodes of " +
                              key[0] + " on " + key[1] + " but episodes.csv holds " + have +
                              " (files of different runs, or an interrupted one)");
+          continue;
+        }
+        // The same episodes: the successes, the rate and its interval follow from them.
+        const char* derived[] = {"successes", "success_rate", "success_ci95_low",
+                                 "success_ci95_high"};
+        for (size_t d = 0; d < 4 && it != counts.end(); ++d) {
+          const int c = Column(board, derived[d]);
+          if (c < 0) continue;
+          const std::string& cell = r[static_cast<size_t>(c)];
+          const auto a = ParseNumber(cell), b = ParseNumber(it->second[5 + d]);
+          if (!a || !b || std::abs(*a - *b) > 1e-12)
+            problems.push_back("summary.csv gives " + key[0] + " on " + key[1] + " " + derived[d] +
+                               " " + cell + " but its episodes in episodes.csv give " +
+                               it->second[5 + d] + " (an edited or damaged summary)");
+        }
       }
     }
+  }
+  // Numbers where episodes.csv has numbers (empty where a value may be absent).
+  for (const char* name :
+       {"scenario_index", "episode", "success", "time_to_finish_s", "duration_s", "max_speed_mps",
+        "avg_speed_mps", "path_length_m", "min_clearance_m", "near_misses", "crashes",
+        "contact_time_s", "mean_jerk_mps3", "policy_calls"}) {
+    const int c = Column(episodes, name);
+    if (c < 0) continue;
+    const bool may_be_empty =
+        std::string(name) == "time_to_finish_s" || std::string(name) == "contact_time_s";
+    int bad = 0;
+    std::string first;
+    for (size_t r = 0; r < episodes.rows.size(); ++r) {
+      const std::string& cell = episodes.rows[r][static_cast<size_t>(c)];
+      if (cell.empty() && may_be_empty) continue;
+      const auto x = ParseNumber(cell);
+      if (x && std::isfinite(*x)) continue;
+      if (bad++ == 0) first = "row " + std::to_string(r + 1) + ": '" + cell + "'";
+    }
+    if (bad)
+      problems.push_back("episodes.csv column " + std::string(name) + ": " + std::to_string(bad) +
+                         " cell(s) not a finite number (the first, " + first +
+                         "); the report shows them as they are");
   }
   summary.episodes = static_cast<int>(episodes.rows.size());
   summary.summary_rows = static_cast<int>(board.rows.size());

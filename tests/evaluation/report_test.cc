@@ -191,5 +191,31 @@ TEST(Report, DamagedFoldersAreReportedNotGuessed) {
                InputError);
 }
 
+TEST(Report, AnEditedSummaryBadNumbersAndACutRecordingAreNamed) {
+  Folder f;
+  // A summary whose episode count agrees with episodes.csv but whose successes do not.
+  WriteFile(f.root() / "summary.csv",
+            "# dodgebench test\npolicy,suite,level,environment,episodes,successes,success_rate,"
+            "success_ci95_low,success_ci95_high\nbuiltin:straight,mine,-,none,1,1,1,0.2,1\n");
+  // A number that is not one, and a recording cut inside its last number.
+  {
+    std::string e = ReadFile(f.root() / "episodes.csv");
+    e.replace(e.find(",-0.01,"), 7, ",abc,");
+    WriteFile(f.root() / "episodes.csv", e);
+    std::string r = ReadFile(f.root() / "recordings" / "builtin_straight" / "mine" / "0_0.csv");
+    WriteFile(f.root() / "recordings" / "builtin_straight" / "mine" / "0_0.csv",
+              r.substr(0, r.size() - 3));
+  }
+  const ReportDataSummary s =
+      WriteReportData(f.root().string(), (f.root() / "report").string(), {});
+  EXPECT_THAT(s.problems,
+              Contains(HasSubstr("summary.csv gives builtin:straight on mine "
+                                 "successes 1 but its episodes in episodes.csv give 0")));
+  EXPECT_THAT(s.problems, Contains(HasSubstr("episodes.csv column min_clearance_m: 1 cell(s) not a "
+                                             "finite number (the first, row 1: 'abc')")));
+  EXPECT_THAT(s.problems, Contains(HasSubstr("0_0.csv: the file ends inside its last row")));
+  EXPECT_EQ(s.recordings, 0);
+}
+
 }  // namespace
 }  // namespace dodge
