@@ -23,6 +23,10 @@ dodge_target_defaults(dodgebench)
 target_link_libraries(dodgebench PRIVATE dodge::physics dodge::evaluation dodge::policies dodge::training
                                          CLI11::CLI11 yaml-cpp)
 add_dependencies(dodgebench dodge_git_commit)
+# LibTorch's module (training/CMakeLists.txt), opened when a command needs LibTorch; installed
+# beside the tool (PREFIX/lib/dodgebench/).
+add_dependencies(dodgebench dodgebench_torch)
+install(TARGETS dodgebench RUNTIME DESTINATION bin)
 target_sources(dodgebench PRIVATE src/mpi.cc)
 if(MPI_C_FOUND)
   target_link_libraries(dodgebench PRIVATE MPI::MPI_C)

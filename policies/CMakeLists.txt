@@ -1,6 +1,8 @@
-# dodge::policies: built-in policies, the TorchScript and plugin loaders, training (LibTorch).
+# dodge::policies: built-in policies, the TorchScript and plugin loaders. It does not link
+# LibTorch: torch_module.cc opens LibTorch's module (dodge_policies_torch below, linked into
+# libdodgebench_torch.so by training/CMakeLists.txt) when a TorchScript archive is loaded.
 add_library(dodge_policies src/torch_runtime.cc src/builtin.cc src/lookahead.cc src/load.cc src/plugin.cc
-  src/torchscript.cc src/fast_kernels.cc src/feature_policy.cc
+  src/torch_module.cc src/fast_kernels.cc src/feature_policy.cc
   src/planning/candidate_fan.cc src/planning/lookahead_fan.cc src/planning/feature_stage.cc)
 add_library(dodge::policies ALIAS dodge_policies)
 # The fast path's kernels give the same bits for every instruction set (fast_kernels.h): no fused
@@ -10,10 +12,16 @@ set_source_files_properties(src/fast_kernels.cc PROPERTIES
                             COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
 dodge_target_defaults(dodge_policies)
 target_include_directories(dodge_policies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dodge_policies PUBLIC dodge::evaluation PRIVATE ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS}
-                                                yaml-cpp)
+target_link_libraries(dodge_policies PUBLIC dodge::evaluation PRIVATE ${CMAKE_DL_LIBS} yaml-cpp)
+set_property(SOURCE src/torch_module.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             DODGE_TORCH_VERSION="${Torch_VERSION}")
+
+# The policies' LibTorch side, for LibTorch's module only: the TorchScript loader and runtime.
+add_library(dodge_policies_torch OBJECT src/torchscript.cc src/torch_entry.cc)
+dodge_target_defaults(dodge_policies_torch)
+target_link_libraries(dodge_policies_torch PRIVATE dodge_policies ${TORCH_LIBRARIES} yaml-cpp)
 # Torch's headers trip our warning set; include them as system headers.
-target_include_directories(dodge_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
+target_include_directories(dodge_policies_torch SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 
 # The example C plugin (also what the tests load), and one built for a wrong ABI version.
 add_library(dodge_example_plugin MODULE examples/example_plugin.c)

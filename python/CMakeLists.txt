@@ -29,8 +29,12 @@ foreach(source IN LISTS python_sources)
 endforeach()
 add_custom_target(dodgebench_python_files ALL DEPENDS ${copied})
 add_dependencies(dodgebench_python dodgebench_python_files)
+# LibTorch's module (training/CMakeLists.txt): the extension opens it for TorchScript policies,
+# from build/lib/dodgebench/ in the build tree and from the package's folder once installed.
+add_dependencies(dodgebench_python dodgebench_torch)
 
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '.', 'base': '.'}))"
                 OUTPUT_VARIABLE DODGE_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
-install(TARGETS dodgebench_python LIBRARY DESTINATION ${DODGE_PYTHON_SITE}/dodgebench)
+install(TARGETS dodgebench_python dodgebench_torch
+        LIBRARY DESTINATION ${DODGE_PYTHON_SITE}/dodgebench)
 install(FILES ${python_sources} DESTINATION ${DODGE_PYTHON_SITE}/dodgebench)

@@ -53,6 +53,9 @@ foreach(variant IN ITEMS "map_policy;1;1" "map_policy_undeclared;0;1" "map_polic
   add_dependencies(test_policies ${plugin_name})
 endforeach()
 add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
+# The TorchScript loader is in LibTorch's module (training/CMakeLists.txt), opened from
+# build/lib/dodgebench/; the test itself links LibTorch to write archives.
+add_dependencies(test_policies dodgebench_torch)
 dodge_test(test_cli
   SOURCES benchmark/cli_test.cc benchmark/scale_out_test.cc benchmark/run_folder_test.cc
   LIBS dodge::evaluation)
@@ -79,6 +82,7 @@ set_tests_properties(Python.VecEnv PROPERTIES
 dodge_test(test_training
   SOURCES training/training_test.cc
   LIBS dodge::training dodge::policies yaml-cpp)
+add_dependencies(test_training dodgebench_torch)
 # Data-parallel training's pieces (training/src/data_parallel.h), two ranks simulated by threads.
 dodge_test(test_data_parallel
   SOURCES training/data_parallel_test.cc

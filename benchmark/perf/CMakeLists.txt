@@ -21,3 +21,6 @@ target_include_directories(perf_episodes PRIVATE ${PROJECT_SOURCE_DIR}/policies/
 add_executable(perf_training perf_training.cc)
 dodge_target_defaults(perf_training)
 target_link_libraries(perf_training PRIVATE dodge::training benchmark::benchmark)
+# Both open LibTorch's module (training/CMakeLists.txt) for the archives they load.
+add_dependencies(perf_episodes dodgebench_torch)
+add_dependencies(perf_training dodgebench_torch)

@@ -203,7 +203,7 @@ void RunRun(RunArgs args) {
   h << "# libraries:";
   for (const auto& [name, version] : PhysicsLibraryVersions())
     h << " " << name << " " << version << ";";
-  h << " LibTorch " << GetTorchRuntime().version << "\n";
+  h << " LibTorch " << TorchVersion() << "\n";
   h << "# machine: " << Machine() << "\n";
   if (ranks)
     h << "# processes: " << ranks->ranks() << " MPI rank(s) x " << config.threads

@@ -1,17 +1,7 @@
+// The BLAS under LibTorch and the fast path's kernels, without LibTorch: the BLAS (OpenBLAS,
+// linked into every executable, see dodge_target_defaults) is found by its symbols. LibTorch's
+// own runtime (GetTorchRuntime, SetTorchThreads) is in its module: torch_module.cc.
 #include "dodge/policies/torch_runtime.h"
-
-// Deliberately not <torch/torch.h>: this unit needs only the version and the thread pool.
-#include <ATen/Context.h>
-#include <ATen/Parallel.h>
-#include <torch/version.h>
-
-namespace dodge {
-
-TorchRuntime GetTorchRuntime() {
-  return TorchRuntime{TORCH_VERSION, at::get_num_threads(), at::hasCUDA()};
-}
-
-}  // namespace dodge
 
 #include <dlfcn.h>
 
@@ -20,7 +10,6 @@ TorchRuntime GetTorchRuntime() {
 #include "fast_kernels.h"
 
 namespace dodge {
-void SetTorchThreads(int threads) { at::set_num_threads(threads); }
 
 namespace {
 

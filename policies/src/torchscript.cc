@@ -1,6 +1,7 @@
 // TorchScript policies in the dodgebench-policy/1 format: a module saved with a
 // `dodgebench.json` extra file; forward(obs[B, N]) -> [B, 4] (or, recurrent,
 // forward(obs, state list) -> (command, state list), batch at index 1 of each state tensor).
+// Part of LibTorch's module (torch_api.h); LoadTorchScriptPolicy (torch_module.cc) calls it.
 #include <torch/script.h>
 #include <yaml-cpp/yaml.h>
 
@@ -16,6 +17,7 @@
 #include "dodge/policies/expert.h"
 #include "dodge/policies/load.h"
 #include "fast_kernels.h"
+#include "torch_api.h"
 
 namespace dodge {
 
@@ -470,7 +472,7 @@ class TorchScriptPolicy final : public Policy, public Expert {
 
 }  // namespace
 
-std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file) {
+std::shared_ptr<const Policy> torch_side::LoadTorchScriptPolicy(const std::string& file) {
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", ""}};
   torch::jit::Module module;
   try {

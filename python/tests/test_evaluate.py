@@ -114,3 +114,19 @@ def test_the_submit_example_exports_and_scores(tmp_path):
     reached = int(out.split(" of 100 episodes reached the goal")[0].split()[-1])
     assert reached >= 20, out  # the C example plug-in's law: 35 of 100
     assert (tmp_path / "run" / "summary.csv").exists()
+
+
+def test_libtorch_is_opened_only_for_a_torchscript_policy():
+    # In a fresh interpreter: importing the module leaves LibTorch unloaded; loading an archive
+    # opens LibTorch's module from the build (or from the installed package).
+    teacher = os.path.join(os.path.dirname(__file__), "..", "..", "assets", "policies",
+                           "teacher.pt")
+    script = (
+        "import dodgebench\n"
+        "def loaded(name):\n"
+        "    return any(name in line for line in open('/proc/self/maps'))\n"
+        "assert not loaded('libtorch'), 'LibTorch is loaded at import'\n"
+        f"dodgebench._core.check_policy({teacher!r}, 'dodgedrone')\n"
+        "assert loaded('libdodgebench_torch.so') and loaded('libtorch')\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr

@@ -394,6 +394,44 @@ TEST(Cli, KernelsAreChosenByTheEnvironment) {
   EXPECT_THAT(run.output, HasSubstr("found 'sse9'")) << run.output;
 }
 
+// LibTorch is in a module of its own, opened only by the commands that need it: the tool does
+// not link LibTorch, flies a built-in policy without the module, and when a TorchScript policy
+// needs a module it cannot open, says which files it tried and what dlopen said of each.
+TEST(Cli, LibTorchIsOpenedOnlyForWhatNeedsIt) {
+  FILE* pipe = popen(("readelf -d " + std::string(DODGEBENCH_BIN) + " 2>&1").c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string dynamic;
+  std::array<char, 4096> buffer;
+  for (size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;)
+    dynamic.append(buffer.data(), n);
+  ASSERT_EQ(pclose(pipe), 0) << dynamic;
+  EXPECT_THAT(dynamic, HasSubstr("(NEEDED)"));
+  EXPECT_THAT(dynamic, ::testing::Not(HasSubstr("libtorch"))) << dynamic;
+  EXPECT_THAT(dynamic, ::testing::Not(HasSubstr("libc10"))) << dynamic;
+
+  testing::TempDir dir;
+  const std::string missing = dir.File("missing.so"), broken = dir.File("broken.so");
+  std::ofstream(broken) << std::string(256, 'x');
+  const std::string teacher = std::string(DODGE_SOURCE_DIR) + "/assets/policies/teacher.pt";
+  setenv("DODGEBENCH_TORCH_MODULE", missing.c_str(), 1);
+  const Result builtin = Dodgebench(
+      "run --policy builtin:straight --suite dodgedrone-easy --quiet --out " + dir.File("builtin"));
+  const Result absent = Dodgebench("run --policy " + teacher +
+                                   " --suite dodgedrone-easy --quiet --out " + dir.File("absent"));
+  setenv("DODGEBENCH_TORCH_MODULE", broken.c_str(), 1);
+  const Result bad = Dodgebench("policy-info " + teacher);
+  unsetenv("DODGEBENCH_TORCH_MODULE");
+  const Result found = Dodgebench("policy-info " + teacher);
+  EXPECT_EQ(builtin.exit_code, 0) << builtin.output;
+  EXPECT_NE(absent.exit_code, 0);
+  EXPECT_THAT(absent.output, HasSubstr("LibTorch's module libdodgebench_torch.so"));
+  EXPECT_THAT(absent.output, HasSubstr(missing + ": no such file")) << absent.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.File("absent")));
+  EXPECT_NE(bad.exit_code, 0);
+  EXPECT_THAT(bad.output, HasSubstr(broken + ": " + broken + ": invalid ELF header")) << bad.output;
+  EXPECT_EQ(found.exit_code, 0) << found.output;
+}
+
 const std::string kDodgeDroneData = std::string(DODGE_SOURCE_DIR) + "/tests/data/dodgedrone";
 
 TEST(Cli, GenerateOneFileOrAFolderDeterministically) {

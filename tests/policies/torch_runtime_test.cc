@@ -1,12 +1,15 @@
 #include "dodge/policies/torch_runtime.h"
 
 #include <dlfcn.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
 #include <string>
 #include <vector>
+
+#include "dodge/policies/torch_module.h"
 
 namespace dodge {
 namespace {
@@ -15,6 +18,25 @@ TEST(TorchRuntime, LinkedAgainstLibTorch113) {
   const TorchRuntime torch = GetTorchRuntime();
   EXPECT_EQ(torch.version.rfind("1.13", 0), 0u) << torch.version;
   EXPECT_GE(torch.intra_op_threads, 1);
+}
+
+// LibTorch is in its module (torch_module.h): opened on first need from beside this binary, not
+// before; the version the build knows without it is the module's, and a thread count set before
+// it opened reaches it.
+TEST(TorchRuntime, TheModuleOpensOnFirstNeed) {
+  const bool fresh = !TorchModuleLoaded();  // ctest runs each test in a process of its own
+  SetTorchThreads(1);
+  if (fresh) {
+    EXPECT_FALSE(TorchModuleLoaded());
+  }
+  const TorchRuntime torch = GetTorchRuntime();
+  EXPECT_TRUE(TorchModuleLoaded());
+  EXPECT_EQ(torch.intra_op_threads, 1);
+  EXPECT_EQ(TorchVersion(), torch.version);
+  EXPECT_THAT(TorchModulePath(), ::testing::EndsWith("/lib/dodgebench/libdodgebench_torch.so"));
+  SetTorchThreads(2);
+  EXPECT_EQ(GetTorchRuntime().intra_op_threads, 2);
+  SetTorchThreads(1);
 }
 
 // Training's matrix products run on OpenBLAS (setup.sh installs it), with 2 threads in the

@@ -20,6 +20,7 @@
 #include "dodge/training/archive_metadata.h"
 #include "dodge/training/train.h"
 #include "nets.h"
+#include "torch_api.h"
 
 namespace dodge {
 
@@ -251,7 +252,8 @@ struct Sequence {
 
 }  // namespace
 
-void TrainStudent(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run) {
+void torch_side::TrainStudent(const TrainConfig& config, const VehicleParams& vehicle,
+                              const TrainRun& run) {
   const DaggerConfig& c = config.dagger;
   const TrainRanks& ranks = run.ranks;
   DODGE_CHECK(ranks.count <= 1 || ranks.sum, "data-parallel training without a sum over ranks");

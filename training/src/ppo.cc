@@ -17,6 +17,7 @@
 #include "dodge/training/archive_metadata.h"
 #include "dodge/training/train.h"
 #include "nets.h"
+#include "torch_api.h"
 
 namespace dodge {
 
@@ -250,9 +251,10 @@ double WarmStart(const TrainConfig& config, const VehicleParams& vehicle, ActorC
 
 }  // namespace
 
-std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<float>& values,
-                       const std::vector<float>& done, const std::vector<float>& last_value, int n,
-                       double gamma, double lambda) {
+std::vector<float> torch_side::Gae(const std::vector<float>& rewards,
+                                   const std::vector<float>& values, const std::vector<float>& done,
+                                   const std::vector<float>& last_value, int n, double gamma,
+                                   double lambda) {
   const size_t N = static_cast<size_t>(n);
   if (N == 0 || rewards.size() % N != 0 || values.size() != rewards.size() ||
       done.size() != rewards.size() || last_value.size() != N)
@@ -268,7 +270,8 @@ std::vector<float> Gae(const std::vector<float>& rewards, const std::vector<floa
   return std::vector<float>(adv.data_ptr<float>(), adv.data_ptr<float>() + adv.numel());
 }
 
-void TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle, const TrainRun& run) {
+void torch_side::TrainTeacher(const TrainConfig& config, const VehicleParams& vehicle,
+                              const TrainRun& run) {
   const PpoConfig& c = config.ppo;
   const TrainRanks& ranks = run.ranks;
   DODGE_CHECK(ranks.count <= 1 || ranks.sum, "data-parallel training without a sum over ranks");

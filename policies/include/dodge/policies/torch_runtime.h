@@ -1,5 +1,6 @@
 // The LibTorch runtime the policies layer is built against: version and thread settings, for
-// `dodgebench version` and results headers (the loaders are in load.h).
+// `dodgebench version` and results headers (the loaders are in load.h). LibTorch itself is in
+// its module (torch_module.h): GetTorchRuntime opens it, SetTorchThreads does not.
 #pragma once
 
 #include <string>
@@ -12,12 +13,16 @@ struct TorchRuntime {
   bool cuda_available;
 };
 
+// Opens LibTorch's module (InputError when it cannot, torch_module.h).
 TorchRuntime GetTorchRuntime();
+// The LibTorch version the build was made with (what GetTorchRuntime says), without opening it.
+std::string TorchVersion();
 
 }  // namespace dodge
 
 namespace dodge {
-// LibTorch's intra-op threads (the benchmark runs episodes in parallel instead: 1).
+// LibTorch's intra-op threads (the benchmark runs episodes in parallel instead: 1). Before the
+// module is opened the count is kept and handed to LibTorch when it is, before it runs anything.
 void SetTorchThreads(int threads);
 // OpenBLAS's own threads (the matrix products under LibTorch): how many it runs, 0 when the BLAS
 // is another. One where its kernels' products change with the thread count (its Haswell and Zen
