@@ -35,3 +35,18 @@ target_compile_definitions(dodge_example_plugin_v99 PRIVATE EXAMPLE_ABI_VERSION=
 target_link_libraries(dodge_example_plugin_v99 PRIVATE m)
 set_target_properties(dodge_example_plugin_v99 PROPERTIES OUTPUT_NAME example_policy_v99 PREFIX lib
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# The worker process that runs a plug-in out of process (plugin.cc, plugin_worker.cc): the C++
+# runtime and libdl only, no LibTorch or OpenBLAS, so that it starts in a few milliseconds.
+# It is built and installed beside dodgebench (build/bin, bin); the loader looks there, beside
+# the Python module (python/CMakeLists.txt installs it there too) and at the build path below.
+find_package(Threads REQUIRED)
+add_executable(dodgebench-plugin-worker src/plugin_worker.cc)
+target_include_directories(dodgebench-plugin-worker PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_options(dodgebench-plugin-worker PRIVATE
+  -Wall -Wextra -Wpedantic -Wshadow -Wold-style-cast -Wconversion -Wsign-conversion -Werror)
+target_link_libraries(dodgebench-plugin-worker PRIVATE ${CMAKE_DL_LIBS} Threads::Threads)
+add_dependencies(dodge_policies dodgebench-plugin-worker)
+install(TARGETS dodgebench-plugin-worker RUNTIME DESTINATION bin)  # beside dodgebench
+set_property(SOURCE src/plugin.cc APPEND PROPERTY COMPILE_DEFINITIONS
+             DODGE_PLUGIN_WORKER_BUILD_PATH="$<TARGET_FILE:dodgebench-plugin-worker>")

@@ -38,3 +38,6 @@ execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(syscon
 install(TARGETS dodgebench_python dodgebench_torch
         LIBRARY DESTINATION ${DODGE_PYTHON_SITE}/dodgebench)
 install(FILES ${python_sources} DESTINATION ${DODGE_PYTHON_SITE}/dodgebench)
+# The module runs plug-in policies out of process through dodgebench-plugin-worker, which it
+# looks for beside itself (policies/src/plugin.cc).
+install(TARGETS dodgebench-plugin-worker RUNTIME DESTINATION ${DODGE_PYTHON_SITE}/dodgebench)

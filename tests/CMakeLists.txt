@@ -32,7 +32,7 @@ target_include_directories(test_evaluation PRIVATE ${PROJECT_SOURCE_DIR}/evaluat
 dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc policies/policies_test.cc policies/fast_kernels_test.cc
           policies/feature_stage_test.cc
-          policies/shipped_results_test.cc
+          policies/shipped_results_test.cc policies/plugin_process_test.cc
   LIBS dodge::policies ${TORCH_LIBRARIES})
 target_include_directories(test_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 # The kernels' test compares them bit for bit with plain sums: no fused multiply-add in either.
@@ -56,6 +56,21 @@ add_dependencies(test_policies dodge_example_plugin dodge_example_plugin_v99)
 # The TorchScript loader is in LibTorch's module (training/CMakeLists.txt), opened from
 # build/lib/dodgebench/; the test itself links LibTorch to write archives.
 add_dependencies(test_policies dodgebench_torch)
+# The misbehaving test plug-in, one library per way to misbehave (plugins/misbehaving_plugin.c):
+# libmisbehaving_<name>.so; the tests of both executables load them.
+set(dodge_misbehaving_plugins good segv abort exit sleep sleep_first null_metadata nan fail
+    sleep_create alloc)
+foreach(name IN LISTS dodge_misbehaving_plugins)
+  list(FIND dodge_misbehaving_plugins ${name} mode)
+  add_library(misbehaving_${name} MODULE policies/plugins/misbehaving_plugin.c)
+  target_include_directories(misbehaving_${name} PRIVATE ${PROJECT_SOURCE_DIR}/policies/include)
+  target_compile_definitions(misbehaving_${name} PRIVATE PLUGIN_MODE=${mode})
+  target_link_libraries(misbehaving_${name} PRIVATE m)
+  set_target_properties(misbehaving_${name} PROPERTIES PREFIX lib
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+  list(APPEND dodge_misbehaving_targets misbehaving_${name})
+endforeach()
+add_dependencies(test_policies ${dodge_misbehaving_targets})
 dodge_test(test_cli
   SOURCES benchmark/cli_test.cc benchmark/scale_out_test.cc benchmark/run_folder_test.cc
   LIBS dodge::evaluation)
@@ -66,6 +81,10 @@ if(MPI_C_FOUND)
 endif()
 target_compile_definitions(test_cli PRIVATE DODGEBENCH_BIN="$<TARGET_FILE:dodgebench>"
                                             DODGE_MPIEXEC="${DODGE_TEST_MPIEXEC}")
+# Runs with misbehaving plug-ins (benchmark/plugin_run_test.cc).
+target_sources(test_cli PRIVATE benchmark/plugin_run_test.cc)
+add_dependencies(test_cli dodge_example_plugin map_policy ${dodge_misbehaving_targets})
+target_compile_definitions(test_cli PRIVATE DODGE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
 
 # The committed environments are exactly what their generator writes.
 add_test(NAME Environments.AreReproducible

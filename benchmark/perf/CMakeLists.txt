@@ -24,3 +24,10 @@ target_link_libraries(perf_training PRIVATE dodge::training benchmark::benchmark
 # Both open LibTorch's module (training/CMakeLists.txt) for the archives they load.
 add_dependencies(perf_episodes dodgebench_torch)
 add_dependencies(perf_training dodgebench_torch)
+
+add_executable(perf_plugin perf_plugin.cc)
+dodge_target_defaults(perf_plugin)
+target_link_libraries(perf_plugin PRIVATE dodge::policies benchmark::benchmark)
+target_compile_definitions(perf_plugin PRIVATE DODGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                               DODGE_PLUGIN_DIR="${CMAKE_BINARY_DIR}/lib")
+add_dependencies(perf_plugin dodge_example_plugin)

@@ -45,6 +45,7 @@ struct RunArgs {
   int action_delay = -1;
   std::string latency_delay = "none";
   uint64_t seed = 0;
+  PolicyLoadOptions plugin;  // --in-process, --policy-timeout, --policy-memory
   bool quiet = false;
   std::string shard;  // K/N
 };
@@ -129,7 +130,7 @@ void RunRun(RunArgs args) {
   config.channel = ranks;
   std::vector<NamedPolicy> policies;
   for (const std::string& spec : args.policies) {
-    NamedPolicy p{spec, LoadPolicy(spec, vehicle), 1};
+    NamedPolicy p{spec, LoadPolicy(spec, vehicle, args.plugin), 1};
     const PolicySpec& ps = p.policy->spec();
     if (args.action_delay >= 0) {
       p.action_delay_steps = args.action_delay;
@@ -263,7 +264,8 @@ void AddRun(CLI::App* app) {
   sub->add_option("--scenarios", args->scenarios, "Scenario files or folders of them (repeatable)");
   sub->add_option("--episodes-per-scenario", args->episodes, "Episodes per scenario and policy")
       ->capture_default_str();
-  sub->add_option("--threads", args->threads, "Worker threads (default: all cores)");
+  sub->add_option("--threads", args->threads,
+                  "Worker threads (default: all cores; under mpirun, 1 per rank)");
   sub->add_option("--collision", args->collision, "swept, body or point")->capture_default_str();
   sub->add_option("--out", args->out, "Results folder (default runs/latest, replaced)");
   sub->add_flag("--resume", args->resume, "Continue an interrupted run in --out");
@@ -285,6 +287,17 @@ void AddRun(CLI::App* app) {
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "Run seed (start states)")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "No progress line");
+  sub->add_flag("--in-process", args->plugin.in_process,
+                "Run plugin: policies inside this process (trusted plug-ins: no time limit, no "
+                "isolation; a crash ends the run)");
+  sub->add_option("--policy-timeout", args->plugin.timeout_s,
+                  "Seconds a plug-in's worker may take for one call (start-up and load, "
+                  "episode_begin, each act, episode_end); longer ends the episode as a "
+                  "policy_error")
+      ->capture_default_str();
+  sub->add_option("--policy-memory", args->plugin.memory_limit_gib,
+                  "Address-space limit of a plug-in's worker process in GiB (0: none)")
+      ->capture_default_str();
   sub->add_option("--shard", args->shard,
                   "K/N: fly only slice K of N (the scenarios j with j % N == K - 1), for job "
                   "arrays; `dodgebench merge` joins the N folders");

@@ -215,6 +215,9 @@ EpisodeResult RunEpisode(const Scenario& scenario, const CollisionWorld& world,
     const auto before = std::chrono::steady_clock::now();
     try {
       cmd = policy.Act(obs.data(), policy_state.get());
+    } catch (const PolicyFailure& e) {
+      episode.FailPolicy(e.what());
+      break;
     } catch (const std::exception& e) {
       episode.FailPolicy(std::string("policy threw: ") + e.what());
       break;

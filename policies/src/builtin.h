@@ -47,6 +47,8 @@ std::shared_ptr<const Policy> MakeLookaheadPolicy(
     double gate = std::numeric_limits<double>::infinity());
 std::shared_ptr<const Policy> MakeReplayPolicy(const std::string& file);
 std::shared_ptr<const Policy> LoadTorchScriptPolicy(const std::string& file);
-std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file);
+struct PolicyLoadOptions;
+std::shared_ptr<const Policy> LoadPluginPolicy(const std::string& file,
+                                               const PolicyLoadOptions& options);
 
 }  // namespace dodge

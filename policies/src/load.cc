@@ -77,7 +77,8 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
   return spec;
 }
 
-std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleParams& vehicle) {
+std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleParams& vehicle,
+                                         const PolicyLoadOptions& options) {
   if (spec.rfind("builtin:", 0) == 0) {
     const std::string rest = spec.substr(8);
     const size_t colon = rest.find(':');
@@ -87,7 +88,7 @@ std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleP
   }
   if (spec.rfind("replay:", 0) == 0) return MakeReplayPolicy(spec.substr(7));
   if (spec.rfind("plugin:", 0) == 0)
-    return WithFeatureStage(LoadPluginPolicy(spec.substr(7)), vehicle);
+    return WithFeatureStage(LoadPluginPolicy(spec.substr(7), options), vehicle);
   if (!std::filesystem::exists(spec)) {
     throw InputError("policy '" + spec +
                      "': no such file (expected a TorchScript .pt, plugin:LIB.so, replay:CMDS.csv, "

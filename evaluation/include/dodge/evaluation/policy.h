@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "dodge/evaluation/observation_layout.h"
@@ -39,6 +40,14 @@ struct PolicySpec {
 enum class PrivilegeClass { kState, kMap, kVelocities };
 PrivilegeClass Privilege(const PolicySpec& spec);
 const char* ToString(PrivilegeClass c);
+
+// Thrown by Act for a failure its message describes in full (a plug-in's worker process
+// crashed, exited or did not answer in time): the episode's error is the message as it is,
+// where that of any other exception is "policy threw: " and its message.
+class PolicyFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 class PolicyState {
  public:

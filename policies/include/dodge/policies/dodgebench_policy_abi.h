@@ -1,8 +1,10 @@
 /* The C ABI of dodgebench policy plugins, version 1. A plugin is a shared library exporting the
  * functions below; `dodgebench run --policy plugin:/path/libmine.so` loads it. All numbers are
- * doubles in SI units. The benchmark calls create once and shares the returned handle between
- * threads (act must be safe to call concurrently with different episode states); each episode
- * gets its own state from episode_begin.
+ * doubles in SI units. By default the benchmark runs a plugin in worker processes, each of which
+ * calls create once and flies one episode at a time (a crash, exit or hang costs that episode;
+ * docs/guide/submitting.md); with `--in-process` it calls create once and shares the returned
+ * handle between threads (act must then be safe to call concurrently with different episode
+ * states). Each episode gets its own state from episode_begin.
  *
  * metadata returns a JSON (or YAML) text with the same keys as a TorchScript policy's
  * dodgebench.json: format "dodgebench-policy/1", name, action "ctbr", control_hz, recurrent,
@@ -14,8 +16,8 @@
  * A plugin that reads the scenario's static map (its static obstacles and environment mesh, as
  * a prior map of the course gives them; never the moving obstacles) says `"static_map": true`
  * in its metadata and exports act_map, which the benchmark then calls in place of act (act is
- * still exported; it may simply fail) with a map the plugin may query during that call only. Such a policy is ranked in the `+map` class.
- * The map's functions are safe to call from any thread. */
+ * still exported; it may simply fail) with a map the plugin may query during that call only. Such a
+ * policy is ranked in the `+map` class. The map's functions are safe to call from any thread. */
 #ifndef DODGEBENCH_POLICY_ABI_H_
 #define DODGEBENCH_POLICY_ABI_H_
 

@@ -13,10 +13,26 @@
 
 namespace dodge {
 
+// How plug-ins (plugin:LIB.so) run; other policies ignore it. By default a plug-in runs out of
+// process: every episode being flown borrows a worker process of its own
+// (dodgebench-plugin-worker), so that a plug-in that crashes, exits, hangs or answers nonsense
+// ends that episode as a policy error (the reason in its `error`) and the run goes on with a
+// fresh worker. The worker is found beside the running executable (or the Python module), in
+// the build tree, or at $DODGEBENCH_PLUGIN_WORKER.
+struct PolicyLoadOptions {
+  bool in_process = false;  // dlopen into the evaluator, as a trusted library: no limits
+  // s, for each call into a worker: its start (load, metadata, create), episode_begin, every
+  // act (the map queries of an act_map included), episode_end. Longer: the worker is killed.
+  double timeout_s = 10.0;
+  double memory_limit_gib = 16.0;  // a worker's address space (RLIMIT_AS); 0: no limit
+  void Validate() const;           // throws InputError naming the flag
+};
+
 // A policy whose metadata lists feature components (candidate_clearance) comes with its feature
 // stage (planning/feature_stage.h): its spec's observation is what it senses, and its Act
 // computes the features and then runs the network, so the evaluator times both.
-std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleParams& vehicle);
+std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleParams& vehicle,
+                                         const PolicyLoadOptions& options = {});
 
 // `inner` (whose observation is its network's input) with its feature stage in front; `inner`
 // itself when its observation has no feature component.
