@@ -1,4 +1,6 @@
 // Smoke tests of the `dodgebench` executable as a user runs it: exit codes, messages, files.
+#include "cli.h"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -22,22 +24,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-Result Dodgebench(const std::string& args) {
-  const std::string command = std::string(DODGEBENCH_BIN) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using cli_test::Dodgebench;
+using cli_test::Result;
 
 const std::string kExamples = std::string(DODGE_SOURCE_DIR) + "/assets/examples";
 
@@ -93,10 +81,7 @@ TEST(Cli, SimulateBadInputNamesFileAndLineAndWritesNothing) {
   EXPECT_THAT(no_out_dir.output, HasSubstr("cannot write"));
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using cli_test::ReadFile;
 
 TEST(Cli, SimulateThroughAScenarioWritesTheVerdict) {
   testing::TempDir dir;

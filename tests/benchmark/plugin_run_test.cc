@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "../evaluation/test_files.h"
+#include "cli.h"
 #include "dodge/evaluation/csv.h"
 
 extern char** environ;
@@ -29,27 +30,9 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct Output {
-  int exit_code;
-  std::string text;  // stdout and stderr
-};
-
-Output Dodgebench(const std::string& args) {
-  const std::string command = std::string(DODGEBENCH_BIN) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string text;
-  std::array<char, 4096> buffer;
-  size_t n;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) text.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
-}
-
-std::string Slurp(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
+using cli_test::Dodgebench;
+using Output = cli_test::Result;
+const auto& Slurp = cli_test::ReadFile;
 
 std::string Plugin(const std::string& name) {
   return std::string("plugin:") + DODGE_PLUGIN_DIR + "/lib" + name + ".so";
@@ -79,7 +62,7 @@ const std::string kCommon =
 TEST(PluginRun, AMisbehavingPluginCostsOnlyItsOwnEpisodes) {
   testing::TempDir dir;
   const Output alone = Dodgebench(kCommon + "--policy builtin:straight --out " + dir.File("alone"));
-  ASSERT_EQ(alone.exit_code, 0) << alone.text;
+  ASSERT_EQ(alone.exit_code, 0) << alone.output;
   // The way each misbehaves, and what its rows say (after "plugin FILE: " for a worker's end).
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"misbehaving_segv",
@@ -95,8 +78,8 @@ TEST(PluginRun, AMisbehavingPluginCostsOnlyItsOwnEpisodes) {
   std::string args = kCommon + "--policy-timeout 0.2 --policy builtin:straight";
   for (const auto& [name, why] : bad) args += " --policy " + Plugin(name);
   const Output mixed = Dodgebench(args + " --out " + dir.File("mixed"));
-  ASSERT_EQ(mixed.exit_code, 0) << mixed.text;
-  EXPECT_THAT(mixed.text, HasSubstr("success [95% CI]"));
+  ASSERT_EQ(mixed.exit_code, 0) << mixed.output;
+  EXPECT_THAT(mixed.output, HasSubstr("success [95% CI]"));
   const std::string episodes = Slurp(dir.File("mixed/episodes.csv"));
   EXPECT_THAT(episodes, HasSubstr("out of process (0.2 s per call, 16 GiB address space)"));
   auto rows = RowsByPolicy(dir.File("mixed/episodes.csv"));
@@ -120,13 +103,13 @@ TEST(PluginRun, AMisbehavingPluginCostsOnlyItsOwnEpisodes) {
   // last one half written) gives the same files as the uninterrupted run.
   const std::string summary = Slurp(dir.File("mixed/summary.csv"));
   const Output again = Dodgebench(args + " --out " + dir.File("mixed") + " --resume");
-  ASSERT_EQ(again.exit_code, 0) << again.text;
+  ASSERT_EQ(again.exit_code, 0) << again.output;
   EXPECT_EQ(Slurp(dir.File("mixed/episodes.csv")), episodes);
   const size_t keep = episodes.size() * 2 / 3;
   std::ofstream(dir.File("mixed/episodes.csv"), std::ios::trunc) << episodes.substr(0, keep);
   std::filesystem::remove(dir.File("mixed/summary.csv"));
   const Output resumed = Dodgebench(args + " --out " + dir.File("mixed") + " --resume");
-  ASSERT_EQ(resumed.exit_code, 0) << resumed.text;
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_EQ(Slurp(dir.File("mixed/episodes.csv")), episodes);
   EXPECT_EQ(Slurp(dir.File("mixed/summary.csv")), summary);
 
@@ -135,9 +118,9 @@ TEST(PluginRun, AMisbehavingPluginCostsOnlyItsOwnEpisodes) {
   const std::string good =
       "--policy " + Plugin("example_policy") + " --policy " + Plugin("misbehaving_good");
   const Output out = Dodgebench(kCommon + good + " --out " + dir.File("out"));
-  ASSERT_EQ(out.exit_code, 0) << out.text;
+  ASSERT_EQ(out.exit_code, 0) << out.output;
   const Output in = Dodgebench(kCommon + "--in-process " + good + " --out " + dir.File("in"));
-  ASSERT_EQ(in.exit_code, 0) << in.text;
+  ASSERT_EQ(in.exit_code, 0) << in.output;
   EXPECT_THAT(Slurp(dir.File("in/episodes.csv")), HasSubstr(", in process, privilege state"));
   const auto out_rows = RowsByPolicy(dir.File("out/episodes.csv"));
   auto in_rows = RowsByPolicy(dir.File("in/episodes.csv"));
@@ -156,21 +139,21 @@ TEST(PluginRun, APluginThatCannotLoadStopsTheRunBeforeAnyResultNamingItsFile) {
         Dodgebench(kCommon + mode + "--policy builtin:straight --policy plugin:" + file +
                    " --out " + dir.File("out"));
     EXPECT_EQ(r.exit_code, 1) << mode;
-    EXPECT_THAT(r.text, HasSubstr("plugin " + file +
-                                  ": dodgebench_policy_metadata returned NULL (expected the "
-                                  "metadata text)"))
+    EXPECT_THAT(r.output, HasSubstr("plugin " + file +
+                                    ": dodgebench_policy_metadata returned NULL (expected the "
+                                    "metadata text)"))
         << mode;
     EXPECT_FALSE(std::filesystem::exists(dir.File("out/episodes.csv"))) << mode;
   }
   const Output slow = Dodgebench(kCommon + "--policy-timeout 0.2 --policy " +
                                  Plugin("misbehaving_sleep_create") + " --out " + dir.File("out"));
   EXPECT_EQ(slow.exit_code, 1);
-  EXPECT_THAT(slow.text, HasSubstr("libmisbehaving_sleep_create.so: dodgebench_policy_create did "
-                                   "not return within 0.2 s (--policy-timeout)"));
+  EXPECT_THAT(slow.output, HasSubstr("libmisbehaving_sleep_create.so: dodgebench_policy_create did "
+                                     "not return within 0.2 s (--policy-timeout)"));
   const Output flag = Dodgebench(kCommon + "--policy-timeout -1 --policy " +
                                  Plugin("example_policy") + " --out " + dir.File("out"));
   EXPECT_EQ(flag.exit_code, 1);
-  EXPECT_THAT(flag.text, HasSubstr("--policy-timeout: expected seconds in (0, 1e6], found -1"));
+  EXPECT_THAT(flag.output, HasSubstr("--policy-timeout: expected seconds in (0, 1e6], found -1"));
 }
 
 // The process ids whose parent is `parent` (from /proc).
