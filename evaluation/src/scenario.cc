@@ -26,9 +26,47 @@ std::string Resolve(const std::string& file, const std::string& base_dir) {
   return p.is_absolute() ? file : (std::filesystem::path(base_dir) / p).string();
 }
 
-double Positive(YamlFields* f, const std::string& key, const std::string& unit) {
+// The physical ranges of a scenario's numbers: generous for any world dodgebench flies (a
+// drone's flight of an hour at most, in a world of 100 km), tight enough that nothing absurd
+// reaches the simulator (a box of 1e300 m, a 1e19 s time limit, a 1e300 m/s obstacle).
+constexpr double kMaxSize = 1e4;          // m: radii, lengths, extents, amplitudes
+constexpr double kMaxCoordinate = 1e5;    // m: positions, bounds, goal
+constexpr double kMaxSpeed = 1e3;         // m/s: obstacle velocities
+constexpr double kMaxRate = 1e3;          // rad/s or Hz: spin, oscillation
+constexpr double kMaxTime = 1e5;          // s: launch times, offsets, periods, sample times
+constexpr double kMaxTimeLimit = 3600;    // s: an episode
+constexpr double kMaxAcceleration = 1e3;  // m/s^2: gravity of a ballistic obstacle
+constexpr double kMaxAngle = 1e3;         // rad: yaws, phases
+
+[[noreturn]] void OutOfRange(YamlFields* f, const std::string& key, double lo, double hi,
+                             const std::string& unit, const std::string& found) {
+  f->Fail(key, "a number in [" + FormatDouble(lo) + ", " + FormatDouble(hi) + "] (" + unit + ")",
+          found);
+}
+
+double Ranged(YamlFields* f, const std::string& key, double lo, double hi, const std::string& unit,
+              std::optional<double> default_value = std::nullopt) {
+  const double v = default_value && !f->Has(key) ? *default_value : f->Number(key);
+  if (!(v >= lo && v <= hi)) OutOfRange(f, key, lo, hi, unit, FormatDouble(v));
+  return v;
+}
+
+template <int N>
+Eigen::Matrix<double, N, 1> RangedVector(
+    YamlFields* f, const std::string& key, double max_abs, const std::string& unit,
+    std::optional<Eigen::Matrix<double, N, 1>> default_value = std::nullopt) {
+  const Eigen::Matrix<double, N, 1> v =
+      default_value && !f->Has(key) ? *default_value : f->Vector<N>(key);
+  for (int i = 0; i < N; ++i)
+    if (!(std::abs(v(i)) <= max_abs))
+      OutOfRange(f, key, -max_abs, max_abs, unit, FormatDouble(v(i)));
+  return v;
+}
+
+double Positive(YamlFields* f, const std::string& key, const std::string& unit, double max) {
   const double v = f->Number(key);
   if (!(v > 0.0)) f->Fail(key, "a positive number (" + unit + ")", FormatDouble(v));
+  if (!(v <= max)) OutOfRange(f, key, 0, max, unit, FormatDouble(v));
   return v;
 }
 
@@ -41,7 +79,8 @@ Eigen::Quaterniond Orientation(YamlFields* f, const std::string& key) {
 }
 
 AxisBox ReadBox(YamlFields f) {
-  AxisBox box{f.Vector<3>("min"), f.Vector<3>("max")};
+  AxisBox box{RangedVector<3>(&f, "min", kMaxCoordinate, "m"),
+              RangedVector<3>(&f, "max", kMaxCoordinate, "m")};
   f.Finish();
   for (int i = 0; i < 3; ++i) {
     if (!(box.min(i) <= box.max(i))) {
@@ -56,6 +95,8 @@ MeshLoadOptions MeshOptions(YamlFields* f) {
   MeshLoadOptions options;
   options.scale = f->Number("scale", 1.0);
   if (!(options.scale > 0.0)) f->Fail("scale", "a positive scale", FormatDouble(options.scale));
+  if (!(options.scale <= kMaxSize))
+    OutOfRange(f, "scale", 0, kMaxSize, "factor", FormatDouble(options.scale));
   const std::string up = f->String("up_axis", "");
   if (up == "y")
     options.up_axis = UpAxis::kY;
@@ -71,20 +112,21 @@ Shape ReadShape(YamlFields f, const std::string& base_dir, std::string* mesh_fil
   const std::string type = f.String("type");
   Shape shape = Shape::Sphere(1.0);
   if (type == "sphere") {
-    shape = Shape::Sphere(Positive(&f, "radius", "m"));
+    shape = Shape::Sphere(Positive(&f, "radius", "m", kMaxSize));
   } else if (type == "box") {
     const Eigen::Vector3d size = f.Vector<3>("size");
-    if (!(size.array() > 0.0).all())
-      f.Fail("size", "three positive extents (m)", "a zero or negative extent");
+    for (int i = 0; i < 3; ++i)
+      if (!(size(i) > 0.0 && size(i) <= kMaxSize))
+        f.Fail("size", "three extents in (0, " + FormatDouble(kMaxSize) + "] (m)",
+               FormatDouble(size(i)));
     shape = Shape::Box(size);
   } else if (type == "capsule") {
-    const double r = Positive(&f, "radius", "m");
-    const double length = f.Number("length");
-    if (!(length >= 0.0)) f.Fail("length", "a length >= 0 (m)", FormatDouble(length));
+    const double r = Positive(&f, "radius", "m", kMaxSize);
+    const double length = Ranged(&f, "length", 0, kMaxSize, "m");
     shape = Shape::Capsule(r, length);
   } else if (type == "cylinder") {
-    const double r = Positive(&f, "radius", "m");
-    shape = Shape::Cylinder(r, Positive(&f, "length", "m"));
+    const double r = Positive(&f, "radius", "m", kMaxSize);
+    shape = Shape::Cylinder(r, Positive(&f, "length", "m", kMaxSize));
   } else if (type == "mesh") {
     const std::string file = Resolve(f.String("file"), base_dir);
     const MeshLoadOptions options = MeshOptions(&f);
@@ -127,6 +169,9 @@ std::vector<PoseSample> ReadSampleRows(YamlFields* f, const Eigen::Quaterniond& 
         f->Fail(key, "numbers", DescribeYaml(row[k]));
       }
       if (!std::isfinite(v)) f->Fail(key, "finite numbers", DescribeYaml(row[k]));
+      const double limit = k == 0 ? kMaxTime : kMaxCoordinate;
+      if (k < 4 && !(std::abs(v) <= limit))
+        OutOfRange(f, key, -limit, limit, k == 0 ? "s" : "m", FormatDouble(v));
       return v;
     };
     if (row.size() == 2 && row[1].IsScalar() && row[1].Scalar() == "absent") {
@@ -172,6 +217,15 @@ std::vector<PoseSample> ReadSampleCsv(const std::string& file,
     PoseSample s;
     s.t = row[0];
     s.p_WO = Eigen::Vector3d(row[1], row[2], row[3]);
+    for (int k = 0; k < 4; ++k) {
+      const double limit = k == 0 ? kMaxTime : kMaxCoordinate;
+      if (!(std::abs(row[static_cast<size_t>(k)]) <= limit))
+        throw InputError(file + ":" + std::to_string(table.row_lines[r]) + ": column " +
+                         table.header[static_cast<size_t>(k)] + ": expected a number in [" +
+                         FormatDouble(-limit) + ", " + FormatDouble(limit) + "] (" +
+                         (k == 0 ? "s" : "m") + "), found " +
+                         FormatDouble(row[static_cast<size_t>(k)]));
+    }
     s.q_WO = orientation;
     if (has_q) {
       const Eigen::Vector4d q(row[4], row[5], row[6], row[7]);
@@ -205,7 +259,8 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
   MotionSpec m;
   m.orientation = orientation;
   if (type != "samples" && type != "static") {
-    m.angular_velocity = f.Vector<3>("angular_velocity", Eigen::Vector3d::Zero());
+    m.angular_velocity =
+        RangedVector<3>(&f, "angular_velocity", kMaxRate, "rad/s", Eigen::Vector3d::Zero().eval());
   }
   if (type == "static") {
     m.type = MotionSpec::Type::kStatic;
@@ -213,7 +268,7 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
   } else if (type == "constant_velocity") {
     m.type = MotionSpec::Type::kConstantVelocity;
     m.position = need_position();
-    m.velocity = f.Vector<3>("velocity");
+    m.velocity = RangedVector<3>(&f, "velocity", kMaxSpeed, "m/s");
     if (f.Has("reflect_in")) {
       const AxisBox box = ReadBox(f.Map("reflect_in"));
       if (!((m.position.array() >= box.min.array()).all() &&
@@ -229,43 +284,46 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
     const std::string path = f.String("path");
     constexpr double kTwoPi = 6.283185307179586;
     if (path == "circle") {
-      const Sinusoids s = CirclePath(m.position, f.Vector<3>("axis", Eigen::Vector3d::UnitZ()),
-                                     Positive(&f, "radius", "m"), Positive(&f, "period", "s"),
-                                     f.Number("phase", 0.0));
+      const Sinusoids s =
+          CirclePath(m.position, f.Vector<3>("axis", Eigen::Vector3d::UnitZ()),
+                     Positive(&f, "radius", "m", kMaxSize), Positive(&f, "period", "s", kMaxTime),
+                     Ranged(&f, "phase", -kMaxAngle, kMaxAngle, "rad", 0.0));
       m.amplitude = s.amplitude;
       m.angular_frequency = s.angular_frequency;
       m.phase = s.phase;
     } else if (path == "sine") {
-      m.amplitude = f.Vector<3>("amplitude");
-      m.angular_frequency = Eigen::Vector3d::Constant(kTwoPi * Positive(&f, "frequency_hz", "Hz"));
-      m.phase = Eigen::Vector3d::Constant(f.Number("phase", 0.0));
+      m.amplitude = RangedVector<3>(&f, "amplitude", kMaxSize, "m");
+      m.angular_frequency =
+          Eigen::Vector3d::Constant(kTwoPi * Positive(&f, "frequency_hz", "Hz", kMaxRate));
+      m.phase = Eigen::Vector3d::Constant(Ranged(&f, "phase", -kMaxAngle, kMaxAngle, "rad", 0.0));
     } else if (path == "lissajous") {
-      m.amplitude = f.Vector<3>("amplitude");
+      m.amplitude = RangedVector<3>(&f, "amplitude", kMaxSize, "m");
       if (f.Has("frequency_hz") == f.Has("angular_frequency")) {
         f.Fail("frequency_hz", "either 'frequency_hz' or 'angular_frequency' (rad/s)",
                f.Has("frequency_hz") ? "both" : "neither");
       }
-      m.angular_frequency = f.Has("frequency_hz")
-                                ? Eigen::Vector3d(kTwoPi * f.Vector<3>("frequency_hz"))
-                                : f.Vector<3>("angular_frequency");
-      m.phase = f.Vector<3>("phase", Eigen::Vector3d::Zero());
+      m.angular_frequency =
+          f.Has("frequency_hz")
+              ? Eigen::Vector3d(kTwoPi * RangedVector<3>(&f, "frequency_hz", kMaxRate, "Hz"))
+              : RangedVector<3>(&f, "angular_frequency", kMaxRate, "rad/s");
+      m.phase = RangedVector<3>(&f, "phase", kMaxAngle, "rad", Eigen::Vector3d::Zero().eval());
     } else {
       f.Fail("path", "circle, sine or lissajous", "'" + path + "'");
     }
   } else if (type == "ballistic") {
     m.type = MotionSpec::Type::kBallistic;
     m.position = need_position();
-    m.velocity = f.Vector<3>("velocity");
-    m.launch_time = f.Number("launch_time", 0.0);
-    if (m.launch_time < 0.0) f.Fail("launch_time", "a time >= 0 (s)", FormatDouble(m.launch_time));
-    m.gravity = f.Number("gravity", 9.8066);
+    m.velocity = RangedVector<3>(&f, "velocity", kMaxSpeed, "m/s");
+    m.launch_time = Ranged(&f, "launch_time", 0, kMaxTime, "s", 0.0);
+    m.gravity = Ranged(&f, "gravity", -kMaxAcceleration, kMaxAcceleration, "m/s^2", 9.8066);
     const std::string before = f.String("before_launch", "hold");
     if (before != "hold" && before != "absent")
       f.Fail("before_launch", "'hold' or 'absent'", "'" + before + "'");
     m.absent_before_launch = before == "absent";
     if (f.Has("bounce")) {
       YamlFields bounce = f.Map("bounce");
-      m.bounce = Eigen::Vector2d(bounce.Number("z", 0.0), bounce.Number("restitution", 0.5));
+      m.bounce = Eigen::Vector2d(Ranged(&bounce, "z", -kMaxCoordinate, kMaxCoordinate, "m", 0.0),
+                                 bounce.Number("restitution", 0.5));
       if (!((*m.bounce)(1) >= 0.0 && (*m.bounce)(1) <= 1.0)) {
         bounce.Fail("restitution", "a number in [0, 1]", FormatDouble((*m.bounce)(1)));
       }
@@ -283,9 +341,7 @@ MotionSpec ReadMotion(YamlFields f, const std::optional<Eigen::Vector3d>& positi
       m.ends = SampleEnds::kPingPong;
     else if (ends_text != "hold")
       f.Fail("ends", "hold, loop or pingpong", "'" + ends_text + "'");
-    m.time_offset = f.Number("time_offset_s", 0.0);
-    if (!(m.time_offset >= 0.0))
-      f.Fail("time_offset_s", "a time >= 0 (s)", FormatDouble(m.time_offset));
+    m.time_offset = Ranged(&f, "time_offset_s", 0, kMaxTime, "s", 0.0);
     if (f.Has("file") == f.Has("rows")) {
       f.Fail("rows", "either 'rows' or 'file'", f.Has("file") ? "both" : "neither");
     }
@@ -314,20 +370,20 @@ StartSpec ReadStart(YamlFields* parent, const AxisBox& bounds) {
   }
   YamlFields f = parent->Map("start");
   if (f.Has("position")) {
-    start.position_min = start.position_max = f.Vector<3>("position");
+    start.position_min = start.position_max = RangedVector<3>(&f, "position", kMaxCoordinate, "m");
   } else {
-    start.position_min = f.Vector<3>("position_min");
-    start.position_max = f.Vector<3>("position_max");
+    start.position_min = RangedVector<3>(&f, "position_min", kMaxCoordinate, "m");
+    start.position_max = RangedVector<3>(&f, "position_max", kMaxCoordinate, "m");
     if (!(start.position_min.array() <= start.position_max.array()).all())
       f.Fail("position_max", "position_max >= position_min on every axis", "a smaller value");
   }
   if (f.Has("yaw_range")) {
-    const Eigen::Vector2d yaw = f.Vector<2>("yaw_range");
+    const Eigen::Vector2d yaw = RangedVector<2>(&f, "yaw_range", kMaxAngle, "rad");
     if (!(yaw(0) <= yaw(1))) f.Fail("yaw_range", "[min, max] with min <= max (rad)", "min > max");
     start.yaw_min = yaw(0);
     start.yaw_max = yaw(1);
   } else {
-    start.yaw_min = start.yaw_max = f.Number("yaw", 0.0);
+    start.yaw_min = start.yaw_max = Ranged(&f, "yaw", -kMaxAngle, kMaxAngle, "rad", 0.0);
   }
   const std::string motors = f.String("motors", "hover");
   if (motors == "rest")
@@ -463,10 +519,10 @@ Scenario ParseScenario(const std::string& yaml, const std::string& source,
   s.start = ReadStart(&f, s.bounds);
   {
     YamlFields goal = f.Map("goal");
-    s.goal_x = goal.Number("x");
+    s.goal_x = Ranged(&goal, "x", -kMaxCoordinate, kMaxCoordinate, "m");
     goal.Finish();
   }
-  s.time_limit = Positive(&f, "time_limit_s", "s");
+  s.time_limit = Positive(&f, "time_limit_s", "s", kMaxTimeLimit);
   if (!(s.goal_x > s.start.position_max.x() && s.goal_x <= s.bounds.max.x())) {
     f.Fail("goal", "a goal x ahead of the start and within the bounds", FormatDouble(s.goal_x));
   }
@@ -489,7 +545,7 @@ Scenario ParseScenario(const std::string& yaml, const std::string& source,
     Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
     if (o.Has("pose")) {
       YamlFields pose = o.Map("pose");
-      if (pose.Has("position")) position = pose.Vector<3>("position");
+      if (pose.Has("position")) position = RangedVector<3>(&pose, "position", kMaxCoordinate, "m");
       orientation = Orientation(&pose, "orientation_wxyz");
       pose.Finish();
     }

@@ -141,6 +141,43 @@ TEST(Scenario, ErrorsNameTheField) {
               HasSubstr("field 'format': expected 'dodgebench-scenario/1'"));
 }
 
+// Numbers outside the physical ranges are refused with the field, the range and the value: the
+// absurd ones that once ran a 0 s "timeout", ran out of memory or hung.
+TEST(Scenario, AbsurdNumbersAreRefusedWithTheirRange) {
+  const std::string ex = kExample;
+  EXPECT_THAT(ErrorOf(Replace(ex, "time_limit_s: 30", "time_limit_s: 1e19")),
+              HasSubstr("s.yaml:7: field 'time_limit_s': expected a number in [0, 3600] (s), "
+                        "found 1e+19"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "time_limit_s: 30", "time_limit_s: 4.3e8")),
+              HasSubstr("expected a number in [0, 3600] (s)"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "radius: 0.3, length: 2", "radius: 1e20, length: 2")),
+              HasSubstr("field 'obstacles[4].shape.radius': expected a number in [0, 10000] (m), "
+                        "found 1e+20"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "size: [1, 0.2, 3]", "size: [1e300, 0.2, 3]")),
+              HasSubstr("field 'obstacles[2].shape.size': expected three extents in (0, 10000] "
+                        "(m), found 1e+300"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "velocity: [0, 8, 7]", "velocity: [0, 1e300, 7]")),
+              HasSubstr("field 'obstacles[6].motion.velocity': expected a number in [-1000, 1000] "
+                        "(m/s), found 1e+300"));
+  EXPECT_THAT(
+      ErrorOf(Replace(ex, "angular_velocity: [0, 0, 1.5]", "angular_velocity: [0, 0, 1e9]")),
+      HasSubstr("field 'obstacles[2].motion.angular_velocity': expected a number in "
+                "[-1000, 1000] (rad/s)"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "max: [65, 10, 10]", "max: [1e7, 10, 10]")),
+              HasSubstr("field 'bounds.max': expected a number in [-1e+05, 1e+05] (m)"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "[1, 55, 2, 2]", "[1e9, 55, 2, 2]")),
+              HasSubstr("field 'obstacles[7].motion.rows[1]': expected a number in [-1e+05, "
+                        "1e+05] (s)"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "frequency_hz: 0.5}", "frequency_hz: 1e6}")),
+              HasSubstr("field 'obstacles[4].motion.frequency_hz': expected a number in [0, "
+                        "1000] (Hz)"));
+  EXPECT_THAT(ErrorOf(Replace(ex, "launch_time: 2,", "launch_time: 1e12,")),
+              HasSubstr("field 'obstacles[6].motion.launch_time': expected a number in [0, "
+                        "1e+05] (s)"));
+  // The limits themselves are accepted.
+  EXPECT_EQ(ErrorOf(Replace(ex, "time_limit_s: 30", "time_limit_s: 3600")), "(no error)");
+}
+
 TEST(Scenario, FilesResolveAgainstTheScenarioFolder) {
   testing::TempDir dir;
   // A two-node environment mesh and a sampled trajectory in CSV next to the scenario.
