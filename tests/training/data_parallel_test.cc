@@ -8,6 +8,7 @@
 #include <torch/torch.h>
 
 #include <barrier>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -64,9 +65,15 @@ struct Net : torch::nn::Module {
 };
 
 // Two minibatch steps of PPO's clipped objective (as TrainTeacher does them) on `batch`.
+// LibTorch's generator is one for the process: the threads that play ranks seed it and build
+// their networks one at a time, so that every rank starts from the same network.
+std::mutex seed_mutex;
+
 std::vector<torch::Tensor> PpoSteps(const Batch& batch, const TrainRanks& ranks) {
-  torch::manual_seed(11);  // every rank starts from the same network
+  std::unique_lock<std::mutex> seeding(seed_mutex);
+  torch::manual_seed(11);
   Net net;
+  seeding.unlock();
   torch::optim::Adam opt(net.parameters(), torch::optim::AdamOptions(3e-3).eps(1e-5));
   const int64_t half = batch.x.size(0) / 2;
   for (int k = 0; k < 2; ++k) {
@@ -182,8 +189,10 @@ TEST(DataParallel, SummedGradientsOfLossesOverAllRowsAreThoseOfTheWholeBatch) {
   const torch::Tensor x = torch::randn({30, 4}), y = torch::randn({30, 2});
   auto step = [&](const torch::Tensor& xs, const torch::Tensor& ys, const TrainRanks& ranks,
                   bool empty) {
+    std::unique_lock<std::mutex> seeding(seed_mutex);
     torch::manual_seed(9);
     torch::nn::Linear net(4, 2);
+    seeding.unlock();
     torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(1e-2));
     const torch::Tensor rows =
         parallel::Sum(torch::tensor(empty ? 0.0 : double(xs.size(0))), ranks);
