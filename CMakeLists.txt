@@ -54,6 +54,7 @@ find_package(Ceres REQUIRED)                             # Ceres::ceres
 find_package(yaml-cpp REQUIRED)                          # yaml-cpp
 find_package(CLI11 REQUIRED)                             # CLI11::CLI11
 find_package(Torch 1.13 REQUIRED)                        # TORCH_LIBRARIES
+find_package(ZLIB REQUIRED)                              # ZLIB::ZLIB (policy archives)
 # Optional: runs and training over many processes (mpirun). Without it every command works in one
 # process and the MPI tests say they are skipped.
 option(DODGE_WITH_MPI "Build `dodgebench` with MPI (runs and training over mpirun)" ON)

@@ -1,7 +1,7 @@
 # dodge::policies: built-in policies, the TorchScript and plugin loaders. It does not link
 # LibTorch: torch_module.cc opens LibTorch's module (dodge_policies_torch below, linked into
 # libdodgebench_torch.so by training/CMakeLists.txt) when a TorchScript archive is loaded.
-add_library(dodge_policies src/torch_runtime.cc src/builtin.cc src/lookahead.cc src/load.cc src/plugin.cc
+add_library(dodge_policies src/archive.cc src/torch_runtime.cc src/builtin.cc src/lookahead.cc src/load.cc src/plugin.cc
   src/torch_module.cc src/fast_kernels.cc src/feature_policy.cc
   src/planning/candidate_fan.cc src/planning/lookahead_fan.cc src/planning/feature_stage.cc)
 add_library(dodge::policies ALIAS dodge_policies)
@@ -12,7 +12,7 @@ set_source_files_properties(src/fast_kernels.cc PROPERTIES
                             COMPILE_OPTIONS "-ffp-contract=off;-fno-trapping-math")
 dodge_target_defaults(dodge_policies)
 target_include_directories(dodge_policies PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(dodge_policies PUBLIC dodge::evaluation PRIVATE ${CMAKE_DL_LIBS} yaml-cpp)
+target_link_libraries(dodge_policies PUBLIC dodge::evaluation PRIVATE ${CMAKE_DL_LIBS} yaml-cpp ZLIB::ZLIB)
 set_property(SOURCE src/torch_module.cc APPEND PROPERTY COMPILE_DEFINITIONS
              DODGE_TORCH_VERSION="${Torch_VERSION}")
 

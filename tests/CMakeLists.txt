@@ -33,6 +33,7 @@ dodge_test(test_policies
   SOURCES policies/torch_runtime_test.cc policies/policies_test.cc policies/fast_kernels_test.cc
           policies/feature_stage_test.cc
           policies/shipped_results_test.cc policies/plugin_process_test.cc
+          policies/archive_test.cc
   LIBS dodge::policies ${TORCH_LIBRARIES})
 target_include_directories(test_policies SYSTEM PRIVATE ${TORCH_INCLUDE_DIRS})
 # The kernels' test compares them bit for bit with plain sums: no fused multiply-add in either.

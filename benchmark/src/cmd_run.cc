@@ -43,6 +43,7 @@ struct RunArgs {
   bool compat = false;
   std::string vehicle = "dodgedrone";
   int action_delay = -1;
+  double control_hz = 50.0;  // every policy's control_hz must be this
   std::string latency_delay = "none";
   uint64_t seed = 0;
   PolicyLoadOptions plugin;  // --in-process, --policy-timeout, --policy-memory
@@ -132,6 +133,7 @@ void RunRun(RunArgs args) {
   for (const std::string& spec : args.policies) {
     NamedPolicy p{spec, LoadPolicy(spec, vehicle, args.plugin), 1};
     const PolicySpec& ps = p.policy->spec();
+    CheckControlRate(ps, spec, args.control_hz);
     if (args.action_delay >= 0) {
       p.action_delay_steps = args.action_delay;
       if (lead && ps.action_delay_steps && *ps.action_delay_steps != args.action_delay)
@@ -231,6 +233,16 @@ void RunPolicyInfo(const std::string& what, const std::string& vehicle_name) {
   const PolicySpec& s = policy->spec();
   std::printf("policy %s\n  name: %s\n  control: %.6g Hz, %s\n", what.c_str(), s.name.c_str(),
               s.control_hz, s.recurrent ? "recurrent" : "feed-forward");
+  if (s.recurrent && !s.state_shapes.empty()) {
+    std::string shapes;
+    for (const auto& shape : s.state_shapes) {
+      std::string one;
+      for (int64_t d : shape) one += (one.empty() ? "" : ", ") + std::to_string(d);
+      shapes += (shapes.empty() ? "[" : ", [") + one + "]";
+    }
+    std::printf("  state_shapes: [%s] (zeros at each episode's start)\n", shapes.c_str());
+  }
+  if (!s.sha256.empty()) std::printf("  sha256: %s\n", s.sha256.c_str());
   if (s.action_delay_steps)
     std::printf("  trained with an action delay of %d steps\n", *s.action_delay_steps);
   if (s.vehicle_mass) std::printf("  assumes a %.6g kg vehicle\n", *s.vehicle_mass);
@@ -280,6 +292,9 @@ void AddRun(CLI::App* app) {
   sub->add_option("--action-delay", args->action_delay,
                   "Control steps between computing and applying a command (default: the policy's "
                   "action_delay_steps, else 1)");
+  sub->add_option("--control-hz", args->control_hz,
+                  "Control rate of the run in Hz; every policy's control_hz must be this")
+      ->capture_default_str();
   sub->add_option(
          "--latency-delay", args->latency_delay,
          "none; measure (each policy's median compute time); or microseconds: applied as a delay "

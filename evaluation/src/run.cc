@@ -656,6 +656,7 @@ std::vector<SummaryRow> RunAsCoordinator(const RunConfig& config,
       << p.action_delay_steps << " steps"
       << (p.latency > 0 ? " + " + FormatDouble(p.latency * 1e6) + " us" : std::string())
       << (p.policy->spec().runtime.empty() ? std::string() : ", " + p.policy->spec().runtime)
+      << (p.policy->spec().sha256.empty() ? std::string() : ", sha256 " + p.policy->spec().sha256)
       << ", privilege " << ToString(Privilege(p.policy->spec())) << "\n";
     layout.policies.push_back(p.label);
     layout.privileges.push_back(ToString(Privilege(p.policy->spec())));

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "builtin.h"
@@ -10,6 +11,12 @@
 #include "dodge/physics/errors.h"
 
 namespace dodge {
+
+namespace {
+// The metadata's ranges: a delay in control steps, an observation's values.
+constexpr double kMaxActionDelaySteps = 50;
+constexpr double kMaxObservationSize = 1 << 20;
+}  // namespace
 
 PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& source) {
   YAML::Node m;
@@ -37,22 +44,38 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
   if (action != "ctbr")
     throw InputError(source + ": metadata: the policy declares action '" + action +
                      "'; the benchmark offers 'ctbr' (collective thrust m/s^2 + body rates rad/s)");
-  try {
-    if (m["control_hz"]) spec.control_hz = m["control_hz"].as<double>();
-    if (m["recurrent"]) spec.recurrent = m["recurrent"].as<bool>();
-    if (m["action_delay_steps"]) spec.action_delay_steps = m["action_delay_steps"].as<int>();
-    if (m["vehicle_assumed"] && m["vehicle_assumed"].IsMap() && m["vehicle_assumed"]["mass_kg"])
-      spec.vehicle_mass = m["vehicle_assumed"]["mass_kg"].as<double>();
-  } catch (const YAML::Exception& e) {
-    throw InputError(source +
-                     ": metadata: control_hz, recurrent, action_delay_steps or "
-                     "vehicle_assumed.mass_kg has the wrong type");
+  // Every number has a range: a value outside it is refused here, before anything sizes a buffer
+  // or a loop by it.
+  auto number = [&](const YAML::Node& node, const std::string& field, double low, double high,
+                    bool whole, bool low_open = false) -> double {
+    const std::string found = node.IsScalar() ? node.Scalar() : YAML::Dump(node);
+    char* rest = nullptr;
+    const double v = node.IsScalar() ? std::strtod(found.c_str(), &rest) : std::nan("");
+    const std::string range = std::string(low_open ? "(" : "") + FormatDouble(low) +
+                              (low_open ? ", " : "..") + FormatDouble(high) +
+                              (low_open ? "]" : "") + (whole ? ", a whole number" : "");
+    if (!node.IsScalar() || found.empty() || *rest != '\0' || !std::isfinite(v) ||
+        (low_open ? !(v > low) : !(v >= low)) || !(v <= high) || (whole && v != std::floor(v)))
+      throw InputError(source + ": metadata: " + field + " is '" + found + "'; allowed: " + range);
+    return v;
+  };
+  if (m["control_hz"])
+    spec.control_hz = number(m["control_hz"], "control_hz", 0, 1000, false, true);
+  if (m["recurrent"]) {
+    const std::string v = m["recurrent"].IsScalar() ? m["recurrent"].Scalar() : "";
+    if (v != "true" && v != "false")
+      throw InputError(source + ": metadata: recurrent must be true or false, found '" +
+                       (m["recurrent"].IsScalar() ? v : YAML::Dump(m["recurrent"])) + "'");
+    spec.recurrent = v == "true";
   }
-  if (!(spec.control_hz > 0 && spec.control_hz <= 1000))
-    throw InputError(source + ": metadata: control_hz must be in (0, 1000], found " +
-                     FormatDouble(spec.control_hz));
-  if (spec.action_delay_steps && *spec.action_delay_steps < 0)
-    throw InputError(source + ": metadata: action_delay_steps must be >= 0");
+  if (m["action_delay_steps"])
+    spec.action_delay_steps = static_cast<int>(
+        number(m["action_delay_steps"], "action_delay_steps", 0, kMaxActionDelaySteps, true));
+  if (m["vehicle_assumed"] && !m["vehicle_assumed"].IsMap())
+    throw InputError(source + ": metadata: vehicle_assumed must be an object");
+  if (m["vehicle_assumed"] && m["vehicle_assumed"]["mass_kg"])
+    spec.vehicle_mass =
+        number(m["vehicle_assumed"]["mass_kg"], "vehicle_assumed.mass_kg", 0, 1000, false, true);
   if (m["vehicle_assumed"]) spec.vehicle_assumed = YAML::Dump(m["vehicle_assumed"]);
   if (!m["observation"])
     throw InputError(source +
@@ -66,7 +89,7 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
     spec.static_map = v == "true";
   }
   if (m["obs_dim"]) {
-    const double declared = m["obs_dim"].as<double>();
+    const double declared = number(m["obs_dim"], "obs_dim", 1, kMaxObservationSize, true);
     if (declared != static_cast<double>(spec.observation.Size())) {
       throw InputError(source + ": metadata: the policy declares obs_dim " +
                        FormatDouble(declared) + "; its observation layout gives " +
@@ -75,6 +98,17 @@ PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& sourc
     }
   }
   return spec;
+}
+
+void CheckControlRate(const PolicySpec& spec, const std::string& label, double run_hz) {
+  if (!(run_hz > 0 && run_hz <= 1000))
+    throw InputError("--control-hz: expected a rate in (0, 1000] Hz, found " +
+                     FormatDouble(run_hz));
+  if (spec.control_hz == run_hz) return;
+  throw InputError(label + ": the policy runs at " + FormatDouble(spec.control_hz) +
+                   " Hz (its control_hz); this run flies at " + FormatDouble(run_hz) +
+                   " Hz: run it with --control-hz " + FormatDouble(spec.control_hz) +
+                   " to fly it at its own rate, or give it control_hz: " + FormatDouble(run_hz));
 }
 
 std::shared_ptr<const Policy> LoadPolicy(const std::string& spec, const VehicleParams& vehicle,

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "builtin.h"
 #include "dodge/physics/errors.h"
 #include "dodge/physics/tracking.h"
+#include "dodge/policies/archive.h"
 #include "dodge/policies/expert.h"
 #include "dodge/policies/load.h"
 #include "fast_kernels.h"
@@ -448,8 +450,11 @@ class TorchScriptPolicy final : public Policy, public Expert {
     } else {
       out = module_.forward({e->input}).toTensor();
     }
-    if (out.numel() != 4)
-      throw std::runtime_error("forward returned shape " + Shape(out) + "; expected [1, 4]");
+    // The contract is [B, 4]: one command per batch row, so [1, 4] here; a flat [4] would
+    // mean a module that ignores the batch dimension.
+    if (out.dim() != 2 || out.size(0) != 1 || out.size(1) != 4)
+      throw std::runtime_error("forward returned shape " + Shape(out) +
+                               "; expected [1, 4] (commands [B, 4] for observations [B, N])");
     out = out.to(torch::kFloat64).contiguous();
     const double* c = out.data_ptr<double>();
     return Command<double>::Ctbr(c[0], Eigen::Vector3d(c[1], c[2], c[3]));
@@ -470,22 +475,87 @@ class TorchScriptPolicy final : public Policy, public Expert {
   std::unique_ptr<const FastNet> fast_;  // the Eigen fast path, when it matched forward()
 };
 
+// Bounds on what state_shapes may declare (the zeros are allocated at every episode's start).
+constexpr size_t kMaxStateTensors = 16;
+constexpr int64_t kMaxStateSize = 1 << 20;
+
+std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+// A LibTorch error's text without the C++ backtrace LibTorch appends: for an error inside
+// forward(), the interpreter's own error lines ("RuntimeError: mat1 and mat2 shapes cannot be
+// multiplied (1x6 and 5x4)"), whole, after the TorchScript traceback; else its first line.
+std::string TorchMessage(const std::exception& e) {
+  const auto* c10 = dynamic_cast<const c10::Error*>(&e);
+  const std::string text = c10 != nullptr ? c10->what_without_backtrace() : e.what();
+  std::vector<std::string> lines;
+  for (size_t at = 0; at <= text.size();) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    lines.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  for (size_t i = lines.size(); i-- > 0;) {
+    const size_t colon = lines[i].find("Error: ");
+    const bool named =
+        colon != std::string::npos && colon > 0 &&
+        std::all_of(lines[i].begin(), lines[i].begin() + static_cast<long>(colon), [](char ch) {
+          return std::isalnum(static_cast<unsigned char>(ch)) || ch == '.';
+        });
+    if (!named) continue;
+    std::string out;
+    for (size_t k = i; k < lines.size(); ++k) {
+      if (lines[k].empty() || lines[k].rfind("Exception raised from ", 0) == 0) break;
+      out += (out.empty() ? "" : " ") + lines[k];
+    }
+    return out;
+  }
+  for (const std::string& line : lines)
+    if (!line.empty()) return line;
+  return text;
+}
+
+// forward()'s arguments against `recurrent`: forward(obs) or forward(obs, state).
+void CheckForwardTakesWhatMetadataSays(const torch::jit::Module& module, const PolicySpec& spec,
+                                       const std::string& file) {
+  const auto forward = module.find_method("forward");
+  if (!forward) throw InputError(file + ": the module has no forward() method");
+  const auto& arguments = forward->function().getSchema().arguments();
+  std::vector<std::string> names;  // without self
+  size_t required = 0;
+  for (size_t k = 1; k < arguments.size(); ++k) {
+    names.push_back(arguments[k].name());
+    if (!arguments[k].default_value()) ++required;
+  }
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  if (!spec.recurrent && required > 1)
+    throw InputError(file +
+                     ": metadata says recurrent: false but forward() takes a state (forward(" +
+                     list + ")): a recurrent network needs recurrent: true and state_shapes");
+  if (spec.recurrent && names.size() < 2)
+    throw InputError(file +
+                     ": metadata says recurrent: true but forward() takes no state (forward(" +
+                     list + ")): a feed-forward network needs recurrent: false");
+}
+
 }  // namespace
 
 std::shared_ptr<const Policy> torch_side::LoadTorchScriptPolicy(const std::string& file) {
+  // Before LibTorch reads it: LibTorch does not check its members' CRC-32.
+  const std::string sha256 = CheckZipArchive(file);
   torch::jit::ExtraFilesMap extra{{"dodgebench.json", ""}};
   torch::jit::Module module;
   try {
     module = torch::jit::load(file, torch::kCPU, extra);
   } catch (const std::exception& e) {
-    throw InputError(file + ": not a TorchScript archive LibTorch can load: " +
-                     std::string(e.what()).substr(0, 300));
+    throw InputError(
+        file + ": not a TorchScript archive LibTorch can load: " + FirstLine(TorchMessage(e)));
   }
   if (extra["dodgebench.json"].empty())
     throw InputError(file +
                      ": no dodgebench.json inside (save it with torch.jit.save(m, path, "
                      "_extra_files={\"dodgebench.json\": ...}))");
   PolicySpec spec = ParsePolicyMetadata(extra["dodgebench.json"], file);
+  spec.sha256 = sha256;
   if (spec.static_map)
     throw InputError(file +
                      ": metadata: static_map is true, but a TorchScript network cannot query the "
@@ -494,19 +564,41 @@ std::shared_ptr<const Policy> torch_side::LoadTorchScriptPolicy(const std::strin
   std::vector<std::vector<int64_t>> shapes;
   if (spec.recurrent) {
     const YAML::Node m = YAML::Load(extra["dodgebench.json"]);
-    if (!m["state_shapes"] || !m["state_shapes"].IsSequence())
+    if (!m["state_shapes"] || !m["state_shapes"].IsSequence() || m["state_shapes"].size() < 1)
       throw InputError(
           file +
           ": metadata: a recurrent policy needs 'state_shapes' (e.g. [[1, 1, 256], [1, 1, 256]])");
+    if (m["state_shapes"].size() > kMaxStateTensors)
+      throw InputError(file + ": metadata: state_shapes has " +
+                       std::to_string(m["state_shapes"].size()) + " entries; allowed 1.." +
+                       std::to_string(kMaxStateTensors));
     for (const auto& s : m["state_shapes"]) {
+      if (!s.IsSequence())
+        throw InputError(file + ": metadata: state_shapes entries must be lists of sizes");
       std::vector<int64_t> shape;
-      for (const auto& d : s) shape.push_back(d.as<int64_t>());
+      int64_t elements = 1;
+      for (const auto& d : s) {
+        const std::string text = d.IsScalar() ? d.Scalar() : YAML::Dump(d);
+        char* rest = nullptr;
+        const double v = std::strtod(text.c_str(), &rest);
+        if (text.empty() || *rest != '\0' || !(v >= 1 && v <= kMaxStateSize) || v != std::floor(v))
+          throw InputError(file + ": metadata: state_shapes: size '" + text +
+                           "' out of range: expected a whole number in 1.." +
+                           std::to_string(kMaxStateSize));
+        shape.push_back(static_cast<int64_t>(v));
+        elements *= shape.back();
+        if (elements > kMaxStateSize)
+          throw InputError(file + ": metadata: state_shapes: a state tensor of more than " +
+                           std::to_string(kMaxStateSize) + " values");
+      }
       if (shape.size() < 2 || shape[1] != 1)
         throw InputError(
             file + ": metadata: state_shapes entries need the batch dimension (1) at index 1");
       shapes.push_back(shape);
     }
+    spec.state_shapes = shapes;
   }
+  CheckForwardTakesWhatMetadataSays(module, spec, file);
   auto policy =
       std::make_shared<TorchScriptPolicy>(std::move(module), std::move(spec), std::move(shapes));
   // One call with zeros: the module must take the declared size and return 4 numbers.
@@ -517,8 +609,7 @@ std::shared_ptr<const Policy> torch_side::LoadTorchScriptPolicy(const std::strin
   } catch (const std::exception& e) {
     throw InputError(file + ": the module does not accept the observation its metadata declares (" +
                      std::to_string(zeros.size()) + " values, layout " +
-                     policy->spec().observation.name +
-                     "): " + std::string(e.what()).substr(0, 400));
+                     policy->spec().observation.name + "): " + TorchMessage(e));
   }
   const char* only = std::getenv("DODGEBENCH_TORCHSCRIPT_ONLY");
   if (only == nullptr || std::string(only) != "1") {

@@ -621,5 +621,30 @@ TEST(Cli, RunWritesResultsResumesAndRefusesBadPolicies) {
   EXPECT_FALSE(std::filesystem::exists(dir.File("bad/episodes.csv")));
 }
 
+TEST(Cli, RunFliesOneControlRateAndPolicyInfoShowsTheArchive) {
+  // The shipped teacher declares 50 Hz: a run at another rate refuses it before writing anything.
+  testing::TempDir dir;
+  const std::string teacher = std::string(DODGE_SOURCE_DIR) + "/assets/policies/teacher.pt";
+  const Result r = Dodgebench("run --policy " + teacher + " --control-hz 100 --out " +
+                              dir.File("out") + " --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("teacher.pt: the policy runs at 50 Hz (its control_hz); this "
+                                  "run flies at 100 Hz: run it with --control-hz 50"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("out/episodes.csv")));
+  const Result info =
+      Dodgebench("policy-info " + std::string(DODGE_SOURCE_DIR) + "/assets/policies/student.pt");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  EXPECT_THAT(info.output, HasSubstr("  state_shapes: [[1, 1, 256], [1, 1, 256]]"));
+  EXPECT_THAT(info.output, HasSubstr("  sha256: "));
+  // A truncated copy: one line, naming the file, no backtrace.
+  const std::string bytes = ReadFile(teacher);
+  std::ofstream(dir.File("cut.pt"), std::ios::binary) << bytes.substr(0, bytes.size() / 3);
+  const Result cut = Dodgebench("policy-info " + dir.File("cut.pt"));
+  EXPECT_EQ(cut.exit_code, 1);
+  EXPECT_EQ(cut.output, "dodgebench: error: " + dir.File("cut.pt") +
+                            ": not a TorchScript archive LibTorch can load: no zip end record at "
+                            "its end (the archive is truncated, or not a zip file)\n");
+}
+
 }  // namespace
 }  // namespace dodge

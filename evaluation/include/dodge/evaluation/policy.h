@@ -6,10 +6,12 @@
 // The observation layouts policies declare are in observation_layout.h.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dodge/evaluation/observation_layout.h"
 #include "dodge/physics/quadrotor.h"
@@ -28,6 +30,9 @@ struct PolicySpec {
   std::optional<double> vehicle_mass;     // kg, from `vehicle_assumed`, when it says
   std::string vehicle_assumed;            // free text, for warnings
   std::string runtime;  // how it is computed, when that is worth saying ("eigen fast path")
+  std::string sha256;   // of the archive it was loaded from (hex), for an archive
+  // A recurrent network's state tensors (batch at index 1), as its metadata declares them.
+  std::vector<std::vector<int64_t>> state_shapes;
   // Reads the static map view (static_map.h): the evaluator puts it in the policy's per-episode
   // state (PolicyState::map), which NewEpisode must then return.
   bool static_map = false;

@@ -44,6 +44,10 @@ std::shared_ptr<const Policy> LoadNetworkPolicy(const std::string& file);
 // What a policy's feature stage computes, one line per feature component ("" without one).
 std::string DescribeFeatureStage(const Policy& policy);
 
+// A run flies every policy at one control rate (`run --control-hz`, default 50 Hz): throws
+// InputError naming the policy (`label`) when its spec's control_hz is another.
+void CheckControlRate(const PolicySpec& spec, const std::string& label, double run_hz);
+
 // The metadata shared by TorchScript archives and C-ABI plugins (JSON or YAML text).
 PolicySpec ParsePolicyMetadata(const std::string& text, const std::string& source);
 
