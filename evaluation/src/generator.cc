@@ -23,9 +23,28 @@ namespace {
 
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 
-Box6 ReadBox6(YamlFields* f, const std::string& key, const Box6& fallback, bool positive_extent) {
+// The physical ranges of a level's numbers (as for scenario files, docs/formats.md): nothing
+// absurd reaches the generator, and no level asks for more obstacles than a world can hold.
+constexpr double kMaxCoordinate = 1e5;    // m: placement boxes, exclusion zones
+constexpr double kMaxRate = 1e3;          // m/s, m/s^2, deg/s: velocities, accelerations, spin
+constexpr double kMaxAngle = 1e4;         // deg: attitudes
+constexpr double kMaxSize = 1e4;          // m: scales, amplitudes
+constexpr double kMaxTime = 1e5;          // s: launch times, periods
+constexpr double kMaxDensity = 10;        // objects per m^2
+constexpr size_t kMaxObstacles = 100000;  // per group
+
+[[noreturn]] void OutOfRange(YamlFields* f, const std::string& key, double lo, double hi,
+                             const std::string& unit, double found) {
+  f->Fail(key, "numbers in [" + FormatDouble(lo) + ", " + FormatDouble(hi) + "] (" + unit + ")",
+          FormatDouble(found));
+}
+
+Box6 ReadBox6(YamlFields* f, const std::string& key, const Box6& fallback, bool positive_extent,
+              double max_abs, const std::string& unit) {
   if (!f->Has(key)) return fallback;
   const std::vector<double> v = f->Numbers(key, 6);
+  for (double x : v)
+    if (!(std::abs(x) <= max_abs)) OutOfRange(f, key, -max_abs, max_abs, unit, x);
   Box6 b{};
   std::copy(v.begin(), v.end(), b.begin());
   for (int i = 0; i < 3; ++i) {
@@ -39,9 +58,12 @@ Box6 ReadBox6(YamlFields* f, const std::string& key, const Box6& fallback, bool 
 }
 
 std::array<double, 2> ReadRange(YamlFields* f, const std::string& key,
-                                const std::array<double, 2>& fallback, bool positive) {
+                                const std::array<double, 2>& fallback, bool positive, double max,
+                                const std::string& unit) {
   if (!f->Has(key)) return fallback;
   const std::vector<double> v = f->Numbers(key, 2);
+  for (double x : v)
+    if (!(std::abs(x) <= max)) OutOfRange(f, key, -max, max, unit, x);
   if (!(v[0] <= v[1])) f->Fail(key, "[min, max] with min <= max", "min > max");
   if (positive && !(v[0] > 0.0)) f->Fail(key, "positive values", FormatDouble(v[0]));
   return {v[0], v[1]};
@@ -50,15 +72,20 @@ std::array<double, 2> ReadRange(YamlFields* f, const std::string& key,
 // The group keys DodgeDrone's generator understands, with its global values as defaults.
 void ReadDodgeDroneGroupKeys(YamlFields* g, const ObstacleGroup& defaults, ObstacleGroup* out) {
   out->density = g->Has("density") ? g->Number("density") : defaults.density;
-  if (!(out->density >= 0.0))
-    g->Fail("density", "a density >= 0 (objects per m^2)", FormatDouble(out->density));
-  out->scale = ReadRange(g, "scale", defaults.scale, true);
-  out->pos_bb = ReadBox6(g, "pos_bb", defaults.pos_bb, true);
-  out->vel_bb = ReadBox6(g, "vel_bb", defaults.vel_bb, false);
-  out->acc_bb = ReadBox6(g, "acc_bb", defaults.acc_bb, false);
-  out->att_bb = ReadBox6(g, "att_bb", defaults.att_bb, false);
-  out->omega_bb = ReadBox6(g, "omega_bb", defaults.omega_bb, false);
-  out->angacc_bb = ReadBox6(g, "angacc_bb", defaults.angacc_bb, false);
+  if (!(out->density >= 0.0 && out->density <= kMaxDensity))
+    g->Fail("density", "a density in [0, " + FormatDouble(kMaxDensity) + "] (objects per m^2)",
+            FormatDouble(out->density));
+  out->scale = ReadRange(g, "scale", defaults.scale, true, kMaxSize, "m");
+  out->pos_bb = ReadBox6(g, "pos_bb", defaults.pos_bb, true, kMaxCoordinate, "m");
+  out->vel_bb = ReadBox6(g, "vel_bb", defaults.vel_bb, false, kMaxRate, "m/s");
+  out->acc_bb = ReadBox6(g, "acc_bb", defaults.acc_bb, false, kMaxRate, "m/s^2");
+  out->att_bb = ReadBox6(g, "att_bb", defaults.att_bb, false, kMaxAngle, "deg");
+  out->omega_bb = ReadBox6(g, "omega_bb", defaults.omega_bb, false, kMaxRate, "deg/s");
+  out->angacc_bb = ReadBox6(g, "angacc_bb", defaults.angacc_bb, false, kMaxRate, "deg/s^2");
+  if (out->Count() > kMaxObstacles)
+    g->Fail("density",
+            "at most " + std::to_string(kMaxObstacles) + " obstacles in the group's pos_bb",
+            std::to_string(out->Count()));
   g->String("prefab_name", "");  // DodgeDrone's Unity prefab: always a sphere here
 }
 
@@ -96,9 +123,10 @@ LevelConfig ParseLevel(const std::string& file) {
   if (ours) level.description = f.String("description", "");
   level.dt = f.Number("dt", 0.02);
   level.max_time = f.Number("max_time", 30.0);
-  if (!(level.dt > 0.0)) f.Fail("dt", "a positive step (s)", FormatDouble(level.dt));
-  if (!(level.max_time >= level.dt))
-    f.Fail("max_time", "a time >= dt (s)", FormatDouble(level.max_time));
+  if (!(level.dt > 0.0 && level.dt <= 1.0))
+    f.Fail("dt", "a step in (0, 1] (s)", FormatDouble(level.dt));
+  if (!(level.max_time >= level.dt && level.max_time <= 3600))
+    f.Fail("max_time", "a time in [dt, 3600] (s)", FormatDouble(level.max_time));
   ObstacleGroup defaults;
   defaults.pos_bb = {0, 60, -10, 10, 0, 10};
   ReadDodgeDroneGroupKeys(&f, ObstacleGroup(defaults), &defaults);
@@ -109,7 +137,7 @@ LevelConfig ParseLevel(const std::string& file) {
       YAML::Node holder;
       holder["zone"] = zones[i];
       YamlFields z(holder, file, "exclusion_zone[" + std::to_string(i) + "]");
-      level.exclusion_zones.push_back(ReadBox6(&z, "zone", {}, false));
+      level.exclusion_zones.push_back(ReadBox6(&z, "zone", {}, false, kMaxCoordinate, "m"));
     }
   }
   const std::string placement = f.String("placement", ours ? "resample" : "dodgedrone");
@@ -133,8 +161,10 @@ LevelConfig ParseLevel(const std::string& file) {
       if (g.Has("count")) {
         // A count instead of a density: stored as the density that gives exactly this count.
         const double count = g.Number("count");
-        if (!(count >= 0 && count == std::floor(count)))
-          g.Fail("count", "a whole number >= 0", FormatDouble(count));
+        if (!(count >= 0 && count == std::floor(count) &&
+              count <= static_cast<double>(kMaxObstacles)))
+          g.Fail("count", "a whole number in [0, " + std::to_string(kMaxObstacles) + "]",
+                 FormatDouble(count));
         const double area =
             (group.pos_bb[1] - group.pos_bb[0]) * (group.pos_bb[3] - group.pos_bb[2]);
         group.density = count / area;
@@ -146,13 +176,13 @@ LevelConfig ParseLevel(const std::string& file) {
         group.traj_type = ReadTrajType(&g);
       } else if (kind == "ballistic") {
         group.kind = ObstacleGroup::Kind::kBallistic;
-        group.launch_time = ReadRange(&g, "launch_time", {0.0, 0.0}, false);
+        group.launch_time = ReadRange(&g, "launch_time", {0.0, 0.0}, false, kMaxTime, "s");
         if (group.launch_time[0] < 0)
           g.Fail("launch_time", "times >= 0 (s)", FormatDouble(group.launch_time[0]));
       } else if (kind == "periodic") {
         group.kind = ObstacleGroup::Kind::kPeriodic;
-        group.amplitude = ReadRange(&g, "amplitude", {0.0, 0.0}, true);
-        group.period = ReadRange(&g, "period", {1.0, 1.0}, true);
+        group.amplitude = ReadRange(&g, "amplitude", {0.0, 0.0}, true, kMaxSize, "m");
+        group.period = ReadRange(&g, "period", {1.0, 1.0}, true, kMaxTime, "s");
       } else {
         g.Fail("motion", "dodgedrone, ballistic or periodic", "'" + kind + "'");
       }

@@ -48,8 +48,8 @@ Suite LoadSuite(const std::string& file) {
   s.source = file;
   s.name = f.String("name");
   const double version = f.Number("version");
-  if (!(version >= 1 && version == std::floor(version)))
-    f.Fail("version", "a whole number >= 1", FormatDouble(version));
+  if (!(version >= 1 && version == std::floor(version) && version <= 1e6))
+    f.Fail("version", "a whole number in [1, 1000000]", FormatDouble(version));
   s.version = static_cast<int>(version);
   s.description = f.String("description", "");
   const std::string split = f.String("split");

@@ -138,34 +138,44 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
     b.propeller_z = c.Number("propeller_z", 0.0);
     c.Finish();
     for (int i = 0; i < 3; ++i) {
-      if (!(b.body_size(i) > 0.0)) {
-        c.Fail("body_size", "three positive extents (m)", Num(b.body_size(i)));
+      if (!(b.body_size(i) > 0.0 && b.body_size(i) <= 10.0)) {
+        c.Fail("body_size", "three extents in (0, 10] (m)", Num(b.body_size(i)));
       }
     }
-    if (!(b.propeller_radius > 0.0)) {
-      c.Fail("propeller_radius", "a positive radius (m)", Num(b.propeller_radius));
+    if (!(b.propeller_radius > 0.0 && b.propeller_radius <= 10.0)) {
+      c.Fail("propeller_radius", "a radius in (0, 10] (m)", Num(b.propeller_radius));
     }
-    if (!(b.propeller_thickness > 0.0)) {
-      c.Fail("propeller_thickness", "a positive thickness (m)", Num(b.propeller_thickness));
+    if (!(b.propeller_thickness > 0.0 && b.propeller_thickness <= 10.0)) {
+      c.Fail("propeller_thickness", "a thickness in (0, 10] (m)", Num(b.propeller_thickness));
     }
   }
   f.Finish();
 
   // Field-level checks that need the YAML location come first, then the whole-vehicle checks.
-  auto positive = [&](const std::string& key, double value, const std::string& unit) {
+  // Physical ranges, generous for any multirotor from a 20 g toy to a 1 t lifter.
+  auto positive = [&](const std::string& key, double value, const std::string& unit, double max) {
     if (!(value > 0.0)) f.Fail(key, "a positive number (" + unit + ")", Num(value));
+    if (!(value <= max))
+      f.Fail(key, "a number in (0, " + Num(max) + "] (" + unit + ")", Num(value));
   };
-  positive("mass", d.mass, "kg");
-  positive("yaw_torque_coefficient", d.yaw_torque_coefficient, "m");
-  positive("motor_time_constant", d.motor_time_constant, "s");
-  positive("gravity", d.gravity, "m/s^2");
+  positive("mass", d.mass, "kg", 1000);
+  positive("yaw_torque_coefficient", d.yaw_torque_coefficient, "m", 1);
+  positive("motor_time_constant", d.motor_time_constant, "s", 10);
+  positive("gravity", d.gravity, "m/s^2", 100);
   for (int i = 0; i < 3; ++i) {
-    positive("body_rate_limit", d.body_rate_limit(i), "rad/s, each axis");
-    positive("rate_controller_gain", d.rate_gain(i), "1/s, each axis");
-    if (d.drag_linear(i) < 0.0)
-      f.Fail("drag_linear", "non-negative numbers", Num(d.drag_linear(i)));
-    if (d.drag_cubic(i) < 0.0) f.Fail("drag_cubic", "non-negative numbers", Num(d.drag_cubic(i)));
+    positive("body_rate_limit", d.body_rate_limit(i), "rad/s, each axis", 1e3);
+    positive("rate_controller_gain", d.rate_gain(i), "1/s, each axis", 1e4);
+    if (d.drag_linear(i) < 0.0 || d.drag_linear(i) > 1e3)
+      f.Fail("drag_linear", "numbers in [0, 1000]", Num(d.drag_linear(i)));
+    if (d.drag_cubic(i) < 0.0 || d.drag_cubic(i) > 1e3)
+      f.Fail("drag_cubic", "numbers in [0, 1000]", Num(d.drag_cubic(i)));
   }
+  for (int i = 0; i < 4; ++i)
+    if (!(d.rotor_xy_B.col(i).cwiseAbs().maxCoeff() <= 10.0))
+      f.Fail("rotors", "rotor positions within 10 m of the centre",
+             "[" + Num(d.rotor_xy_B(0, i)) + ", " + Num(d.rotor_xy_B(1, i)) + "]");
+  if (!(d.inertia.cwiseAbs().maxCoeff() <= 1e4))
+    f.Fail("inertia", "moments of inertia up to 1e4 kg m^2", Num(d.inertia.cwiseAbs().maxCoeff()));
   if (!d.inertia.isApprox(d.inertia.transpose(), 1e-12) ||
       d.inertia.llt().info() != Eigen::Success) {
     f.Fail("inertia", "a symmetric positive-definite inertia (kg m^2)",
@@ -173,8 +183,9 @@ VehicleParams VehicleParams::FromYaml(const std::string& text, const std::string
                Num(d.inertia(2, 2)) + ")" +
                (d.inertia.isDiagonal() ? "" : " with off-diagonal terms"));
   }
-  if (!(d.motor_speed_min >= 0.0 && d.motor_speed_max > d.motor_speed_min)) {
-    f.Fail("motor_speed_range", "[min, max] rad/s with 0 <= min < max",
+  if (!(d.motor_speed_min >= 0.0 && d.motor_speed_max > d.motor_speed_min &&
+        d.motor_speed_max <= 1e5)) {
+    f.Fail("motor_speed_range", "[min, max] rad/s with 0 <= min < max <= 100000",
            "[" + Num(d.motor_speed_min) + ", " + Num(d.motor_speed_max) + "]");
   }
   const auto& c = d.thrust_map;

@@ -257,7 +257,21 @@ TEST(Generator, BadLevelsAreNamed) {
   EXPECT_THAT(error(head + "groups:\n  - {name: a, traj_type: cc00x0, density: 0.1}\n"),
               HasSubstr("field 'groups[0].traj_type': expected 6 characters from '0', 'c', 'r'"));
   EXPECT_THAT(error(head + "groups:\n  - {name: a, traj_type: cc0000, density: -1}\n"),
-              HasSubstr("field 'groups[0].density': expected a density >= 0"));
+              HasSubstr("field 'groups[0].density': expected a density in [0, 10] (objects "
+                        "per m^2), found -1"));
+  // Physical ranges: nothing absurd reaches the generator.
+  EXPECT_THAT(error(head + "groups:\n  - {name: a, traj_type: ccr000, density: 0.1, "
+                           "vel_bb: [0, 0, 0, 1e300, 0, 0]}\n"),
+              HasSubstr("field 'groups[0].vel_bb': expected numbers in [-1000, 1000] (m/s), "
+                        "found 1e+300"));
+  EXPECT_THAT(error(head + "groups:\n  - {name: a, traj_type: cc0000, density: 5, "
+                           "pos_bb: [0, 1e5, -1e4, 1e4, 0, 10]}\n"),
+              HasSubstr("field 'groups[0].density': expected at most 100000 obstacles in the "
+                        "group's pos_bb"));
+  EXPECT_THAT(error(head + "max_time: 1e9\ngroups:\n  - {name: a, traj_type: cc0000}\n"),
+              HasSubstr("field 'max_time': expected a time in [dt, 3600] (s), found 1e+09"));
+  EXPECT_THAT(error(head + "groups:\n  - {name: a, count: 1e12, motion: ballistic}\n"),
+              HasSubstr("field 'groups[0].count': expected a whole number in [0, 100000]"));
   EXPECT_THAT(
       error(head + "groups:\n  - {name: a, traj_type: cc0000, pos_bb: [0, 60, 10, -10, 0, 10]}\n"),
       HasSubstr("field 'groups[0].pos_bb': expected [min_x, max_x, min_y, max_y, min_z, max_z] "

@@ -117,11 +117,20 @@ TEST(VehicleFile, ErrorsNameTheFieldAndWhatWasFound) {
   EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "collision_body",
                                      "{body_size: [0.1, 0.1, 0], propeller_radius: 0.06, "
                                      "propeller_thickness: 0.01}")),
-              HasSubstr("field 'collision_body.body_size': expected three positive extents"));
+              HasSubstr("field 'collision_body.body_size': expected three extents in (0, 10] "
+                        "(m), found 0"));
   EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "collision_body",
                                      "{body_size: [0.1, 0.1, 0.1], propeller_radius: -1, "
                                      "propeller_thickness: 0.01}")),
-              HasSubstr("field 'collision_body.propeller_radius': expected a positive radius"));
+              HasSubstr("field 'collision_body.propeller_radius': expected a radius in (0, 10]"));
+  // Physical ranges.
+  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "mass", "1e9")),
+              HasSubstr("field 'mass': expected a number in (0, 1000] (kg), found 1000000000"));
+  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "motor_speed_range", "[150, 1e9]")),
+              HasSubstr("field 'motor_speed_range': expected [min, max] rad/s with 0 <= min < "
+                        "max <= 100000"));
+  EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "body_rate_limit", "[1e6, 1, 1]")),
+              HasSubstr("field 'body_rate_limit': expected a number in (0, 1000]"));
   EXPECT_THAT(ErrorOf(PresetYamlWith("dodgedrone", "collision_body", "")),
               HasSubstr("field 'collision_body': required field is missing"));
 }
