@@ -136,7 +136,7 @@ void RunLogFit(const FitArgs& args) {
   for (size_t i = 0; i < args.logs.size(); ++i) {
     const std::string& file = args.logs[i];
     LogSignals these;
-    const std::vector<LogSample> log = ReadFlightLog(file, &these);
+    const std::vector<LogSample> log = ReadFlightLog(file, &these, &initial);
     if (i == 0) signals = these;
     if (!(these == signals))
       throw InputError(file + ": carries " + these.Describe() + ", but " + args.logs[0] +
@@ -193,6 +193,26 @@ void RunLogFit(const FitArgs& args) {
       throw InputError("--command-delay: expected a number of steps >= 0 or 'auto', found '" +
                        args.command_delay + "'");
     }
+  }
+  // Logs too short for one window are named here, where their files are known.
+  const size_t window_rows = static_cast<size_t>(std::max(args.window, 0)) + 1;
+  const size_t dropped = static_cast<size_t>(delays.front());  // DelayCommands drops these
+  if (args.window >= 1 && std::none_of(fit_part.begin(), fit_part.end(), [&](const auto& part) {
+        return part.size() >= dropped + window_rows;
+      })) {
+    std::string lengths;
+    for (size_t i = 0; i < args.logs.size(); ++i) {
+      const size_t n = fit_part[i].size() + check_part[i].size();
+      lengths += (i ? ", " : "") + args.logs[i] + " has " + std::to_string(n) +
+                 (n == 1 ? " row (" : " rows (") + std::to_string(fit_part[i].size()) +
+                 " for the fit)";
+    }
+    throw InputError(
+        "--log: expected a log with at least " + std::to_string(dropped + window_rows) +
+        " rows for the fit (one window of " + std::to_string(window_rows) + " rows, --window " +
+        std::to_string(args.window) +
+        (dropped ? ", after the command delay of " + std::to_string(dropped) : "") +
+        "; --holdout " + FormatDouble(args.holdout) + " is kept out), found: " + lengths);
   }
   auto shifted = [](const std::vector<std::vector<LogSample>>& logs, int d) {
     std::vector<std::vector<LogSample>> out;
@@ -351,8 +371,15 @@ void RunFit(const FitArgs& args) {
   }
   const VehicleParams initial = VehicleParams::Load(args.vehicle);
   const std::vector<ThrustStandSample> table = ReadThrustStandTable(args.thrust_stand);
-  const ThrustStandFit fit =
-      FitThrustStand(table, args.terms == "full" ? ThrustTerms::kFull : ThrustTerms::kQuadratic);
+  // The fit's own messages do not know the table's file.
+  const ThrustStandFit fit = [&] {
+    try {
+      return FitThrustStand(table,
+                            args.terms == "full" ? ThrustTerms::kFull : ThrustTerms::kQuadratic);
+    } catch (const InputError& e) {
+      throw InputError(args.thrust_stand + ": " + e.what());
+    }
+  }();
 
   YAML::Node changes;
   YAML::Node map(YAML::NodeType::Sequence);

@@ -140,7 +140,8 @@ void RunSimulate(const SimulateArgs& args) {
   const VehicleParams vehicle = VehicleParams::Load(args.vehicle);
   const QuadState<double> initial =
       args.initial.empty() ? QuadState<double>{} : ReadInitialState(args.initial, vehicle);
-  const std::vector<Command<double>> commands = ReadCommands(args.commands);
+  std::vector<int> command_lines;
+  const std::vector<Command<double>> commands = ReadCommands(args.commands, &command_lines);
 
   SimulationOptions options;
   options.dt = args.dt;
@@ -170,8 +171,23 @@ void RunSimulate(const SimulateArgs& args) {
     const QuadState<double>& s = states[k];
     if (!(s.p_WB.allFinite() && s.v_WB.allFinite() && s.w_WB_B.allFinite() &&
           s.q_WB.coeffs().allFinite())) {
-      throw InputError("the simulation diverged (non-finite state) at step " + std::to_string(k) +
-                       "; nothing written");
+      // State k follows the command applied over step k - 1: name it, and every other input.
+      std::string flying;
+      const long logged = static_cast<long>(k) - 1 - args.delay_steps;
+      if (k == 0)
+        flying = "before any command";
+      else if (logged < 0)
+        flying = "before the first command acts (--delay-steps " +
+                 std::to_string(args.delay_steps) + ")";
+      else
+        flying =
+            "flying its line " + std::to_string(command_lines[static_cast<size_t>(logged)]) +
+            (args.delay_steps ? " (--delay-steps " + std::to_string(args.delay_steps) + ")" : "");
+      throw InputError(
+          args.commands + ": the simulation diverged (non-finite state) at step " +
+          std::to_string(k) + ", t = " + FormatDouble(static_cast<double>(k) * args.dt) + " s, " +
+          flying + ", with vehicle " + vehicle.source() + " from initial state " +
+          (args.initial.empty() ? "at rest (default)" : args.initial) + "; nothing written");
     }
   }
   WriteTrajectory(args.out, states, args.dt, vehicle);

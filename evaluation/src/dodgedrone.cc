@@ -256,7 +256,11 @@ Scenario ImportDodgeDrone(const std::string& dir, const DodgeDroneImportOptions&
 std::vector<DodgeDroneSceneDir> FindDodgeDroneScenes(const std::string& root) {
   if (!fs::is_directory(root)) throw InputError(root + ": not a folder");
   std::vector<DodgeDroneSceneDir> out;
+  // What the folder holds, for the message when it holds no scene.
+  std::vector<std::string> entries;
+  std::vector<std::string> without_csv;  // <level>/environment_<N> folders lacking the file
   for (const auto& level : fs::directory_iterator(root)) {
+    entries.push_back(level.path().filename().string() + (level.is_directory() ? "/" : ""));
     if (!level.is_directory()) continue;
     for (const auto& env : fs::directory_iterator(level.path())) {
       const std::string name = env.path().filename().string();
@@ -266,14 +270,38 @@ std::vector<DodgeDroneSceneDir> FindDodgeDroneScenes(const std::string& root) {
       const char* first = name.data() + prefix.size();
       const auto [end, ec] = std::from_chars(first, name.data() + name.size(), n);
       if (ec != std::errc() || end != name.data() + name.size()) continue;
-      if (!IsDodgeDroneScene(env.path().string())) continue;
+      if (!IsDodgeDroneScene(env.path().string())) {
+        without_csv.push_back(level.path().filename().string() + "/" + name);
+        continue;
+      }
       out.push_back({level.path().filename().string(), n, env.path().string()});
     }
   }
   std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
     return a.level != b.level ? a.level < b.level : a.environment < b.environment;
   });
-  if (out.empty()) throw InputError(root + ": no <level>/environment_<N>/ scenes inside");
+  if (out.empty()) {
+    // Lists at most a few names: a wrong folder may hold thousands of files.
+    const auto list = [](std::vector<std::string> names) {
+      std::sort(names.begin(), names.end());
+      constexpr size_t kShown = 5;
+      std::string text;
+      for (size_t i = 0; i < names.size() && i < kShown; ++i) text += (i ? ", " : "") + names[i];
+      if (names.size() > kShown) text += " and " + std::to_string(names.size() - kShown) + " more";
+      return text;
+    };
+    std::string found;
+    if (!without_csv.empty())
+      found = "found " + list(without_csv) + " without static_obstacles.csv";
+    else if (entries.empty())
+      found = "the folder is empty";
+    else
+      found = "found no <level>/environment_<N>/ folder among " + list(entries);
+    throw InputError(root + ": expected a DodgeDrone scene or a suite of them, found neither: no " +
+                     (fs::path(root) / "static_obstacles.csv").string() +
+                     ", and no <level>/environment_<N>/static_obstacles.csv inside (" + found +
+                     ")");
+  }
   return out;
 }
 

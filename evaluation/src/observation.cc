@@ -720,7 +720,13 @@ std::string ObservationLayoutJson(const ObservationLayout& layout) {
 
 ObservationLayout ParseObservationLayout(const std::string& text, const std::string& where) {
   const YAML::Node node = YamlFields::ParseDocument(text, where);
-  if (node.IsScalar()) return ObservationPreset(node.Scalar());
+  if (node.IsScalar()) {
+    try {
+      return ObservationPreset(node.Scalar());
+    } catch (const InputError& e) {
+      throw InputError(where + ": " + e.what());  // the preset's message does not know the file
+    }
+  }
   if (!node.IsSequence()) Bad(where, "expected a preset name or a list of components");
   ObservationLayout l;
   l.name = "custom";

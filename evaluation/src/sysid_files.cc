@@ -11,6 +11,13 @@
 
 namespace dodge {
 
+namespace {
+
+// rad/s no rotor reaches; above it, speeds are rpm far more often than real.
+constexpr double kMaxPlausibleSpeed = 20000.0;
+
+}  // namespace
+
 std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file) {
   const NumericTable table = ReadNumericCsv(file);
   const std::vector<std::string> base = {"speed_rad_s", "thrust_n"};
@@ -21,12 +28,14 @@ std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file) {
                      ": expected header 'speed_rad_s,thrust_n' or "
                      "'speed_rad_s,thrust_n,torque_nm'");
   }
+  if (table.rows.empty())
+    throw InputError(file + ": no measurements, expected one row per measurement after the header");
   std::vector<ThrustStandSample> out;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     const std::string where = file + ":" + std::to_string(table.row_lines[r]) + ": column ";
     if (row[0] < 0.0) throw InputError(where + "'speed_rad_s': expected a speed >= 0");
-    if (row[0] > 20000.0) {
+    if (row[0] > kMaxPlausibleSpeed) {
       throw InputError(where + "'speed_rad_s': " + FormatDouble(row[0]) +
                        " rad/s is implausible for a rotor (rpm? divide by 9.549)");
     }
@@ -64,7 +73,8 @@ const std::vector<SignalGroup>& SignalGroups() {
 
 }  // namespace
 
-std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signals_out) {
+std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signals_out,
+                                     const VehicleParams* vehicle) {
   const NumericTable table = ReadNumericCsv(file);
   std::map<std::string, size_t> column;
   for (size_t i = 0; i < table.header.size(); ++i) column[table.header[i]] = i;
@@ -107,7 +117,14 @@ std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signal
     throw InputError(file +
                      ": missing columns: qw,qx,qy,qz (position and velocity are world-frame: "
                      "the fit needs the attitude with them)");
+  if (table.rows.empty())
+    throw InputError(file + ": no rows, expected one row per logged step after the header");
   const auto at = [&](size_t r, const std::string& name) { return table.rows[r][column[name]]; };
+  // A small drone's rpm (10 000 - 20 000 at hover) can lie below any fixed limit in rad/s; its
+  // vehicle's top speed tells them apart, with room for an initial guess that is a bit low.
+  constexpr double kRpmFactor = 1.5;
+  const double speed_limit =
+      vehicle ? kRpmFactor * vehicle->dynamics().motor_speed_max : kMaxPlausibleSpeed;
   std::vector<LogSample> log;
   for (size_t r = 0; r < table.rows.size(); ++r) {
     const std::string where = file + ":" + std::to_string(table.row_lines[r]) + ": column ";
@@ -132,9 +149,17 @@ std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signal
     for (int i = 0; i < 4 && signals.motor_speeds; ++i) {
       const std::string name = "motor_speed_" + std::to_string(i);
       s.state.motor_speeds(i) = at(r, name);
-      if (s.state.motor_speeds(i) > 20000.0) {
-        throw InputError(where + "'" + name + "': " + FormatDouble(s.state.motor_speeds(i)) +
+      const double w = s.state.motor_speeds(i);
+      if (w > kMaxPlausibleSpeed) {
+        throw InputError(where + "'" + name + "': " + FormatDouble(w) +
                          " rad/s is implausible (rpm? divide by 9.549)");
+      }
+      if (w > speed_limit) {
+        throw InputError(where + "'" + name + "': " + FormatDouble(w) + " looks like rpm, " +
+                         "expected rad/s: above " + FormatDouble(kRpmFactor) + "x the top speed " +
+                         FormatDouble(vehicle->dynamics().motor_speed_max) + " rad/s of vehicle " +
+                         vehicle->source() +
+                         " (rpm? divide by 9.549; or raise the vehicle's motor_speed_range)");
       }
     }
     if (use_ctbr) {

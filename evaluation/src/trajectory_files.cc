@@ -59,7 +59,7 @@ QuadState<double> ReadInitialState(const std::string& file, const VehicleParams&
   return ParseInitialState(text.str(), file, vehicle);
 }
 
-std::vector<Command<double>> ReadCommands(const std::string& file) {
+std::vector<Command<double>> ReadCommands(const std::string& file, std::vector<int>* lines) {
   const NumericTable table = ReadNumericCsv(file);
   const bool ctbr = table.header == kCtbrHeader;
   if (!ctbr && table.header != kRotorHeader) {
@@ -70,6 +70,7 @@ std::vector<Command<double>> ReadCommands(const std::string& file) {
                      "'rotor_thrust_0,rotor_thrust_1,rotor_thrust_2,rotor_thrust_3', found '" +
                      found + "'");
   }
+  if (lines) *lines = table.row_lines;
   std::vector<Command<double>> commands;
   commands.reserve(table.rows.size());
   for (const auto& r : table.rows) {

@@ -204,6 +204,51 @@ TEST(Cli, FitRejectsBadTablesAndUnusableFits) {
   EXPECT_THAT(r3.output, HasSubstr("does not give a valid vehicle"));
   EXPECT_THAT(r3.output, HasSubstr("cannot hover"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("o.yaml")));
+  // A table with a header only, or too few rows, is named.
+  const std::string empty = dir.Write("empty.csv", "speed_rad_s,thrust_n\n");
+  const Result r4 = Dodgebench("fit --thrust-stand " + empty + " --vehicle " + vehicle + " --out " +
+                               dir.File("o.yaml"));
+  EXPECT_EQ(r4.exit_code, 1);
+  EXPECT_THAT(r4.output, HasSubstr(empty + ": no measurements, expected one row per measurement"));
+  const std::string two = dir.Write("two.csv", "speed_rad_s,thrust_n\n500,0.1\n1000,0.4\n");
+  const Result r5 = Dodgebench("fit --thrust-stand " + two + " --vehicle " + vehicle + " --out " +
+                               dir.File("o.yaml"));
+  EXPECT_EQ(r5.exit_code, 1);
+  EXPECT_THAT(r5.output, HasSubstr(two + ": thrust-stand fit: need at least 5 rows, found 2"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("o.yaml")));
+}
+
+TEST(Cli, FitNamesAnEmptyOrShortLogAndCatchesRpm) {
+  testing::TempDir dir;
+  const std::string header =
+      "t,motor_speed_0,motor_speed_1,motor_speed_2,motor_speed_3,cmd_thrust,cmd_wx,cmd_wy,cmd_wz\n";
+  const auto fit = [&](const std::string& log) {
+    return Dodgebench("fit --log " + log + " --vehicle dodgedrone --out " + dir.File("x.yaml"));
+  };
+  const std::string empty = dir.Write("empty.csv", header);
+  const Result r1 = fit(empty);
+  EXPECT_EQ(r1.exit_code, 1);
+  EXPECT_THAT(r1.output, HasSubstr(empty + ": no rows, expected one row per logged step"));
+  // Ten rows at hover speed (rad/s): too few for one window of 26.
+  std::string rows;
+  for (int k = 0; k < 10; ++k)
+    rows += "0." + std::to_string(k) + ",1500,1500,1500,1500,9.81,0,0,0\n";
+  const std::string shorter = dir.Write("short.csv", header + rows);
+  const Result r2 = fit(shorter);
+  EXPECT_EQ(r2.exit_code, 1);
+  EXPECT_THAT(r2.output, HasSubstr("--log: expected a log with at least 26 rows for the fit"));
+  EXPECT_THAT(r2.output, HasSubstr(shorter + " has 10 rows (8 for the fit)"));
+  // The dodgedrone hovers near 1500 rad/s, 14 300 rpm: below any fixed limit for rad/s, far
+  // above its top speed of 2800 rad/s.
+  const std::string rpm = dir.Write("rpm.csv", header +
+                                                   "0,1500,1500,1500,1500,9.81,0,0,0\n"
+                                                   "0.02,14300,14300,14300,14300,9.81,0,0,0\n");
+  const Result r3 = fit(rpm);
+  EXPECT_EQ(r3.exit_code, 1);
+  EXPECT_THAT(r3.output, HasSubstr(rpm + ":3: column 'motor_speed_0': 14300 looks like rpm, "
+                                         "expected rad/s: above 1.5x the top speed 2800 rad/s of "
+                                         "vehicle preset dodgedrone"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("x.yaml")));
 }
 
 // Sum-of-sines excitation at 50 Hz (CTBR), as assets/examples/make_excitation.awk makes it.
@@ -334,6 +379,22 @@ TEST(Cli, FitFindsTheCommandDelayOfALog) {
                  "/dodgedrone_guess.yaml --command-delay soon --out " + dir.File("x.yaml"));
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_THAT(bad.output, HasSubstr("--command-delay: expected a number of steps >= 0 or 'auto'"));
+}
+
+TEST(Cli, ADivergedSimulationNamesItsInputsAndStep) {
+  testing::TempDir dir;
+  // Body rates no drone reaches: the model's state overflows in the first step.
+  const std::string initial = dir.Write("spin.yaml", "body_rates: [1e200, 1e200, 0]\n");
+  const std::string cmds = dir.Write("c.csv", "thrust,wx,wy,wz\n9.81,0,0,0\n9.81,0,0,0\n");
+  const Result r = Dodgebench("simulate --vehicle dodgedrone --initial " + initial +
+                              " --commands " + cmds + " --out " + dir.File("t.csv"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.output, HasSubstr(cmds +
+                                  ": the simulation diverged (non-finite state) at step 1, "
+                                  "t = 0.02 s, flying its line 2, with vehicle preset "
+                                  "dodgedrone from initial state " +
+                                  initial + "; nothing written"));
+  EXPECT_FALSE(std::filesystem::exists(dir.File("t.csv")));
 }
 
 TEST(Cli, SimulateRequiresItsArguments) {
@@ -490,6 +551,25 @@ TEST(Cli, ImportAndExportDodgeDrone) {
       Dodgebench("import-dodgedrone " + dir.File("nowhere") + " --out " + dir.File("n.yaml"));
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_THAT(missing.output, HasSubstr("not a folder"));
+  // A folder holding neither a scene nor a suite is named with what it holds and what is missing.
+  const std::string empty = dir.File("empty");
+  std::filesystem::create_directories(empty);
+  const Result none = Dodgebench("import-dodgedrone " + empty + " --out " + dir.File("e.yaml"));
+  EXPECT_EQ(none.exit_code, 1);
+  EXPECT_THAT(none.output, HasSubstr(empty + ": expected a DodgeDrone scene or a suite of them"));
+  EXPECT_THAT(none.output, HasSubstr("no " + empty + "/static_obstacles.csv"));
+  EXPECT_THAT(none.output, HasSubstr("(the folder is empty)"));
+  const std::string partial = dir.File("partial");
+  std::filesystem::create_directories(partial + "/easy/environment_3");
+  std::ofstream(partial + "/easy/environment_3/dynamic_obstacles.yaml") << "N: 0\n";
+  std::ofstream(partial + "/notes.txt") << "x\n";
+  const Result lacking = Dodgebench("import-dodgedrone " + partial + " --out " + dir.File("p"));
+  EXPECT_EQ(lacking.exit_code, 1);
+  EXPECT_THAT(lacking.output, HasSubstr("found easy/environment_3 without static_obstacles.csv"));
+  std::filesystem::remove_all(partial + "/easy");
+  const Result other = Dodgebench("import-dodgedrone " + partial + " --out " + dir.File("p"));
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_THAT(other.output, HasSubstr("found no <level>/environment_<N>/ folder among notes.txt"));
 }
 
 TEST(Cli, ScenarioStatsValidateAndSuites) {

@@ -208,6 +208,20 @@ TEST(Archive, MetadataNumbersHaveRanges) {
   EXPECT_THAT(LoadError(shapes), HasSubstr("state_shapes: size '1e9' out of range"));
 }
 
+TEST(Archive, AnUnknownObservationPresetNamesTheArchive) {
+  std::string meta = Meta(false);
+  const size_t from = meta.find("\"observation\": [");
+  meta.replace(from, meta.find("], \"obs_dim\"") + 1 - from, "\"observation\": \"no-such-preset\"");
+  meta.replace(meta.find(", \"obs_dim\": 6"), 14, "");
+  EXPECT_THAT(MetadataError(meta),
+              HasSubstr("m.pt: metadata: observation: observation preset 'no-such-preset': "
+                        "expected one of dodgedrone-v1"));
+  testing::TempDir dir;
+  const std::string file = SaveModule(dir, "preset.pt", kHover, meta);
+  EXPECT_THAT(LoadError(file),
+              HasSubstr(file + ": metadata: observation: observation preset 'no-such-preset'"));
+}
+
 TEST(Archive, TheOutputMustBeABatchOfCommands) {
   testing::TempDir dir;
   EXPECT_THAT(

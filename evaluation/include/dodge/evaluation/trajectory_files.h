@@ -19,7 +19,9 @@ QuadState<double> ParseInitialState(const std::string& yaml, const std::string& 
 
 // Header `thrust,wx,wy,wz` (collective thrust m/s^2, body rates rad/s) or
 // `rotor_thrust_0,rotor_thrust_1,rotor_thrust_2,rotor_thrust_3` (N); one row per control step.
-std::vector<Command<double>> ReadCommands(const std::string& file);
+// `lines`, when given, receives each command's line number in the file (1-based).
+std::vector<Command<double>> ReadCommands(const std::string& file,
+                                          std::vector<int>* lines = nullptr);
 
 const std::vector<std::string>& TrajectoryHeader();
 
