@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <sstream>
+#include <tuple>
 
 #include "dodge/evaluation/csv.h"
 #include "dodge/evaluation/trajectory_files.h"
@@ -15,6 +17,15 @@ namespace {
 
 // rad/s no rotor reaches; above it, speeds are rpm far more often than real.
 constexpr double kMaxPlausibleSpeed = 20000.0;
+
+// A measured value within its physical range (as scenario numbers are, docs/formats.md).
+void InRange(const std::string& where, const std::string& column, double value, double max_abs,
+             const char* unit) {
+  if (!(std::abs(value) <= max_abs))
+    throw InputError(where + "'" + column + "': expected a number in [" + FormatDouble(-max_abs) +
+                     ", " + FormatDouble(max_abs) + "] (" + unit + "), found " +
+                     FormatDouble(value));
+}
 
 }  // namespace
 
@@ -39,6 +50,8 @@ std::vector<ThrustStandSample> ReadThrustStandTable(const std::string& file) {
       throw InputError(where + "'speed_rad_s': " + FormatDouble(row[0]) +
                        " rad/s is implausible for a rotor (rpm? divide by 9.549)");
     }
+    InRange(where, "thrust_n", row[1], 1e4, "N");
+    if (torque) InRange(where, "torque_nm", row[2], 1e3, "N m");
     ThrustStandSample s;
     s.speed = row[0];
     s.thrust = row[1];
@@ -130,6 +143,19 @@ std::vector<LogSample> ReadFlightLog(const std::string& file, LogSignals* signal
     const std::string where = file + ":" + std::to_string(table.row_lines[r]) + ": column ";
     LogSample s;
     s.t = at(r, "t");
+    InRange(where, "t", s.t, 1e6, "s");
+    // Every other signal within the range of any flight (positions within 100 km, speeds to
+    // 1000 m/s, rates to 1000 rad/s, accelerations to 1000 m/s^2, rotor thrusts to 10 kN).
+    for (const auto& [columns, limit, unit] :
+         {std::tuple{"px py pz", 1e5, "m"}, std::tuple{"vx vy vz", 1e3, "m/s"},
+          std::tuple{"wx wy wz cmd_wx cmd_wy cmd_wz", 1e3, "rad/s"},
+          std::tuple{"ax ay az cmd_thrust", 1e3, "m/s^2"},
+          std::tuple{"cmd_rotor_thrust_0 cmd_rotor_thrust_1 cmd_rotor_thrust_2 cmd_rotor_thrust_3",
+                     1e4, "N"}}) {
+      std::istringstream names(columns);
+      for (std::string name; names >> name;)
+        if (column.count(name)) InRange(where, name, at(r, name), limit, unit);
+    }
     if (r > 0 && !(s.t > log.back().t)) {
       throw InputError(where + "'t': time must increase, " + FormatDouble(s.t) + " after " +
                        FormatDouble(log.back().t));

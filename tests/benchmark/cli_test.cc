@@ -204,6 +204,14 @@ TEST(Cli, FitRejectsBadTablesAndUnusableFits) {
   EXPECT_THAT(r3.output, HasSubstr("does not give a valid vehicle"));
   EXPECT_THAT(r3.output, HasSubstr("cannot hover"));
   EXPECT_FALSE(std::filesystem::exists(dir.File("o.yaml")));
+  // A measurement outside any rotor's range is refused with its line and the range.
+  const std::string huge =
+      dir.Write("huge.csv", "speed_rad_s,thrust_n\n500,0.001\n1000,1e6\n1500,0.009\n");
+  const Result r_huge = Dodgebench("fit --thrust-stand " + huge + " --vehicle " + vehicle +
+                                   " --out " + dir.File("o.yaml"));
+  EXPECT_NE(r_huge.exit_code, 0);
+  EXPECT_THAT(r_huge.output, HasSubstr(huge + ":3: column 'thrust_n': expected a number in "
+                                              "[-10000, 10000] (N), found 1e+06"));
   // A table with a header only, or too few rows, is named.
   const std::string empty = dir.Write("empty.csv", "speed_rad_s,thrust_n\n");
   const Result r4 = Dodgebench("fit --thrust-stand " + empty + " --vehicle " + vehicle + " --out " +
