@@ -23,25 +23,41 @@ inline torch::Tensor Sum(const torch::Tensor& t, const TrainRanks& ranks) {
   return d.to(t.scalar_type());
 }
 
+// Each parameter's gradient replaced by its sum over the ranks divided by `divisor`. With
+// `missing_as_zeros` a parameter without a gradient takes part with zeros (and gets the sum);
+// without, only the parameters with one take part (the same ones on every rank).
+inline void CombineGradients(const std::vector<torch::Tensor>& parameters, const TrainRanks& ranks,
+                             double divisor, bool missing_as_zeros) {
+  if (ranks.count <= 1) return;
+  std::vector<torch::Tensor> grads;
+  for (const torch::Tensor& p : parameters) {
+    if (p.grad().defined())
+      grads.push_back(p.grad().reshape({-1}).to(torch::kFloat64));
+    else if (missing_as_zeros)
+      grads.push_back(torch::zeros({p.numel()}, torch::kFloat64));
+  }
+  if (grads.empty()) return;
+  torch::Tensor flat = torch::cat(grads).contiguous();
+  ranks.sum(flat.data_ptr<double>(), static_cast<size_t>(flat.numel()));
+  if (divisor != 1.0) flat /= divisor;
+  int64_t at = 0;
+  for (const torch::Tensor& p : parameters) {
+    if (!p.grad().defined() && !missing_as_zeros) continue;
+    const int64_t n = p.numel();
+    const torch::Tensor g = flat.slice(0, at, at + n).reshape(p.sizes()).to(p.scalar_type());
+    if (p.grad().defined())
+      p.mutable_grad().copy_(g);
+    else
+      p.mutable_grad() = g.clone();
+    at += n;
+  }
+}
+
 // Each parameter's gradient replaced by its mean over the ranks (call after backward(), before
 // clipping: the clip then sees the gradient of the whole batch).
 inline void AverageGradients(const std::vector<torch::Tensor>& parameters,
                              const TrainRanks& ranks) {
-  if (ranks.count <= 1) return;
-  std::vector<torch::Tensor> grads;
-  for (const torch::Tensor& p : parameters)
-    if (p.grad().defined()) grads.push_back(p.grad().reshape({-1}).to(torch::kFloat64));
-  if (grads.empty()) return;
-  torch::Tensor flat = torch::cat(grads).contiguous();
-  ranks.sum(flat.data_ptr<double>(), static_cast<size_t>(flat.numel()));
-  flat /= static_cast<double>(ranks.count);
-  int64_t at = 0;
-  for (const torch::Tensor& p : parameters) {
-    if (!p.grad().defined()) continue;
-    const int64_t n = p.grad().numel();
-    p.mutable_grad().copy_(flat.slice(0, at, at + n).reshape(p.grad().sizes()));
-    at += n;
-  }
+  CombineGradients(parameters, ranks, static_cast<double>(ranks.count), false);
 }
 
 // (adv - mean) / (std + 1e-8), the mean and the (unbiased) std of all the ranks' minibatches.
@@ -55,9 +71,39 @@ inline torch::Tensor NormaliseAdvantages(const torch::Tensor& adv, const TrainRa
   return ((a - mean) / (std + 1e-8)).to(adv.scalar_type());
 }
 
-// The running normalisation updated with every rank's batch [n, D]: the batches' counts, means
-// and variances gathered (rank r's in its own block), then combined in rank order: the same
-// statistics on every rank.
+// Observation statistics: a count, per-value means and (population) variances.
+struct Stats {
+  double n = 0;
+  torch::Tensor mean, var;
+};
+
+// Chan et al.'s combination of two sets of statistics (RunningNorm::Merge's arithmetic).
+inline Stats Combine(const Stats& a, const Stats& b) {
+  const torch::Tensor delta = b.mean - a.mean;
+  const double total = a.n + b.n;
+  return {total, a.mean + delta * (b.n / total),
+          (a.var * a.n + b.var * b.n + delta * delta * (a.n * b.n / total)) / total};
+}
+
+// Every rank's statistics (rank r's sent in its own block), combined in rank order: the same
+// result on every rank.
+inline Stats PooledOverRanks(const Stats& mine, const TrainRanks& ranks) {
+  const int64_t D = mine.mean.size(0), R = ranks.count;
+  torch::Tensor all = torch::zeros({R, 2 * D + 1}, torch::kFloat64);
+  all[ranks.rank][0] = mine.n;
+  all[ranks.rank].slice(0, 1, 1 + D).copy_(mine.mean);
+  all[ranks.rank].slice(0, 1 + D, 1 + 2 * D).copy_(mine.var);
+  all = Sum(all, ranks);
+  auto row = [&](int64_t r) {
+    return Stats{all[r][0].item<double>(), all[r].slice(0, 1, 1 + D).clone(),
+                 all[r].slice(0, 1 + D, 1 + 2 * D).clone()};
+  };
+  Stats pooled = row(0);
+  for (int64_t r = 1; r < R; ++r) pooled = Combine(pooled, row(r));
+  return pooled;
+}
+
+// The running normalisation updated with every rank's batch [n, D], the same on every rank.
 inline void UpdateNorm(nets::RunningNorm& norm, const torch::Tensor& batch,
                        const TrainRanks& ranks) {
   if (ranks.count <= 1) {
@@ -65,45 +111,20 @@ inline void UpdateNorm(nets::RunningNorm& norm, const torch::Tensor& batch,
     return;
   }
   const torch::Tensor b = batch.to(torch::kFloat64);
-  const int64_t D = b.size(1), R = ranks.count;
-  torch::Tensor all = torch::zeros({R, 2 * D + 1}, torch::kFloat64);
-  all[ranks.rank][0] = static_cast<double>(b.size(0));
-  all[ranks.rank].slice(0, 1, 1 + D).copy_(b.mean(0));
-  all[ranks.rank].slice(0, 1 + D, 1 + 2 * D).copy_(b.var(0, /*unbiased=*/false));
-  all = Sum(all, ranks);
-  // Chan et al.'s pairwise combination, rank after rank.
-  double n = all[0][0].item<double>();
-  torch::Tensor mean = all[0].slice(0, 1, 1 + D), var = all[0].slice(0, 1 + D, 1 + 2 * D);
-  for (int64_t r = 1; r < R; ++r) {
-    const double m = all[r][0].item<double>();
-    const torch::Tensor delta = all[r].slice(0, 1, 1 + D) - mean;
-    const double total = n + m;
-    var =
-        (var * n + all[r].slice(0, 1 + D, 1 + 2 * D) * m + delta * delta * (n * m / total)) / total;
-    mean = mean + delta * (m / total);
-    n = total;
-  }
-  norm.Merge(n, mean, var);
+  const Stats all = PooledOverRanks(
+      {static_cast<double>(b.size(0)), b.mean(0), b.var(0, /*unbiased=*/false)}, ranks);
+  norm.Merge(all.n, all.mean, all.var);
 }
 
-// Every rank's running normalisation replaced by all of them pooled (rank order): for the
-// student, whose ranks see different numbers of steps before they train.
+// Every rank's running normalisation replaced by all of them pooled: for the student, whose
+// ranks see different numbers of steps before they train. (Each rank's statistics are already
+// pooled over their tied slots, so the combination is too.)
 inline void PoolNorm(nets::RunningNorm& norm, const TrainRanks& ranks) {
   if (ranks.count <= 1) return;
-  const int64_t D = norm.mean.size(0), R = ranks.count;
-  torch::Tensor all = torch::zeros({R, 2 * D + 1}, torch::kFloat64);
-  all[ranks.rank][0] = norm.count;
-  all[ranks.rank].slice(0, 1, 1 + D).copy_(norm.mean);
-  all[ranks.rank].slice(0, 1 + D, 1 + 2 * D).copy_(norm.var);
-  all = Sum(all, ranks);
-  nets::RunningNorm pooled = norm;
-  pooled.count = all[0][0].item<double>();
-  pooled.mean = all[0].slice(0, 1, 1 + D).clone();
-  pooled.var = all[0].slice(0, 1 + D, 1 + 2 * D).clone();
-  for (int64_t r = 1; r < R; ++r)
-    pooled.Merge(all[r][0].item<double>(), all[r].slice(0, 1, 1 + D),
-                 all[r].slice(0, 1 + D, 1 + 2 * D));
-  norm = pooled;
+  const Stats all = PooledOverRanks({norm.count, norm.mean, norm.var}, ranks);
+  norm.count = all.n;
+  norm.mean = all.mean;
+  norm.var = all.var;
 }
 
 // The largest of every rank's `value`.
@@ -118,23 +139,7 @@ inline double Max(double value, const TrainRanks& ranks) {
 // Each parameter's gradient replaced by its sum over the ranks (a rank without a gradient adds
 // zeros): for losses each rank has already divided by the whole batch's size.
 inline void SumGradients(const std::vector<torch::Tensor>& parameters, const TrainRanks& ranks) {
-  if (ranks.count <= 1) return;
-  std::vector<torch::Tensor> grads;
-  for (const torch::Tensor& p : parameters)
-    grads.push_back(p.grad().defined() ? p.grad().reshape({-1}).to(torch::kFloat64)
-                                       : torch::zeros({p.numel()}, torch::kFloat64));
-  torch::Tensor flat = torch::cat(grads).contiguous();
-  ranks.sum(flat.data_ptr<double>(), static_cast<size_t>(flat.numel()));
-  int64_t at = 0;
-  for (const torch::Tensor& p : parameters) {
-    const int64_t n = p.numel();
-    const torch::Tensor g = flat.slice(0, at, at + n).reshape(p.sizes()).to(p.scalar_type());
-    if (p.grad().defined())
-      p.mutable_grad().copy_(g);
-    else
-      p.mutable_grad() = g.clone();
-    at += n;
-  }
+  CombineGradients(parameters, ranks, 1.0, true);
 }
 
 // Every rank's checksum of its parameters, gathered: they must be the same bits, or the ranks
