@@ -266,6 +266,22 @@ TEST(ScaleOut, TrainingOverRanksIsDeterministicAndOneRankIsOneProcess) {
   EXPECT_NE(s_plain, s_two);
 }
 
+TEST(ScaleOut, ARankThatFailsIsNamedByRankZero) {
+  SKIP_WITHOUT_MPI();
+  testing::TempDir dir;
+  // Rank 1 is given a suite file that does not exist; rank 0 a good one and waits for it.
+  const std::string script = dir.Write(
+      "rank.sh", "#!/bin/sh\nif [ \"$OMPI_COMM_WORLD_RANK\" = 1 ]; then suite=" +
+                     dir.File("missing.yaml") + "; else suite=dodgedrone-easy; fi\nexec " +
+                     DODGEBENCH_BIN + " run --policy builtin:straight --suite $suite --quiet " +
+                     "--out " + dir.File("out") + "\n");
+  const Result r =
+      Shell(std::string(DODGE_MPIEXEC) + " --allow-run-as-root --oversubscribe -n 2 sh " + script);
+  EXPECT_NE(r.exit_code, 0);
+  EXPECT_THAT(r.output, HasSubstr("dodgebench: error: rank 1 failed: (on "));
+  EXPECT_THAT(r.output, HasSubstr("missing.yaml"));
+}
+
 // The rows of a results file (its complete lines after the header).
 int Rows(const std::string& file) {
   std::istringstream in(fs::exists(file) ? ReadFile(file) : "");
